@@ -1,0 +1,5 @@
+"""rimmp-fm: reactive integrated mission and motion planning with formal guarantees."""
+from .errors import RimmpError, SolverNotAvailable, SpecError
+
+__all__ = ["RimmpError", "SpecError", "SolverNotAvailable"]
+__version__ = "0.1.0"

@@ -1,0 +1,179 @@
+"""The parse tree of a spec file, before names are resolved and schemas grounded.
+
+The parser (:mod:`rimmp_fm.lang.parser`) produces these; the grounder
+(:mod:`rimmp_fm.lang.ground`) turns them into the typed model
+(:mod:`rimmp_fm.lang.model`).  Every node keeps its source position.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+from ..errors import SourcePos
+from ..logic.ast import Formula
+
+_POS = dict(default=None, compare=False, repr=False)
+
+Point = tuple[Fraction, Fraction]
+
+
+@dataclass(frozen=True)
+class RawShape:
+    kind: str  # "box" | "polygon"
+    points: tuple[Point, ...]  # box: (x0, y0), (x1, y1); polygon: its vertices
+    point_pos: tuple[SourcePos | None, ...] = field(default=(), compare=False, repr=False)
+    pos: SourcePos | None = field(**_POS)
+
+
+@dataclass(frozen=True)
+class RawNamedShape:
+    keyword: str  # "workspace" | "obstacle" | "region"
+    name: str | None
+    shape: RawShape
+    pos: SourcePos | None = field(**_POS)
+    name_pos: SourcePos | None = field(**_POS)
+
+
+@dataclass(frozen=True)
+class RawAttr:
+    """A robot attribute: ``radius 0.3``, ``accel -1 .. 0.5``, ``start (x, y, θ)``."""
+
+    name: str
+    values: tuple[Fraction, ...]
+    pos: SourcePos | None = field(**_POS)
+
+
+@dataclass(frozen=True)
+class RawRobot:
+    name: str
+    controllable: bool
+    attrs: tuple[RawAttr, ...]
+    pos: SourcePos | None = field(**_POS)
+    name_pos: SourcePos | None = field(**_POS)
+
+
+@dataclass(frozen=True)
+class RawMoving:
+    speed: Fraction
+    pos: SourcePos | None = field(**_POS)
+
+
+@dataclass(frozen=True)
+class RawSet:
+    name: str
+    elements: tuple[tuple[str, SourcePos | None], ...]
+    pos: SourcePos | None = field(**_POS)
+    name_pos: SourcePos | None = field(**_POS)
+
+
+@dataclass(frozen=True)
+class RawDomain:
+    """``S`` (a set name) or ``{a, b}`` (inline elements)."""
+
+    set_name: str | None
+    elements: tuple[tuple[str, SourcePos | None], ...] = ()
+    pos: SourcePos | None = field(**_POS)
+
+
+@dataclass(frozen=True)
+class RawType:
+    kind: str  # "bool" | "real" | "int" | "enum"
+    lo: Fraction | None = None
+    hi: Fraction | None = None
+    domain: RawDomain | None = None
+    pos: SourcePos | None = field(**_POS)
+
+
+@dataclass(frozen=True)
+class RawParam:
+    name: str
+    domain: RawDomain
+    pos: SourcePos | None = field(**_POS)
+
+
+@dataclass(frozen=True)
+class RawVar:
+    name: str
+    index: RawParam | None
+    type: RawType
+    pos: SourcePos | None = field(**_POS)
+
+
+@dataclass(frozen=True)
+class RawAction:
+    name: str
+    params: tuple[RawParam, ...]
+    pre: Formula | None
+    eff: Formula | None
+    pos: SourcePos | None = field(**_POS)
+
+
+@dataclass(frozen=True)
+class RawTask:
+    name: str
+    robot: str
+    variables: tuple[RawVar, ...]
+    actions: tuple[RawAction, ...]
+    pos: SourcePos | None = field(**_POS)
+    robot_pos: SourcePos | None = field(**_POS)
+
+
+@dataclass(frozen=True)
+class RawClause:
+    """``init φ``, ``goal φ``, ``require φ``, ``assume φ``, ``guarantee φ``, ``horizon n``."""
+
+    keyword: str
+    formula: Formula | None = None
+    number: Fraction | None = None
+    pos: SourcePos | None = field(**_POS)
+    value_pos: SourcePos | None = field(**_POS)
+
+
+@dataclass(frozen=True)
+class RawProblem:
+    name: str
+    robot: str
+    task: str
+    clauses: tuple[RawClause, ...]
+    pos: SourcePos | None = field(**_POS)
+    robot_pos: SourcePos | None = field(**_POS)
+    task_pos: SourcePos | None = field(**_POS)
+
+
+@dataclass(frozen=True)
+class RawCommand:
+    name: str
+    params: tuple[RawParam, ...]
+    guard: Formula
+    effect: Formula
+    pos: SourcePos | None = field(**_POS)
+
+
+@dataclass(frozen=True)
+class RawBlock:
+    """``system { … }`` or ``environment [R] { … }``."""
+
+    player: str  # "system" | "environment"
+    robot: str | None
+    commands: tuple[RawCommand, ...]
+    pos: SourcePos | None = field(**_POS)
+    robot_pos: SourcePos | None = field(**_POS)
+
+
+@dataclass(frozen=True)
+class RawMission:
+    robot: str | None
+    task: str | None
+    variables: tuple[RawVar, ...]
+    clauses: tuple[RawClause, ...]
+    blocks: tuple[RawBlock, ...]
+    pos: SourcePos | None = field(**_POS)
+    robot_pos: SourcePos | None = field(**_POS)
+    task_pos: SourcePos | None = field(**_POS)
+
+
+@dataclass(frozen=True)
+class RawSpec:
+    name: str
+    items: tuple
+    pos: SourcePos | None = field(**_POS)
