@@ -3,3 +3,7 @@ from .errors import RimmpError, SolverNotAvailable, SpecError
 
 __all__ = ["RimmpError", "SpecError", "SolverNotAvailable"]
 __version__ = "0.1.0"
+
+from .logic.parse import parse_formula  # noqa: E402
+
+__all__ += ["parse_formula"]

@@ -1,0 +1,188 @@
+"""Type checking and name resolution of formulas.
+
+:func:`check_formula` resolves identifiers (a name that is not a variable but
+an enumeration constant becomes :class:`~rimmp_fm.logic.ast.Sym`), infers the
+types of undeclared variables when asked to (boolean as an atom, real in
+arithmetic), and rejects with a positioned :class:`~rimmp_fm.SpecError`:
+arithmetic on booleans, a number used as a formula, enumerations compared with
+numbers or ordered, values outside a variable's domain, non-linear terms,
+primes or temporal operators where they are not allowed.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Mapping
+
+from ..errors import spec_error_at
+from . import ast as A
+from .linear import linearize
+from .types import BOOL, REAL, BoolType, EnumType, IntType, Type
+
+
+@dataclass
+class TypeEnv:
+    """What a formula may refer to and use.
+
+    ``variables`` maps names to types; ``symbols`` maps enumeration constants
+    to an enum type containing them (any one: membership is checked against
+    the compared variable's own type).  With ``infer`` unknown names become
+    variables (recorded in ``variables``); without it they are errors.
+    """
+
+    variables: dict[str, Type] = field(default_factory=dict)
+    symbols: dict[str, EnumType] = field(default_factory=dict)
+    allow_primes: bool = True
+    allow_temporal: bool = True
+    infer: bool = False
+    context: str = "formula"  # used in messages: "a precondition", "the goal", ...
+
+    def derive(self, **kw) -> "TypeEnv":
+        d = dict(variables=self.variables, symbols=self.symbols, allow_primes=self.allow_primes,
+                 allow_temporal=self.allow_temporal, infer=self.infer, context=self.context)
+        d.update(kw)
+        return TypeEnv(**d)
+
+
+_TEMPORAL = A.UNARY_TEMPORAL + A.BINARY_TEMPORAL + (A.Last,)
+
+
+def check_formula(f, env: TypeEnv):
+    """The resolved formula ``f``; raises SpecError on a type error."""
+    return _Checker(env).formula(f)
+
+
+class _Checker:
+    def __init__(self, env: TypeEnv):
+        self.env = env
+
+    # ---------------------------------------------------------- names
+    def _primes(self, node):
+        if node.primes and not self.env.allow_primes:
+            raise spec_error_at(node.pos, f"primed variable {node.key}{chr(39) * node.primes} "
+                                          f"is not allowed in {self.env.context}")
+
+    def _var_type(self, node, as_bool: bool) -> Type:
+        t = self.env.variables.get(node.key)
+        if t is None:
+            if node.key in self.env.symbols and node.primes == 0:
+                return None  # an enumeration constant
+            if not self.env.infer:
+                raise spec_error_at(node.pos, f"undefined variable '{node.key}'")
+            t = BOOL if as_bool else REAL
+            self.env.variables[node.key] = t
+        return t
+
+    # ---------------------------------------------------------- formulas
+    def formula(self, f):
+        if isinstance(f, _TEMPORAL) and not self.env.allow_temporal:
+            raise spec_error_at(f.pos, f"temporal operators are not allowed in {self.env.context}")
+        if isinstance(f, (A.BoolConst, A.Last, A.Stay, A.Inside)):
+            return f
+        if isinstance(f, A.Prop):
+            self._primes(f)
+            t = self._var_type(f, as_bool=True)
+            if t is None:
+                raise spec_error_at(f.pos, f"'{f.key}' is a value, not a formula")
+            if not isinstance(t, BoolType):
+                raise spec_error_at(f.pos, f"'{f.key}' is of type {t}, not a boolean; "
+                                           f"compare it with a value")
+            return f
+        if isinstance(f, A.Cmp):
+            return self.comparison(f)
+        if isinstance(f, A.In):
+            return self.formula(A.disj(*(A.Cmp("=", f.term, v, pos=v.pos or f.pos)
+                                         for v in f.values)) if f.values else A.FALSE)
+        if isinstance(f, A.Not):
+            return A.Not(self.formula(f.arg), pos=f.pos)
+        if isinstance(f, (A.And, A.Or)):
+            return type(f)(tuple(self.formula(a) for a in f.args), pos=f.pos)
+        if isinstance(f, (A.Implies, A.Iff, A.Until, A.Release, A.WeakUntil)):
+            return type(f)(self.formula(f.left), self.formula(f.right), pos=f.pos)
+        if isinstance(f, (A.Next, A.Eventually, A.Always)):
+            return type(f)(self.formula(f.arg), pos=f.pos)
+        if isinstance(f, A.Quant):
+            raise spec_error_at(f.pos, "quantifiers need a spec that declares the set "
+                                       f"'{f.set_name}'")
+        if isinstance(f, A.TERM_TYPES):
+            raise spec_error_at(f.pos, "expected a formula, found an arithmetic term")
+        raise TypeError(f"not a formula: {f!r}")
+
+    # ---------------------------------------------------------- terms
+    def term(self, t):
+        """(resolved term, its type) where an enum-valued term has an EnumType."""
+        if isinstance(t, A.Num):
+            return t, (IntType() if t.value.denominator == 1 else REAL)
+        if isinstance(t, A.Sym):
+            return t, self.env.symbols.get(t.name)
+        if isinstance(t, A.Var):
+            self._primes(t)
+            ty = self._var_type(t, as_bool=False)
+            if ty is None:
+                return A.Sym(t.name, pos=t.pos), self.env.symbols[t.name]
+            if isinstance(ty, BoolType):
+                raise spec_error_at(t.pos, f"arithmetic on boolean variable '{t.key}'")
+            return t, ty
+        if isinstance(t, (A.Add, A.Sub, A.Mul)):
+            l, lt = self.term(t.left)
+            r, rt = self.term(t.right)
+            for side, ty in ((l, lt), (r, rt)):
+                if isinstance(ty, EnumType):
+                    raise spec_error_at(side.pos, "arithmetic on an enumeration value")
+            node = type(t)(l, r, pos=t.pos)
+            if isinstance(t, A.Mul):
+                linearize(node, sym_value=lambda s: 0)  # raises on x * y
+            both_int = isinstance(lt, IntType) and isinstance(rt, IntType)
+            return node, (IntType() if both_int else REAL)
+        if isinstance(t, A.Neg):
+            a, at = self.term(t.arg)
+            if isinstance(at, EnumType):
+                raise spec_error_at(t.pos, "arithmetic on an enumeration value")
+            return A.Neg(a, pos=t.pos), (IntType() if isinstance(at, IntType) else REAL)
+        raise spec_error_at(getattr(t, "pos", None), "expected an arithmetic term, found a formula")
+
+    def comparison(self, f: A.Cmp):
+        l, lt = self.term(f.left)
+        r, rt = self.term(f.right)
+        if isinstance(lt, EnumType) or isinstance(rt, EnumType):
+            return self._enum_comparison(f, l, lt, r, rt)
+        self._domain_check(l, lt, r)
+        self._domain_check(r, rt, l)
+        return A.Cmp(f.op, l, r, pos=f.pos)
+
+    def _enum_comparison(self, f, l, lt, r, rt):
+        if f.op not in ("=", "!="):
+            raise spec_error_at(f.pos, f"enumeration values can only be compared with = or != "
+                                       f"(found {f.op})")
+        for side, ty, other_ty in ((l, lt, rt), (r, rt, lt)):
+            if not isinstance(ty, EnumType):
+                raise spec_error_at(side.pos, f"cannot compare an enumeration value with a number")
+            if not isinstance(side, (A.Var, A.Sym)):
+                raise spec_error_at(side.pos, "arithmetic on an enumeration value")
+        # a constant must belong to the variable's own domain
+        for const, var, vty in ((l, r, rt), (r, l, lt)):
+            if isinstance(const, A.Sym) and isinstance(var, A.Var) and const.name not in vty.values:
+                raise spec_error_at(const.pos, f"value '{const.name}' is not in the domain of "
+                                               f"'{var.key}' ({vty})")
+        if isinstance(l, A.Var) and isinstance(r, A.Var) and lt.values != rt.values:
+            raise spec_error_at(f.pos, f"'{l.key}' ({lt}) and '{r.key}' ({rt}) have different types")
+        return A.Cmp(f.op, l, r, pos=f.pos)
+
+    @staticmethod
+    def _domain_check(side, ty, other):
+        # x = 7 with x : 0..3 can never hold: almost certainly a mistake
+        if isinstance(side, A.Var) and isinstance(ty, IntType) and ty.lo is not None \
+                and isinstance(other, A.Num):
+            v = other.value
+            if v.denominator != 1 or not ty.lo <= v <= ty.hi:
+                raise spec_error_at(other.pos, f"value {v} is outside the domain {ty} of "
+                                               f"'{side.key}'")
+
+
+def symbols_of(types: Mapping[str, Type]) -> dict[str, EnumType]:
+    """Every enumeration constant of the enum types in ``types``."""
+    out: dict[str, EnumType] = {}
+    for t in types.values():
+        if isinstance(t, EnumType):
+            for v in t.values:
+                out.setdefault(v, t)
+    return out
