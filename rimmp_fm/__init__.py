@@ -7,3 +7,6 @@ __version__ = "0.1.0"
 from .logic.parse import parse_formula  # noqa: E402
 
 __all__ += ["parse_formula"]
+from .lang.load import load_spec  # noqa: E402
+
+__all__ += ["load_spec"]

@@ -208,7 +208,7 @@ class _ToAst(Transformer):
         return ((x[0], y[0]), SourcePos(meta.line, meta.column))
 
     def box(self, meta, x0, y0, x1, y1):
-        return S.RawShape("box", ((x0[0], y0[0]), (x1[0], y1[0])), (x0[1], x1[1]),
+        return S.RawShape("box", ((x0[0], y0[0]), (x1[0], y1[0])), (x0[1], y0[1], x1[1], y1[1]),
                           pos=SourcePos(meta.line, meta.column))
 
     def polygon(self, meta, *points):

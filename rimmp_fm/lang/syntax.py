@@ -21,6 +21,7 @@ Point = tuple[Fraction, Fraction]
 class RawShape:
     kind: str  # "box" | "polygon"
     points: tuple[Point, ...]  # box: (x0, y0), (x1, y1); polygon: its vertices
+    # positions: box: of x0, y0, x1, y1; polygon: of each vertex
     point_pos: tuple[SourcePos | None, ...] = field(default=(), compare=False, repr=False)
     pos: SourcePos | None = field(**_POS)
 
