@@ -16,6 +16,8 @@ def to_fraction(x: object) -> Fraction:
     Floats are refused: ``0.1`` is not 1/10, and every number in a spec is
     exact (DESIGN.md "Numbers"), so a float here is a caller's bug.
     """
+    if type(x) is Fraction:  # the common case, kept fast
+        return x
     if isinstance(x, bool) or isinstance(x, float):
         raise TypeError(f"expected an exact number (int, Fraction, Decimal or str), got {x!r}")
     if isinstance(x, (Rational, Decimal, str)):
@@ -26,6 +28,8 @@ def to_fraction(x: object) -> Fraction:
 def to_point(p: Sequence[object]) -> Point:
     """``p`` as a pair of Fractions: ValueError if it is not a pair, TypeError
     for a coordinate that is not exact."""
+    if type(p) is tuple and len(p) == 2 and type(p[0]) is Fraction and type(p[1]) is Fraction:
+        return p  # already exact: the common case, kept fast
     if isinstance(p, (str, bytes)) or len(p) != 2:
         raise ValueError(f"a point has two coordinates, got {p!r}")
     return (to_fraction(p[0]), to_fraction(p[1]))

@@ -16,8 +16,8 @@ def linf_distance_to_polygon(p: Sequence[object], poly: ConvexPolygon) -> Fracti
     The answer is the smallest s for which the square [p - s, p + s]² meets
     the polygon.  At that s the two convex sets touch with disjoint interiors,
     so an extreme point of their contact set is a polygon vertex v (s is
-    ‖p - v‖∞) or a square corner p + s·σ, σ in {±1}², on an edge line
-    h·q = c (s is (c - h·p) / (h·σ)).  Every candidate whose witness point is
+    ‖p - v‖∞) or a square corner p + s·σ, σ in {±1}², inside an edge h·q = c
+    whose outer side holds p (s is (c - h·p) / (h·σ) with h·σ < 0).  Every candidate whose witness point is
     in the polygon is an upper bound, and the least of them is the minimum.
     """
     q = to_point(p)
@@ -27,8 +27,9 @@ def linf_distance_to_polygon(p: Sequence[object], poly: ConvexPolygon) -> Fracti
     for hp in poly.halfplanes:
         for sx, sy in product((1, -1), repeat=2):
             slope = hp.h[0] * sx + hp.h[1] * sy
-            if slope <= 0:
-                continue  # this corner does not move out through the edge line
+            if slope >= 0:
+                continue  # this corner does not move towards the inner side
+            # h·(q + s·σ) = c; s >= 0 only if q is on the outer side.
             s = -hp.value(q) / slope
             if 0 <= s < best and poly.contains((q[0] + s * sx, q[1] + s * sy)):
                 best = s

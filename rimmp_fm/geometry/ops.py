@@ -6,7 +6,6 @@ with n = :func:`norm_upper` (h) >= ‖h‖.  Using an upper bound keeps both sou
 """
 from __future__ import annotations
 
-from fractions import Fraction
 from typing import Sequence
 
 from ._num import to_fraction

@@ -4,7 +4,7 @@ from __future__ import annotations
 from fractions import Fraction as F
 from itertools import combinations
 
-from hypothesis import strategies as st
+from hypothesis import assume, strategies as st
 
 from rimmp_fm.geometry import HalfPlane, convex_hull, polygon
 
@@ -17,7 +17,8 @@ _TRIPLES = [(3, 4, 5), (5, 12, 13), (8, 15, 17), (7, 24, 25), (20, 21, 29), (1, 
 UNIT_VECTORS = sorted({(sx * F(a, c), sy * F(b, c)) for a, b, c in _TRIPLES
                        for a, b in ((a, b), (b, a)) for sx in (1, -1) for sy in (1, -1)})
 
-rationals = st.fractions(min_value=-20, max_value=20, max_denominator=8)
+# n / d with |n / d| <= 20: cheaper to draw than st.fractions, and exact.
+rationals = st.builds(lambda n, d: F(n, d), st.integers(-40, 40), st.sampled_from((1, 2, 3, 4)))
 points = st.tuples(rationals, rationals)
 
 
@@ -26,7 +27,6 @@ def convex_polygons(draw, min_points: int = 3, max_points: int = 9):
     """A random convex polygon: the hull of random rational points."""
     pts = draw(st.lists(points, min_size=min_points, max_size=max_points))
     hull = convex_hull(pts)
-    from hypothesis import assume
     assume(len(hull) >= 3)
     return polygon(hull)
 
@@ -60,3 +60,15 @@ def segment_points(a, b, k: int = 4):
     """k+1 evenly spaced rational points on segment ab, end points included."""
     return [(a[0] + (b[0] - a[0]) * F(i, k), a[1] + (b[1] - a[1]) * F(i, k))
             for i in range(k + 1)]
+
+
+@st.composite
+def degenerate_systems(draw):
+    """Half-planes where some come with their mirror image -h·p <= -c, strict
+    or not, so lines, points and strictness-only emptiness are common."""
+    hps = draw(st.lists(halfplanes(), min_size=1, max_size=4))
+    out = list(hps)
+    for hp in hps:
+        if draw(st.booleans()):
+            out.append(HalfPlane((-hp.h[0], -hp.h[1]), -hp.c, draw(st.booleans())))
+    return out

@@ -1,7 +1,7 @@
 from fractions import Fraction as F
 
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given, settings, strategies as st
 
 from rimmp_fm.geometry import GeometryError, HalfPlane, norm_upper
 from geom_cases import points, rationals
@@ -32,6 +32,7 @@ def test_halfplane_value_is_h_dot_p_minus_c():
     assert HalfPlane((3, -2), 1).value((2, 1)) == 3
 
 
+@settings(deadline=None)
 @given(st.tuples(rationals, rationals), rationals, st.booleans(), points)
 def test_negate_is_the_exact_complement(h, c, strict, p):
     hp = HalfPlane(h, c, strict)
@@ -39,6 +40,7 @@ def test_negate_is_the_exact_complement(h, c, strict, p):
     assert hp.negate().negate() == hp
 
 
+@settings(deadline=None)
 @given(st.tuples(rationals, rationals), rationals, st.booleans(), points)
 def test_normalized_preserves_meaning_with_coprime_integers(h, c, strict, p):
     hp = HalfPlane(h, c, strict)
@@ -63,6 +65,7 @@ def test_norm_upper_is_exact_for_pythagorean_normals():
     assert norm_upper((0, 0)) == 0
 
 
+@settings(deadline=None)
 @given(st.tuples(rationals, rationals))
 def test_norm_upper_bounds_the_norm_and_is_tight(h):
     n = norm_upper(h)

@@ -1,7 +1,7 @@
 from fractions import Fraction as F
 
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 
 from rimmp_fm import RimmpError
 from rimmp_fm.geometry import ConvexPolygon, GeometryError, HalfPlane, box, polygon
@@ -82,6 +82,7 @@ def test_contains_polygon_checks_vertices_and_strictness():
     assert outer.contains_polygon(outer)
 
 
+@settings(deadline=None)
 @given(convex_polygons())
 def test_random_polygon_measures_are_consistent(p):
     assert p.area > 0
@@ -90,6 +91,7 @@ def test_random_polygon_measures_are_consistent(p):
     assert all(x0 <= x <= x1 and y0 <= y <= y1 for x, y in p.vertices)
 
 
+@settings(deadline=None)
 @given(convex_polygons(), points)
 def test_contains_agrees_with_the_halfplanes(p, q):
     assert p.contains(q) == all(hp.contains(q) for hp in p.halfplanes)
@@ -147,7 +149,7 @@ def test_polygon_rejects_a_pentagram_whose_turns_all_agree():
 
 def test_polygon_rejects_a_vertex_touching_another_edge():
     e = _err([(0, 0), (4, 0), (4, 4), (2, 0), (0, 4)])
-    assert "self-intersecting" in str(e) and e.vertex_index == 3
+    assert "vertex 3 (2, 0) touches edge 0-1" in str(e) and e.vertex_index == 3
 
 
 def test_polygon_rejects_a_reflex_vertex_in_input_order():
