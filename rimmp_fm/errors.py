@@ -46,6 +46,9 @@ class SpecError(RimmpError, ValueError):
         self.file = file
         self.text = text
 
+    def __reduce__(self):  # keep the position across pickling (process pools)
+        return (type(self), (self.message, self.line, self.column, self.file, self.text))
+
     def located(self, file: str | None, text: str | None) -> "SpecError":
         """Fill in the file name and source text if not yet known."""
         if self.file is None:
@@ -58,10 +61,10 @@ class SpecError(RimmpError, ValueError):
         """The offending source line with a caret under the column ('' if unknown)."""
         if self.text is None or self.line is None:
             return ""
-        lines = self.text.splitlines()
+        lines = self.text.split("\n")  # the parser counts lines by "\n" alone
         if not 1 <= self.line <= len(lines):
             return ""
-        src = lines[self.line - 1].expandtabs(1)
+        src = lines[self.line - 1].rstrip("\r").expandtabs(1)
         col = max(1, self.column or 1)
         start = 0
         if len(src) > 2 * span:  # keep long lines readable around the column

@@ -43,6 +43,9 @@ class _Binder:
                 return f
             return A.Prop(f"{f.name}[{b.get(f.index, f.index)}]", f.primes, None, pos=f.pos)
         if isinstance(f, A.Inside):
+            if f.region in b and self.kinds.get(b[f.region]) != "a region":
+                raise spec_error_at(f.pos, f"inside({f.region}): '{f.region}' takes the value "
+                                           f"'{b[f.region]}', which is not a region")
             return A.Inside(b.get(f.region, f.region), pos=f.pos)
         if isinstance(f, A.Quant):
             elems = self.sets.get(f.set_name)

@@ -1,8 +1,8 @@
 """The parse tree of a spec file, before names are resolved and schemas grounded.
 
-The parser (:mod:`rimmp_fm.lang.parser`) produces these; the grounder
-(:mod:`rimmp_fm.lang.ground`) turns them into the typed model
-(:mod:`rimmp_fm.lang.model`).  Every node keeps its source position.
+The parser (:mod:`rimmp_fm.lang.parser`, building with :mod:`.build_spec`)
+produces these; the loader (:mod:`rimmp_fm.lang.load`) turns them into the
+typed model (:mod:`rimmp_fm.lang.model`).  Every node keeps its source position.
 """
 from __future__ import annotations
 
@@ -41,7 +41,12 @@ class RawAttr:
 
     name: str
     values: tuple[Fraction, ...]
+    value_pos: tuple[SourcePos | None, ...] = field(default=(), compare=False, repr=False)
     pos: SourcePos | None = field(**_POS)
+
+    def at(self, i: int) -> SourcePos | None:
+        """The position of value ``i`` (else of the attribute keyword)."""
+        return self.value_pos[i] if i < len(self.value_pos) and self.value_pos[i] else self.pos
 
 
 @dataclass(frozen=True)
@@ -57,6 +62,7 @@ class RawRobot:
 class RawMoving:
     speed: Fraction
     pos: SourcePos | None = field(**_POS)
+    value_pos: SourcePos | None = field(**_POS)
 
 
 @dataclass(frozen=True)
@@ -83,6 +89,8 @@ class RawType:
     hi: Fraction | None = None
     domain: RawDomain | None = None
     pos: SourcePos | None = field(**_POS)
+    lo_pos: SourcePos | None = field(**_POS)
+    hi_pos: SourcePos | None = field(**_POS)
 
 
 @dataclass(frozen=True)
@@ -117,6 +125,7 @@ class RawTask:
     actions: tuple[RawAction, ...]
     pos: SourcePos | None = field(**_POS)
     robot_pos: SourcePos | None = field(**_POS)
+    name_pos: SourcePos | None = field(**_POS)
 
 
 @dataclass(frozen=True)
@@ -139,6 +148,7 @@ class RawProblem:
     pos: SourcePos | None = field(**_POS)
     robot_pos: SourcePos | None = field(**_POS)
     task_pos: SourcePos | None = field(**_POS)
+    name_pos: SourcePos | None = field(**_POS)
 
 
 @dataclass(frozen=True)
@@ -178,3 +188,5 @@ class RawSpec:
     name: str
     items: tuple
     pos: SourcePos | None = field(**_POS)
+    #: node position -> its second name's (see build_formula.FormulaBuilder)
+    aux_pos: dict = field(default_factory=dict, compare=False, repr=False)

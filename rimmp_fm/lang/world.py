@@ -8,10 +8,15 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from ..errors import SourcePos, SpecError, spec_error_at
+from ..errors import SourcePos, spec_error_at
 from ..geometry import ConvexPolygon, GeometryError, box, grow, intersects, polygon, shrink
+from ..logic.printer import fmt_number
 from . import syntax as S
 from .model import Area, Robot, Warning_
+
+
+def _pt(p) -> str:
+    return f"({fmt_number(p[0])}, {fmt_number(p[1])})"
 
 
 def shape_polygon(shape: S.RawShape) -> ConvexPolygon:
@@ -22,8 +27,8 @@ def shape_polygon(shape: S.RawShape) -> ConvexPolygon:
             for lo, hi, axis, at in ((x0, x1, "x", 2), (y0, y1, "y", 3)):
                 if hi <= lo:  # point at the upper bound, the number to fix
                     raise spec_error_at(shape.point_pos[at] if len(shape.point_pos) > at else
-                                        shape.pos, f"box: {axis}1 ({hi}) must be greater than "
-                                                   f"{axis}0 ({lo})")
+                                        shape.pos, f"box: {axis}1 ({fmt_number(hi)}) must be "
+                                                   f"greater than {axis}0 ({fmt_number(lo)})")
             return box(x0, y0, x1, y1)
         return polygon(shape.points)
     except GeometryError as e:
@@ -34,25 +39,56 @@ def shape_polygon(shape: S.RawShape) -> ConvexPolygon:
         raise spec_error_at(pos, str(e)) from None
 
 
-def check_areas(workspace: Area | None, areas: list[tuple[str, Area]]) -> list[Warning_]:
+def _corners(shape: S.RawShape):
+    """(corner, position of the number or vertex to blame) of a raw shape, in input order."""
+    if shape.kind == "polygon":
+        return list(zip(shape.points, shape.point_pos or (None,) * len(shape.points)))
+    (x0, y0), (x1, y1) = shape.points
+    pp = tuple(shape.point_pos) + (None,) * (4 - len(shape.point_pos))
+    return [((x0, y0), (pp[0], pp[1])), ((x1, y0), (pp[2], pp[1])),
+            ((x1, y1), (pp[2], pp[3])), ((x0, y1), (pp[0], pp[3]))]
+
+
+def _outside(workspace: ConvexPolygon, shape: S.RawShape):
+    """(corner, position) of the first corner of ``shape`` outside ``workspace``, else None."""
+    wx0, wy0, wx1, wy1 = workspace.bbox
+    for corner, where in _corners(shape):
+        if workspace.contains(corner):
+            continue
+        if isinstance(where, tuple):  # a box corner: blame the coordinate that is out
+            x_out = not wx0 <= corner[0] <= wx1
+            y_out = not wy0 <= corner[1] <= wy1
+            where = where[1] if y_out and not x_out else where[0]
+        return corner, where or shape.pos
+    return None
+
+
+def check_areas(workspace: Area | None, areas: list[tuple[str, Area, S.RawNamedShape]]
+                ) -> list[Warning_]:
     """Obstacles and regions must lie inside the workspace; warn on region ∩ obstacle."""
     warnings: list[Warning_] = []
     if workspace is None:
         return warnings
-    for kind, a in areas:
+    for kind, a, raw in areas:
         if not workspace.polygon.contains_polygon(a.polygon):
-            raise spec_error_at(a.pos, f"{kind} '{a.name}' is not inside the workspace")
-    obstacles = [a for k, a in areas if k == "obstacle"]
-    for kind, r in areas:
+            bad = _outside(workspace.polygon, raw.shape)
+            corner, where = bad if bad else (None, a.pos)
+            at = f": its corner {_pt(corner)} is outside" if corner else ""
+            raise spec_error_at(where, f"{kind} '{a.name}' is not inside the workspace{at}")
+    obstacles = [a for k, a, _ in areas if k == "obstacle"]
+    for kind, r, raw in areas:
         if kind != "region":
             continue
         for o in obstacles:
             if intersects(r.polygon, o.polygon, strict=True):
-                warnings.append(Warning_(f"region '{r.name}' intersects obstacle '{o.name}'", r.pos))
+                warnings.append(Warning_(f"region '{r.name}' intersects obstacle '{o.name}' "
+                                         "(its blocked part is unreachable)",
+                                         raw.name_pos or r.pos))
     return warnings
 
 
-_ATTR_ARITY = {"radius": 1, "accel": 2, "speed": 2, "turn": 1, "delay": 1, "start": (2, 3)}
+_NEEDED = (("radius", "radius r"), ("accel", "accel -B .. A"), ("speed", "speed lo .. hi"),
+           ("delay", "delay eps"), ("start", "start (x, y, theta)"))
 
 
 def build_robot(raw: S.RawRobot) -> Robot:
@@ -71,54 +107,76 @@ def build_robot(raw: S.RawRobot) -> Robot:
         a = seen.get(name)
         return None if a is None else (a.values[0], a.values[1])
 
-    def must(cond, name, msg):
+    def must(cond, name, i, msg):
         if not cond:
-            raise spec_error_at(seen[name].pos, f"robot '{raw.name}': {msg}")
+            raise spec_error_at(seen[name].at(i), f"robot '{raw.name}': {msg}")
 
+    n = fmt_number
     radius, turn, delay = one("radius"), one("turn"), one("delay")
     accel, speed = pair("accel"), pair("speed")
     if radius is not None:
-        must(radius > 0, "radius", f"radius must be positive (found {radius})")
+        must(radius > 0, "radius", 0, f"radius must be positive (found {n(radius)})")
     if delay is not None:
-        must(delay > 0, "delay", f"delay must be positive (found {delay})")
+        must(delay > 0, "delay", 0, f"delay must be positive (found {n(delay)})")
     if turn is not None:
-        must(turn > 0, "turn", f"turn rate bound must be positive (found {turn})")
+        must(turn > 0, "turn", 0, f"turn rate bound must be positive (found {n(turn)})")
     if accel is not None:
-        must(accel[0] < 0, "accel", "accel lower bound must be negative: it is -B, "
-                                    f"the braking deceleration (found {accel[0]})")
-        must(accel[1] >= 0, "accel", f"accel upper bound A must be >= 0 (found {accel[1]})")
+        must(accel[0] < 0, "accel", 0, "accel lower bound must be negative: it is -B, "
+                                       f"the braking deceleration (found {n(accel[0])})")
+        must(accel[1] >= 0, "accel", 1, f"accel upper bound A must be >= 0 (found {n(accel[1])})")
     if speed is not None:
-        must(speed[0] >= 0, "speed", f"speed lower bound must be >= 0: robots do not reverse "
-                                     f"(found {speed[0]})")
-        must(speed[1] > speed[0], "speed", "speed upper bound must exceed the lower bound")
+        must(speed[0] >= 0, "speed", 0, "speed lower bound must be >= 0: robots do not reverse "
+                                        f"(found {n(speed[0])})")
+        must(speed[1] > speed[0], "speed", 1, f"speed upper bound ({n(speed[1])}) must exceed "
+                                              f"the lower bound ({n(speed[0])})")
     start = None
     if "start" in seen:
         v = seen["start"].values
         start = (v[0], v[1], v[2] if len(v) > 2 else Fraction(0))
     if raw.controllable:
-        for name in ("radius", "accel", "speed", "delay", "start"):
+        for name, what in _NEEDED:
             if name not in seen:
-                raise spec_error_at(raw.pos, f"controllable robot '{raw.name}' needs '{name}'")
+                raise spec_error_at(raw.name_pos or raw.pos, f"controllable robot '{raw.name}' "
+                                                             f"needs '{name}': add '{what}'")
     return Robot(raw.name, raw.controllable, radius, accel, speed, turn, delay, start, pos=raw.pos)
 
 
 def start_pos(raw: S.RawRobot) -> SourcePos | None:
-    return next((a.pos for a in raw.attrs if a.name == "start"), raw.pos)
+    """The position of the start pose (its x coordinate)."""
+    return next((a.at(0) for a in raw.attrs if a.name == "start"), raw.pos)
+
+
+def speed_warnings(robots, raws, moving) -> list[Warning_]:
+    """An environment robot faster than ``moving_obstacles speed`` V breaks the
+    braking margin's assumption (DESIGN: no obstacle moves faster than V)."""
+    out = []
+    for r in robots:
+        if moving is None or r.controllable or r.speed is None or r.speed[1] <= moving:
+            continue
+        a = next(a for a in raws[r.name].attrs if a.name == "speed")
+        out.append(Warning_(f"robot '{r.name}' may move at {fmt_number(r.speed[1])}, faster than "
+                            f"moving_obstacles speed {fmt_number(moving)} (the braking margin "
+                            "assumes no obstacle is faster)", a.at(1)))
+    return out
 
 
 def check_start(robot: Robot, raw: S.RawRobot, workspace: Area | None, obstacles) -> None:
     """The start position lies in the workspace shrunk by the radius and in no C-obstacle."""
-    if robot.start is None or robot.radius is None:
+    if robot.start is None:
         return
+    radius = robot.radius or 0  # an environment robot may leave its radius out
     p = robot.start[:2]
     where = start_pos(raw)
-    if workspace is not None and not shrink(workspace.polygon, robot.radius).contains(p):
-        raise spec_error_at(where, f"robot '{robot.name}' starts outside the workspace "
-                                   f"(shrunk by its radius {robot.radius})")
+    r = fmt_number(radius)
+    if workspace is not None and not shrink(workspace.polygon, radius).contains(p):
+        inside = workspace.polygon.contains(p)
+        raise spec_error_at(where, f"robot '{robot.name}' starts at {_pt(p)}, "
+                                   + (f"closer than its radius {r} to the workspace boundary"
+                                      if inside else "outside the workspace"))
     for o in obstacles:
-        if grow(o.polygon, robot.radius).contains(p):
-            raise spec_error_at(where, f"robot '{robot.name}' starts inside obstacle '{o.name}' "
-                                       f"grown by its radius {robot.radius}")
+        if grow(o.polygon, radius).contains(p):
+            raise spec_error_at(where, f"robot '{robot.name}' starts at {_pt(p)}, inside obstacle "
+                                       f"'{o.name}' grown by its radius {r} (a C-obstacle)")
 
 
-__all__ = ["shape_polygon", "check_areas", "build_robot", "check_start"]
+__all__ = ["shape_polygon", "check_areas", "build_robot", "check_start", "speed_warnings"]

@@ -1,7 +1,8 @@
 """Print formulas and terms in the spec language's concrete syntax.
 
 ``parse_formula(to_str(f)) == f`` for every formula the parser produces
-(parenthesising exactly where precedence requires).
+(parenthesising exactly where precedence requires).  Printing is iterative
+(post-order with an explicit stack), so formulas of any depth print.
 """
 from __future__ import annotations
 
@@ -42,35 +43,64 @@ def _ref(name: str, index: str | None, primes: int) -> str:
     return base + "'" * primes
 
 
+def _wrap(part: tuple[str, int], level: int) -> str:
+    """A printed part, parenthesised if it binds more loosely than ``level`` needs."""
+    s, own = part
+    return s if own >= level else f"({s})"
+
+
+def _render(root) -> tuple[str, int]:
+    """(text, own precedence level) of a term or formula, bottom-up without recursion."""
+    done: dict[int, tuple[str, int]] = {}
+    stack = [(root, False)]
+    while stack:
+        node, ready = stack.pop()
+        if id(node) in done:
+            continue
+        kids = A.children(node)
+        if kids and not ready:
+            stack.append((node, True))
+            stack.extend((k, False) for k in kids)
+            continue
+        done[id(node)] = _one(node, [done[id(k)] for k in kids])
+    return done[id(root)]
+
+
 def term_str(t, level: int = _T_SUM) -> str:
-    if isinstance(t, A.Num):
-        s = fmt_number(t.value)
-        return s if t.value >= 0 or level <= _T_SUM else f"({s})"
-    if isinstance(t, A.Sym):
-        return t.name
-    if isinstance(t, A.Var):
-        return _ref(t.name, t.index, t.primes)
-    if isinstance(t, (A.Add, A.Sub)):
-        op = "+" if isinstance(t, A.Add) else "-"
-        s = f"{term_str(t.left, _T_SUM)} {op} {term_str(t.right, _T_PROD)}"
-        return s if level <= _T_SUM else f"({s})"
-    if isinstance(t, A.Mul):
-        s = f"{term_str(t.left, _T_PROD)} * {term_str(t.right, _T_NEG)}"
-        return s if level <= _T_PROD else f"({s})"
-    if isinstance(t, A.Neg):
-        return f"-{term_str(t.arg, _T_NEG)}"
-    raise TypeError(f"not a term: {t!r}")
+    if not isinstance(t, A.TERM_TYPES):
+        raise TypeError(f"not a term: {t!r}")
+    return _wrap(_render(t), level)
 
 
 def to_str(f, level: int = _QUANT) -> str:
     """The concrete syntax of formula (or term) ``f``."""
     if isinstance(f, A.TERM_TYPES):
         return term_str(f)
-    s, own = _fmt(f)
-    return s if own >= level else f"({s})"
+    return _wrap(_render(f), level)
 
 
-def _fmt(f) -> tuple[str, int]:
+_UNARY_OPS = ((A.Not, "!"), (A.Next, "X "), (A.Eventually, "F "), (A.Always, "G "))
+_BINARY_TEMPORAL = ((A.Until, "U"), (A.Release, "R"), (A.WeakUntil, "W"))
+
+
+def _one(f, k: list[tuple[str, int]]) -> tuple[str, int]:
+    """Print node ``f`` from its children's printed parts ``k``."""
+    # ---- terms (levels _T_*)
+    if isinstance(f, A.Num):
+        s = fmt_number(f.value)  # a non-decimal fraction comes parenthesised already
+        return s, (_T_ATOM if f.value >= 0 or s.startswith("(") else _T_SUM)
+    if isinstance(f, A.Sym):
+        return f.name, _T_ATOM
+    if isinstance(f, A.Var):
+        return _ref(f.name, f.index, f.primes), _T_ATOM
+    if isinstance(f, (A.Add, A.Sub)):
+        op = "+" if isinstance(f, A.Add) else "-"
+        return f"{_wrap(k[0], _T_SUM)} {op} {_wrap(k[1], _T_PROD)}", _T_SUM
+    if isinstance(f, A.Mul):
+        return f"{_wrap(k[0], _T_PROD)} * {_wrap(k[1], _T_NEG)}", _T_PROD
+    if isinstance(f, A.Neg):
+        return f"-{_wrap(k[0], _T_NEG)}", _T_ATOM
+    # ---- formulas (levels _QUANT .. _ATOM)
     if isinstance(f, A.BoolConst):
         return ("true" if f.value else "false"), _ATOM
     if isinstance(f, A.Prop):
@@ -82,26 +112,24 @@ def _fmt(f) -> tuple[str, int]:
     if isinstance(f, A.Inside):
         return f"inside({f.region})", _ATOM
     if isinstance(f, A.Cmp):
-        return f"{term_str(f.left)} {f.op} {term_str(f.right)}", _ATOM
+        return f"{_wrap(k[0], _T_SUM)} {f.op} {_wrap(k[1], _T_SUM)}", _ATOM
     if isinstance(f, A.In):
-        vals = ", ".join(term_str(v) for v in f.values)
-        return f"{term_str(f.term)} in {{{vals}}}", _ATOM
-    if isinstance(f, A.Not):
-        return "!" + to_str(f.arg, _UNARY), _UNARY
-    for cls, op in ((A.Next, "X"), (A.Eventually, "F"), (A.Always, "G")):
+        vals = ", ".join(_wrap(v, _T_SUM) for v in k[1:])
+        return f"{_wrap(k[0], _T_SUM)} in {{{vals}}}", _ATOM
+    for cls, op in _UNARY_OPS:
         if isinstance(f, cls):
-            return f"{op} {to_str(f.arg, _UNARY)}", _UNARY
-    for cls, op in ((A.Until, "U"), (A.Release, "R"), (A.WeakUntil, "W")):
+            return op + _wrap(k[0], _UNARY), _UNARY
+    for cls, op in _BINARY_TEMPORAL:
         if isinstance(f, cls):  # right-associative
-            return f"{to_str(f.left, _UNARY)} {op} {to_str(f.right, _BIN)}", _BIN
+            return f"{_wrap(k[0], _UNARY)} {op} {_wrap(k[1], _BIN)}", _BIN
     if isinstance(f, A.And):
-        return " & ".join(to_str(a, _BIN) for a in f.args), _AND
+        return " & ".join(_wrap(a, _BIN) for a in k), _AND
     if isinstance(f, A.Or):
-        return " | ".join(to_str(a, _AND) for a in f.args), _OR
+        return " | ".join(_wrap(a, _AND) for a in k), _OR
     if isinstance(f, A.Implies):  # right-associative
-        return f"{to_str(f.left, _OR)} -> {to_str(f.right, _IMP)}", _IMP
+        return f"{_wrap(k[0], _OR)} -> {_wrap(k[1], _IMP)}", _IMP
     if isinstance(f, A.Iff):  # left-associative
-        return f"{to_str(f.left, _IFF)} <-> {to_str(f.right, _IMP)}", _IFF
+        return f"{_wrap(k[0], _IFF)} <-> {_wrap(k[1], _IMP)}", _IFF
     if isinstance(f, A.Quant):
-        return f"{f.kind} {f.var} in {f.set_name}: {to_str(f.body, _QUANT)}", _QUANT
-    raise TypeError(f"not a formula: {f!r}")
+        return f"{f.kind} {f.var} in {f.set_name}: {_wrap(k[0], _QUANT)}", _QUANT
+    raise TypeError(f"cannot print {f!r}")

@@ -10,12 +10,14 @@ primes or temporal operators where they are not allowed.
 """
 from __future__ import annotations
 
+import difflib
 from dataclasses import dataclass, field
 from typing import Mapping
 
 from ..errors import spec_error_at
 from . import ast as A
 from .linear import linearize
+from .printer import fmt_number
 from .types import BOOL, REAL, BoolType, EnumType, IntType, Type
 
 
@@ -32,13 +34,19 @@ class TypeEnv:
     variables: dict[str, Type] = field(default_factory=dict)
     symbols: dict[str, EnumType] = field(default_factory=dict)
     allow_primes: bool = True
+    #: the most primes a variable may carry (None: any); an effect relates two states: 1
+    max_primes: int | None = None
     allow_temporal: bool = True
     infer: bool = False
     context: str = "formula"  # used in messages: "a precondition", "the goal", ...
+    #: other names in scope and what they are ("a region"), for clearer messages
+    names: Mapping[str, str] = field(default_factory=dict)
 
     def derive(self, **kw) -> "TypeEnv":
         d = dict(variables=self.variables, symbols=self.symbols, allow_primes=self.allow_primes,
-                 allow_temporal=self.allow_temporal, infer=self.infer, context=self.context)
+                 max_primes=self.max_primes, allow_temporal=self.allow_temporal,
+                 infer=self.infer, context=self.context,
+                 names=self.names)
         d.update(kw)
         return TypeEnv(**d)
 
@@ -60,17 +68,41 @@ class _Checker:
         if node.primes and not self.env.allow_primes:
             raise spec_error_at(node.pos, f"primed variable {node.key}{chr(39) * node.primes} "
                                           f"is not allowed in {self.env.context}")
+        if self.env.max_primes is not None and node.primes > self.env.max_primes:
+            raise spec_error_at(node.pos, f"{node.key}{chr(39) * node.primes} looks "
+                                          f"{node.primes} steps ahead; {self.env.context} relates "
+                                          "a state and the next one only (one prime at most)")
 
     def _var_type(self, node, as_bool: bool) -> Type:
         t = self.env.variables.get(node.key)
         if t is None:
-            if node.key in self.env.symbols and node.primes == 0:
+            if node.key in self.env.symbols:
+                if node.primes:
+                    raise spec_error_at(node.pos, f"'{node.key}' is a value, not a variable; "
+                                                  "it cannot be primed")
                 return None  # an enumeration constant
             if not self.env.infer:
-                raise spec_error_at(node.pos, f"undefined variable '{node.key}'")
+                raise spec_error_at(node.pos, self._undefined(node.key))
             t = BOOL if as_bool else REAL
             self.env.variables[node.key] = t
         return t
+
+    def _undefined(self, name: str) -> str:
+        what = self.env.names.get(name)
+        if what:
+            return f"'{name}' is {what}, not a variable or a value"
+        arrays = sorted(k for k in self.env.variables if k.startswith(name + "["))
+        if arrays:
+            return f"'{name}' is an array variable; index it, e.g. {arrays[0]}"
+        known = sorted(self.env.variables)
+        close = difflib.get_close_matches(name, known + sorted(self.env.symbols), n=1,
+                                          cutoff=0.75)
+        msg = f"undefined variable '{name}'"
+        if close:
+            return msg + f" (did you mean '{close[0]}'?)"
+        if known and len(known) <= 8:
+            return msg + f" (the variables here are {', '.join(known)})"
+        return msg
 
     # ---------------------------------------------------------- formulas
     def formula(self, f):
@@ -85,7 +117,7 @@ class _Checker:
                 raise spec_error_at(f.pos, f"'{f.key}' is a value, not a formula")
             if not isinstance(t, BoolType):
                 raise spec_error_at(f.pos, f"'{f.key}' is of type {t}, not a boolean; "
-                                           f"compare it with a value")
+                                           f"compare it with a value (e.g. {f.key} = ...)")
             return f
         if isinstance(f, A.Cmp):
             return self.comparison(f)
@@ -104,7 +136,8 @@ class _Checker:
             raise spec_error_at(f.pos, "quantifiers need a spec that declares the set "
                                        f"'{f.set_name}'")
         if isinstance(f, A.TERM_TYPES):
-            raise spec_error_at(f.pos, "expected a formula, found an arithmetic term")
+            raise spec_error_at(f.pos, "expected a formula (true/false, a comparison, ...), "
+                                       "found an arithmetic term")
         raise TypeError(f"not a formula: {f!r}")
 
     # ---------------------------------------------------------- terms
@@ -120,14 +153,16 @@ class _Checker:
             if ty is None:
                 return A.Sym(t.name, pos=t.pos), self.env.symbols[t.name]
             if isinstance(ty, BoolType):
-                raise spec_error_at(t.pos, f"arithmetic on boolean variable '{t.key}'")
+                raise spec_error_at(t.pos, f"arithmetic on boolean variable '{t.key}' (a boolean "
+                                           "is a formula, not a number)")
             return t, ty
         if isinstance(t, (A.Add, A.Sub, A.Mul)):
             l, lt = self.term(t.left)
             r, rt = self.term(t.right)
             for side, ty in ((l, lt), (r, rt)):
                 if isinstance(ty, EnumType):
-                    raise spec_error_at(side.pos, "arithmetic on an enumeration value")
+                    raise spec_error_at(side.pos, f"arithmetic on an enumeration value "
+                                                  f"({_show(side)} is of type {ty})")
             node = type(t)(l, r, pos=t.pos)
             if isinstance(t, A.Mul):
                 linearize(node, sym_value=lambda s: 0)  # raises on x * y
@@ -138,9 +173,15 @@ class _Checker:
             if isinstance(at, EnumType):
                 raise spec_error_at(t.pos, "arithmetic on an enumeration value")
             return A.Neg(a, pos=t.pos), (IntType() if isinstance(at, IntType) else REAL)
-        raise spec_error_at(getattr(t, "pos", None), "expected an arithmetic term, found a formula")
+        raise spec_error_at(getattr(t, "pos", None), "expected an arithmetic term (a number or a "
+                                                     "variable), found a formula")
 
     def comparison(self, f: A.Cmp):
+        for side in (f.left, f.right):  # b = ... with b boolean: say how to write it
+            if isinstance(side, A.Var) and isinstance(self.env.variables.get(side.key), BoolType):
+                self._primes(side)
+                raise spec_error_at(side.pos, f"'{side.key}' is a boolean and cannot be compared; "
+                                              f"write {side.key} or !{side.key}")
         l, lt = self.term(f.left)
         r, rt = self.term(f.right)
         if isinstance(lt, EnumType) or isinstance(rt, EnumType):
@@ -155,7 +196,9 @@ class _Checker:
                                        f"(found {f.op})")
         for side, ty, other_ty in ((l, lt, rt), (r, rt, lt)):
             if not isinstance(ty, EnumType):
-                raise spec_error_at(side.pos, f"cannot compare an enumeration value with a number")
+                enum_side = r if side is l else l
+                raise spec_error_at(side.pos, f"cannot compare an enumeration value with a number "
+                                              f"({_show(enum_side)} is of type {other_ty})")
             if not isinstance(side, (A.Var, A.Sym)):
                 raise spec_error_at(side.pos, "arithmetic on an enumeration value")
         # a constant must belong to the variable's own domain
@@ -164,7 +207,8 @@ class _Checker:
                 raise spec_error_at(const.pos, f"value '{const.name}' is not in the domain of "
                                                f"'{var.key}' ({vty})")
         if isinstance(l, A.Var) and isinstance(r, A.Var) and lt.values != rt.values:
-            raise spec_error_at(f.pos, f"'{l.key}' ({lt}) and '{r.key}' ({rt}) have different types")
+            raise spec_error_at(f.pos, f"'{l.key}' ({lt}) and '{r.key}' ({rt}) have different "
+                                       "types")
         return A.Cmp(f.op, l, r, pos=f.pos)
 
     @staticmethod
@@ -174,8 +218,13 @@ class _Checker:
                 and isinstance(other, A.Num):
             v = other.value
             if v.denominator != 1 or not ty.lo <= v <= ty.hi:
-                raise spec_error_at(other.pos, f"value {v} is outside the domain {ty} of "
-                                               f"'{side.key}'")
+                raise spec_error_at(other.pos, f"value {fmt_number(v)} is outside the domain "
+                                               f"{ty} of '{side.key}'")
+
+
+def _show(t) -> str:
+    return f"'{t.key}'" if isinstance(t, A.Var) else (f"'{t.name}'" if isinstance(t, A.Sym)
+                                                      else "the term")
 
 
 def symbols_of(types: Mapping[str, Type]) -> dict[str, EnumType]:
