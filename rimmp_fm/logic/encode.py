@@ -1,0 +1,368 @@
+"""Bounded encoding of LTL_K into pySMT terms (linear BMC).
+
+The standard linear encoding of bounded LTL model checking (Biere, Cimatti,
+Clarke, Zhu, "Symbolic model checking without BDDs", TACAS 1999; Latvala,
+Biere, Heljanko, Junttila, "Simple bounded LTL model checking", FMCAD 2004):
+one fresh boolean ``[[ψ]]_k`` per temporal subformula ψ and instant k, defined
+by its fixpoint equation, so the encoding grows linearly in |φ|·K.  Equal
+subformulas share one literal (the AST is hash-consed here, iteratively).
+
+Definitions, for k < K (they do not depend on K, so an incremental session
+asserts them once):
+
+    [[X a]]_k   ↔ [[a]]_{k+1}                 [[last]]_k ↔ false
+    [[a U b]]_k ↔ b_k ∨ (a_k ∧ [[a U b]]_{k+1})   (W: the same equation)
+    [[a R b]]_k ↔ b_k ∧ (a_k ∨ [[a R b]]_{k+1})
+    [[F a]]_k   ↔ a_k ∨ [[F a]]_{k+1}           [[G a]]_k ↔ a_k ∧ [[G a]]_{k+1}
+
+The boundary at K (DESIGN.md "Semantics"), the only K-dependent part:
+
+* *finite*: ``X a`` and ``last`` are true at K (weak next), ``a U b`` and
+  ``a R b`` are b_K, ``F a`` and ``G a`` are a_K, ``a W b`` is a_K ∨ b_K;
+* *lasso* (the loop from K to itself): the suffix from K is the constant
+  word (sK)^ω, on which every formula has the value of its operands at K:
+  ``X a`` is a_K, ``last`` is false, the rest as for *finite*.  Each value at
+  K is defined without reference to itself, so U is its least fixpoint and
+  no auxiliary eventuality encoding is needed for a one-state loop.
+
+Terms: the value of ``x`` with p primes at instant k is the state variable
+``x@(k+p)``; the boundary sets ``x@(K+j) = x@K`` for j ≥ 1, which is the
+finite clamp and the lasso successor at once.  Types: bool → BOOL, int →
+INT (bounds asserted at every instant), real → REAL, an enumeration → INT in
+0..n-1 (constants by their index).  Linear comparisons are kept exact
+(integer ones scaled to integer coefficients; mixed ones through ToReal).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Any, Mapping
+
+from ..errors import RimmpError
+from . import ast as A
+from .linear import linearize
+from .typecheck import TypeEnv, check_formula, symbols_of
+from .types import BoolType, EnumType, IntType, RealType, Type, as_types
+
+SEMANTICS = ("finite", "lasso")
+_TEMPORAL = {A.Next: "X", A.Until: "U", A.Release: "R", A.WeakUntil: "W",
+             A.Eventually: "F", A.Always: "G", A.Last: "L"}
+_LEAVES = (A.BoolConst, A.Prop, A.Cmp)
+
+
+@dataclass(frozen=True)
+class Group:
+    """A named conjunct of the checked formula; ``origin`` comes back with unsat cores."""
+
+    name: str
+    formula: Any
+    origin: Any = None
+
+
+def resolve_groups(groups, types=None) -> tuple[list[Group], dict[str, Type]]:
+    """Type check every group (parsing texts) and infer the types of all variables.
+
+    Variables are typed by ``types`` where given, else inferred (bool as an
+    atom, real in arithmetic) consistently across the groups.
+    """
+    declared = as_types(types)
+    env = TypeEnv(variables=dict(declared), symbols=symbols_of(declared), infer=True)
+    out, names = [], set()
+    for g in groups:
+        if g.name in names:
+            raise RimmpError(f"two formula groups are named {g.name!r}")
+        names.add(g.name)
+        f = g.formula
+        if isinstance(f, str):
+            from .parse import parse_formula
+            f = parse_formula(f, env.variables)
+        out.append(Group(g.name, check_formula(f, env), g.origin))
+    return out, dict(env.variables)
+
+
+def logic_of(types: Mapping[str, Type]) -> str:
+    ints = any(isinstance(t, (IntType, EnumType)) for t in types.values())
+    reals = any(isinstance(t, RealType) for t in types.values())
+    return "QF_LIRA" if ints and reals else "QF_LIA" if ints else "QF_LRA"
+
+
+def _intern(roots) -> tuple[list, list[tuple[int, ...]], list[int]]:
+    """Hash-cons the formula DAG: distinct nodes in post-order, their children, the roots."""
+    nodes: list = []
+    kids: list[tuple[int, ...]] = []
+    by_key: dict = {}
+    by_id: dict[int, int] = {}
+    keep: list = []  # keeps visited nodes alive so that id() stays unique
+
+    def finish(n) -> int:
+        ch = () if isinstance(n, _LEAVES) else tuple(by_id[id(c)] for c in A.children(n))
+        key = n if isinstance(n, _LEAVES) else (type(n), ch)
+        if key not in by_key:
+            by_key[key] = len(nodes)
+            nodes.append(n)
+            kids.append(ch)
+        return by_key[key]
+
+    for root in roots:
+        stack = [(root, False)]
+        while stack:
+            n, expanded = stack.pop()
+            if id(n) in by_id:
+                continue
+            if expanded or isinstance(n, _LEAVES) or not A.children(n):
+                by_id[id(n)] = finish(n)
+                keep.append(n)
+                continue
+            if isinstance(n, A.SUGAR):
+                raise RimmpError(f"{type(n).__name__} must be grounded before encoding")
+            stack.append((n, True))
+            stack.extend((c, False) for c in A.children(n) if id(c) not in by_id)
+    return nodes, kids, [by_id[id(r)] for r in roots]
+
+
+class Encoder:
+    """Literals, state variables and constraints of one group list over one environment."""
+
+    def __init__(self, env, groups: list[Group], types: Mapping[str, Type],
+                 semantics: str = "finite"):
+        if semantics not in SEMANTICS:
+            raise RimmpError(f"unknown semantics {semantics!r} (expected 'finite' or 'lasso')")
+        self.env, self.mgr = env, env.formula_manager
+        self.semantics = semantics
+        self.groups = groups
+        self.types = dict(types)
+        self.nodes, self.kids, self.roots = _intern([g.formula for g in groups])
+        for n in self.nodes:
+            if isinstance(n, (A.Stay, A.Inside, A.In, A.Quant)):
+                raise RimmpError(f"{type(n).__name__} must be grounded before encoding")
+        self.primes = {v: 0 for v in self.types}
+        for n in self.nodes:
+            if isinstance(n, (A.Cmp, A.Prop)):
+                for v in A.walk(n):
+                    if isinstance(v, (A.Var, A.Prop)):
+                        self.primes[v.key] = max(self.primes.get(v.key, 0), v.primes)
+        self.logic = logic_of(self.types)
+        self.K = -1              # instants 0..K have literals; steps exist for k < K
+        self._lit: dict[tuple[int, int], Any] = {}
+        self._var: dict[tuple[str, int], Any] = {}
+        self._pending: list = []
+        self._linear: dict[int, Any] = {}
+
+    # ------------------------------------------------------------ variables
+    def var(self, name: str, i: int):
+        """The state variable ``name@i`` (created with its domain constraint)."""
+        s = self._var.get((name, i))
+        if s is None:
+            from pysmt.typing import BOOL, INT, REAL
+            t = self.types.get(name)
+            if t is None:
+                raise RimmpError(f"variable '{name}' has no type")
+            st = BOOL if isinstance(t, BoolType) else REAL if isinstance(t, RealType) else INT
+            s = self._var[(name, i)] = self.mgr.Symbol(f"{name}@{i}", st)
+            lo, hi = ((0, len(t.values) - 1) if isinstance(t, EnumType) else
+                      (t.lo, t.hi) if isinstance(t, IntType) else (None, None))
+            if lo is not None:
+                self._pending.append(self.mgr.LE(self.mgr.Int(lo), s))
+            if hi is not None:
+                self._pending.append(self.mgr.LE(s, self.mgr.Int(hi)))
+        return s
+
+    def state_symbols(self, K: int) -> dict[tuple[str, int], Any]:
+        return {(v, i): self.var(v, i) for i in range(K + 1) for v in sorted(self.types)}
+
+    # ------------------------------------------------------------ literals
+    def lit(self, idx: int, k: int):
+        return self._lit[(idx, k)]
+
+    def group_literal(self, g: int):
+        """``[[φ_g]]_0`` (its meaning depends on the boundary asserted with it)."""
+        return self.lit(self.roots[g], 0)
+
+    def _instant(self, k: int) -> None:
+        m = self.mgr
+        for v in self.types:
+            for j in range(self.primes.get(v, 0) + 1):
+                self.var(v, k + j)
+        for idx, n in enumerate(self.nodes):
+            ch = [self._lit[(c, k)] for c in self.kids[idx]]
+            if type(n) in _TEMPORAL:
+                val = m.Symbol(f"{_TEMPORAL[type(n)]}${idx}@{k}")
+            elif isinstance(n, A.BoolConst):
+                val = m.Bool(n.value)
+            elif isinstance(n, A.Prop):
+                val = self.var(n.key, k + n.primes)
+            elif isinstance(n, A.Cmp):
+                val = self._cmp(idx, n, k)
+            elif isinstance(n, A.Not):
+                val = m.Not(ch[0])
+            elif isinstance(n, A.And):
+                val = m.And(ch)
+            elif isinstance(n, A.Or):
+                val = m.Or(ch)
+            elif isinstance(n, A.Implies):
+                val = m.Implies(*ch)
+            elif isinstance(n, A.Iff):
+                val = m.Iff(*ch)
+            else:
+                raise RimmpError(f"cannot encode {type(n).__name__}")
+            self._lit[(idx, k)] = val
+
+    def _step(self, k: int) -> list:
+        """The K-independent definitions of the temporal literals at instant k < K."""
+        m, out = self.mgr, []
+        for idx, n in enumerate(self.nodes):
+            tag = _TEMPORAL.get(type(n))
+            if tag is None:
+                continue
+            me, nxt = self._lit[(idx, k)], self._lit[(idx, k + 1)]
+            a = [self._lit[(c, k)] for c in self.kids[idx]]
+            if tag == "X":
+                rhs = self._lit[(self.kids[idx][0], k + 1)]
+            elif tag == "L":
+                rhs = m.FALSE()
+            elif tag in ("U", "W"):
+                rhs = m.Or(a[1], m.And(a[0], nxt))
+            elif tag == "R":
+                rhs = m.And(a[1], m.Or(a[0], nxt))
+            elif tag == "F":
+                rhs = m.Or(a[0], nxt)
+            else:  # G
+                rhs = m.And(a[0], nxt)
+            out.append(m.Iff(me, rhs))
+        return out
+
+    def boundary(self, K: int) -> list:
+        """The constraints that make K the last instant (finite) or the loop state (lasso)."""
+        if K > self.K:
+            raise RimmpError(f"extend the encoding to {K} before asking for its boundary")
+        m, out, lasso = self.mgr, [], self.semantics == "lasso"
+        for idx, n in enumerate(self.nodes):
+            tag = _TEMPORAL.get(type(n))
+            if tag is None:
+                continue
+            a = [self._lit[(c, K)] for c in self.kids[idx]]
+            rhs = {"X": lambda: a[0] if lasso else m.TRUE(),
+                   "L": lambda: m.FALSE() if lasso else m.TRUE(),
+                   "U": lambda: a[1], "R": lambda: a[1], "W": lambda: m.Or(a[0], a[1]),
+                   "F": lambda: a[0], "G": lambda: a[0]}[tag]()
+            out.append(m.Iff(self._lit[(idx, K)], rhs))
+        for v, p in sorted(self.primes.items()):
+            here = self.var(v, K)
+            for j in range(1, p + 1):
+                there = self.var(v, K + j)
+                eq = m.Iff if isinstance(self.types[v], BoolType) else m.Equals
+                out.append(eq(there, here))
+        return out
+
+    def extend(self, K: int) -> list:
+        """Permanent constraints that take the encoding from ``self.K`` to ``K`` instants."""
+        if K < self.K:
+            raise RimmpError(f"the encoding is already at {self.K} > {K}; start a new one")
+        for k in range(self.K + 1, K + 1):
+            self._instant(k)
+        for v in self.types:  # every variable at every instant, for complete traces
+            for i in range(K + 1):
+                self.var(v, i)
+        steps = [c for k in range(max(self.K, 0), K) for c in self._step(k)]
+        self.K = K
+        out, self._pending = self._pending + steps, []
+        return out
+
+    # ------------------------------------------------------------ comparisons
+    def _cmp(self, idx: int, f: A.Cmp, k: int):
+        m = self.mgr
+        enum = [isinstance(s, A.Sym) or (isinstance(s, A.Var)
+                                         and isinstance(self.types.get(s.key), EnumType))
+                for s in (f.left, f.right)]
+        if any(enum):
+            if f.op not in ("=", "!="):
+                raise RimmpError(f"enumeration values can only be compared with = or != "
+                                 f"(found {f.op})")
+            eq = self._enum_eq(f.left, f.right, k)
+            return eq if f.op == "=" else m.Not(eq)
+        lin = self._linear.get(idx)
+        if lin is None:
+            lin = self._linear[idx] = _scaled(linearize(A.Sub(f.left, f.right)), self.types)
+        coeffs, const, integral = lin
+        if not coeffs:
+            return m.Bool(_OPS[f.op](const, 0))
+        num = m.Int if integral else m.Real
+        terms = []
+        for (name, p), c in coeffs:
+            x = self.var(name, k + p)
+            if not integral and isinstance(self.types[name], IntType):
+                x = m.ToReal(x)
+            terms.append(x if c == 1 else m.Times(num(c), x))
+        lhs = terms[0] if len(terms) == 1 else m.Plus(terms)
+        rhs = num(-const)
+        return {"<": m.LT, "<=": m.LE, "=": m.Equals, ">=": m.GE, ">": m.GT}[f.op](lhs, rhs) \
+            if f.op != "!=" else m.Not(m.Equals(lhs, rhs))
+
+    def _enum_eq(self, l, r, k: int):
+        m = self.mgr
+        if isinstance(l, A.Sym) and isinstance(r, A.Sym):
+            return m.Bool(l.name == r.name)
+        if isinstance(l, A.Sym):
+            l, r = r, l
+        if not isinstance(l, A.Var):
+            raise RimmpError("arithmetic on an enumeration value")
+        lt, x = self.types[l.key], self.var(l.key, k + l.primes)
+        if isinstance(r, A.Sym):
+            return m.Equals(x, m.Int(lt.index(r.name))) if r.name in lt.values else m.FALSE()
+        rt = self.types.get(r.key)
+        if not isinstance(r, A.Var) or not isinstance(rt, EnumType):
+            raise RimmpError(f"cannot compare enumeration variable '{l.key}' with a number")
+        y = self.var(r.key, k + r.primes)
+        if lt.values == rt.values:
+            return m.Equals(x, y)
+        return m.Or([m.And(m.Equals(x, m.Int(i)), m.Equals(y, m.Int(rt.index(v))))
+                     for i, v in enumerate(lt.values) if v in rt.values])
+
+    # ------------------------------------------------------------ models
+    def trace(self, values: Mapping, K: int) -> list[dict[str, Any]]:
+        """States 0..K from solver ``values`` (symbol -> constant or None)."""
+        out = []
+        for i in range(K + 1):
+            state = {}
+            for v in sorted(self.types):
+                state[v] = _python_value(values.get(self.var(v, i)), self.types[v])
+            out.append(state)
+        return out
+
+
+_OPS = {"<": lambda a, b: a < b, "<=": lambda a, b: a <= b, "=": lambda a, b: a == b,
+        "!=": lambda a, b: a != b, ">=": lambda a, b: a >= b, ">": lambda a, b: a > b}
+
+
+def _scaled(lf, types) -> tuple[tuple, Fraction, bool]:
+    """(coefficients, constant, integral): an all-integer form scaled to integer coefficients."""
+    for (name, _), _c in lf.coeffs:
+        t = types.get(name)
+        if not isinstance(t, (IntType, RealType)):
+            raise RimmpError(f"variable '{name}' of type {t} used in arithmetic")
+    integral = all(isinstance(types[n], IntType) for (n, _), _c in lf.coeffs)
+    coeffs, const = lf.coeffs, lf.const
+    if integral:
+        scale = math.lcm(const.denominator, *(c.denominator for _, c in coeffs))
+        coeffs = tuple((v, int(c * scale)) for v, c in coeffs)
+        const = int(const * scale)
+    return coeffs, const, integral
+
+
+def _python_value(c, t: Type):
+    """An exact Python value of a solver constant (a default when the solver has none)."""
+    if isinstance(t, BoolType):
+        return False if c is None else bool(c.constant_value())
+    if c is None:
+        if isinstance(t, EnumType):
+            return t.values[0]
+        if isinstance(t, IntType):
+            return t.lo if t.lo is not None else t.hi if t.hi is not None else 0
+        return Fraction(0)
+    v = Fraction(c.constant_value())
+    if isinstance(t, EnumType):
+        return t.values[int(v)]
+    if isinstance(t, IntType):
+        return int(v)
+    return v

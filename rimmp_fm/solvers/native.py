@@ -1,0 +1,103 @@
+"""The in-process backends: z3 and cvc5 through pySMT's native wrappers.
+
+Each session owns one solver made by ``env.factory.Solver(name=..., logic=...)``
+of its own ``Environment``.  The check itself calls the native API
+(``z3.Solver.check(*assumptions)`` / ``cvc5.Solver.checkSatAssuming``) so
+that an "unknown" keeps the solver's own reason (``reason_unknown()`` /
+``getUnknownExplanation()``) and an "unsat" yields the failed assumptions
+(``unsat_core()`` / ``getUnsatAssumptions()``) without pySMT's named-assertion
+machinery.  Timeouts: z3's ``timeout`` and cvc5's ``tlimit-per`` options, in
+milliseconds, per check.
+"""
+from __future__ import annotations
+
+from .base import CAPABILITIES, BaseSession, SolverResult, core_from, ms, numeric_stats
+
+
+def _logic(name: str):
+    from pysmt import logics
+    return getattr(logics, name)
+
+
+class _PysmtNative(BaseSession):
+    solver_name = ""
+
+    def __init__(self, env, logic: str, timeout: float | None = None, **solver_options):
+        super().__init__(env, logic, timeout)
+        opts = dict(self._default_options())
+        opts.update(solver_options)
+        with env:
+            self.solver = env.factory.Solver(name=self.solver_name, logic=_logic(logic),
+                                             solver_options=opts)
+
+    def _default_options(self) -> dict:
+        return {}
+
+    def _add(self, formula) -> None:
+        self.solver.add_assertion(formula)
+
+    def _values(self, symbols: list) -> dict:
+        return {s: self.solver.get_value(s) for s in symbols}
+
+    def _close(self) -> None:
+        self.solver.exit()
+
+
+class Z3Session(_PysmtNative):
+    name = solver_name = "z3"
+    capabilities = CAPABILITIES["z3"]
+
+    def _default_options(self) -> dict:
+        return {} if self.timeout is None else {"timeout": ms(self.timeout)}
+
+    def _check(self, assumptions, label) -> SolverResult:
+        z = self.solver.z3
+        conv = [self.solver.converter.convert(a) for a in assumptions]
+        res = str(z.check(*conv))
+        stats = self._stats()
+        if res == "sat":
+            return SolverResult("sat", stats=stats)
+        if res == "unsat":
+            by_id = {t.get_id(): a for t, a in zip(conv, assumptions)}
+            failed = {by_id[t.get_id()] for t in z.unsat_core() if t.get_id() in by_id}
+            return SolverResult("unsat", core=core_from(assumptions, failed), stats=stats)
+        return SolverResult("unknown", f"z3: {z.reason_unknown()}", stats=stats)
+
+    def _stats(self) -> dict:
+        try:
+            st = self.solver.z3.statistics()
+            return {"solver": numeric_stats({k: st.get_key_value(k) for k in st.keys()})}
+        except Exception:  # statistics are optional
+            return {}
+
+    def _values(self, symbols: list) -> dict:
+        model = self.solver.get_model()  # one z3 model, completed on demand
+        return {s: model.get_value(s, model_completion=True) for s in symbols}
+
+
+class CVC5Session(_PysmtNative):
+    name = solver_name = "cvc5"
+    capabilities = CAPABILITIES["cvc5"]
+
+    def _default_options(self) -> dict:
+        # pySMT turns ite-simp on, which cvc5 refuses together with unsat cores
+        opts = {"produce-unsat-assumptions": "true", "ite-simp": "false",
+                "simp-ite-compress": "false"}
+        if self.timeout is not None:
+            opts["tlimit-per"] = ms(self.timeout)
+        return opts
+
+    def _check(self, assumptions, label) -> SolverResult:
+        c = self.solver.cvc5
+        conv = [self.solver.converter.convert(a) for a in assumptions]
+        res = c.checkSatAssuming(*conv) if conv else c.checkSat()
+        if res.isSat():
+            return SolverResult("sat")
+        if res.isUnsat():
+            by_term = {str(t): a for t, a in zip(conv, assumptions)}
+            failed = {by_term[str(t)] for t in c.getUnsatAssumptions() if str(t) in by_term}
+            return SolverResult("unsat", core=core_from(assumptions, failed))
+        return SolverResult("unknown", f"cvc5: {res.getUnknownExplanation()}")
+
+    def _recoverable(self, e: Exception) -> bool:
+        return False
