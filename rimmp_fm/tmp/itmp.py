@@ -1,0 +1,218 @@
+"""ITMP, the iterative task and motion planner (seed Alg. 2, Theorem 1).
+
+For K = 0, 1, …, K_max the query φ_safe(W, CB) ∧ φ_T(v0, vf) (seed Eq. (2),
+(3); :mod:`.formulas`) is checked by the project's one bounded encoder
+(:class:`rimmp_fm.logic.bmc.BMCSession`), incrementally by default.  The first
+SAT K gives the plan ξ^K = ⟨T, Y, P⟩: the grounded action per step (decoded
+from the variable a), the exact waypoints, and the tunnel polytopes recomputed
+exactly from the waypoints.  Every plan is re-checked by the independent
+checker (:mod:`.check`) before it is returned.  UNSAT at every K <= K_max is
+"no plan within K_max", explained by an unsat core over the named groups;
+an unknown or timeout at some K makes the answer "unknown", never "unsat".
+"""
+from __future__ import annotations
+
+import os
+import time
+from fractions import Fraction
+from pathlib import Path
+from typing import Any, Mapping
+
+from ..errors import RimmpError
+from ..geometry import HalfPlane, HPolytope
+from ..lang.model import PX, PY, Problem, Spec, Task
+from ..logic.types import BoolType, EnumType, IntType
+from .check import check_plan
+from .formulas import TaskEncoding, condition_groups, task_encoding
+from .result import HorizonResult, PlanResult
+
+
+class PlanCheckError(RuntimeError):
+    """The independent checker rejected a plan the solver returned: an internal error."""
+
+
+# ------------------------------------------------------------ inputs
+_SPECS: dict[tuple, Spec] = {}
+
+
+def as_spec(spec: "Spec | str | os.PathLike") -> Spec:
+    """A Spec from a Spec, a path or spec text; loaded specs are cached (per path,
+    mtime and size, or per text) so repeated calls reuse one task encoding."""
+    if isinstance(spec, Spec):
+        return spec
+    from ..lang.load import load_spec
+    key: tuple
+    try:
+        st = os.stat(spec) if "\n" not in str(spec) else None
+    except (OSError, ValueError):
+        st = None
+    key = (str(spec), st.st_mtime_ns, st.st_size) if st else ("text", str(spec))
+    if key not in _SPECS:
+        if len(_SPECS) >= 8:
+            _SPECS.pop(next(iter(_SPECS)))
+        _SPECS[key] = load_spec(Path(spec) if st else spec)
+    return _SPECS[key]
+
+
+def resolve(spec: Spec, problem, source, target) -> tuple[Problem | None, Task]:
+    """The problem (if any) and the task to plan over."""
+    if isinstance(problem, str):
+        if problem not in {p.name for p in spec.problems}:
+            names = ", ".join(p.name for p in spec.problems) or "none"
+            raise RimmpError(f"no problem named '{problem}' (problems: {names})")
+        problem = spec.problem(problem)
+    if problem is None and source is None and target is None:
+        if len(spec.problems) != 1:
+            names = ", ".join(p.name for p in spec.problems)
+            raise RimmpError("the spec has no problem: give source/target valuations"
+                             if not spec.problems else
+                             f"the spec has several problems ({names}): choose one")
+        problem = spec.problems[0]
+    if problem is not None:
+        return problem, spec.task(problem.task)
+    if spec.mission is not None and spec.mission.task is not None:
+        return None, spec.task(spec.mission.task)
+    if len(spec.tasks) == 1:
+        return None, spec.tasks[0]
+    raise RimmpError("cannot tell which task to plan over: give a problem")
+
+
+def horizon(spec: Spec, problem, k_max) -> int:
+    """K_max: the given one, else the problem's horizon, else the mission's."""
+    if k_max is None and problem is not None:
+        k_max = problem.horizon
+    if k_max is None and spec.mission is not None:
+        k_max = spec.mission.horizon
+    if k_max is None:
+        raise RimmpError("no horizon: the problem and the mission give none; pass k_max")
+    if isinstance(k_max, bool) or not isinstance(k_max, int) or k_max < 0:
+        raise RimmpError(f"k_max must be a non-negative integer, not {k_max!r}")
+    return k_max
+
+
+# ------------------------------------------------------------ the planner
+def plan(spec, problem=None, source: Mapping | None = None, target: Mapping | None = None,
+         backend: str = "z3", k_max: int | None = None, incremental: bool = True,
+         timeout: float | None = None, smt2_dir=None, minimize: bool = False) -> PlanResult:
+    """ITMP (seed Alg. 2): the shortest plan with K <= k_max, or why there is none.
+
+    ``spec``: a Spec, a path or spec text (all picklable).  ``problem``: a
+    Problem or its name; with no problem, source or target the spec's only
+    problem.  ``source``/``target``: partial assignments of task variables
+    (enum values as str); with either one the robot also returns to its start
+    pose.  ``timeout``: seconds per solver call (one K).  ``minimize``: shrink the
+    unsat core of an "unsat" answer by deletion (one extra query per core group).
+    """
+    from ..logic.bmc import BMCSession
+    t0 = time.perf_counter()
+    spec = as_spec(spec)
+    prob, task = resolve(spec, problem, source, target)
+    k_max = horizon(spec, prob, k_max)
+    enc = task_encoding(spec, task)
+    groups = list(enc.groups) + condition_groups(enc, prob, source, target)
+    res = PlanResult("unsat", None, k_max, backend, task.name,
+                     prob.name if prob else None, spec.file)
+    res.build_seconds = time.perf_counter() - t0
+    session = BMCSession(groups, types=enc.types, semantics="finite", backend=backend,
+                         incremental=incremental, timeout=timeout, smt2_dir=smt2_dir)
+    last = None
+    try:
+        for k in range(k_max + 1):
+            t1 = time.perf_counter()
+            last = session.check(k)
+            status, reason = last.status, last.reason
+            if status == "sat" and last.trace is None:   # a backend without models
+                status, reason = "unknown", f"{backend} answered sat but gave no model"
+            res.horizons.append(HorizonResult(k, status, time.perf_counter() - t1, reason,
+                                              float(last.stats.get("seconds", 0.0))))
+            if status == "sat":
+                _fill(res, enc, k, last.trace)
+                res.shortest = all(h.status == "unsat" for h in res.horizons[:-1])
+                res.check = check_plan(spec, res, prob, source, target, task.name)
+                if not res.check.ok:
+                    raise PlanCheckError(f"the independent checker rejects the {backend} plan "
+                                         f"at K = {k}: {res.check}")
+                break
+    finally:
+        _close(session)
+    if res.status != "sat":
+        unknown = [h for h in res.horizons if h.status == "unknown"]
+        if unknown:
+            res.status = "unknown"
+            res.reason = f"K = {unknown[0].k}: {unknown[0].reason or 'unknown'}"
+        else:
+            names = {g[0]: g[2] for g in groups}
+            core = None if last is None else last.core
+            if core and minimize:
+                core = minimal_core(core, groups, enc.types, k_max, backend, timeout)
+            res.blame = None if core is None else [(n, names.get(n)) for n in core]
+    res.seconds = time.perf_counter() - t0
+    return res
+
+
+def minimal_core(core: list[str], groups, types, k: int, backend: str, timeout) -> list[str]:
+    """Deletion-based core minimisation at bound k: drop every group whose removal
+    keeps the rest unsat (an unknown keeps the group)."""
+    from ..logic.bmc import bounded_check
+    keep = list(core)
+    for name in list(core):
+        if name not in keep or len(keep) == 1:
+            continue
+        trial = [g for g in groups if g[0] in keep and g[0] != name]
+        r = bounded_check(trial, k, backend=backend, types=types, timeout=timeout)
+        if r.status == "unsat":
+            smaller = set(r.core) if r.core is not None else {g[0] for g in trial}
+            keep = [n for n in keep if n != name and n in smaller]
+    return keep
+
+
+def _close(session) -> None:
+    close = getattr(session, "close", None)
+    if close is not None:
+        close()
+
+
+# ------------------------------------------------------------ decoding
+def _fill(res: PlanResult, enc: TaskEncoding, k: int, trace) -> None:
+    res.status, res.k = "sat", k
+    res.states = [_state(enc, s) for s in trace]
+    res.waypoints = [(s[PX], s[PY]) for s in res.states]
+    av = enc.action_var
+    res.actions = [enc.actions[int(trace[i][av]) - 1] for i in range(k)]
+    res.tunnels = [tunnel(enc, res.waypoints[i], res.waypoints[i + 1]) for i in range(k)]
+
+
+def _state(enc: TaskEncoding, s: Mapping[str, Any]) -> dict[str, Any]:
+    out: dict[str, Any] = {PX: Fraction(s[PX]), PY: Fraction(s[PY])}
+    for v in enc.task.variables:
+        out[v.name] = s[v.name] if v.name in s else _default(v.type)
+    return out
+
+
+def _default(ty):
+    """A value for a variable the solver left out (no constraint mentions it)."""
+    if isinstance(ty, BoolType):
+        return False
+    if isinstance(ty, EnumType):
+        return ty.values[0]
+    if isinstance(ty, IntType):
+        return ty.lo if ty.lo is not None else 0
+    return Fraction(0)
+
+
+def tunnel(enc: TaskEncoding, p, q) -> HPolytope:
+    """P^[k] (seed Eq. (2)): the shrunk workspace cut, for every C-obstacle, by the
+    strict outer side of the first facet that has p and q strictly outside."""
+    hps: list[HalfPlane] = list(enc.workspace.halfplanes)
+    for name, cb in enc.cobstacles:
+        for hp in cb.halfplanes:
+            out = hp.negate()
+            if out.contains(p) and out.contains(q):
+                hps.append(out)
+                break
+        else:
+            raise PlanCheckError(f"no facet of C-obstacle {name} has {p} and {q} outside")
+    return HPolytope(tuple(hps))
+
+
+__all__ = ["plan", "PlanResult", "PlanCheckError", "as_spec", "resolve", "horizon", "tunnel"]
