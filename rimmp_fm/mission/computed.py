@@ -1,0 +1,68 @@
+"""Computed system moves (seed Sec. V-A, Alg. 1): m → m′ iff ITMP plans it.
+
+For a system-turn state m the candidates are every other valuation m′ of the
+task variables.  A candidate not reachable from m in the discrete relaxation
+(:mod:`.relax`) is *pruned* (soundly: no plan exists); the rest are *sent*
+to the planner.  m → m is always a move (the empty plan, named ``stay``).
+A SAT answer adds the move named ``plan`` with its plan record (the witness,
+kept apart from the name so that the graph does not depend on which plan
+ITMP found); UNSAT adds nothing; ``unknown`` adds nothing and is recorded, so the arena is then an
+under-approximation of the system's moves.
+"""
+from __future__ import annotations
+
+from collections import Counter
+from typing import Sequence
+
+from .progress import PairProgress
+from .relax import Relaxation
+from .states import StateSpace
+
+STAY = "stay"
+EMPTY_PLAN = {"status": "sat", "k": 0, "actions": []}
+
+
+PLAN = "plan"
+
+
+class ComputedMoves:
+    """The system-move oracle for :func:`~.arena.build_arena` over a task."""
+
+    def __init__(self, space: StateSpace, relaxation: Relaxation, runner,
+                 progress: PairProgress | None = None):
+        self.space, self.relaxation, self.runner = space, relaxation, runner
+        self.progress = progress or PairProgress(False)
+        self.plans: dict[tuple[tuple, tuple], dict] = {}
+        self.unknown: list[tuple[tuple, tuple]] = []
+        self.stats: Counter = Counter()
+
+    def __call__(self, batch: Sequence[tuple]) -> dict[tuple, list[tuple[tuple, str]]]:
+        space = self.space
+        pairs: list[tuple[tuple, tuple]] = []
+        layer_total = layer_pruned = 0
+        for s in batch:
+            reach = self.relaxation.reachable(s)
+            cands = [t for t in space.sort(reach) if t != s]
+            layer_total += space.size() - 1
+            layer_pruned += space.size() - 1 - len(cands)
+            pairs.extend((s, t) for t in cands)
+        self.stats["pairs"] += layer_total
+        self.stats["pruned"] += layer_pruned
+        self.stats["sent"] += len(pairs)
+        self.progress.add_pairs(layer_total, layer_pruned)
+        records = self.runner.run([(space.as_dict(s), space.as_dict(t)) for s, t in pairs],
+                                  lambda rec: self.progress.done(rec["status"]))
+        out: dict[tuple, list[tuple[tuple, str]]] = {s: [(s, STAY)] for s in batch}
+        for s in batch:
+            self.plans[(s, s)] = dict(EMPTY_PLAN)
+        for (s, t), rec in zip(pairs, records):
+            self.stats[rec["status"]] += 1
+            if rec["status"] == "sat":
+                out[s].append((t, PLAN))
+                self.plans[(s, t)] = rec["plan"]
+            elif rec["status"] == "unknown":
+                self.unknown.append((s, t))
+        return {s: sorted(ms, key=lambda m: space.key(m[0])) for s, ms in out.items()}
+
+    def summary(self) -> dict:
+        return {k: self.stats[k] for k in ("pairs", "pruned", "sent", "sat", "unsat", "unknown")}

@@ -1,0 +1,20 @@
+"""Game backends for the mission game (see :mod:`.base` for the interface)."""
+from .base import (GameBackend, GameSolution, available_games, game_names, get_game,
+                   mission_formula, register_game)
+
+
+def _load_spot():
+    from .spot_game import SpotGame
+    return SpotGame()
+
+
+def _load_tulip():
+    from .tulip_game import TulipGame
+    return TulipGame()
+
+
+register_game("spot", _load_spot)
+register_game("tulip", _load_tulip)
+
+__all__ = ["GameBackend", "GameSolution", "available_games", "game_names", "get_game",
+           "mission_formula", "register_game"]

@@ -1,0 +1,116 @@
+"""Planners for computed system moves: ``planner(spec, source, target) -> PlanResult``.
+
+A computed move m → m′ (DESIGN.md "Mission game") exists iff ITMP finds a task
+plan from m to m′ with the robot leaving and returning to its start pose.
+A planner is any picklable callable taking the spec and two dicts from task
+variable names to values and returning an object with ``.status`` ("sat",
+"unsat" or "unknown"), ``.actions`` and ``.to_json()`` — the shape of
+``rimmp_fm.tmp.plan``'s ``PlanResult``.
+
+:class:`ItmpPlanner` calls ITMP (imported lazily: the tmp package may be
+absent).  :class:`DiscretePlanner` plans in the geometry-free relaxation
+(:mod:`.relax`); it is *not* a motion planner — it exists so that the mission
+graph machinery can be exercised fast and deterministically.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+
+from ..errors import SolverNotAvailable
+
+
+@dataclass(frozen=True)
+class SimplePlan:
+    """A plan result with the PlanResult fields the mission graph uses."""
+
+    status: str
+    actions: tuple[str, ...] = ()
+    k: int | None = None
+
+    def to_json(self) -> dict:
+        return {"status": self.status, "k": self.k, "actions": list(self.actions)}
+
+
+def plan_record(result) -> dict:
+    """A plain, picklable ``{"status", "plan"}`` record of a PlanResult-like object."""
+    status = str(getattr(result, "status", "unknown"))
+    if status not in ("sat", "unsat", "unknown"):
+        status = "unknown"
+    data = result.to_json() if hasattr(result, "to_json") else None
+    if isinstance(data, str):
+        data = json.loads(data)
+    if data is None:
+        data = {"status": status, "actions": list(getattr(result, "actions", ()) or ())}
+    return {"status": status, "plan": _without_timings(data)}
+
+
+def _without_timings(data):
+    """The plan JSON without wall-clock fields, so the mission graph is reproducible."""
+    if isinstance(data, dict):
+        return {k: _without_timings(v) for k, v in data.items() if "seconds" not in k}
+    if isinstance(data, list):
+        return [_without_timings(v) for v in data]
+    return data
+
+
+@dataclass(frozen=True)
+class ItmpPlanner:
+    """ITMP (seed Alg. 2) through ``rimmp_fm.tmp.plan``."""
+
+    backend: str = "z3"
+    k_max: int | None = None
+
+    def __call__(self, spec, source: dict, target: dict):
+        try:
+            from .. import tmp
+            plan = tmp.plan
+        except (ImportError, AttributeError):
+            raise SolverNotAvailable("computed system moves need ITMP (rimmp_fm.tmp.plan), "
+                                     "which is not available in this installation") from None
+        return plan(spec, source=source, target=target, backend=self.backend, k_max=self.k_max)
+
+
+@dataclass
+class DiscretePlanner:
+    """A plan in the discrete relaxation (ignores geometry; for tests and quick looks)."""
+
+    k_max: int | None = None
+    _cache: dict = field(default_factory=dict, repr=False, compare=False)
+
+    def __getstate__(self):
+        return {"k_max": self.k_max}
+
+    def __setstate__(self, d):
+        self.k_max, self._cache = d["k_max"], {}
+
+    def __call__(self, spec, source: dict, target: dict) -> SimplePlan:
+        from .relax import Relaxation
+        from .states import StateSpace
+        key = id(spec)
+        if key not in self._cache:
+            task = spec.task(spec.mission.task)
+            space = StateSpace.of(task.variables)
+            self._cache = {key: (space, Relaxation.of(task, space, self.k_max), spec)}
+        space, rel, _ = self._cache[key]
+        s, t = space.from_dict(source), space.from_dict(target)
+        parent: dict = {s: None}
+        frontier, depth = [s], 0
+        while frontier and t not in parent and (rel.k_max is None or depth < rel.k_max):
+            depth += 1
+            nxt = []
+            for u in frontier:
+                for act in rel.actions:
+                    for v in act.successors(u):
+                        if v not in parent:
+                            parent[v] = (u, act.name)
+                            nxt.append(v)
+            frontier = nxt
+        if t not in parent:
+            return SimplePlan("unsat")
+        acts = []
+        u = t
+        while parent[u] is not None:
+            u, name = parent[u]
+            acts.append(name)
+        return SimplePlan("sat", tuple(reversed(acts)), len(acts))

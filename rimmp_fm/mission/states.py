@@ -1,0 +1,160 @@
+"""Mission states and the guarded-command moves between them (DESIGN.md "Mission game").
+
+A mission state is a valuation of the mission variables, kept as a tuple in
+the order of :attr:`StateSpace.names`.  Every domain is finite (``bool``,
+``lo..hi``, enumerations); a ``real`` or unbounded mission variable is a
+:class:`~rimmp_fm.RimmpError`.
+
+A guarded command ``g -> e`` is enabled in ``s`` iff ``g(s)``; its successors
+are every ``s'`` with ``e(s, s')`` where the variables primed nowhere in ``e``
+keep their value (the frame rule) and a variable primed anywhere in ``e`` is
+constrained by ``e`` alone; a disjunctive effect is the mover's choice.  The
+successors are enumerated over the primed variables' domains only.
+"""
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+from typing import Iterable, Iterator, Sequence
+
+from ..errors import RimmpError, spec_error_at
+from ..lang.model import Command, VarDecl
+from ..logic import ast as A
+from ..logic.types import BoolType, EnumType, IntType, Type
+from .stateeval import StatePred, compile_formula
+
+#: refuse to enumerate more valuations than this (a spec error, not a hang)
+MAX_VALUATIONS = 1_000_000
+
+
+def domain_of(v: VarDecl) -> tuple:
+    """The values of a finite-domain variable in canonical order."""
+    t = v.type
+    if isinstance(t, BoolType):
+        return (False, True)
+    if isinstance(t, IntType) and t.lo is not None and t.hi is not None:
+        return tuple(range(t.lo, t.hi + 1))
+    if isinstance(t, EnumType):
+        return tuple(t.values)
+    raise spec_error_at(v.pos, f"mission variable '{v.name}' has the infinite type {t}; "
+                               "mission states need finite domains (bool, lo..hi, a set)")
+
+
+@dataclass(frozen=True)
+class StateSpace:
+    """The finite valuations of the mission variables."""
+
+    names: tuple[str, ...]
+    types: tuple[Type, ...]
+    domains: tuple[tuple, ...]
+    index: dict = field(compare=False, hash=False, repr=False)
+    _rank: tuple = field(compare=False, hash=False, repr=False)
+
+    @classmethod
+    def of(cls, variables: Sequence[VarDecl]) -> "StateSpace":
+        doms = tuple(domain_of(v) for v in variables)
+        names = tuple(v.name for v in variables)
+        return cls(names, tuple(v.type for v in variables), doms,
+                   {n: i for i, n in enumerate(names)},
+                   tuple({val: k for k, val in enumerate(d)} for d in doms))
+
+    def size(self) -> int:
+        n = 1
+        for d in self.domains:
+            n *= len(d)
+        return n
+
+    def key(self, state: tuple) -> tuple[int, ...]:
+        """The canonical sort key of a state (domain positions)."""
+        return tuple(r[v] for r, v in zip(self._rank, state))
+
+    def all_states(self) -> Iterator[tuple]:
+        """Every valuation, in canonical order."""
+        if self.size() > MAX_VALUATIONS:
+            raise RimmpError(f"the mission has {self.size()} valuations (more than "
+                             f"{MAX_VALUATIONS}); reduce the variable domains")
+        return itertools.product(*self.domains)
+
+    def as_dict(self, state: tuple) -> dict:
+        return dict(zip(self.names, state))
+
+    def from_dict(self, values: dict) -> tuple:
+        try:
+            return tuple(values[n] for n in self.names)
+        except KeyError as e:
+            raise RimmpError(f"state lacks the mission variable {e}") from None
+
+    def show(self, state: tuple) -> str:
+        """``s=1, busy=true`` — a state as the spec language writes values."""
+        def val(v):
+            return ("true" if v else "false") if isinstance(v, bool) else str(v)
+        return ", ".join(f"{n}={val(v)}" for n, v in zip(self.names, state))
+
+    def compile(self, f) -> StatePred:
+        return compile_formula(f, self.index)
+
+    def sort(self, states: Iterable[tuple]) -> list[tuple]:
+        return sorted(set(states), key=self.key)
+
+
+def initial_states(space: StateSpace, init) -> list[tuple]:
+    """Every valuation satisfying the ``init`` predicate (all of them if None)."""
+    if init is None:
+        return list(space.all_states())
+    pred = space.compile(init)
+    return [s for s in space.all_states() if pred(s, None)]
+
+
+def primed_variables(effect) -> tuple[str, ...]:
+    """Names of the variables primed somewhere in ``effect`` (sorted)."""
+    return tuple(sorted({n.key for n in A.walk(effect)
+                         if isinstance(n, (A.Var, A.Prop)) and n.primes > 0}))
+
+
+@dataclass(frozen=True)
+class CompiledCommand:
+    """A guarded command ready for successor enumeration."""
+
+    name: str
+    guard: StatePred
+    effect: StatePred
+    primed: tuple[int, ...]          # state positions the effect constrains
+    domains: tuple[tuple, ...]       # their domains
+
+    @classmethod
+    def of(cls, cmd: Command, space: StateSpace) -> "CompiledCommand":
+        primed = tuple(space.index[n] for n in primed_variables(cmd.effect)
+                       if n in space.index)
+        return cls(cmd.name, space.compile(cmd.guard), space.compile(cmd.effect), primed,
+                   tuple(space.domains[i] for i in primed))
+
+    def enabled(self, s: tuple) -> bool:
+        return self.guard(s, None)
+
+    def successors(self, s: tuple) -> list[tuple]:
+        """Every s' the command may lead to from ``s`` (empty if disabled)."""
+        if not self.guard(s, None):
+            return []
+        out = []
+        base = list(s)
+        for combo in itertools.product(*self.domains):
+            for i, v in zip(self.primed, combo):
+                base[i] = v
+            s2 = tuple(base)
+            if self.effect(s, s2):
+                out.append(s2)
+        return out
+
+
+def compile_commands(cmds: Sequence[Command], space: StateSpace) -> tuple[CompiledCommand, ...]:
+    return tuple(CompiledCommand.of(c, space) for c in cmds)
+
+
+def moves(cmds: Sequence[CompiledCommand], s: tuple, space: StateSpace) -> list[tuple[tuple, str]]:
+    """The distinct successors of ``s`` under ``cmds`` with the first command
+    (declaration order) that reaches each, sorted canonically."""
+    first: dict[tuple, str] = {}
+    for c in cmds:
+        for s2 in c.successors(s):
+            first.setdefault(s2, c.name)
+    return [(s2, first[s2]) for s2 in sorted(first, key=space.key)]

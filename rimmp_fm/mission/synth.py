@@ -1,0 +1,181 @@
+"""``synthesize``: mission graph, game, strategy, independent check (seed Sec. V).
+
+1. The arena (:mod:`.arena`): declared system moves, or computed ones — ITMP
+   calls pruned by the discrete relaxation and run serially, in ``jobs``
+   processes or on a dask scheduler (:mod:`.computed`, :mod:`.parallel`).
+2. The game (:mod:`.games`): ``spot`` (any LTL) or ``tulip`` (GR(1)).
+3. The (counter-)strategy's outcome graph is re-checked by :mod:`.verify`;
+   a failed check is an internal error (:class:`StrategyCheckError`), never
+   an answer.
+
+Soundness with undecided ITMP calls (``unknown``): the arena then lacks those
+system moves.  A strategy winning with fewer moves still wins, so
+"realizable" stands; "unrealizable" does not, and is reported as
+``unknown``.
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+
+from ..errors import RimmpError
+from ..lang.model import Mission, Spec
+from .arena import Arena, build_arena
+from .games import get_game, mission_formula
+from .strategy import OutcomeGraph, describe_lasso
+from .verify import CheckResult, Evidence, check_outcome
+
+
+class StrategyCheckError(RuntimeError):
+    """The independent check rejected a solver's answer (an internal error)."""
+
+
+@dataclass
+class SynthesisResult:
+    """The answer of :func:`synthesize`.
+
+    ``realizable`` is True / False, or None when ``status`` is "unknown".
+    ``graph`` is the checked outcome graph: the system's strategy, or the
+    environment's counter-strategy (computed by ``counter_strategy_game``
+    when the chosen backend cannot produce one, e.g. TuLiP).  ``to_json()``
+    is the output of ``rimmp-check synth --json``.
+    """
+
+    status: str                              # "realizable" | "unrealizable" | "unknown"
+    game: str
+    arena: Arena
+    strategy: OutcomeGraph | None = None
+    counter_strategy: OutcomeGraph | None = None
+    counter_strategy_game: str | None = None  # who computed it, if not ``game``
+    check: CheckResult | None = None
+    explanation: str = ""
+    info: dict = field(default_factory=dict)
+
+    @property
+    def realizable(self) -> bool | None:
+        return {"realizable": True, "unrealizable": False}.get(self.status)
+
+    @property
+    def graph(self) -> OutcomeGraph | None:
+        return self.strategy or self.counter_strategy
+
+    def to_json(self) -> dict:
+        out = {"realizable": self.realizable, "status": self.status, "game": self.game}
+        g = self.graph
+        if g is not None:
+            out["strategy" if g.owner == "sys" else "counter_strategy"] = g.to_json(self.arena)
+            out["plans"] = g.plans(self.arena)
+        if self.counter_strategy_game:
+            out["counter_strategy_game"] = self.counter_strategy_game
+        out["mission_graph"] = self.arena.summary()
+        out["unknown_pairs"] = [[self.arena.space.as_dict(a), self.arena.space.as_dict(b)]
+                                for a, b in self.arena.unknown]
+        out["check"] = None if self.check is None else {"ok": self.check.ok,
+                                                          **self.check.checked}
+        out["explanation"] = self.explanation
+        return out
+
+    def to_dot(self) -> str:
+        from .export import to_dot
+        return to_dot(self.graph, self.arena) if self.graph else ""
+
+    def to_hoa(self) -> str:
+        from .export import to_hoa
+        return to_hoa(self.graph, self.arena) if self.graph else ""
+
+
+def _as_spec(spec) -> Spec:
+    if isinstance(spec, Spec):
+        return spec
+    if isinstance(spec, Mission):
+        return Spec("mission", None, None, (), (), (), None, {}, (), (), spec)
+    if isinstance(spec, (str, os.PathLike)):
+        from ..lang.load import load_spec
+        return load_spec(spec)
+    raise TypeError(f"synthesize() takes a Spec, a Mission or a path, not {type(spec).__name__}")
+
+
+def mission_arena(spec: Spec, backend: str = "z3", jobs: int | None = 1, scheduler=None,
+                  planner=None, progress: bool = False) -> Arena:
+    """The arena of the spec's mission (declared or computed system moves)."""
+    mission = spec.mission
+    if mission is None:
+        raise RimmpError(f"spec '{spec.name}' has no mission")
+    if mission.system is not None:
+        return build_arena(mission)
+    from .computed import ComputedMoves
+    from .parallel import make_runner
+    from .planners import ItmpPlanner
+    from .progress import PairProgress
+    from .relax import Relaxation
+    from .states import StateSpace
+    space = StateSpace.of(mission.variables)
+    relax = Relaxation.of(spec.task(mission.task), space, mission.horizon)
+    planner = planner or ItmpPlanner(backend, mission.horizon)
+    with make_runner(spec, planner, jobs or 1, scheduler) as runner, \
+            PairProgress(progress) as bar:
+        return build_arena(mission, space, ComputedMoves(space, relax, runner, bar))
+
+
+def evidence(arena: Arena, spec: Spec) -> Evidence:
+    """The plan records of the computed moves, for the independent check."""
+    if not arena.computed:
+        return Evidence()
+    key = lambda i: tuple(sorted(arena.space.as_dict(arena.states[i]).items()))  # noqa: E731
+    plans = {(key(a), key(b)): p for (a, b), p in arena.plans.items()}
+    return Evidence(plans, spec.task(spec.mission.task))
+
+
+def synthesize(spec, game: str = "spot", backend: str = "z3", jobs: int | None = 1,
+               scheduler=None, planner=None, progress: bool = False) -> SynthesisResult:
+    """Synthesize a mission strategy (or an environment counter-strategy), checked.
+
+    ``spec`` is a :class:`~rimmp_fm.lang.model.Spec`, a bare
+    :class:`~rimmp_fm.lang.model.Mission` (abstract games) or a path.
+    ``planner(spec, source, target)`` replaces ITMP for computed moves (it
+    must pickle when ``jobs > 1`` or with ``scheduler``).
+    """
+    spec = _as_spec(spec)
+    solver = get_game(game)
+    if spec.mission is None:
+        raise RimmpError(f"spec '{spec.name}' has no mission")
+    formula = mission_formula(spec.mission)
+    if solver.capabilities.get("gr1_only"):
+        from .games.gr1 import gr1_objective
+        gr1_objective(formula)  # refuse before any ITMP call
+    arena = mission_arena(spec, backend, jobs, scheduler, planner, progress)
+    sol = solver.solve(arena, formula)
+    res = SynthesisResult("realizable" if sol.realizable else "unrealizable", game, arena,
+                          info={"game": sol.info})
+    if not sol.realizable and arena.unknown:
+        res.status = "unknown"
+        res.explanation = (f"{len(arena.unknown)} ITMP call(s) answered unknown, so the mission "
+                           "graph may lack system moves; without them the system cannot win, "
+                           "which proves nothing")
+        return res
+    if sol.realizable:
+        res.strategy = sol.strategy
+    else:
+        res.counter_strategy = sol.counter_strategy
+        if res.counter_strategy is None:  # e.g. tulip: a backend that has the capability
+            other = get_game("spot")
+            dual = other.solve(arena, formula)
+            if dual.realizable:
+                raise StrategyCheckError(f"game backends disagree: {game} says unrealizable, "
+                                         "spot says realizable")
+            res.counter_strategy, res.counter_strategy_game = dual.counter_strategy, "spot"
+    graph = res.graph
+    res.check = check_outcome(spec.mission, graph.to_json(arena), formula, evidence(arena, spec))
+    if not res.check.ok:
+        raise StrategyCheckError("the independent check rejected the "
+                                 f"{'strategy' if graph.owner == 'sys' else 'counter-strategy'}"
+                                 f" of the {game} backend: " + "; ".join(res.check.failures[:5]))
+    if sol.realizable:
+        res.explanation = (f"the system wins from all {len(arena.initial)} initial state(s); "
+                           f"strategy with {len(graph.nodes)} nodes")
+        if arena.unknown:
+            res.explanation += (f" (sound although {len(arena.unknown)} ITMP call(s) were "
+                                "unknown: the strategy does not use those moves)")
+    else:
+        res.explanation = "a losing play for the system: " + describe_lasso(graph, arena)
+    return res

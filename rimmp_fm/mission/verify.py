@@ -1,0 +1,324 @@
+"""Independent check of strategies and counter-strategies (before anything is reported).
+
+Shares no code with the arena builder or the game solvers beyond the formula
+AST: it reads the outcome graph as JSON-like data (``OutcomeGraph.to_json``),
+evaluates formulas with its own small interpreter, enumerates moves by brute
+force over all valuations, and talks to Spot through its own translation
+(propositions named by the atom's text).  Checked, for a strategy of the
+system (owner "sys") and dually for a counter-strategy (owner "env"):
+
+1. shape: ids, alternating turns, values in their domains; the initial nodes
+   are exactly the initial states (owner sys) or one initial state (env);
+2. moves: at the owner's nodes exactly one successor, and it is a real move
+   (the named guarded command's guard holds and its effect holds under the
+   frame rule; a computed move has a SAT plan record whose actions replay in
+   the task's discrete semantics, position atoms being unknown); at the
+   opponent's nodes the successors are exactly the enabled moves' results;
+3. LTL (DESIGN.md: the mission reads all visited states): every infinite path
+   of the outcome graph satisfies φ = assume → guarantee — the product of
+   the graph with a Büchi automaton of ¬φ is empty; dually, for a
+   counter-strategy the product with an automaton of φ is empty.  Finite
+   paths end where the opponent has no move, which that opponent loses.
+
+Returns a :class:`CheckResult` listing every failure (unified-planning's
+``ValidationResult`` habit) instead of raising.
+"""
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+from ..logic import ast as A
+from ..logic.printer import to_str
+from ..logic.types import BoolType, EnumType, IntType
+
+
+@dataclass
+class CheckResult:
+    ok: bool = True
+    failures: list[str] = field(default_factory=list)
+    checked: dict = field(default_factory=dict)
+
+    def fail(self, msg: str) -> None:
+        self.ok = False
+        if len(self.failures) < 50:
+            self.failures.append(msg)
+
+
+# ------------------------------------------------------------ evaluation
+def _val(t, s, s2):
+    if isinstance(t, A.Num):
+        return t.value
+    if isinstance(t, A.Sym):
+        return t.name
+    if isinstance(t, A.Var):
+        src = s2 if t.primes else s
+        return None if t.key not in src else src[t.key]
+    if isinstance(t, A.Neg):
+        v = _val(t.arg, s, s2)
+        return None if v is None else -v
+    left, right = _val(t.left, s, s2), _val(t.right, s, s2)
+    if left is None or right is None:
+        return None
+    if isinstance(t, A.Add):
+        return left + right
+    if isinstance(t, A.Sub):
+        return left - right
+    return left * right
+
+
+def holds(f, s: dict, s2: dict | None = None):
+    """Kleene truth value of a non-temporal formula: True, False or None (unknown:
+    the formula mentions the robot position or a variable not in the state)."""
+    if isinstance(f, A.BoolConst):
+        return f.value
+    if isinstance(f, (A.Inside, A.Stay)):
+        return None
+    if isinstance(f, A.Prop):
+        src = s2 if f.primes else s
+        return None if f.key not in src else bool(src[f.key])
+    if isinstance(f, A.Cmp):
+        a, b = _val(f.left, s, s2), _val(f.right, s, s2)
+        if a is None or b is None:
+            return None
+        if isinstance(a, str) or isinstance(b, str):
+            return (a == b) if f.op == "=" else (a != b) if f.op == "!=" else None
+        a, b = Fraction(a), Fraction(b)
+        return {"<": a < b, "<=": a <= b, "=": a == b, "!=": a != b, ">=": a >= b,
+                ">": a > b}[f.op]
+    if isinstance(f, A.Not):
+        v = holds(f.arg, s, s2)
+        return None if v is None else not v
+    if isinstance(f, (A.And, A.Or)):
+        vals = [holds(a, s, s2) for a in f.args]
+        dominant = isinstance(f, A.Or)   # True dominates a disjunction, False a conjunction
+        if dominant in vals:
+            return dominant
+        return None if None in vals else not dominant
+    if isinstance(f, A.Implies):
+        return holds(A.Or((A.Not(f.left), f.right)), s, s2)
+    if isinstance(f, A.Iff):
+        a, b = holds(f.left, s, s2), holds(f.right, s, s2)
+        return None if a is None or b is None else a == b
+    if isinstance(f, A.In):
+        return holds(A.Or(tuple(A.Cmp("=", f.term, v) for v in f.values)), s, s2)
+    raise ValueError(f"not a state formula: {type(f).__name__}")
+
+
+def _domain(t):
+    if isinstance(t, BoolType):
+        return [False, True]
+    if isinstance(t, IntType):
+        return list(range(t.lo, t.hi + 1))
+    if isinstance(t, EnumType):
+        return list(t.values)
+    raise ValueError(f"not a finite type: {t}")
+
+
+def _primed(f) -> set[str]:
+    return {n.key for n in A.walk(f) if isinstance(n, (A.Var, A.Prop)) and n.primes}
+
+
+class _Moves:
+    """Brute-force move semantics: s' ranges over *all* valuations (frame rule)."""
+
+    def __init__(self, variables):
+        self.names = [v.name for v in variables]
+        self.domains = {v.name: _domain(v.type) for v in variables}
+        self.all = [dict(zip(self.names, vals))
+                    for vals in itertools.product(*(self.domains[n] for n in self.names))]
+        self._cache: dict = {}
+
+    def legal(self, cmd, s: dict, s2: dict) -> bool:
+        primed = _primed(cmd.effect)
+        return (holds(cmd.guard, s) is True and holds(cmd.effect, s, s2) is True
+                and all(s[n] == s2[n] for n in self.names if n not in primed))
+
+    def successors(self, cmds, s: dict) -> set[tuple]:
+        key = (id(cmds), _key(s))
+        if key not in self._cache:
+            self._cache[key] = {_key(s2) for c in cmds for s2 in self.all if self.legal(c, s, s2)}
+        return self._cache[key]
+
+
+def _key(s: dict) -> tuple:
+    return tuple(sorted(s.items()))
+
+
+def replay(task, actions, s: dict, t: dict, names) -> bool:
+    """Can the action sequence lead from s to t in the task's discrete semantics
+    (position atoms unknown, so only a definite False rules a step out)?"""
+    by_name = {a.name: a for a in task.actions}
+    domains = {v.name: _domain(v.type) for v in task.variables}
+    layer = {_key(s)}
+    for name in actions:
+        act = by_name.get(name)
+        if act is None:
+            return False
+        primed = sorted(_primed(act.eff) & set(names))
+        nxt = set()
+        for k in layer:
+            cur = dict(k)
+            if holds(act.pre, cur) is False:
+                continue
+            for vals in itertools.product(*(domains[n] for n in primed)):
+                s2 = {**cur, **dict(zip(primed, vals))}
+                if holds(act.eff, cur, s2) is not False:
+                    nxt.add(_key(s2))
+        layer = nxt
+    return _key(t) in layer
+
+
+# ------------------------------------------------------------ the check
+@dataclass(frozen=True)
+class Evidence:
+    """What the check needs besides the outcome graph.
+
+    ``plans`` maps (source key, target key) to the plan record of every
+    computed system move of the arena (computed missions only), ``task`` is
+    the task whose actions a plan must replay in.
+    """
+
+    plans: dict | None = None
+    task: object = None
+
+
+def check_outcome(mission, graph: dict, formula, evidence: Evidence = Evidence()) -> CheckResult:
+    """Check an outcome graph (``OutcomeGraph.to_json``) against the mission."""
+    res = CheckResult()
+    owner = graph.get("owner")
+    if owner not in ("sys", "env"):
+        res.fail(f"owner must be 'sys' or 'env', not {owner!r}")
+        return res
+    moves = _Moves(mission.variables)
+    nodes = {n["id"]: n for n in graph["nodes"]}
+    if len(nodes) != len(graph["nodes"]):
+        res.fail("duplicate node ids")
+    succ: dict = {i: [] for i in nodes}
+    for a, b, name in graph["edges"]:
+        if a not in nodes or b not in nodes:
+            res.fail(f"edge {a}->{b} refers to a missing node")
+            return res
+        succ[a].append((b, name))
+    for n in nodes.values():
+        st = n["state"]
+        if set(st) != set(moves.names) or any(st[k] not in moves.domains[k] for k in st):
+            res.fail(f"node {n['id']}: {st} is not a valuation of the mission variables")
+            return res
+    _check_initial(mission, graph, nodes, owner, moves, res)
+    env_cmds, sys_cmds = tuple(mission.environment), mission.system
+    for i, n in nodes.items():
+        turn, s = n["turn"], n["state"]
+        out = succ[i]
+        for b, name in out:
+            if nodes[b]["turn"] == turn:
+                res.fail(f"edge {i}->{b}: turns must alternate")
+            elif not _legal_move(turn, name, s, nodes[b]["state"], env_cmds, sys_cmds,
+                                 moves, evidence):
+                res.fail(f"edge {i}->{b} '{name}': not a {turn} move from {s} to "
+                         f"{nodes[b]['state']}")
+        if turn == owner:
+            if len(out) != 1:
+                res.fail(f"node {i} ({owner} to move): {len(out)} successors, expected one")
+        else:
+            want = (moves.successors(env_cmds, s) if turn == "env"
+                    else _sys_moves(s, sys_cmds, moves, evidence))
+            have = {_key(nodes[b]["state"]) for b, _ in out}
+            if have != want or len(out) != len(have):
+                res.fail(f"node {i} ({turn} to move): successors {sorted(have)} but the "
+                         f"enabled moves lead to {sorted(want)}")
+    if res.ok:
+        _check_ltl(graph, nodes, formula, owner, res)
+    res.checked = {"owner": owner, "nodes": len(nodes), "edges": len(graph["edges"])}
+    return res
+
+
+def _check_initial(mission, graph, nodes, owner, moves, res) -> None:
+    init = mission.init.formula if mission.init else A.TRUE
+    want = {_key(s) for s in moves.all if holds(init, s) is True}
+    got = [nodes[i] for i in graph["initial"] if i in nodes]
+    if len(got) != len(graph["initial"]) or any(n["turn"] != "env" for n in got):
+        res.fail("initial nodes must exist and be environment-turn nodes")
+        return
+    have = {_key(n["state"]) for n in got}
+    if owner == "sys" and have != want:
+        res.fail(f"initial nodes {sorted(have)} are not the initial states {sorted(want)}")
+    if owner == "env" and (len(got) != 1 or not have <= want):
+        res.fail("a counter-strategy starts in exactly one initial state")
+
+
+def _sys_moves(s, sys_cmds, moves, ev: Evidence) -> set:
+    if sys_cmds is not None:
+        return moves.successors(sys_cmds, s)
+    k = _key(s)
+    return {k} | {b for (a, b), rec in (ev.plans or {}).items()
+                  if a == k and rec.get("status", "sat") == "sat"}
+
+
+def _legal_move(turn, name, s, s2, env_cmds, sys_cmds, moves, ev: Evidence) -> bool:
+    cmds = env_cmds if turn == "env" else sys_cmds
+    if cmds is not None:
+        return any(c.name == name and moves.legal(c, s, s2) for c in cmds)
+    if name == "stay":
+        return s == s2
+    plan = (ev.plans or {}).get((_key(s), _key(s2)))
+    if plan is None or plan.get("status", "sat") != "sat":
+        return False
+    acts = plan.get("actions")
+    if ev.task is None or acts is None:
+        return True
+    return replay(ev.task, [str(a) for a in acts], s, s2, moves.names)
+
+
+# ------------------------------------------------------------ LTL via Spot
+def _spot_text(f, atoms: dict) -> str:
+    """Our own AST -> Spot printer: atoms become double-quoted propositions."""
+    if isinstance(f, A.BoolConst):
+        return "true" if f.value else "false"
+    if isinstance(f, (A.Prop, A.Cmp)):
+        text = to_str(f)
+        atoms[text] = f
+        return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(f, A.Not):
+        return f"!({_spot_text(f.arg, atoms)})"
+    unary = {A.Next: "X", A.Eventually: "F", A.Always: "G"}
+    if type(f) in unary:
+        return f"{unary[type(f)]}({_spot_text(f.arg, atoms)})"
+    binary = {A.Until: "U", A.Release: "R", A.WeakUntil: "W", A.Implies: "->", A.Iff: "<->"}
+    if type(f) in binary:
+        return f"({_spot_text(f.left, atoms)}) {binary[type(f)]} ({_spot_text(f.right, atoms)})"
+    if isinstance(f, (A.And, A.Or)):
+        op = " & " if isinstance(f, A.And) else " | "
+        return "(" + op.join(f"({_spot_text(a, atoms)})" for a in f.args) + ")"
+    raise ValueError(f"cannot check {type(f).__name__} with Spot")
+
+
+def _check_ltl(graph, nodes, formula, owner, res: CheckResult) -> None:
+    import spot
+    import buddy
+    atoms: dict = {}
+    text = _spot_text(formula, atoms)
+    bad = spot.translate(f"!({text})" if owner == "sys" else text)
+    d = bad.get_dict()
+    aut = spot.make_twa_graph(d)
+    vars_ = {t: aut.register_ap(t) for t in sorted(atoms)}
+    state = {i: aut.new_state() for i in sorted(nodes)}
+    start = aut.new_state()
+    aut.set_init_state(start)
+    aut.set_acceptance(0, spot.acc_code("t"))
+
+    def letter(i):
+        m = buddy.bddtrue
+        for t, v in vars_.items():
+            m &= buddy.bdd_ithvar(v) if holds(atoms[t], nodes[i]["state"]) else buddy.bdd_nithvar(v)
+        return m
+    labels = {i: letter(i) for i in nodes}
+    for i in graph["initial"]:
+        aut.new_edge(start, state[i], labels[i])
+    for a, b, _ in graph["edges"]:
+        aut.new_edge(state[a], state[b], labels[b])
+    if aut.intersects(bad):
+        run = aut.intersecting_word(bad)
+        what = "violates" if owner == "sys" else "satisfies"
+        res.fail(f"an outcome {what} the mission: {run}")
