@@ -10,3 +10,15 @@ __all__ += ["parse_formula"]
 from .lang.load import load_spec  # noqa: E402
 
 __all__ += ["load_spec"]
+
+from .logic.semantics import evaluate  # noqa: E402
+from .logic.bmc import BMCResult, BMCSession, bounded_check  # noqa: E402
+from .solvers import available_backends  # noqa: E402
+
+__all__ += ["evaluate", "bounded_check", "BMCSession", "BMCResult", "available_backends"]
+from .tmp import plan  # noqa: E402
+
+__all__ += ["plan"]
+from .mission import SynthesisResult, synthesize  # noqa: E402
+
+__all__ += ["synthesize", "SynthesisResult"]

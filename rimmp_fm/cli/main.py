@@ -46,11 +46,14 @@ def report_error(e: Exception) -> None:
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
-    # `rimmp-check SPEC [options]` is the whole pipeline (`check`)
+    # --debug may stand anywhere; `rimmp-check [options] SPEC` is `check`
+    debug = "--debug" in argv
+    argv = [a for a in argv if a != "--debug"]
     first = next((a for a in argv if not a.startswith("-")), None)
-    if first is not None and first not in commands.NAMES:
-        argv.insert(argv.index(first), "check")
+    if first is not None and first not in commands.NAMES and argv[0] not in ("-h", "--help"):
+        argv.insert(0, "check")
     args = parser.parse_args(argv)
+    args.debug = debug
     if args.command is None:
         parser.print_help(sys.stderr)
         return EXIT_USAGE
@@ -61,6 +64,10 @@ def main(argv: list[str] | None = None) -> int:
         if args.debug:
             raise
         return EXIT_USAGE
+    except BrokenPipeError:  # `rimmp-check … | head`: the reader left, not an error
+        import os
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return EXIT_OK
     except KeyboardInterrupt:
         print("rimmp-check: interrupted", file=sys.stderr)
         return 130
