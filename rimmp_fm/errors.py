@@ -3,8 +3,8 @@
 Every error caused by user input is a :class:`RimmpError`; errors that point
 into a spec file are :class:`SpecError` and carry the file, line, column and a
 caret excerpt, so the CLI can print ``FILE:LINE:COL: error: message`` and exit
-2 without a traceback.  Both also subclass :class:`ValueError` (as pySMT's
-``PysmtValueError`` does) so generic callers can catch them.
+2 without a traceback.  :class:`SpecError` also subclasses :class:`ValueError`
+(as pySMT's ``PysmtValueError`` does) so generic callers can catch it.
 """
 from __future__ import annotations
 

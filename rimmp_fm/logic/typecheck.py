@@ -186,8 +186,9 @@ class _Checker:
         r, rt = self.term(f.right)
         if isinstance(lt, EnumType) or isinstance(rt, EnumType):
             return self._enum_comparison(f, l, lt, r, rt)
-        self._domain_check(l, lt, r)
-        self._domain_check(r, rt, l)
+        if f.op in ("=", "!="):  # an inequality with a far constant is just always/never true
+            self._domain_check(l, lt, r)
+            self._domain_check(r, rt, l)
         return A.Cmp(f.op, l, r, pos=f.pos)
 
     def _enum_comparison(self, f, l, lt, r, rt):
