@@ -22,7 +22,9 @@ itself to be strictly outside.
 from __future__ import annotations
 
 import dataclasses
+import numbers
 from dataclasses import dataclass
+from decimal import Decimal
 from fractions import Fraction
 from typing import Any, Mapping
 
@@ -151,7 +153,8 @@ def value_atom(name: str, ty: Type, value, pos: SourcePos | None = None) -> A.Fo
         if value not in ty.values:
             raise RimmpError(f"'{value}' is not a value of '{name}' ({', '.join(ty.values)})")
         return A.Cmp("=", A.Var(name), A.Sym(value), pos=pos)
-    if isinstance(value, (bool, float, str)):
+    if not isinstance(value, (numbers.Rational, Decimal)) or isinstance(value, bool) \
+            or (isinstance(value, Decimal) and not value.is_finite()):
         raise RimmpError(f"variable '{name}' is numeric: give an int or Fraction, not {value!r}")
     v = Fraction(value)
     out_of_range = ty.lo is not None and not ty.lo <= v <= ty.hi \
@@ -163,6 +166,8 @@ def value_atom(name: str, ty: Type, value, pos: SourcePos | None = None) -> A.Fo
 
 def valuation(vals: Mapping[str, Any], types: Mapping[str, Type]) -> A.Formula:
     """The conjunction of ``name = value`` over a partial assignment."""
+    if not isinstance(vals, Mapping):
+        raise RimmpError(f"a valuation maps task variable names to values, not {vals!r}")
     out = []
     for name, value in vals.items():
         if name not in types:
@@ -209,10 +214,12 @@ def phi_safe(workspace: HPolytope, cobstacles, origins) -> list[Group]:
 
 def phi_actions(task: Task, av: str, types: Mapping[str, Type], regions) -> list[Group]:
     """The action part of seed Eq. (3): G(1 <= a <= |A|) and, per action i,
-    G((a = i ∧ !last) → pre_i) and G((a = i ∧ !last) → eff_i ∧ frame_i)."""
+    G((a = i ∧ !last) → pre_i) and G((a = i ∧ !last) → eff_i ∧ frame_i).
+    With no action, G last: no step can be taken (only K = 0)."""
     n = len(task.actions)
     rng = A.Always(A.conj(A.Cmp("<=", A.Num(Fraction(1)), A.Var(av)),
-                          A.Cmp("<=", A.Var(av), A.Num(Fraction(n)))))
+                          A.Cmp("<=", A.Var(av), A.Num(Fraction(n))))) if n else \
+        A.Always(A.Last())  # no action: no step, but the empty plan (K = 0) stands
     out: list[Group] = [("actions", rng, task.pos)]
     frame_vars = [(v.name, v.type) for v in task.variables]  # px, py are not in the frame
     for i, act in enumerate(task.actions, start=1):
@@ -240,7 +247,9 @@ def build_task_encoding(spec: Spec, task: Task) -> TaskEncoding:
     cbs = tuple((o.name, grow(o.polygon, r)) for o in spec.obstacles)
     regions = {a.name: a for a in spec.regions}
     av = _action_var(task)
-    types: dict[str, Type] = {PX: REAL, PY: REAL, av: IntType(1, len(task.actions)),
+    # a task without actions still has a (never selected) a in 1..1: an empty
+    # domain would make even the empty plan at K = 0 unsat
+    types: dict[str, Type] = {PX: REAL, PY: REAL, av: IntType(1, max(1, len(task.actions))),
                               **task.var_types()}
     groups = phi_safe(ws, cbs, [spec.workspace.pos] + [o.pos for o in spec.obstacles])
     groups += phi_actions(task, av, types, regions)

@@ -7,7 +7,8 @@ SAT K gives the plan ξ^K = ⟨T, Y, P⟩: the grounded action per step (decoded
 from the variable a), the exact waypoints, and the tunnel polytopes recomputed
 exactly from the waypoints.  Every plan is re-checked by the independent
 checker (:mod:`.check`) before it is returned.  UNSAT at every K <= K_max is
-"no plan within K_max", explained by an unsat core over the named groups;
+"no plan within K_max", explained by the union of the unsat cores of every K
+(over the named groups: they alone admit no plan at any K <= K_max);
 an unknown or timeout at some K makes the answer "unknown", never "unsat".
 """
 from __future__ import annotations
@@ -100,8 +101,9 @@ def plan(spec, problem=None, source: Mapping | None = None, target: Mapping | No
     Problem or its name; with no problem, source or target the spec's only
     problem.  ``source``/``target``: partial assignments of task variables
     (enum values as str); with either one the robot also returns to its start
-    pose.  ``timeout``: seconds per solver call (one K).  ``minimize``: shrink the
-    unsat core of an "unsat" answer by deletion (one extra query per core group).
+    pose.  ``timeout``: seconds per solver call (one K).  The blame of an "unsat"
+    answer is the union of the unsat cores of every K; ``minimize`` shrinks it
+    by deletion (one extra K = 0..k_max deepening per blamed group).
     """
     from ..logic.bmc import BMCSession
     t0 = time.perf_counter()
@@ -115,11 +117,12 @@ def plan(spec, problem=None, source: Mapping | None = None, target: Mapping | No
     res.build_seconds = time.perf_counter() - t0
     session = BMCSession(groups, types=enc.types, semantics="finite", backend=backend,
                          incremental=incremental, timeout=timeout, smt2_dir=smt2_dir)
-    last = None
+    cores: list[list[str] | None] = []   # the unsat core of every K (None: no core)
     try:
         for k in range(k_max + 1):
             t1 = time.perf_counter()
             last = session.check(k)
+            cores.append(last.core if last.status == "unsat" else None)
             status, reason = last.status, last.reason
             if status == "sat" and last.trace is None:   # a backend without models
                 status, reason = "unknown", f"{backend} answered sat but gave no model"
@@ -142,7 +145,7 @@ def plan(spec, problem=None, source: Mapping | None = None, target: Mapping | No
             res.reason = f"K = {unknown[0].k}: {unknown[0].reason or 'unknown'}"
         else:
             names = {g[0]: g[2] for g in groups}
-            core = None if last is None else last.core
+            core = union_core(cores, groups)
             if core and minimize:
                 core = minimal_core(core, groups, enc.types, k_max, backend, timeout)
             res.blame = None if core is None else [(n, names.get(n)) for n in core]
@@ -150,18 +153,47 @@ def plan(spec, problem=None, source: Mapping | None = None, target: Mapping | No
     return res
 
 
+def union_core(cores: list, groups) -> list[str] | None:
+    """The groups (in group order) that are in the unsat core of some K.
+
+    "No plan within K_max" is unsat at *every* K <= K_max, and the core of one
+    K need not be unsat at another (``require X X false`` alone is unsat from
+    K = 2 on, while K <= 1 may fail for a wall): the union of the per-K cores
+    is unsat at every K, so it explains the answer.  None if some K has no core.
+    """
+    if not cores or any(c is None for c in cores):
+        return None
+    seen = {n for c in cores for n in c}
+    return [g[0] for g in groups if g[0] in seen]
+
+
+def unsat_upto(groups, types, k: int, backend: str, timeout) -> tuple[bool, set[str] | None]:
+    """Whether ``groups`` are unsat at every bound 0..k, and then the union of the
+    cores (None if a core is missing).  An unknown counts as not unsat."""
+    from ..logic.bmc import BMCSession
+    union: set[str] | None = set()
+    with BMCSession(groups, types=types, semantics="finite", backend=backend,
+                    timeout=timeout) as session:
+        for j in range(k + 1):
+            r = session.check(j)
+            if r.status != "unsat":
+                return False, None
+            union = None if union is None or r.core is None else union | set(r.core)
+    return True, union
+
+
 def minimal_core(core: list[str], groups, types, k: int, backend: str, timeout) -> list[str]:
-    """Deletion-based core minimisation at bound k: drop every group whose removal
-    keeps the rest unsat (an unknown keeps the group)."""
-    from ..logic.bmc import bounded_check
+    """Deletion-based minimisation of a set of groups that is unsat at every bound
+    0..k: drop every group whose removal keeps the rest unsat at every bound
+    (an unknown keeps the group)."""
     keep = list(core)
     for name in list(core):
         if name not in keep or len(keep) == 1:
             continue
         trial = [g for g in groups if g[0] in keep and g[0] != name]
-        r = bounded_check(trial, k, backend=backend, types=types, timeout=timeout)
-        if r.status == "unsat":
-            smaller = set(r.core) if r.core is not None else {g[0] for g in trial}
+        unsat, smaller = unsat_upto(trial, types, k, backend, timeout)
+        if unsat:
+            smaller = smaller if smaller is not None else {g[0] for g in trial}
             keep = [n for n in keep if n != name and n in smaller]
     return keep
 

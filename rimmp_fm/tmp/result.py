@@ -33,7 +33,8 @@ class PlanResult:
     points), ``states`` (K+1 valuations of px, py and the task variables),
     ``tunnels`` (P^[k] for k = 0..K-1: the shrunk workspace cut by one outer
     half-plane per C-obstacle, Eq. (2)).  For "unsat": ``blame``, the groups of
-    an unsat core at ``k_max`` with their spec positions.
+    the union of the unsat cores of every K <= ``k_max`` with their spec
+    positions (those groups alone admit no plan at any K <= ``k_max``).
     """
 
     status: str
