@@ -1,10 +1,12 @@
 """The mission graph G_m (seed Sec. V-A, Alg. 1) as an explicit turn-based arena.
 
 Nodes are (mission state, turn).  Play starts at every state allowed by
-``init`` with the environment to move; the environment moves by its guarded
-commands, the system by its declared commands or by computed moves (ITMP
-plans, :mod:`.computed`).  Only nodes reachable from the initial ones are
-built.  A node whose owner has no move is a dead end: its owner loses.
+``init`` with the environment to move (an ``init`` that allows no state is
+a :class:`~rimmp_fm.SpecError`: the mission would hold vacuously); the
+environment moves by its guarded commands, the system by its declared
+commands or by computed moves (ITMP plans, :mod:`.computed`).  Only nodes
+reachable from the initial ones are built.  A node whose owner has no move
+is a dead end: its owner loses.
 
 The arena is a pure function of the mission (and the planner's answers):
 states are numbered in canonical order and every successor list is sorted,
@@ -15,7 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
-from ..errors import RimmpError
+from ..errors import RimmpError, spec_error_at
 from ..lang.model import Mission
 from .states import StateSpace, compile_commands, initial_states, moves
 
@@ -36,6 +38,8 @@ class Arena:
     the moves themselves do not depend on the scheduling.
     ``unknown`` lists the (state, state) pairs an ITMP call left undecided:
     those moves are missing, so the arena under-approximates the system.
+    ``refuted`` lists the pairs ITMP answered UNSAT (the other missing pairs
+    were pruned by the relaxation).
     """
 
     space: StateSpace
@@ -47,6 +51,7 @@ class Arena:
     plans: dict[tuple[int, int], dict] = field(default_factory=dict, compare=False)
     unknown: tuple[tuple[tuple, tuple], ...] = ()
     stats: dict = field(default_factory=dict)
+    refuted: tuple[tuple[tuple, tuple], ...] = field(default=(), compare=False)
 
     def moves(self, turn: str, i: int) -> tuple[Move, ...]:
         return (self.env if turn == ENV else self.sys).get(i, ())
@@ -90,7 +95,12 @@ def build_arena(mission: Mission, space: StateSpace | None = None,
     env_cmds = compile_commands(mission.environment, space)
     init = initial_states(space, mission.init.formula if mission.init else None)
     if not init:
-        raise RimmpError("no mission state satisfies init: the game has no initial state")
+        # "the system must win from every initial state" would hold vacuously; an
+        # unsatisfiable init is a mistake in the spec, so it is refused (exit 2)
+        # rather than reported as a realizable mission with an empty strategy
+        raise spec_error_at(mission.init.pos if mission.init else mission.pos,
+                            "no mission state satisfies init: the game has no initial "
+                            "state (a vacuous mission is refused, not reported realizable)")
     env_edges: dict[tuple, list] = {}
     sys_edges: dict[tuple, list] = {}
     frontier = sorted(init, key=space.key)
@@ -109,6 +119,7 @@ def build_arena(mission: Mission, space: StateSpace | None = None,
     computed = hasattr(sys_moves, "plans")
     plans = getattr(sys_moves, "plans", {})
     unknown = getattr(sys_moves, "unknown", ())
+    refuted = getattr(sys_moves, "refuted", ())
     stats = sys_moves.summary() if computed else {}
     states = tuple(space.sort(list(env_edges) + list(sys_edges)))
     num = {s: i for i, s in enumerate(states)}
@@ -116,6 +127,8 @@ def build_arena(mission: Mission, space: StateSpace | None = None,
     def renum(edges):
         return {num[s]: tuple((num[s2], name) for s2, name in ms) for s, ms in edges.items()}
     plans = {(num[a], num[b]): p for (a, b), p in plans.items() if a in num and b in num}
-    unk = tuple(sorted(unknown, key=lambda ab: (space.key(ab[0]), space.key(ab[1]))))
+    def pairs(ps):
+        return tuple(sorted(ps, key=lambda ab: (space.key(ab[0]), space.key(ab[1]))))
     return Arena(space, states, tuple(sorted(num[s] for s in init)), renum(env_edges),
-                 renum(sys_edges), computed, plans, unk, dict(stats))
+                 renum(sys_edges), computed, plans, pairs(unknown), dict(stats),
+                 pairs(refuted))

@@ -6,8 +6,10 @@ task variables.  A candidate not reachable from m in the discrete relaxation
 to the planner.  m → m is always a move (the empty plan, named ``stay``).
 A SAT answer adds the move named ``plan`` with its plan record (the witness,
 kept apart from the name so that the graph does not depend on which plan
-ITMP found); UNSAT adds nothing; ``unknown`` adds nothing and is recorded, so the arena is then an
-under-approximation of the system's moves.
+ITMP found); UNSAT adds nothing and is recorded in ``refuted`` (the
+independent check of a counter-strategy asks for an ITMP answer for every
+pair its own relaxation cannot rule out); ``unknown`` adds nothing and is
+recorded, so the arena is then an under-approximation of the system's moves.
 """
 from __future__ import annotations
 
@@ -34,6 +36,7 @@ class ComputedMoves:
         self.progress = progress or PairProgress(False)
         self.plans: dict[tuple[tuple, tuple], dict] = {}
         self.unknown: list[tuple[tuple, tuple]] = []
+        self.refuted: list[tuple[tuple, tuple]] = []
         self.stats: Counter = Counter()
 
     def __call__(self, batch: Sequence[tuple]) -> dict[tuple, list[tuple[tuple, str]]]:
@@ -62,6 +65,8 @@ class ComputedMoves:
                 self.plans[(s, t)] = rec["plan"]
             elif rec["status"] == "unknown":
                 self.unknown.append((s, t))
+            else:
+                self.refuted.append((s, t))
         return {s: sorted(ms, key=lambda m: space.key(m[0])) for s, ms in out.items()}
 
     def summary(self) -> dict:

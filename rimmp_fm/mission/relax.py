@@ -66,8 +66,8 @@ class Relaxation:
         for a in task.actions:
             pre, eff = abstract(a.pre), abstract(a.eff)
             primed = tuple(space.index[n] for n in primed_variables(a.eff) if n in space.index)
-            acts.append(CompiledCommand(a.name, space.compile(pre), space.compile(eff), primed,
-                                        tuple(space.domains[i] for i in primed)))
+            acts.append(CompiledCommand(a.name, space.compile(pre), space.compile(eff, True),
+                                        primed, tuple(space.domains[i] for i in primed)))
         return cls(space, tuple(acts), k_max)
 
     def reachable(self, source: tuple) -> set[tuple]:

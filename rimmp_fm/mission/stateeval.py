@@ -27,30 +27,35 @@ _CMP = {"<": operator.lt, "<=": operator.le, "=": operator.eq, "!=": operator.ne
         ">=": operator.ge, ">": operator.gt}
 
 
-def compile_formula(f, index: Mapping[str, int]) -> StatePred:
+def compile_formula(f, index: Mapping[str, int], step: bool = False) -> StatePred:
     """The closure ``(s, s2) -> bool`` of the non-temporal formula ``f``.
 
-    ``index`` maps variable names to positions in a state tuple.  Raises
-    :class:`~rimmp_fm.RimmpError` on temporal operators, ``x''`` (two primes)
-    and geometry atoms (``inside``/``stay``), which have no meaning over
-    mission states.
+    ``index`` maps variable names to positions in a state tuple.  ``step``:
+    ``f`` relates two states (an effect), so ``x'`` is allowed; otherwise ``f``
+    reads one state (init, a guard, a mission atom) and is called with s2 None.
+    Raises :class:`~rimmp_fm.RimmpError` on temporal operators, a prime where
+    none is allowed, ``x''`` (two primes) and geometry atoms
+    (``inside``/``stay``), which have no meaning over mission states.
     """
-    return _Compiler(index).formula(f)
+    return _Compiler(index, step).formula(f)
 
 
 def evaluate_state(f, index: Mapping[str, int], s: tuple, s2: tuple | None = None) -> bool:
     """Evaluate ``f`` once (compiles it; use :func:`compile_formula` in loops)."""
-    return compile_formula(f, index)(s, s2)
+    return compile_formula(f, index, step=s2 is not None)(s, s2)
 
 
 class _Compiler:
-    def __init__(self, index: Mapping[str, int]):
-        self.index = index
+    def __init__(self, index: Mapping[str, int], step: bool = False):
+        self.index, self.step = index, step
 
     def _slot(self, node) -> tuple[int, int]:
         if node.primes > 1:
             raise spec_error_at(node.pos, f"'{node.key}' has {node.primes} primes; a guarded "
                                           "command relates one state to the next (x')")
+        if node.primes and not self.step:   # (the loader says this with more context)
+            raise spec_error_at(node.pos, f"primed variable {node.key}' in a formula over one "
+                                          "state (init, a guard, a mission atom)")
         try:
             return self.index[node.key], node.primes
         except KeyError:

@@ -90,8 +90,9 @@ class StateSpace:
             return ("true" if v else "false") if isinstance(v, bool) else str(v)
         return ", ".join(f"{n}={val(v)}" for n, v in zip(self.names, state))
 
-    def compile(self, f) -> StatePred:
-        return compile_formula(f, self.index)
+    def compile(self, f, step: bool = False) -> StatePred:
+        """``f`` over one state, or over a step (s, s') with ``step`` (an effect)."""
+        return compile_formula(f, self.index, step)
 
     def sort(self, states: Iterable[tuple]) -> list[tuple]:
         return sorted(set(states), key=self.key)
@@ -125,7 +126,7 @@ class CompiledCommand:
     def of(cls, cmd: Command, space: StateSpace) -> "CompiledCommand":
         primed = tuple(space.index[n] for n in primed_variables(cmd.effect)
                        if n in space.index)
-        return cls(cmd.name, space.compile(cmd.guard), space.compile(cmd.effect), primed,
+        return cls(cmd.name, space.compile(cmd.guard), space.compile(cmd.effect, True), primed,
                    tuple(space.domains[i] for i in primed))
 
     def enabled(self, s: tuple) -> bool:

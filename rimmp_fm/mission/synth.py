@@ -11,14 +11,23 @@
 Soundness with undecided ITMP calls (``unknown``): the arena then lacks those
 system moves.  A strategy winning with fewer moves still wins, so
 "realizable" stands; "unrealizable" does not, and is reported as
-``unknown``.
+``unknown``.  For the same reason the check of a counter-strategy over
+computed moves replays the task itself and asks for an ITMP answer (a plan
+or UNSAT) for every pair it cannot rule out: a pair wrongly pruned by the
+relaxation cannot make a realizable mission "unrealizable".
+
+Vacuity: an ``init`` that allows no state is refused (a
+:class:`~rimmp_fm.SpecError` at the init clause, exit 2), not answered
+"realizable" with an empty strategy.  An environment without a move in an
+initial state loses there (DESIGN.md), whatever the guarantee; the
+explanation of a realizable answer says in how many initial states.
 """
 from __future__ import annotations
 
 import os
 from dataclasses import dataclass, field
 
-from ..errors import RimmpError
+from ..errors import RimmpError, SpecError
 from ..lang.model import Mission, Spec
 from .arena import Arena, build_arena
 from .games import get_game, mission_formula
@@ -68,8 +77,11 @@ class SynthesisResult:
         if self.counter_strategy_game:
             out["counter_strategy_game"] = self.counter_strategy_game
         out["mission_graph"] = self.arena.summary()
-        out["unknown_pairs"] = [[self.arena.space.as_dict(a), self.arena.space.as_dict(b)]
-                                for a, b in self.arena.unknown]
+        space = self.arena.space
+        pair = lambda ab: [space.as_dict(ab[0]), space.as_dict(ab[1])]  # noqa: E731
+        out["unknown_pairs"] = [pair(ab) for ab in self.arena.unknown]
+        # the ITMP UNSAT answers: the check of a counter-strategy relies on them
+        out["unsat_pairs"] = [pair(ab) for ab in self.arena.refuted]
         out["check"] = None if self.check is None else {"ok": self.check.ok,
                                                           **self.check.checked}
         out["explanation"] = self.explanation
@@ -121,9 +133,11 @@ def evidence(arena: Arena, spec: Spec) -> Evidence:
     """The plan records of the computed moves, for the independent check."""
     if not arena.computed:
         return Evidence()
-    key = lambda i: tuple(sorted(arena.space.as_dict(arena.states[i]).items()))  # noqa: E731
-    plans = {(key(a), key(b)): p for (a, b), p in arena.plans.items()}
-    return Evidence(plans, spec.task(spec.mission.task))
+    def key(s):
+        return tuple(sorted(arena.space.as_dict(s).items()))
+    plans = {(key(arena.states[a]), key(arena.states[b])): p for (a, b), p in arena.plans.items()}
+    refuted = frozenset((key(a), key(b)) for a, b in arena.refuted)
+    return Evidence(plans, spec.task(spec.mission.task), refuted, spec.mission.horizon)
 
 
 def synthesize(spec, game: str = "spot", backend: str = "z3", jobs: int | None = 1,
@@ -136,6 +150,13 @@ def synthesize(spec, game: str = "spot", backend: str = "z3", jobs: int | None =
     must pickle when ``jobs > 1`` or with ``scheduler``).
     """
     spec = _as_spec(spec)
+    try:
+        return _synthesize(spec, game, backend, jobs, scheduler, planner, progress)
+    except SpecError as e:   # e.g. an infinite mission variable, an empty init: say where
+        raise e.located(spec.file, spec.text) from None
+
+
+def _synthesize(spec: Spec, game, backend, jobs, scheduler, planner, progress):
     solver = get_game(game)
     if spec.mission is None:
         raise RimmpError(f"spec '{spec.name}' has no mission")
@@ -173,6 +194,10 @@ def synthesize(spec, game: str = "spot", backend: str = "z3", jobs: int | None =
     if sol.realizable:
         res.explanation = (f"the system wins from all {len(arena.initial)} initial state(s); "
                            f"strategy with {len(graph.nodes)} nodes")
+        stuck = sum(1 for i in arena.initial if not arena.env.get(i))
+        if stuck:  # worth saying: the guarantee is not even looked at there
+            res.explanation += (f"; in {stuck} of them the environment has no move, a win "
+                                "for the system whatever the guarantee (DESIGN.md)")
         if arena.unknown:
             res.explanation += (f" (sound although {len(arena.unknown)} ITMP call(s) were "
                                 "unknown: the strategy does not use those moves)")

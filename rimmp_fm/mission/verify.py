@@ -14,6 +14,10 @@ system (owner "sys") and dually for a counter-strategy (owner "env"):
    frame rule; a computed move has a SAT plan record whose actions replay in
    the task's discrete semantics, position atoms being unknown); at the
    opponent's nodes the successors are exactly the enabled moves' results;
+   for a counter-strategy over computed moves that includes the system's
+   completeness: every state the check's own position-free replay reaches
+   within K_max actions needs an ITMP answer, a plan (then it is a successor)
+   or UNSAT, so a pair wrongly pruned by the relaxation is caught here;
 3. LTL (DESIGN.md: the mission reads all visited states): every infinite path
    of the outcome graph satisfies φ = assume → guarantee — the product of
    the graph with a Büchi automaton of ¬φ is empty; dually, for a
@@ -116,6 +120,11 @@ def _domain(t):
     raise ValueError(f"not a finite type: {t}")
 
 
+def _in_domain(v, dom) -> bool:
+    """``v`` is one of ``dom``'s values *with its type* (``True in [0, 1]`` is no proof)."""
+    return any(type(v) is type(d) and v == d for d in dom)
+
+
 def _primed(f) -> set[str]:
     return {n.key for n in A.walk(f) if isinstance(n, (A.Var, A.Prop)) and n.primes}
 
@@ -146,9 +155,24 @@ def _key(s: dict) -> tuple:
     return tuple(sorted(s.items()))
 
 
+def _step(act, layer: set, domains: dict, names) -> set:
+    """The keys one action leads to from the keys in ``layer`` (discrete semantics,
+    position atoms unknown, so only a definite False rules a step out)."""
+    primed = sorted(_primed(act.eff) & set(names))
+    nxt = set()
+    for k in layer:
+        cur = dict(k)
+        if holds(act.pre, cur) is False:
+            continue
+        for vals in itertools.product(*(domains[n] for n in primed)):
+            s2 = {**cur, **dict(zip(primed, vals))}
+            if holds(act.eff, cur, s2) is not False:
+                nxt.add(_key(s2))
+    return nxt
+
+
 def replay(task, actions, s: dict, t: dict, names) -> bool:
-    """Can the action sequence lead from s to t in the task's discrete semantics
-    (position atoms unknown, so only a definite False rules a step out)?"""
+    """Can the action sequence lead from s to t in the task's discrete semantics?"""
     by_name = {a.name: a for a in task.actions}
     domains = {v.name: _domain(v.type) for v in task.variables}
     layer = {_key(s)}
@@ -156,18 +180,23 @@ def replay(task, actions, s: dict, t: dict, names) -> bool:
         act = by_name.get(name)
         if act is None:
             return False
-        primed = sorted(_primed(act.eff) & set(names))
-        nxt = set()
-        for k in layer:
-            cur = dict(k)
-            if holds(act.pre, cur) is False:
-                continue
-            for vals in itertools.product(*(domains[n] for n in primed)):
-                s2 = {**cur, **dict(zip(primed, vals))}
-                if holds(act.eff, cur, s2) is not False:
-                    nxt.add(_key(s2))
-        layer = nxt
+        layer = _step(act, layer, domains, names)
     return _key(t) in layer
+
+
+def reachable(task, s: dict, k_max: int | None, names) -> set:
+    """Keys of every valuation some sequence of at most ``k_max`` actions may reach
+    from ``s`` in the task's discrete semantics (an over-approximation of ITMP)."""
+    domains = {v.name: _domain(v.type) for v in task.variables}
+    seen = {_key(s)}
+    frontier = set(seen)
+    depth = 0
+    while frontier and (k_max is None or depth < k_max):
+        depth += 1
+        frontier = {k for act in task.actions
+                    for k in _step(act, frontier, domains, names)} - seen
+        seen |= frontier
+    return seen
 
 
 # ------------------------------------------------------------ the check
@@ -177,11 +206,15 @@ class Evidence:
 
     ``plans`` maps (source key, target key) to the plan record of every
     computed system move of the arena (computed missions only), ``task`` is
-    the task whose actions a plan must replay in.
+    the task whose actions a plan must replay in, ``refuted`` the (source key,
+    target key) pairs ITMP answered UNSAT and ``k_max`` its horizon (both
+    needed to check a counter-strategy over computed moves).
     """
 
     plans: dict | None = None
     task: object = None
+    refuted: frozenset | None = None
+    k_max: int | None = None
 
 
 def check_outcome(mission, graph: dict, formula, evidence: Evidence = Evidence()) -> CheckResult:
@@ -203,11 +236,17 @@ def check_outcome(mission, graph: dict, formula, evidence: Evidence = Evidence()
         succ[a].append((b, name))
     for n in nodes.values():
         st = n["state"]
-        if set(st) != set(moves.names) or any(st[k] not in moves.domains[k] for k in st):
+        if set(st) != set(moves.names) or not all(_in_domain(st[k], moves.domains[k])
+                                                  for k in st):
             res.fail(f"node {n['id']}: {st} is not a valuation of the mission variables")
+            return res
+        if n.get("turn") not in ("env", "sys"):
+            # any other label would escape both the owner's and the opponent's rules
+            res.fail(f"node {n['id']}: turn {n.get('turn')!r} is neither 'env' nor 'sys'")
             return res
     _check_initial(mission, graph, nodes, owner, moves, res)
     env_cmds, sys_cmds = tuple(mission.environment), mission.system
+    reach: dict = {}   # cache of the position-free reachable sets
     for i, n in nodes.items():
         turn, s = n["turn"], n["state"]
         out = succ[i]
@@ -228,6 +267,8 @@ def check_outcome(mission, graph: dict, formula, evidence: Evidence = Evidence()
             if have != want or len(out) != len(have):
                 res.fail(f"node {i} ({turn} to move): successors {sorted(have)} but the "
                          f"enabled moves lead to {sorted(want)}")
+            if turn == "sys" and sys_cmds is None:
+                _check_unplanned(i, s, want, moves, evidence, reach, res)
     if res.ok:
         _check_ltl(graph, nodes, formula, owner, res)
     res.checked = {"owner": owner, "nodes": len(nodes), "edges": len(graph["edges"])}
@@ -254,6 +295,23 @@ def _sys_moves(s, sys_cmds, moves, ev: Evidence) -> set:
     k = _key(s)
     return {k} | {b for (a, b), rec in (ev.plans or {}).items()
                   if a == k and rec.get("status", "sat") == "sat"}
+
+
+def _check_unplanned(i, s, want, moves, ev: Evidence, reach: dict, res) -> None:
+    """A system node of a counter-strategy over computed moves: no move may be
+    missing, so every state the position-free replay reaches from ``s`` within
+    K_max actions must have an ITMP answer (a plan, then it is in ``want``, or UNSAT)."""
+    if ev.task is None or ev.refuted is None:
+        res.fail(f"node {i}: a counter-strategy over computed moves needs the task and "
+                 "the ITMP answers (UNSAT pairs) to show that no system move is missing")
+        return
+    k = _key(s)
+    if k not in reach:
+        reach[k] = reachable(ev.task, s, ev.k_max, moves.names)
+    missing = sorted(t for t in reach[k] - want if (k, t) not in ev.refuted)
+    if missing:
+        res.fail(f"node {i} (sys to move): {len(missing)} state(s) reachable from {s} in the "
+                 f"task's discrete semantics have no ITMP answer, e.g. {missing[0]}")
 
 
 def _legal_move(turn, name, s, s2, env_cmds, sys_cmds, moves, ev: Evidence) -> bool:

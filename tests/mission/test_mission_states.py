@@ -90,7 +90,7 @@ def test_state_evaluation_agrees_with_the_reference_evaluator(seed):
     formulas = [game.guard(), game.effect(), game.effect()]
     states = list(sp.all_states())
     for f in formulas:
-        pred = sp.compile(f)
+        pred = sp.compile(f, step=True)
         for _ in range(10):
             s, s2 = rng.choice(states), rng.choice(states)
             trace = [sp.as_dict(s), sp.as_dict(s2)]

@@ -146,3 +146,184 @@ def test_a_rejected_answer_is_an_internal_error_never_a_result(monkeypatch):
     monkeypatch.setitem(games_base._LOADERS, "liar", Liar)
     with pytest.raises(StrategyCheckError, match="independent check rejected"):
         synthesize(SPECS / "tug.rimmp", game="liar")
+
+
+# ------------------------------------------------------------ hand-made wrong answers
+def _mission(body):
+    from mission_cases import abstract_spec
+    return rimmp_fm.load_spec(abstract_spec(body)).mission
+
+
+def _graph(owner, nodes, edges, initial=(0,)):
+    """An outcome graph from [(turn, state)] and [(a, b, name)]."""
+    return {"owner": owner, "initial": list(initial),
+            "nodes": [{"id": i, "turn": t, "state": dict(s)} for i, (t, s) in enumerate(nodes)],
+            "edges": [list(e) for e in edges]}
+
+
+#: realizable: after one round the environment is stuck (x = 1), a win for the system
+STUCK_ENV = ("var x : 0..1\ninit x = 0\nsystem { s: true -> x' = 1 }\n"
+             "environment { e: x = 0 -> x' = 0 }\nguarantee false")
+
+
+def test_a_node_whose_turn_is_neither_player_is_rejected():
+    mission = _mission(STUCK_ENV)
+    assert synthesize(mission).realizable
+    # a "counter-strategy" in which the system moves twice in a row at node 2
+    g = _graph("env", [("env", {"x": 0}), ("sys", {"x": 0}), ("both", {"x": 1}),
+                       ("sys", {"x": 1})],
+               [(0, 1, "e"), (1, 2, "s"), (2, 3, "s"), (3, 2, "s")])
+    out = check(mission, g)
+    assert not out.ok and any("neither" in f for f in out.failures)
+
+
+def test_a_value_of_the_wrong_type_is_rejected(relay):
+    mission, _, g = relay
+    g = copy.deepcopy(g)
+    for n in g["nodes"]:   # 1 == True in Python; a certificate must still say 1
+        if n["state"]["s"] == 1:
+            n["state"]["s"] = True
+    out = check(mission, g)
+    assert not out.ok and any("not a valuation" in f for f in out.failures)
+
+
+GUARDED = ("var x : 0..2\nvar b : bool\ninit x = 0 & !b\n"
+           "system { up: x < 1 -> x' = x + 1\n flip: true -> (b' <-> !b)\n rest: true -> true }\n"
+           "environment { idle: true -> true }\nguarantee G F x = 2")
+
+
+def test_a_move_whose_guard_is_false_is_rejected():
+    mission = _mission(GUARDED)
+    assert not synthesize(mission).realizable
+    e, s = "env", "sys"
+    x = lambda v, b=False: {"x": v, "b": b}  # noqa: E731
+    g = _graph("sys", [(e, x(0)), (s, x(0)), (e, x(1)), (s, x(1)), (e, x(2)), (s, x(2))],
+               [(0, 1, "idle"), (1, 2, "up"), (2, 3, "idle"), (3, 4, "up"),   # x = 1: guard false
+                (4, 5, "idle"), (5, 4, "rest")])
+    out = check(mission, g)
+    assert not out.ok and any("edge 3->4 'up': not a sys move" in f for f in out.failures)
+
+
+def test_a_move_that_breaks_the_frame_rule_is_rejected():
+    mission = _mission(GUARDED)
+    e, s = "env", "sys"
+    x = lambda v, b=False: {"x": v, "b": b}  # noqa: E731
+    # flip primes only b, so x must keep its value
+    g = _graph("sys", [(e, x(0)), (s, x(0)), (e, x(2, True)), (s, x(2, True))],
+               [(0, 1, "idle"), (1, 2, "flip"), (2, 3, "idle"), (3, 2, "rest")])
+    out = check(mission, g)
+    assert not out.ok and any("edge 1->2 'flip': not a sys move" in f for f in out.failures)
+
+
+def test_swapped_system_edges_are_rejected(relay):
+    mission, _, g = relay
+    g = copy.deepcopy(g)
+    by_id = {n["id"]: n for n in g["nodes"]}
+    climbs = [k for k, (a, b, nm) in enumerate(g["edges"]) if nm == "climb"]
+    assert len(climbs) >= 2
+    i, j = climbs[0], climbs[-1]
+    g["edges"][i][1], g["edges"][j][1] = g["edges"][j][1], g["edges"][i][1]
+    assert by_id[g["edges"][i][1]]["state"] != by_id[g["edges"][j][1]]["state"]
+    out = check(mission, g)
+    assert not out.ok and any("not a sys move" in f for f in out.failures)
+
+
+def test_the_initial_state_is_the_first_letter():
+    mission = _mission("var x : 0..1\ninit x = 0\nsystem { go: true -> x' = 1 }\n"
+                       "environment { idle: true -> true }\nguarantee x = 1")
+    assert not synthesize(mission).realizable
+    g = _graph("sys", [("env", {"x": 0}), ("sys", {"x": 0}), ("env", {"x": 1}),
+                       ("sys", {"x": 1})],
+               [(0, 1, "idle"), (1, 2, "go"), (2, 3, "idle"), (3, 2, "go")])
+    out = check(mission, g)
+    assert not out.ok and any("violates the mission" in f for f in out.failures)
+
+
+def test_next_reads_the_system_turn_state_after_the_environment_move():
+    body = ("var x : 0..1\ninit x = 0\nsystem { go: true -> x' = 1\n rest: true -> true }\n"
+            "environment { %s }\nguarantee X x = 1")
+    lazy = _mission(body % "idle: true -> true")
+    assert not synthesize(lazy).realizable   # the system moves only at the third letter
+    g = _graph("sys", [("env", {"x": 0}), ("sys", {"x": 0}), ("env", {"x": 1}),
+                       ("sys", {"x": 1})],
+               [(0, 1, "idle"), (1, 2, "go"), (2, 3, "idle"), (3, 2, "rest")])
+    assert not check(lazy, g).ok
+    helpful = _mission(body % "bump: true -> x' = 1")
+    assert synthesize(helpful).realizable
+    g = _graph("sys", [("env", {"x": 0}), ("sys", {"x": 1}), ("env", {"x": 1})],
+               [(0, 1, "bump"), (1, 2, "rest"), (2, 1, "bump")])
+    assert check(helpful, g).ok
+
+
+def test_a_counter_strategy_must_start_in_an_initial_state(tug):
+    mission, _, g = tug
+    g = copy.deepcopy(g)
+    start = next(n for n in g["nodes"] if n["id"] == g["initial"][0])
+    other = next(n for n in g["nodes"] if n["turn"] == "env" and n["state"] != start["state"])
+    g["initial"] = [other["id"]]
+    out = check(mission, g)
+    assert not out.ok and any("initial" in f for f in out.failures)
+
+
+def test_a_dead_end_of_the_owner_or_a_false_dead_end_of_the_opponent_is_rejected(relay, tug):
+    mission, _, g = relay
+    sys_node = next(n["id"] for n in g["nodes"] if n["turn"] == "sys")
+    g2 = copy.deepcopy(g)
+    g2["edges"] = [e for e in g2["edges"] if e[0] != sys_node]
+    assert not check(mission, g2).ok   # the strategy gives up where it has moves
+    env_node = next(n["id"] for n in g["nodes"] if n["turn"] == "env")
+    g3 = copy.deepcopy(g)
+    g3["edges"] = [e for e in g3["edges"] if e[0] != env_node]
+    out = check(mission, g3)   # the environment is not stuck there
+    assert not out.ok and any("enabled moves" in f for f in out.failures)
+    mission, _, g = tug
+    sys_node = next(n["id"] for n in g["nodes"] if n["turn"] == "sys")
+    g4 = copy.deepcopy(g)
+    g4["edges"] = [e for e in g4["edges"] if e[0] != sys_node]
+    out = check(mission, g4)   # nor is the system in tug
+    assert not out.ok and any("enabled moves" in f for f in out.failures)
+
+
+def test_a_correct_hand_made_counter_strategy_is_accepted():
+    mission = _mission("var x : 0..1\ninit x = 0\n"
+                       "system { go: true -> x' = 1\n rest: true -> true }\n"
+                       "environment { down: true -> x' = 0 }\nguarantee F G x = 1")
+    assert not synthesize(mission).realizable
+    g = _graph("env", [("env", {"x": 0}), ("sys", {"x": 0}), ("env", {"x": 1})],
+               [(0, 1, "down"), (1, 2, "go"), (1, 0, "rest"), (2, 1, "down")])
+    assert check(mission, g).ok
+
+
+# ------------------------------------------------------------ counter-strategies, computed moves
+def _shuttle(extra: str = "", guarantee: str = "G F lit"):
+    from mission_cases import SHUTTLE
+    text = SHUTTLE.replace("region A ", extra + "region A ").replace("guarantee G F lit",
+                                                                       f"guarantee {guarantee}")
+    return rimmp_fm.load_spec(text)
+
+
+def test_a_counter_strategy_over_wrongly_pruned_moves_is_rejected(monkeypatch):
+    """If the relaxation pruned a pair that has a plan, the arena lacks a system move and
+    the environment 'wins'; the check replays the task itself and refuses that answer."""
+    from rimmp_fm.mission.relax import Relaxation
+    spec = _shuttle()
+    assert synthesize(spec, planner=DiscretePlanner(6)).realizable
+    monkeypatch.setattr(Relaxation, "reachable", lambda self, source: {source})
+    with pytest.raises(StrategyCheckError, match="no ITMP answer"):
+        synthesize(spec, planner=DiscretePlanner(6))
+
+
+def test_a_counter_strategy_over_itmp_moves_is_checked_complete():
+    # B lies inside an obstacle: the relaxation keeps the pair !lit -> lit, ITMP refutes it
+    spec = _shuttle("obstacle block box(7.5, 0, 10, 2.5)\n", "F lit")
+    res = synthesize(spec)
+    assert res.status == "unrealizable" and res.check.ok
+    ev = evidence(res.arena, spec)
+    assert ev.refuted and res.arena.refuted
+    assert [{"lit": False}, {"lit": True}] in res.to_json()["unsat_pairs"]
+    g = res.counter_strategy.to_json(res.arena)
+    assert check(spec.mission, g, ev).ok
+    for broken in (type(ev)(ev.plans, ev.task, frozenset(), ev.k_max),   # an unasked pair
+                   type(ev)(ev.plans, ev.task)):                          # no UNSAT answers
+        out = check(spec.mission, g, broken)
+        assert not out.ok and any("ITMP answer" in f for f in out.failures)

@@ -44,9 +44,12 @@ def parity_automaton(formula: A.Formula):
                          "complete", "colored")
     is_par, is_max, is_odd = aut.acc().is_parity(True)
     if not (is_par and is_max and is_odd):  # normalise (Spot may pick another kind)
-        aut = spot.colorize_parity(spot.change_parity(aut, spot.parity_kind_max,
-                                                      spot.parity_style_odd), True)
-    if not spot.is_deterministic(aut) or not spot.is_complete(aut):
+        aut = spot.change_parity(aut, spot.parity_kind_max, spot.parity_style_odd)
+    # "colored" still leaves some edges between SCCs without a colour (Spot 2.13,
+    # e.g. F G a -> ((G F G a) U X (b -> c))): colour every edge, same language
+    aut = spot.colorize_parity(aut, True)
+    if not spot.is_deterministic(aut) or not spot.is_complete(aut) or \
+            list(aut.acc().is_parity(True)) != [True, True, True]:
         raise RimmpError("internal error: Spot gave no deterministic complete parity automaton")
     return aut, table
 
