@@ -152,3 +152,9 @@ def test_parse_prints_a_text_summary(capsys):
     assert main(["parse", str(SPECS / "zigzag.rimmp")]) == 0
     out = capsys.readouterr().out
     assert "problem reach for R1 using go: horizon 20, goal inside(exit), 1 require" in out
+
+
+def test_a_mission_without_environment_moves_is_warned_about():
+    spec = load_spec("spec e\nmission {\n  var s : 0..1\n  system { a: true -> true }\n"
+                              "  guarantee false\n}\n")
+    assert any("no environment moves" in w.message and w.pos.line == 2 for w in spec.warnings)
