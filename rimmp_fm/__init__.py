@@ -22,3 +22,6 @@ __all__ += ["plan"]
 from .mission import SynthesisResult, synthesize  # noqa: E402
 
 __all__ += ["synthesize", "SynthesisResult"]
+from .motion import SimResult, simulate  # noqa: E402
+
+__all__ += ["simulate", "SimResult"]

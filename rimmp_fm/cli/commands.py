@@ -5,7 +5,7 @@ import argparse
 
 from .. import lang
 
-NAMES = ("check", "parse", "plan", "synth", "bench")
+NAMES = ("check", "parse", "plan", "synth", "bench", "simulate")
 
 
 def register(sub) -> None:
@@ -65,6 +65,12 @@ def register(sub) -> None:
     y.add_argument("--quiet", action="store_true", help="no progress bar or warnings")
     y.set_defaults(run=run_synth)
 
+    m = sub.add_parser("simulate", help="drive a plan or a mission strategy: unicycle, DWA in "
+                                        "the tunnels, safety supervisor, moving obstacles")
+    from ..motion.command import add_arguments as _simulate_arguments
+    _simulate_arguments(m)
+    m.set_defaults(run=run_simulate)
+
 
 def _load(args):
     spec = lang.load_spec(args.spec)
@@ -109,3 +115,8 @@ def run_plan(args: argparse.Namespace) -> int:
 def run_synth(args: argparse.Namespace) -> int:
     from ..mission.cli import synth_command
     return synth_command(args, warn=_warn)
+
+
+def run_simulate(args: argparse.Namespace) -> int:
+    from ..motion.command import simulate_command
+    return simulate_command(args, warn=_warn)

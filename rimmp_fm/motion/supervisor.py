@@ -1,0 +1,104 @@
+"""The safety supervisor of a safe motion primitive (seed Def. 7, Lemma 3, with
+DESIGN.md "Braking invariant": Mitsch et al., IJRR 2017, Thm. 2).
+
+At every control instant (period <= ε, the robot's ``delay``) it measures
+d∞, the ∞-norm distance from the robot centre to the sensed obstacle set O,
+and lets the local planner's a ∈ [-B, A] pass iff
+
+    safe ≡ d∞(p, O) > S(v),   S(v) = s(v) + (A/B + 1)(A ε²/2 + ε (v + V)),
+    s(v) = v²/(2B) + V v/B + D_s;
+
+otherwise it overrides with a = -B (the seed's "a = -A" is a typo: with
+A < B it breaks the invariant) and ω = 0 (braking straight keeps the robot
+on the segment the local planner checked against its tunnel).
+
+The sensed set O is the union of the moving obstacles' discs, so d∞ is the
+minimum over the disc points (:func:`~.shapes.linf_to_disc`) and the
+obstacle's radius is already in it; D_s is then the robot's own radius: the
+inductive invariant v > 0 → d∞(p, O) > s(v) >= D_s gives, for every disc
+point q, ‖p - q‖₂ >= ‖p - q‖∞ > D_s, so the robot's disc does not touch the
+obstacle while it moves ("passive safety").
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .shapes import linf_to_disc
+
+
+@dataclass(frozen=True)
+class Intervention:
+    """One control instant in override mode: safe was false, so a = -B."""
+
+    t: float
+    x: float
+    y: float
+    v: float
+    d_inf: float
+    S: float
+    proposed: tuple[float, float]   # the local planner's (a, ω)
+
+    def to_json(self) -> dict:
+        return {"t": round(self.t, 6), "x": self.x, "y": self.y, "v": self.v,
+                "d_inf": self.d_inf, "S": self.S,
+                "proposed_a": self.proposed[0], "proposed_omega": self.proposed[1]}
+
+
+@dataclass(frozen=True)
+class Supervisor:
+    """Def. 7 for one robot: bounds A, B, delay ε, obstacle speed V, margin D_s.
+
+    ``enabled=False`` lets every proposal pass (for tests that show what the
+    supervisor prevents; never for a real run).
+    """
+
+    A: float
+    B: float
+    eps: float
+    V: float
+    Ds: float
+    enabled: bool = True
+
+    def s(self, v):
+        """The braking-distance bound of the invariant: v²/(2B) + V v/B + D_s."""
+        v = np.asarray(v, dtype=float)
+        return v * v / (2 * self.B) + self.V * v / self.B + self.Ds
+
+    def S(self, v):
+        """The safe-mode margin S(v) = s(v) + (A/B + 1)(A ε²/2 + ε (v + V))."""
+        v = np.asarray(v, dtype=float)
+        A, B, e = self.A, self.B, self.eps
+        return self.s(v) + (A / B + 1) * (A * e * e / 2 + e * (v + self.V))
+
+    def seed_margin(self, v):
+        """The seed's Def. 7 margin as printed: v²/(2B) + V(ε + (v + Aε)/B)
+        + (A/B + 1)(A ε²/2 + ε v) + D_s (equal to :meth:`S`)."""
+        v = np.asarray(v, dtype=float)
+        A, B, e, V = self.A, self.B, self.eps, self.V
+        return (v * v / (2 * B) + V * (e + (v + A * e) / B)
+                + (A / B + 1) * (A * e * e / 2 + e * v) + self.Ds)
+
+    def distance(self, p, centers, radii) -> float:
+        """d∞ from p to the sensed discs (inf when nothing is sensed)."""
+        if len(radii) == 0:
+            return float("inf")
+        return float(linf_to_disc(p, centers, radii).min())
+
+    def is_safe(self, p, v: float, centers, radii) -> tuple[bool, float, float]:
+        d, S = self.distance(p, centers, radii), float(self.S(v))
+        return d > S, d, S
+
+    def decide(self, t: float, x: float, y: float, v: float, proposal: tuple[float, float],
+               centers, radii) -> tuple[float, float, Intervention | None]:
+        """The control applied for the next period: the proposal (a clipped to
+        [-B, A]) when safe, else (-B, 0) with the intervention recorded."""
+        a, w = proposal
+        a = min(max(a, -self.B), self.A)
+        if not self.enabled:
+            return a, w, None
+        safe, d, S = self.is_safe((x, y), v, centers, radii)
+        if safe:
+            return a, w, None
+        return -self.B, 0.0, Intervention(t, x, y, v, d, S, (a, w))

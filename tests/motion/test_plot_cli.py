@@ -1,0 +1,94 @@
+"""Plots (PNG), CSV and the ``rimmp-check simulate`` command."""
+import importlib
+import json
+
+import matplotlib.image as mpimg
+import pytest
+
+import rimmp_fm
+from rimmp_fm.cli.main import main
+from rimmp_fm.motion import simulate
+from rimmp_fm.viz import plot_simulation
+
+from motion_cases import CORRIDOR, SPECS, UNREACHABLE, load
+
+
+@pytest.fixture(scope="module")
+def corridor_run():
+    from rimmp_fm.motion import head_on
+    spec = load(CORRIDOR)
+    return simulate(spec, seed=1, dt=0.05,
+                    obstacles=lambda route, rng: [head_on(route, rng, 0.8, 0.3)])
+
+
+def test_the_plot_is_a_non_empty_png(corridor_run, tmp_path):
+    out = tmp_path / "run.png"
+    plot_simulation(corridor_run, out)
+    img = mpimg.imread(out)
+    assert out.stat().st_size > 10_000
+    assert img.shape[0] > 300 and img.shape[1] > 600
+    assert img[..., :3].std() > 0.05          # not a blank canvas
+
+
+def test_csv_has_one_row_per_sample(corridor_run, tmp_path):
+    out = tmp_path / "run.csv"
+    corridor_run.write_csv(out)
+    lines = out.read_text().splitlines()
+    assert lines[0].split(",")[:9] == ["t", "x", "y", "theta", "v", "omega", "a", "segment",
+                                      "override"]
+    assert len(lines) == len(corridor_run.traj["t"]) + 1
+
+
+def test_cli_simulate_zigzag_is_safe(tmp_path, capsys):
+    png, csv = tmp_path / "z.png", tmp_path / "z.csv"
+    rc = main(["simulate", str(SPECS / "zigzag.rimmp"), "--obstacles", "1", "--dt", "0.05",
+               "--plot", str(png), "--csv", str(csv), "--json"])
+    assert rc == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["ok"] and d["goal_reached"] and d["active_collisions"] == 0
+    assert all(d["waypoints_reached"]) and len(d["waypoints_reached"]) == 10
+    assert png.stat().st_size > 0 and csv.read_text().startswith("t,x,y")
+
+
+def test_cli_text_summary(tmp_path, capsys):
+    f = tmp_path / "corridor.rimmp"
+    f.write_text(CORRIDOR)
+    assert main(["simulate", str(f), "--no-obstacles", "--dt", "0.05"]) == 0
+    out = capsys.readouterr().out
+    assert "corridor: problem reach: safe, every waypoint reached" in out
+
+
+def test_cli_exit_1_on_a_violation(tmp_path, monkeypatch, capsys):
+    # the corridor with the supervisor switched off (a test-only knob) collides
+    sim = importlib.import_module("rimmp_fm.motion.simulate")   # the module, not the function
+    real = sim.simulate
+    monkeypatch.setattr(sim, "simulate",
+                        lambda *a, **k: real(*a, supervise=False, obstacles=lambda route, rng: [
+                            sim.MovingObstacle("B1", 0.3, ((14.0, 0.6), (0.0, 0.6)), 0.8)],
+                            **{x: y for x, y in k.items() if x != "obstacles"}))
+    f = tmp_path / "corridor.rimmp"
+    f.write_text(CORRIDOR)
+    assert main(["simulate", str(f), "--dt", "0.05"]) == 1
+    assert "violation: active collision with B1" in capsys.readouterr().out
+
+
+def test_cli_exit_1_when_the_goal_is_not_reached_in_time(tmp_path, capsys):
+    f = tmp_path / "corridor.rimmp"
+    f.write_text(CORRIDOR)
+    assert main(["simulate", str(f), "--no-obstacles", "--max-time", "3"]) == 1
+    assert "not finished after 3.0 s" in capsys.readouterr().out
+
+
+def test_cli_exit_1_without_a_plan_and_2_on_bad_input(tmp_path, capsys):
+    f = tmp_path / "unreachable.rimmp"
+    f.write_text(UNREACHABLE)
+    assert main(["simulate", str(f)]) == 1
+    assert "no plan" in capsys.readouterr().err
+    assert main(["simulate", str(SPECS / "tug.rimmp")]) == 2            # abstract mission
+    assert main(["simulate", str(SPECS / "zigzag.rimmp"), "--problem", "nope"]) == 2
+    assert main(["simulate", str(tmp_path / "missing.rimmp")]) == 2
+    assert main(["simulate", str(SPECS / "zigzag.rimmp"), "--dt", "0"]) == 2
+
+
+def test_api_is_exported():
+    assert rimmp_fm.simulate is simulate and "simulate" in rimmp_fm.__all__
