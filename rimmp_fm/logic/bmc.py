@@ -20,7 +20,7 @@ Each group is asserted as ``grp$i → [[φ_i]]_0`` with ``grp$i`` assumed, so a
 backend with unsat cores reports which groups are in the core
 (:attr:`BMCResult.core`, with their origins in :attr:`BMCResult.core_origins`).
 A solver error, crash or timeout is ``status="unknown"`` with a reason, never
-"unsat".
+"unsat"; an error of the encoding itself (ours, not the solver's) is raised.
 """
 from __future__ import annotations
 
@@ -139,6 +139,9 @@ class BMCSession:
         t0 = time.perf_counter()
         if (not self.incremental or self.solver is None or not self.solver.alive
                 or k < self.encoder.K):
+            self.close()
+            # the encoding is ours: its errors are exceptions, not a solver's "unknown"
+            self.encoder = Encoder(self.env, self.groups, self.types, self.semantics)
             try:
                 self._start()
             except RimmpError:  # bad options, unsupported logic: the caller's to fix
@@ -216,9 +219,7 @@ class BMCSession:
 
     # ------------------------------------------------------------ internals
     def _start(self) -> None:
-        """A fresh encoder and solver (and script recorder)."""
-        self.close()
-        self.encoder = Encoder(self.env, self.groups, self.types, self.semantics)
+        """A fresh solver (and script recorder) for the fresh ``self.encoder``."""
         logic = self.encoder.logic
         self.solver = self._cls(self.env, logic, timeout=self.timeout, **self.backend_options)
         if self.smt2_dir is not None and self.backend != "smtlib":
@@ -245,8 +246,9 @@ class BMCSession:
         for old in [j for j in self._bounds if j < k]:
             self._add_all([m.Not(self._bounds.pop(old))])
         if k not in self._bounds:
-            b = self._bounds[k] = m.Symbol(f"bound${k}")
+            b = m.Symbol(f"bound${k}")
             self._add_all([m.Implies(b, m.And(self.encoder.boundary(k)))])
+            self._bounds[k] = b  # only once its boundary is asserted
         return self._bounds[k]
 
 

@@ -35,6 +35,8 @@ INT (bounds asserted at every instant), real → REAL, an enumeration → INT in
 from __future__ import annotations
 
 import math
+import sys
+from contextlib import contextmanager
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, Mapping
@@ -77,8 +79,48 @@ def resolve_groups(groups, types=None) -> tuple[list[Group], dict[str, Type]]:
         if isinstance(f, str):
             from .parse import parse_formula
             f = parse_formula(f, env.variables)
-        out.append(Group(g.name, check_formula(f, env), g.origin))
+        with _recursion_room(_depth(f)):
+            out.append(Group(g.name, check_formula(f, env), g.origin))
     return out, dict(env.variables)
+
+
+def _depth(root) -> int:
+    """The height of the AST ``root`` (formulas and terms), computed iteratively."""
+    best, stack = 0, [(root, 1)]
+    while stack:
+        n, d = stack.pop()
+        best = max(best, d)
+        stack.extend((c, d + 1) for c in A.children(n))
+    return best
+
+
+@contextmanager
+def _recursion_room(depth: int):
+    """Room for a recursive walk of an AST of height ``depth`` (the type checker's).
+
+    ``check_formula`` recurses about once per AST level, so a 2,000-deep ``X``
+    chain or a sum of 1,000 terms built programmatically would raise
+    RecursionError although the encoder and the evaluator are iterative (the
+    type checker is the place to fix this; until then, this guard).  Since
+    Python 3.11, calls between Python functions do not use the C stack, so a
+    higher limit is safe; it is raised only when needed and restored afterwards.
+    """
+    old = sys.getrecursionlimit()
+    need = 4 * depth + 200 + _stack_height()
+    if need > old:
+        sys.setrecursionlimit(need)
+    try:
+        yield
+    finally:
+        if need > old:
+            sys.setrecursionlimit(old)
+
+
+def _stack_height() -> int:
+    f, n = sys._getframe(), 0
+    while f is not None:
+        f, n = f.f_back, n + 1
+    return n
 
 
 def logic_of(types: Mapping[str, Type]) -> str:
@@ -88,16 +130,27 @@ def logic_of(types: Mapping[str, Type]) -> str:
 
 
 def _intern(roots) -> tuple[list, list[tuple[int, ...]], list[int]]:
-    """Hash-cons the formula DAG: distinct nodes in post-order, their children, the roots."""
+    """Hash-cons the formula DAG: distinct nodes in post-order, their children, the roots.
+
+    Nodes are identified by flat keys (type, scalar fields, ids of the children),
+    terms inside comparisons included, so neither hashing nor comparing a key
+    recurses (dataclass ``__hash__``/``__eq__`` would, once per level of a deep term).
+    """
     nodes: list = []
     kids: list[tuple[int, ...]] = []
     by_key: dict = {}
     by_id: dict[int, int] = {}
+    terms = _TermIds()
     keep: list = []  # keeps visited nodes alive so that id() stays unique
 
     def finish(n) -> int:
-        ch = () if isinstance(n, _LEAVES) else tuple(by_id[id(c)] for c in A.children(n))
-        key = n if isinstance(n, _LEAVES) else (type(n), ch)
+        if isinstance(n, A.Cmp):
+            ch, key = (), (A.Cmp, n.op, terms.id(n.left), terms.id(n.right))
+        elif isinstance(n, _LEAVES):
+            ch, key = (), (type(n),) + _scalars(n)
+        else:
+            ch = tuple(by_id[id(c)] for c in A.children(n))
+            key = (type(n), ch)
         if key not in by_key:
             by_key[key] = len(nodes)
             nodes.append(n)
@@ -110,15 +163,53 @@ def _intern(roots) -> tuple[list, list[tuple[int, ...]], list[int]]:
             n, expanded = stack.pop()
             if id(n) in by_id:
                 continue
+            if isinstance(n, A.SUGAR):
+                raise RimmpError(f"{type(n).__name__} must be grounded before encoding")
             if expanded or isinstance(n, _LEAVES) or not A.children(n):
                 by_id[id(n)] = finish(n)
                 keep.append(n)
                 continue
-            if isinstance(n, A.SUGAR):
-                raise RimmpError(f"{type(n).__name__} must be grounded before encoding")
             stack.append((n, True))
             stack.extend((c, False) for c in A.children(n) if id(c) not in by_id)
     return nodes, kids, [by_id[id(r)] for r in roots]
+
+
+def _scalars(n) -> tuple:
+    """The non-node fields of a leaf (formula or term) that take part in its identity."""
+    if isinstance(n, (A.Prop, A.Var)):
+        return (n.name, n.primes, n.index)
+    if isinstance(n, A.Num):
+        return (Fraction(n.value),)
+    if isinstance(n, A.Sym):
+        return (n.name,)
+    if isinstance(n, A.BoolConst):
+        return (bool(n.value),)
+    return ()
+
+
+class _TermIds:
+    """Small integer ids of structurally equal terms, computed without recursion."""
+
+    def __init__(self):
+        self._by_key: dict[tuple, int] = {}
+        self._by_obj: dict[int, int] = {}
+        self._keep: list = []
+
+    def id(self, term) -> int:
+        stack = [(term, False)]
+        while stack:
+            t, expanded = stack.pop()
+            if id(t) in self._by_obj:
+                continue
+            ch = A.children(t)
+            if ch and not expanded:
+                stack.append((t, True))
+                stack.extend((c, False) for c in ch if id(c) not in self._by_obj)
+                continue
+            key = (type(t),) + _scalars(t) + tuple(self._by_obj[id(c)] for c in ch)
+            self._by_obj[id(t)] = self._by_key.setdefault(key, len(self._by_key))
+            self._keep.append(t)
+        return self._by_obj[id(term)]
 
 
 class Encoder:
@@ -141,6 +232,7 @@ class Encoder:
             if isinstance(n, (A.Cmp, A.Prop)):
                 for v in A.walk(n):
                     if isinstance(v, (A.Var, A.Prop)):
+                        _check_primes(v)
                         self.primes[v.key] = max(self.primes.get(v.key, 0), v.primes)
         self.logic = logic_of(self.types)
         self.K = -1              # instants 0..K have literals; steps exist for k < K
@@ -187,7 +279,7 @@ class Encoder:
         for idx, n in enumerate(self.nodes):
             ch = [self._lit[(c, k)] for c in self.kids[idx]]
             if type(n) in _TEMPORAL:
-                val = m.Symbol(f"{_TEMPORAL[type(n)]}${idx}@{k}")
+                val = m.Symbol(_literal_name(_TEMPORAL[type(n)], idx, k))
             elif isinstance(n, A.BoolConst):
                 val = m.Bool(n.value)
             elif isinstance(n, A.Prop):
@@ -329,6 +421,24 @@ class Encoder:
                 state[v] = _python_value(values.get(self.var(v, i)), self.types[v])
             out.append(state)
         return out
+
+
+def _check_primes(v) -> None:
+    """``x'`` looks ahead, nothing looks back: ``primes=-1`` would be ``x@-1``, a free symbol."""
+    if isinstance(v.primes, bool) or not isinstance(v.primes, int) or v.primes < 0:
+        raise RimmpError(f"variable '{v.key}' has primes={v.primes!r}: the number of primes "
+                         "is an integer >= 0")
+
+
+def _literal_name(tag: str, idx: int, k: int) -> str:
+    """The name of ``[[ψ]]_k`` (ψ the node ``idx``): ``G$3$k``.
+
+    A state variable is always ``name@i``, so it ends in ``@`` and digits,
+    whatever the variable's name; the encoder's own symbols (``G$3$k``,
+    ``grp$i``, ``bound$k``) never do, so the two can never be the same pySMT
+    symbol (a variable named ``G$3`` would otherwise *be* the literal ``G$3@k``).
+    """
+    return f"{tag}${idx}${k}"
 
 
 _OPS = {"<": lambda a, b: a < b, "<=": lambda a, b: a <= b, "=": lambda a, b: a == b,

@@ -34,32 +34,45 @@ def linearize(term, sym_value: Callable[[str], int] | None = None) -> LinearForm
     return LinearForm(items, const)
 
 
-def _lin(t, sym_value) -> tuple[dict[VarKey, Fraction], Fraction]:
-    if isinstance(t, A.Num):
-        return {}, Fraction(t.value)
-    if isinstance(t, A.Sym):
-        if sym_value is None:
-            raise spec_error_at(t.pos, f"'{t.name}' is not a number")
-        return {}, Fraction(sym_value(t.name))
-    if isinstance(t, A.Var):
-        return {(t.key, t.primes): Fraction(1)}, Fraction(0)
-    if isinstance(t, A.Neg):
-        c, k = _lin(t.arg, sym_value)
-        return {v: -x for v, x in c.items()}, -k
-    if isinstance(t, (A.Add, A.Sub)):
-        c1, k1 = _lin(t.left, sym_value)
-        c2, k2 = _lin(t.right, sym_value)
-        s = 1 if isinstance(t, A.Add) else -1
-        out = dict(c1)
-        for v, x in c2.items():
-            out[v] = out.get(v, Fraction(0)) + s * x
-        return out, k1 + s * k2
-    if isinstance(t, A.Mul):
-        c1, k1 = _lin(t.left, sym_value)
-        c2, k2 = _lin(t.right, sym_value)
-        if c1 and c2:
-            raise spec_error_at(t.pos, "non-linear term: one side of '*' must be a constant")
-        if not c1:
-            return {v: k1 * x for v, x in c2.items()}, k1 * k2
-        return {v: k2 * x for v, x in c1.items()}, k1 * k2
-    raise TypeError(f"not a term: {t!r}")
+def _lin(term, sym_value) -> tuple[dict[VarKey, Fraction], Fraction]:
+    """(coefficients, constant) of ``term``, post-order with an explicit stack, so that a
+    sum of thousands of terms (built programmatically) does not hit the recursion limit."""
+    out: list[tuple[dict[VarKey, Fraction], Fraction]] = []
+    stack: list = [(term, False)]
+    while stack:
+        t, done = stack.pop()
+        if isinstance(t, A.Num):
+            out.append(({}, Fraction(t.value)))
+        elif isinstance(t, A.Sym):
+            if sym_value is None:
+                raise spec_error_at(t.pos, f"'{t.name}' is not a number")
+            out.append(({}, Fraction(sym_value(t.name))))
+        elif isinstance(t, A.Var):
+            out.append(({(t.key, t.primes): Fraction(1)}, Fraction(0)))
+        elif not isinstance(t, (A.Neg, A.Add, A.Sub, A.Mul)):
+            raise TypeError(f"not a term: {t!r}")
+        elif not done:
+            stack.append((t, True))
+            stack.extend((c, False) for c in reversed(A.children(t)))
+        elif isinstance(t, A.Neg):
+            c, k = out.pop()
+            out.append(({v: -x for v, x in c.items()}, -k))
+        else:
+            (c2, k2), (c1, k1) = out.pop(), out.pop()
+            if isinstance(t, A.Mul):
+                if c1 and c2:
+                    raise spec_error_at(t.pos,
+                                        "non-linear term: one side of '*' must be a constant")
+                if not c1:
+                    out.append(({v: k1 * x for v, x in c2.items()}, k1 * k2))
+                else:
+                    out.append(({v: k2 * x for v, x in c1.items()}, k1 * k2))
+                continue
+            s = 1 if isinstance(t, A.Add) else -1
+            # sums extend the larger side in place: linear, not quadratic, in a long chain
+            if len(c2) > len(c1) and s == 1:
+                c1, c2, k1, k2 = c2, c1, k2, k1
+            for v, x in c2.items():
+                c1[v] = c1.get(v, Fraction(0)) + s * x
+            out.append((c1, k1 + s * k2))
+    return out[0]

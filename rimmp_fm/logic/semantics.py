@@ -111,10 +111,10 @@ class _Evaluator:
                     for k in range(n)]
         if isinstance(f, A.Not):
             return _neg(kids[0])
-        if isinstance(f, A.And):
-            return [all(col) for col in zip(*kids)]
+        if isinstance(f, A.And):  # the empty conjunction is true, the empty disjunction false
+            return [all(col) for col in zip(*kids)] if kids else [True] * n
         if isinstance(f, A.Or):
-            return [any(col) for col in zip(*kids)]
+            return [any(col) for col in zip(*kids)] if kids else [False] * n
         if isinstance(f, A.Implies):
             return [(not a) or b for a, b in zip(*kids)]
         if isinstance(f, A.Iff):
@@ -144,6 +144,9 @@ class _Evaluator:
 
     # ------------------------------------------------------------ atoms
     def _state(self, name: str, k: int, primes: int, pos):
+        if isinstance(primes, bool) or not isinstance(primes, int) or primes < 0:
+            raise RimmpError(f"variable '{name}' has primes={primes!r}: the number of primes "
+                             "is an integer >= 0")
         i = min(k + primes, self.K)  # x' at K is x at K (both semantics)
         state = self.trace[i]
         try:

@@ -18,35 +18,85 @@ from . import ast as A
 
 
 def to_spot(f) -> str:
-    """Spot syntax for the propositional LTL formula ``f`` (our AST)."""
+    """Spot syntax for the propositional LTL formula ``f`` (our AST).
+
+    Iterative (an explicit stack), so a formula thousands of levels deep is fine;
+    the empty conjunction is ``1`` and the empty disjunction ``0``.
+    """
+    out: list[str] = []
+    stack: list = [(f, False)]
+    while stack:
+        n, done = stack.pop()
+        if not done:
+            _check_spot_node(n)
+            kids = A.children(n)
+            stack.append((n, True))
+            stack.extend((c, False) for c in reversed(kids))
+            continue
+        k = len(A.children(n))
+        args = out[len(out) - k:] if k else []
+        del out[len(out) - k:]
+        out.append(_spot_node(n, args))
+    return out[0]
+
+
+_UNARY_SPOT = ((A.Next, "X"), (A.Eventually, "F"), (A.Always, "G"))
+_BINARY_SPOT = ((A.Implies, "->"), (A.Iff, "<->"), (A.Until, "U"), (A.Release, "R"),
+                (A.WeakUntil, "W"))
+
+
+def _check_spot_node(f) -> None:
+    if isinstance(f, A.Prop) and f.primes:
+        raise RimmpError(f"primed variable {f.key}' has no Spot counterpart")
+    if not isinstance(f, (A.BoolConst, A.Prop, A.Last, A.Not, A.And, A.Or)
+                      + tuple(c for c, _ in _UNARY_SPOT + _BINARY_SPOT)):
+        raise RimmpError(f"{type(f).__name__} has no Spot counterpart "
+                         "(only propositional LTL does)")
+
+
+def _spot_node(f, args: list[str]) -> str:
     if isinstance(f, A.BoolConst):
         return "1" if f.value else "0"
     if isinstance(f, A.Prop):
-        if f.primes:
-            raise RimmpError(f"primed variable {f.key}' has no Spot counterpart")
         return '"' + f.key + '"'
     if isinstance(f, A.Last):
         return "(X(0))"
     if isinstance(f, A.Not):
-        return f"(! {to_spot(f.arg)})"
+        return f"(! {args[0]})"
     if isinstance(f, (A.And, A.Or)):
+        if not args:
+            return "1" if isinstance(f, A.And) else "0"
         op = " & " if isinstance(f, A.And) else " | "
-        return "(" + op.join(to_spot(a) for a in f.args) + ")"
-    for cls, op in ((A.Next, "X"), (A.Eventually, "F"), (A.Always, "G")):
+        return "(" + op.join(args) + ")"
+    for cls, op in _UNARY_SPOT:
         if isinstance(f, cls):
-            return f"({op} {to_spot(f.arg)})"  # "X1" would be an atom named X1
-    for cls, op in ((A.Implies, "->"), (A.Iff, "<->"), (A.Until, "U"),
-                    (A.Release, "R"), (A.WeakUntil, "W")):
+            return f"({op} {args[0]})"  # "X1" would be an atom named X1
+    for cls, op in _BINARY_SPOT:
         if isinstance(f, cls):
-            return f"({to_spot(f.left)} {op} {to_spot(f.right)})"
-    raise RimmpError(f"{type(f).__name__} has no Spot counterpart (only propositional LTL does)")
+            return f"({args[0]} {op} {args[1]})"
+    raise AssertionError(type(f).__name__)  # _check_spot_node lets nothing else through
 
 
 def from_spot(g):
-    """Our AST for the ``spot.formula`` ``g``."""
+    """Our AST for the ``spot.formula`` ``g`` (iterative, like :func:`to_spot`)."""
     import spot
+    out: list = []
+    stack: list = [(g, False)]
+    while stack:
+        n, done = stack.pop()
+        if not done:
+            stack.append((n, True))
+            stack.extend((c, False) for c in reversed(list(n)))
+            continue
+        k = n.size()
+        kids = out[len(out) - k:] if k else []
+        del out[len(out) - k:]
+        out.append(_from_spot_node(spot, n, kids))
+    return out[0]
+
+
+def _from_spot_node(spot, g, kids: list):
     k = g.kind()
-    kids = [from_spot(c) for c in g]
     if k == spot.op_tt:
         return A.TRUE
     if k == spot.op_ff:
@@ -69,6 +119,7 @@ def from_spot(g):
         return A.Not(A.Iff(kids[0], kids[1]))
     if k == spot.op_M:  # a M b ≡ b U (a & b)
         return A.Until(kids[1], A.And((kids[0], kids[1])))
-    if len(kids) == 1 and g.to_str("spot").startswith("X[!]"):  # no op_ constant in Python
+    if k == getattr(spot, "op_strong_X", None) or (
+            len(kids) == 1 and g.to_str("spot").startswith("X[!]")):
         return A.Not(A.Next(A.Not(kids[0])))
     raise RimmpError(f"Spot operator of {g.to_str('spot')!r} has no LTL_K counterpart")

@@ -25,6 +25,10 @@ from typing import Any, Iterable, Mapping, Protocol, Sequence, runtime_checkable
 from ..errors import RimmpError
 
 STATUSES = ("sat", "unsat", "unknown")
+#: Seconds from which a timeout means "no limit": z3 takes an unsigned 32-bit number
+#: of milliseconds, so ``timeout=float("inf")`` or 1e9 would otherwise make the backend
+#: refuse to start and every answer "unknown".
+MAX_TIMEOUT = 2 ** 31 / 1000
 LINEAR_LOGICS = frozenset({"QF_LRA", "QF_LIA", "QF_LIRA"})
 
 
@@ -118,11 +122,11 @@ class BaseSession:
         if logic not in self.capabilities.logics:
             raise BackendError(f"backend {self.name!r} does not support logic {logic} "
                                f"(it supports {', '.join(sorted(self.capabilities.logics))})")
-        if timeout is not None and not timeout > 0:
+        if timeout is not None and (isinstance(timeout, bool) or not timeout > 0):
             raise BackendError(f"timeout must be a positive number of seconds, not {timeout!r}")
         self.env = env
         self.logic = logic
-        self.timeout = timeout
+        self.timeout = None if timeout is None or timeout >= MAX_TIMEOUT else timeout
         self.n_assertions = 0
         self.n_checks = 0
         self.broken: str | None = None  # why the solver can no longer be used

@@ -8,6 +8,22 @@ that an "unknown" keeps the solver's own reason (``reason_unknown()`` /
 (``unsat_core()`` / ``getUnsatAssumptions()``) without pySMT's named-assertion
 machinery.  Timeouts: z3's ``timeout`` and cvc5's ``tlimit-per`` options, in
 milliseconds, per check.
+
+Determinism.  pySMT's z3 wrapper builds every solver in z3's process-global
+``main_ctx()``, and z3's search (hence the model of a "sat" answer) depends
+on the ids of the terms in its context, i.e. on everything the process asked
+z3 before: the same query twice in one process could return two different
+traces.  :class:`Z3Session` therefore gives each session a private
+``z3.Context`` (its solver and pySMT's converter are rebuilt in it, before
+anything is asserted): the same sequence of assertions and checks then gives
+the same model whatever the process did before, as it does in a fresh
+process.  A context costs a few milliseconds to create and delete; a
+benchmark that opens many short sessions and needs no reproducible traces
+can pass ``backend_options={"private_context": False}``.  cvc5 (a new
+``cvc5.Solver`` per session) and yices (a process per session) need nothing
+of the kind; ``tests/logic/test_bmc_adversarial.py`` checks all three.  This
+holds as long as the solvers' own options are left alone (``random_seed``,
+or z3's global ``z3.set_param``, change models too).
 """
 from __future__ import annotations
 
@@ -44,8 +60,26 @@ class _PysmtNative(BaseSession):
 
 
 class Z3Session(_PysmtNative):
+    """z3 over a private ``z3.Context`` (see the module doc: deterministic models)."""
+
     name = solver_name = "z3"
     capabilities = CAPABILITIES["z3"]
+
+    def __init__(self, env, logic: str, timeout: float | None = None,
+                 private_context: bool = True, **solver_options):
+        super().__init__(env, logic, timeout, **solver_options)
+        self.context = None
+        if not private_context:  # z3's global context: a few ms faster, not reproducible
+            return
+        import z3
+        from pysmt.solvers.z3 import Z3Converter, Z3Solver
+        s = self.solver
+        self.context = z3.Context()
+        # the same choice of solver as pySMT's Z3Solver.__init__, in our own context
+        s.z3 = (z3.SolverFor(logic, ctx=self.context)
+                if logic in Z3Solver.SOLVERFOR_LOGIC_NAMES else z3.Solver(ctx=self.context))
+        s.options(s)  # model generation, random seed, timeout, user options
+        s.converter = Z3Converter(env, z3_ctx=self.context)
 
     def _default_options(self) -> dict:
         return {} if self.timeout is None else {"timeout": ms(self.timeout)}
@@ -73,6 +107,10 @@ class Z3Session(_PysmtNative):
     def _values(self, symbols: list) -> dict:
         model = self.solver.get_model()  # one z3 model, completed on demand
         return {s: model.get_value(s, model_completion=True) for s in symbols}
+
+    def _close(self) -> None:
+        super()._close()
+        self.context = None  # the last reference: z3 frees the context now
 
 
 class CVC5Session(_PysmtNative):

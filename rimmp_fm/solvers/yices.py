@@ -102,8 +102,8 @@ class YicesSession(BaseSession):
     def __init__(self, env, logic: str, timeout: float | None = None, binary: str | None = None):
         super().__init__(env, logic, timeout)
         args = [binary or find_yices(), "--incremental"]
-        if timeout is not None:
-            args.append(f"--timeout={max(1, math.ceil(timeout))}")
+        if self.timeout is not None:  # normalised by BaseSession (None: no limit)
+            args.append(f"--timeout={max(1, math.ceil(self.timeout))}")
         from pysmt import logics
         cls = _solver_class()
         with env:  # the answer parser binds the current environment when it is made
