@@ -53,6 +53,14 @@ def _solver_class():
     from pysmt.exceptions import UnknownSolverAnswerError
 
     class _YicesSmtLib(SmtLibSolver):
+        def set_option(self, name, value):
+            # pySMT sends :diagnostic-output-channel "stdout", which yices-smt2
+            # takes as a file name and creates ./stdout; its errors reach the
+            # regular output channel anyway, so leave the channel alone.
+            if name == ":diagnostic-output-channel":
+                return
+            super().set_option(name, value)
+
         def add_assertion(self, formula, named=None):
             for d in self.environment.fvo.get_free_variables(formula):
                 if all(d not in dv for dv in self.declared_vars):

@@ -170,3 +170,15 @@ def test_a_solver_that_does_not_start_is_unknown():
         assert r.status == "unknown" and "did not start" in r.reason
     finally:
         unregister_backend("nostart")
+
+
+def test_yices_leaves_no_file_in_the_working_directory(tmp_path, monkeypatch):
+    # pySMT asks for :diagnostic-output-channel "stdout", which yices-smt2 used to
+    # create as a file in the current directory
+    pytest.importorskip("pysmt")
+    from rimmp_fm import available_backends, bounded_check
+    if "yices" not in available_backends():
+        pytest.skip("yices-smt2 not installed")
+    monkeypatch.chdir(tmp_path)
+    assert bounded_check("F (x > 1)", 1, backend="yices").status == "sat"
+    assert list(tmp_path.iterdir()) == []
