@@ -215,10 +215,11 @@ class _Checker:
     @staticmethod
     def _domain_check(side, ty, other):
         # x = 7 with x : 0..3 can never hold: almost certainly a mistake
-        if isinstance(side, A.Var) and isinstance(ty, IntType) and ty.lo is not None \
-                and isinstance(other, A.Num):
+        if isinstance(side, A.Var) and isinstance(ty, IntType) and isinstance(other, A.Num) \
+                and (ty.lo is not None or ty.hi is not None):
             v = other.value
-            if v.denominator != 1 or not ty.lo <= v <= ty.hi:
+            if v.denominator != 1 or (ty.lo is not None and v < ty.lo) \
+                    or (ty.hi is not None and v > ty.hi):
                 raise spec_error_at(other.pos, f"value {fmt_number(v)} is outside the domain "
                                                f"{ty} of '{side.key}'")
 

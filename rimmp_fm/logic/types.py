@@ -19,7 +19,9 @@ class IntType:
     hi: int | None = None
 
     def __str__(self) -> str:
-        return "int" if self.lo is None else f"{self.lo}..{self.hi}"
+        if self.lo is None and self.hi is None:
+            return "int"
+        return f"{'' if self.lo is None else self.lo}..{'' if self.hi is None else self.hi}"
 
 
 @dataclass(frozen=True)

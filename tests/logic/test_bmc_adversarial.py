@@ -313,3 +313,12 @@ def test_an_encoder_failure_is_an_error_not_a_solver_unknown(monkeypatch):
     monkeypatch.setattr(bmc, "Encoder", broken)
     with pytest.raises(TypeError, match="bug in the encoder"):
         bounded_check("a", 0)
+
+
+def test_an_int_with_one_bound_is_checked_against_that_bound_only():
+    from rimmp_fm import SpecError, bounded_check
+    from rimmp_fm.logic.types import IntType
+    assert bounded_check("n = 2", 0, types={"n": IntType(lo=0)}).status == "sat"
+    assert str(IntType(hi=3)) == "..3"
+    with pytest.raises(SpecError, match="outside the domain"):
+        bounded_check("n = -1", 0, types={"n": IntType(lo=0)})
