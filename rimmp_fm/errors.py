@@ -90,3 +90,20 @@ def spec_error_at(pos: "SourcePos | None", message: str) -> SpecError:
     if pos is None:
         return SpecError(message)
     return SpecError(message, pos.line, pos.column)
+
+
+def restore_pickling() -> None:
+    """Undo third-party registrations of our exceptions in ``copyreg``.
+
+    ``dask.distributed`` installs tblib's pickling support, which registers
+    every exception class defined at that moment so that its traceback is
+    pickled too; frames of our callers then fail to pickle ("cannot pickle
+    'module' object") and a SpecError from a worker would lose its position.
+    Our exceptions pickle by their own ``__reduce__`` (message and position).
+    """
+    import copyreg
+    todo = [RimmpError]
+    while todo:
+        cls = todo.pop()
+        copyreg.dispatch_table.pop(cls, None)
+        todo.extend(cls.__subclasses__())

@@ -123,6 +123,8 @@ class DaskRunner:
             from ..errors import SolverNotAvailable
             raise SolverNotAvailable("--scheduler needs dask.distributed: "
                                      "pip install 'dask[distributed]'") from None
+        from ..errors import restore_pickling
+        restore_pickling()  # importing distributed registered our exceptions with tblib
         self._client = Client(address)
         self._payload = self._client.scatter(spec_payload(spec), broadcast=True)
         self._planner = planner

@@ -159,3 +159,15 @@ def test_load_spec_takes_utf8_bytes_and_refuses_other_types():
         load_spec(b"spec t\n\xff\n")
     with pytest.raises(TypeError, match="spec text, bytes or a path"):
         load_spec(42)
+
+
+def test_spec_error_pickles_with_its_position_after_dask_distributed_is_imported():
+    # distributed installs tblib pickling for every exception class, which fails
+    # on our callers' frames; the DaskRunner restores our own reducers
+    pytest.importorskip("dask.distributed")
+    from rimmp_fm.errors import restore_pickling
+    restore_pickling()
+    with pytest.raises(SpecError) as info:
+        load_spec(BAD[0].text, file="x.rimmp")
+    e = pickle.loads(pickle.dumps(info.value))
+    assert (e.file, e.line, e.column) == ("x.rimmp", BAD[0].line, BAD[0].column)
