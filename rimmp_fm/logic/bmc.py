@@ -33,7 +33,8 @@ from ..errors import RimmpError
 from ..solvers import registry
 from ..solvers.base import BackendError
 from . import ast as A
-from .encode import SEMANTICS, Encoder, Group, logic_of, resolve_groups
+from .encode import SEMANTICS, Encoder
+from .groups import Group, logic_of, resolve_groups
 
 
 @dataclass

@@ -35,181 +35,20 @@ INT (bounds asserted at every instant), real → REAL, an enumeration → INT in
 from __future__ import annotations
 
 import math
-import sys
-from contextlib import contextmanager
-from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, Mapping
 
 from ..errors import RimmpError
 from . import ast as A
 from .linear import linearize
-from .typecheck import TypeEnv, check_formula, symbols_of
-from .types import BoolType, EnumType, IntType, RealType, Type, as_types
+from .groups import Group, logic_of, resolve_groups  # noqa: F401 (re-exported)
+from .intern import _intern
+from .types import BoolType, EnumType, IntType, RealType, Type
 
 SEMANTICS = ("finite", "lasso")
 _TEMPORAL = {A.Next: "X", A.Until: "U", A.Release: "R", A.WeakUntil: "W",
              A.Eventually: "F", A.Always: "G", A.Last: "L"}
 _LEAVES = (A.BoolConst, A.Prop, A.Cmp)
-
-
-@dataclass(frozen=True)
-class Group:
-    """A named conjunct of the checked formula; ``origin`` comes back with unsat cores."""
-
-    name: str
-    formula: Any
-    origin: Any = None
-
-
-def resolve_groups(groups, types=None) -> tuple[list[Group], dict[str, Type]]:
-    """Type check every group (parsing texts) and infer the types of all variables.
-
-    Variables are typed by ``types`` where given, else inferred (bool as an
-    atom, real in arithmetic) consistently across the groups.
-    """
-    declared = as_types(types)
-    env = TypeEnv(variables=dict(declared), symbols=symbols_of(declared), infer=True)
-    out, names = [], set()
-    for g in groups:
-        if g.name in names:
-            raise RimmpError(f"two formula groups are named {g.name!r}")
-        names.add(g.name)
-        f = g.formula
-        if isinstance(f, str):
-            from .parse import parse_formula
-            f = parse_formula(f, env.variables)
-        with _recursion_room(_depth(f)):
-            out.append(Group(g.name, check_formula(f, env), g.origin))
-    return out, dict(env.variables)
-
-
-def _depth(root) -> int:
-    """The height of the AST ``root`` (formulas and terms), computed iteratively."""
-    best, stack = 0, [(root, 1)]
-    while stack:
-        n, d = stack.pop()
-        best = max(best, d)
-        stack.extend((c, d + 1) for c in A.children(n))
-    return best
-
-
-@contextmanager
-def _recursion_room(depth: int):
-    """Room for a recursive walk of an AST of height ``depth`` (the type checker's).
-
-    ``check_formula`` recurses about once per AST level, so a 2,000-deep ``X``
-    chain or a sum of 1,000 terms built programmatically would raise
-    RecursionError although the encoder and the evaluator are iterative (the
-    type checker is the place to fix this; until then, this guard).  Since
-    Python 3.11, calls between Python functions do not use the C stack, so a
-    higher limit is safe; it is raised only when needed and restored afterwards.
-    """
-    old = sys.getrecursionlimit()
-    need = 4 * depth + 200 + _stack_height()
-    if need > old:
-        sys.setrecursionlimit(need)
-    try:
-        yield
-    finally:
-        if need > old:
-            sys.setrecursionlimit(old)
-
-
-def _stack_height() -> int:
-    f, n = sys._getframe(), 0
-    while f is not None:
-        f, n = f.f_back, n + 1
-    return n
-
-
-def logic_of(types: Mapping[str, Type]) -> str:
-    ints = any(isinstance(t, (IntType, EnumType)) for t in types.values())
-    reals = any(isinstance(t, RealType) for t in types.values())
-    return "QF_LIRA" if ints and reals else "QF_LIA" if ints else "QF_LRA"
-
-
-def _intern(roots) -> tuple[list, list[tuple[int, ...]], list[int]]:
-    """Hash-cons the formula DAG: distinct nodes in post-order, their children, the roots.
-
-    Nodes are identified by flat keys (type, scalar fields, ids of the children),
-    terms inside comparisons included, so neither hashing nor comparing a key
-    recurses (dataclass ``__hash__``/``__eq__`` would, once per level of a deep term).
-    """
-    nodes: list = []
-    kids: list[tuple[int, ...]] = []
-    by_key: dict = {}
-    by_id: dict[int, int] = {}
-    terms = _TermIds()
-    keep: list = []  # keeps visited nodes alive so that id() stays unique
-
-    def finish(n) -> int:
-        if isinstance(n, A.Cmp):
-            ch, key = (), (A.Cmp, n.op, terms.id(n.left), terms.id(n.right))
-        elif isinstance(n, _LEAVES):
-            ch, key = (), (type(n),) + _scalars(n)
-        else:
-            ch = tuple(by_id[id(c)] for c in A.children(n))
-            key = (type(n), ch)
-        if key not in by_key:
-            by_key[key] = len(nodes)
-            nodes.append(n)
-            kids.append(ch)
-        return by_key[key]
-
-    for root in roots:
-        stack = [(root, False)]
-        while stack:
-            n, expanded = stack.pop()
-            if id(n) in by_id:
-                continue
-            if isinstance(n, A.SUGAR):
-                raise RimmpError(f"{type(n).__name__} must be grounded before encoding")
-            if expanded or isinstance(n, _LEAVES) or not A.children(n):
-                by_id[id(n)] = finish(n)
-                keep.append(n)
-                continue
-            stack.append((n, True))
-            stack.extend((c, False) for c in A.children(n) if id(c) not in by_id)
-    return nodes, kids, [by_id[id(r)] for r in roots]
-
-
-def _scalars(n) -> tuple:
-    """The non-node fields of a leaf (formula or term) that take part in its identity."""
-    if isinstance(n, (A.Prop, A.Var)):
-        return (n.name, n.primes, n.index)
-    if isinstance(n, A.Num):
-        return (Fraction(n.value),)
-    if isinstance(n, A.Sym):
-        return (n.name,)
-    if isinstance(n, A.BoolConst):
-        return (bool(n.value),)
-    return ()
-
-
-class _TermIds:
-    """Small integer ids of structurally equal terms, computed without recursion."""
-
-    def __init__(self):
-        self._by_key: dict[tuple, int] = {}
-        self._by_obj: dict[int, int] = {}
-        self._keep: list = []
-
-    def id(self, term) -> int:
-        stack = [(term, False)]
-        while stack:
-            t, expanded = stack.pop()
-            if id(t) in self._by_obj:
-                continue
-            ch = A.children(t)
-            if ch and not expanded:
-                stack.append((t, True))
-                stack.extend((c, False) for c in ch if id(c) not in self._by_obj)
-                continue
-            key = (type(t),) + _scalars(t) + tuple(self._by_obj[id(c)] for c in ch)
-            self._by_obj[id(t)] = self._by_key.setdefault(key, len(self._by_key))
-            self._keep.append(t)
-        return self._by_obj[id(term)]
 
 
 class Encoder:
