@@ -25,3 +25,6 @@ __all__ += ["synthesize", "SynthesisResult"]
 from .motion import SimResult, simulate  # noqa: E402
 
 __all__ += ["simulate", "SimResult"]
+from .certify import AuditResult, CertifyResult, audit, certify  # noqa: E402
+
+__all__ += ["certify", "audit", "CertifyResult", "AuditResult"]

@@ -5,7 +5,7 @@ import argparse
 
 from .. import lang
 
-NAMES = ("check", "parse", "plan", "synth", "bench", "simulate")
+NAMES = ("check", "parse", "plan", "synth", "bench", "simulate", "audit")
 
 
 def register(sub) -> None:
@@ -23,7 +23,15 @@ def register(sub) -> None:
     c.add_argument("--jobs", type=int, default=0, help="worker processes (0: one per CPU)")
     c.add_argument("--json", action="store_true")
     c.add_argument("--quiet", action="store_true", help="no progress bar or warnings")
+    c.add_argument("--out", metavar="DIR",
+                   help="write the certificate bundle to DIR (default: out/SPEC_NAME)")
     c.set_defaults(run=run_check)
+
+    u = sub.add_parser("audit", help="re-verify a certificate bundle (hashes, plans, strategy, "
+                                     "lemmas on two solvers)")
+    from ..certify.cli import add_arguments as _audit_arguments
+    _audit_arguments(u)
+    u.set_defaults(run=run_audit)
 
     b = sub.add_parser("bench", help="benchmark ITMP: backends x variants, as a table (and CSV)")
     b.add_argument("spec")
@@ -120,3 +128,8 @@ def run_synth(args: argparse.Namespace) -> int:
 def run_simulate(args: argparse.Namespace) -> int:
     from ..motion.command import simulate_command
     return simulate_command(args, warn=_warn)
+
+
+def run_audit(args: argparse.Namespace) -> int:
+    from ..certify.cli import audit_command
+    return audit_command(args)

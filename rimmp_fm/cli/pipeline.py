@@ -1,30 +1,34 @@
-"""``rimmp-check SPEC``: the whole pipeline on one spec.
+"""``rimmp-check SPEC``: the whole pipeline on one spec, ending in a certificate bundle.
 
 spec → (ITMP for every ``problem``) → (mission graph and strategy synthesis
-for the ``mission``), each answer re-checked by its independent checker.
-Exit code: 1 if some property fails (no plan, unrealizable), else 3 if some
-answer is unknown, else 0.
+for the ``mission``), each answer re-checked by its independent checker →
+braking-invariant lemmas on two solvers → the bundle in ``--out DIR``
+(default ``out/SPEC_NAME/``), which ``rimmp-check audit DIR`` re-verifies.
+Exit code: 1 if some property fails (no plan, unrealizable, a refuted
+lemma), else 3 if some answer is unknown or a lemma is not discharged, else 0.
 """
 from __future__ import annotations
 
 import os
 import sys
 import time
+from pathlib import Path
 
 
-def _exit_code(statuses: list[str]) -> int:
-    if any(s in ("unsat", "unrealizable") for s in statuses):
-        return 1
-    if any(s == "unknown" for s in statuses):
-        return 3
-    return 0
+def _problem_lines(name: str, res) -> list[str]:
+    if res.status == "sat":
+        return [f"problem {name}: plan with K = {res.k} ({', '.join(res.actions)}); "
+                "independent plan check passed"]
+    if res.status == "unsat":
+        return [f"problem {name}: no plan within K <= {res.k_max}"] + \
+            ["  " + line for line in res.blame_lines()]
+    return [f"problem {name}: unknown ({res.reason})"]
 
 
 def check_command(args, warn=None) -> int:
+    from ..certify import certify
     from ..lang.load import load_spec
     from ..mission.cli import _lines as synth_lines
-    from ..mission.synth import synthesize
-    from ..tmp.itmp import plan
     from .main import print_json
     from .summary import summary, summary_lines
 
@@ -32,32 +36,26 @@ def check_command(args, warn=None) -> int:
     spec = load_spec(args.spec)
     if warn is not None and not args.quiet:
         warn(spec)
+    out_dir = Path(args.out) if getattr(args, "out", None) else Path("out") / spec.name
+    jobs = args.jobs if args.jobs and args.jobs > 0 else (os.cpu_count() or 1)
+    cert = certify(spec, out_dir, backend=args.backend, game=args.game, jobs=jobs,
+                   kmax=args.kmax, timeout=args.timeout,
+                   progress=not args.quiet and not args.json)
     out = {"spec": spec.name, "summary": summary(spec), "problems": {}, "mission": None}
-    statuses: list[str] = []
     text: list[str] = summary_lines(out["summary"])
     for p in spec.problems:
-        res = plan(spec, problem=p.name, backend=args.backend, k_max=args.kmax,
-                   timeout=args.timeout, minimize=True)
-        statuses.append(res.status)
+        res = cert.plans[p.name]
         out["problems"][p.name] = res.to_json()
-        if res.status == "sat":
-            text.append(f"problem {p.name}: plan with K = {res.k} ({', '.join(res.actions)}); "
-                        f"independent plan check passed")
-        elif res.status == "unsat":
-            text.append(f"problem {p.name}: no plan within K <= {res.k_max}")
-            text.extend("  " + line for line in res.blame_lines())
-        else:
-            text.append(f"problem {p.name}: unknown ({res.reason})")
-    if spec.mission is not None:
-        jobs = args.jobs if args.jobs and args.jobs > 0 else (os.cpu_count() or 1)
-        res = synthesize(spec, game=args.game, backend=args.backend, jobs=jobs,
-                         progress=not args.quiet and not args.json)
-        statuses.append(res.status)
-        out["mission"] = res.to_json()
-        lines = synth_lines(res)
+        text += _problem_lines(p.name, res)
+    if cert.synthesis is not None:
+        out["mission"] = cert.synthesis.to_json()
+        lines = synth_lines(cert.synthesis)
         text.append(f"mission: {lines[0]}")
         text.extend(lines[1:])
-    code = _exit_code(statuses)
+    text += cert.lines()
+    text.append(f"  re-check it with: rimmp-check audit {out_dir}")
+    out["certificate"] = {"path": str(out_dir), "claims": cert.claims}
+    code = cert.exit_code
     out["exit_code"] = code
     if args.json:
         print_json(out)

@@ -1,0 +1,166 @@
+"""A small SMT-LIB2 term AST for the certificate lemmas: build, print, evaluate.
+
+The lemmas of :mod:`.lemmas` are built as terms (not strings, STYLE
+"Formulas as strings") and printed only here, at the edge, as the ``.smt2``
+text that the solvers of :mod:`.discharge` read.  Terms are real-valued
+polynomials with comparisons and the boolean connectives of QF_NRA, plus
+``ite`` (for |x|).  :func:`evaluate` computes a term exactly with Fractions; it
+checks lemma witnesses and backs the sampling tests, never a solver answer.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Mapping, Union
+
+Value = Union[Fraction, bool]
+
+
+@dataclass(frozen=True)
+class Term:
+    """``op`` is "sym" (``name``), "num" (``value``) or an SMT-LIB operator."""
+
+    op: str
+    args: tuple["Term", ...] = ()
+    name: str | None = None
+    value: Fraction | None = None
+
+    # arithmetic sugar: a + b, a * 2, -a …
+    def __add__(self, o): return Term("+", (self, lift(o)))
+    def __radd__(self, o): return Term("+", (lift(o), self))
+    def __sub__(self, o): return Term("-", (self, lift(o)))
+    def __rsub__(self, o): return Term("-", (lift(o), self))
+    def __mul__(self, o): return Term("*", (self, lift(o)))
+    def __rmul__(self, o): return Term("*", (lift(o), self))
+    def __neg__(self): return Term("-", (self,))
+
+
+def sym(name: str) -> Term:
+    return Term("sym", name=name)
+
+
+def num(v) -> Term:
+    return Term("num", value=Fraction(v))
+
+
+def lift(x) -> Term:
+    return x if isinstance(x, Term) else num(x)
+
+
+def _cmp(op):
+    return lambda a, b: Term(op, (lift(a), lift(b)))
+
+
+le, lt, ge, gt, eq = _cmp("<="), _cmp("<"), _cmp(">="), _cmp(">"), _cmp("=")
+
+
+def and_(*xs: Term) -> Term:
+    return xs[0] if len(xs) == 1 else Term("and", tuple(xs))
+
+
+def or_(*xs: Term) -> Term:
+    return xs[0] if len(xs) == 1 else Term("or", tuple(xs))
+
+
+def not_(x: Term) -> Term:
+    return Term("not", (x,))
+
+
+def implies(a: Term, b: Term) -> Term:
+    return Term("=>", (a, b))
+
+
+def ite(c: Term, a, b) -> Term:
+    return Term("ite", (c, lift(a), lift(b)))
+
+
+def abs_(x: Term) -> Term:
+    """|x| as ``(ite (>= x 0) x (- x))`` (QF_NRA has no abs on reals)."""
+    return ite(ge(x, 0), x, -x)
+
+
+def symbols(t: Term) -> set[str]:
+    out, stack = set(), [t]
+    while stack:
+        n = stack.pop()
+        if n.op == "sym":
+            out.add(n.name)
+        stack.extend(n.args)
+    return out
+
+
+# ------------------------------------------------------------ printing
+def num_text(v: Fraction) -> str:
+    """An exact SMT-LIB real literal: ``3.0``, ``(/ 3 10)``, ``(- (/ 1 2))``."""
+    v = Fraction(v)
+    a = abs(v)
+    text = f"{a.numerator}.0" if a.denominator == 1 else f"(/ {a.numerator}.0 {a.denominator}.0)"
+    return f"(- {text})" if v < 0 else text
+
+
+def to_smt2(t: Term) -> str:
+    """The SMT-LIB2 text of ``t`` (iterative: no recursion limit)."""
+    done: dict[int, str] = {}
+    stack = [(t, False)]
+    while stack:
+        n, ready = stack.pop()
+        if n.args and not ready:
+            stack.append((n, True))
+            stack.extend((a, False) for a in n.args)
+            continue
+        if n.op == "sym":
+            out = n.name
+        elif n.op == "num":
+            out = num_text(n.value)
+        else:
+            out = "(" + " ".join([n.op] + [done[id(a)] for a in n.args]) + ")"
+        done[id(n)] = out
+    return done[id(t)]
+
+
+# ------------------------------------------------------------ exact evaluation
+def evaluate(t: Term, env: Mapping[str, Fraction]) -> Value:
+    """The exact value of ``t`` under ``env`` (every symbol must be bound)."""
+    done: dict[int, Value] = {}
+    stack = [(t, False)]
+    while stack:
+        n, ready = stack.pop()
+        if n.args and not ready:
+            stack.append((n, True))
+            stack.extend((a, False) for a in n.args)
+            continue
+        xs = [done[id(a)] for a in n.args]
+        op = n.op
+        if op == "sym":
+            out = Fraction(env[n.name])
+        elif op == "num":
+            out = n.value
+        elif op == "+":
+            out = sum(xs, Fraction(0))
+        elif op == "-":
+            out = -xs[0] if len(xs) == 1 else xs[0] - sum(xs[1:], Fraction(0))
+        elif op == "*":
+            out = Fraction(1)
+            for x in xs:
+                out *= x
+        elif op in ("<=", "<", ">=", ">", "="):
+            a, b = xs
+            out = {"<=": a <= b, "<": a < b, ">=": a >= b, ">": a > b, "=": a == b}[op]
+        elif op == "and":
+            out = all(xs)
+        elif op == "or":
+            out = any(xs)
+        elif op == "not":
+            out = not xs[0]
+        elif op == "=>":
+            out = (not xs[0]) or xs[1]
+        elif op == "ite":
+            out = xs[1] if xs[0] else xs[2]
+        else:
+            raise ValueError(f"cannot evaluate operator {op!r}")
+        done[id(n)] = out
+    return done[id(t)]
+
+
+__all__ = ["Term", "sym", "num", "lift", "le", "lt", "ge", "gt", "eq", "and_", "or_", "not_",
+           "implies", "ite", "abs_", "symbols", "to_smt2", "num_text", "evaluate"]
