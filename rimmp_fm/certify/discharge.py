@@ -28,7 +28,7 @@ SOLVERS = ("z3", "cvc5")
 #: the configurations of each solver, tried in order until every check is answered
 CONFIGS: dict[str, list[dict[str, str]]] = {"z3": [{}], "cvc5": [{"nl-cov": "false"}, {}]}
 DEFINITE = ("sat", "unsat")
-FIRST_TRY = 5.0
+FIRST_TRY = 15.0  # under load the process start alone can take seconds
 
 
 @dataclass

@@ -98,9 +98,10 @@ def num_text(v: Fraction) -> str:
     return f"(- {text})" if v < 0 else text
 
 
-def to_smt2(t: Term) -> str:
-    """The SMT-LIB2 text of ``t`` (iterative: no recursion limit)."""
-    done: dict[int, str] = {}
+def _fold(t: Term, combine):
+    """Post-order fold: ``combine(node, values of its args)``, iteratively (no
+    recursion limit on deep terms); shared subterms are computed once."""
+    done: dict[int, object] = {}
     stack = [(t, False)]
     while stack:
         n, ready = stack.pop()
@@ -108,58 +109,57 @@ def to_smt2(t: Term) -> str:
             stack.append((n, True))
             stack.extend((a, False) for a in n.args)
             continue
-        if n.op == "sym":
-            out = n.name
-        elif n.op == "num":
-            out = num_text(n.value)
-        else:
-            out = "(" + " ".join([n.op] + [done[id(a)] for a in n.args]) + ")"
-        done[id(n)] = out
+        done[id(n)] = combine(n, [done[id(a)] for a in n.args])
     return done[id(t)]
+
+
+def to_smt2(t: Term) -> str:
+    """The SMT-LIB2 text of ``t``."""
+    def text(n, xs):
+        if n.op == "sym":
+            return n.name
+        if n.op == "num":
+            return num_text(n.value)
+        return "(" + " ".join([n.op] + xs) + ")"
+    return _fold(t, text)
 
 
 # ------------------------------------------------------------ exact evaluation
+_CMP = {"<=": lambda a, b: a <= b, "<": lambda a, b: a < b, ">=": lambda a, b: a >= b,
+        ">": lambda a, b: a > b, "=": lambda a, b: a == b}
+
+
 def evaluate(t: Term, env: Mapping[str, Fraction]) -> Value:
     """The exact value of ``t`` under ``env`` (every symbol must be bound)."""
-    done: dict[int, Value] = {}
-    stack = [(t, False)]
-    while stack:
-        n, ready = stack.pop()
-        if n.args and not ready:
-            stack.append((n, True))
-            stack.extend((a, False) for a in n.args)
-            continue
-        xs = [done[id(a)] for a in n.args]
+    def value(n, xs):
         op = n.op
         if op == "sym":
-            out = Fraction(env[n.name])
-        elif op == "num":
-            out = n.value
-        elif op == "+":
-            out = sum(xs, Fraction(0))
-        elif op == "-":
-            out = -xs[0] if len(xs) == 1 else xs[0] - sum(xs[1:], Fraction(0))
-        elif op == "*":
+            return Fraction(env[n.name])
+        if op == "num":
+            return n.value
+        if op == "+":
+            return sum(xs, Fraction(0))
+        if op == "-":
+            return -xs[0] if len(xs) == 1 else xs[0] - sum(xs[1:], Fraction(0))
+        if op == "*":
             out = Fraction(1)
             for x in xs:
                 out *= x
-        elif op in ("<=", "<", ">=", ">", "="):
-            a, b = xs
-            out = {"<=": a <= b, "<": a < b, ">=": a >= b, ">": a > b, "=": a == b}[op]
-        elif op == "and":
-            out = all(xs)
-        elif op == "or":
-            out = any(xs)
-        elif op == "not":
-            out = not xs[0]
-        elif op == "=>":
-            out = (not xs[0]) or xs[1]
-        elif op == "ite":
-            out = xs[1] if xs[0] else xs[2]
-        else:
-            raise ValueError(f"cannot evaluate operator {op!r}")
-        done[id(n)] = out
-    return done[id(t)]
+            return out
+        if op in _CMP:
+            return _CMP[op](*xs)
+        if op == "and":
+            return all(xs)
+        if op == "or":
+            return any(xs)
+        if op == "not":
+            return not xs[0]
+        if op == "=>":
+            return (not xs[0]) or xs[1]
+        if op == "ite":
+            return xs[1] if xs[0] else xs[2]
+        raise ValueError(f"cannot evaluate operator {op!r}")
+    return _fold(t, value)
 
 
 __all__ = ["Term", "sym", "num", "lift", "le", "lt", "ge", "gt", "eq", "and_", "or_", "not_",
