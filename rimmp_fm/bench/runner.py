@@ -82,9 +82,85 @@ def render_table(rows: Iterable[BenchRow], title: str):
 
 
 def write_csv(rows: Iterable[BenchRow], path: str) -> None:
+    write_rows_csv(list(rows), path)
+
+
+@dataclass
+class MissionRow:
+    """One (backend, jobs) cell of the mission-graph benchmark (seed Alg. 1)."""
+
+    spec: str
+    backend: str
+    jobs: int
+    seconds: list[float] = field(default_factory=list)
+    summary: dict = field(default_factory=dict)
+    edges: int = 0
+    note: str = ""
+
+    @property
+    def median(self) -> float | None:
+        return statistics.median(self.seconds) if self.seconds else None
+
+    def as_dict(self) -> dict:
+        s = self.summary
+        return {"spec": self.spec, "backend": self.backend, "jobs": self.jobs,
+                "states": s.get("states", ""), "pairs": s.get("pairs", ""),
+                "pruned": s.get("pruned", ""), "sent": s.get("sent", ""),
+                "sat": s.get("sat", ""), "unsat": s.get("unsat", ""),
+                "unknown": s.get("unknown", ""), "sys_moves": s.get("sys_moves", ""),
+                "median_s": "" if self.median is None else f"{self.median:.3f}",
+                "runs": len(self.seconds), "note": self.note}
+
+
+def bench_mission(spec, backends: Sequence[str], jobs: Sequence[int],
+                  repeat: int = 1) -> list[MissionRow]:
+    """Build the mission graph with every backend and worker count.
+
+    Reports the relaxation's effect (pairs pruned vs. sent to ITMP) and checks
+    that every cell yields the same graph (the same system moves).
+    """
+    from ..errors import RimmpError, SolverNotAvailable
+    from ..mission.synth import mission_arena
+    rows, graphs = [], {}
+    for backend in backends:
+        for n in jobs:
+            row = MissionRow(spec.name, backend, n)
+            try:
+                for _ in range(repeat):
+                    t0 = time.perf_counter()
+                    arena = mission_arena(spec, backend=backend, jobs=n)
+                    row.seconds.append(time.perf_counter() - t0)
+                row.summary = arena.summary()
+                graphs[(backend, n)] = {s: sorted(v) for s, v in arena.sys.items()}
+            except SolverNotAvailable as e:
+                row.note = str(e)
+            rows.append(row)
+    if len({repr(sorted(g.items())) for g in graphs.values()}) > 1:
+        raise RimmpError("internal error: the mission graph differs between backends or "
+                         "worker counts: " + ", ".join(f"{b}/{n}" for b, n in graphs))
+    return rows
+
+
+def render_mission_table(rows: Iterable[MissionRow], title: str):
+    from rich.table import Table
+    t = Table(title=title)
+    cols = ("backend", "jobs", "states", "pairs", "pruned", "sent", "sat", "unsat", "unknown",
+            "sys moves", "median s", "runs")
+    for col in cols:
+        t.add_column(col, justify="left" if col == "backend" else "right")
+    for r in rows:
+        d = r.as_dict()
+        t.add_row(r.backend, str(r.jobs), *(str(d[k]) for k in (
+            "states", "pairs", "pruned", "sent", "sat", "unsat", "unknown", "sys_moves",
+            "median_s", "runs")))
+    return t
+
+
+def write_rows_csv(rows: Sequence, path: str) -> None:
+    """Any bench rows (with ``as_dict``) as CSV."""
     rows = list(rows)
     with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(BenchRow("", None, "", "", "", None).as_dict()))
+        w = csv.DictWriter(f, fieldnames=list(rows[0].as_dict()) if rows else ["note"])
         w.writeheader()
         for r in rows:
             w.writerow(r.as_dict())

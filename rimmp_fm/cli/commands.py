@@ -39,6 +39,8 @@ def register(sub) -> None:
     b.add_argument("--backends", help="comma-separated (default: every installed one)")
     b.add_argument("--variants", default="incremental,fresh",
                    help="comma-separated: incremental (one session), fresh (re-encode per K)")
+    b.add_argument("--jobs", default="1,2",
+                   help="comma-separated worker counts for the mission graph (default 1,2)")
     b.add_argument("--repeat", type=int, default=3, help="runs per cell (median reported)")
     b.add_argument("--kmax", type=int)
     b.add_argument("--timeout", type=float, help="seconds per solver call")
