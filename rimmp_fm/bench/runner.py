@@ -26,7 +26,7 @@ class BenchRow:
     status: str
     k: int | None
     seconds: list[float] = field(default_factory=list)
-    solver_seconds: float = 0.0
+    solver_seconds: float = 0.0  # median over the runs of the solvers' own check time
     note: str = ""
 
     @property
@@ -54,14 +54,18 @@ def bench_plan(spec, problem: str | None, backends: Sequence[str], variants: Seq
         for variant in variants:
             row = BenchRow(spec.name, problem, backend, variant, "-", None)
             try:
+                answers, solver = set(), []
                 for _ in range(repeat):
                     t0 = time.perf_counter()
                     res = plan(spec, problem=problem, source=source, target=target,
                                backend=backend, k_max=k_max, incremental=VARIANTS[variant],
                                timeout=timeout)
                     row.seconds.append(time.perf_counter() - t0)
-                row.status, row.k = res.status, res.k
-                row.solver_seconds = sum(h.solver_seconds for h in res.horizons)
+                    answers.add((res.status, res.k))
+                    solver.append(sum(h.solver_seconds for h in res.horizons))
+                # a timeout may answer differently from run to run: say so, don't pick one
+                (row.status, row.k), = answers if len(answers) == 1 else {("mixed", None)}
+                row.solver_seconds = statistics.median(solver)
             except SolverNotAvailable as e:
                 row.status, row.note = "n/a", str(e)
             rows.append(row)
