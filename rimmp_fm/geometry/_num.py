@@ -6,6 +6,8 @@ from fractions import Fraction
 from numbers import Rational
 from typing import Sequence, Union
 
+from ..logic.printer import fmt_number
+
 Point = tuple[Fraction, Fraction]
 Number = Union[int, Fraction, str, Decimal]
 
@@ -56,19 +58,8 @@ def sign(x: Fraction) -> int:
 def fmt_num(x: Fraction) -> str:
     """``x`` as written in a spec: '3', '19.5', or '1/3' when no finite decimal exists."""
     x = Fraction(x)
-    if x.denominator == 1:
-        return str(x.numerator)
-    d, twos, fives = x.denominator, 0, 0
-    while d % 2 == 0:
-        d, twos = d // 2, twos + 1
-    while d % 5 == 0:
-        d, fives = d // 5, fives + 1
-    if d != 1:
-        return f"{x.numerator}/{x.denominator}"
-    digits = max(twos, fives)
-    scaled = abs(x.numerator) * 10 ** digits // x.denominator
-    s = str(scaled).rjust(digits + 1, "0")
-    return ("-" if x < 0 else "") + s[:-digits] + "." + s[-digits:]
+    s = fmt_number(x)   # '3', '19.5' or '(1 / 3)'
+    return f"{x.numerator}/{x.denominator}" if s.startswith("(") else s
 
 
 def fmt_point(p: Point) -> str:

@@ -42,14 +42,6 @@ class TypeEnv:
     #: other names in scope and what they are ("a region"), for clearer messages
     names: Mapping[str, str] = field(default_factory=dict)
 
-    def derive(self, **kw) -> "TypeEnv":
-        d = dict(variables=self.variables, symbols=self.symbols, allow_primes=self.allow_primes,
-                 max_primes=self.max_primes, allow_temporal=self.allow_temporal,
-                 infer=self.infer, context=self.context,
-                 names=self.names)
-        d.update(kw)
-        return TypeEnv(**d)
-
 
 _TEMPORAL = A.UNARY_TEMPORAL + A.BINARY_TEMPORAL + (A.Last,)
 

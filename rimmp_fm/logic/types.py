@@ -64,10 +64,6 @@ def as_types(types: "Mapping[str, Type | str] | None") -> dict[str, Type]:
     return {k: as_type(v) for k, v in (types or {}).items()}
 
 
-def is_numeric(t: Type) -> bool:
-    return isinstance(t, (IntType, RealType))
-
-
 def domain_size(t: Type) -> int | None:
     """Number of values of a finite type, None for int without bounds and real."""
     if isinstance(t, BoolType):

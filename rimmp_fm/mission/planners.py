@@ -42,16 +42,9 @@ def plan_record(result) -> dict:
         data = json.loads(data)
     if data is None:
         data = {"status": status, "actions": list(getattr(result, "actions", ()) or ())}
-    return {"status": status, "plan": _without_timings(data)}
-
-
-def _without_timings(data):
-    """The plan JSON without wall-clock fields, so the mission graph is reproducible."""
-    if isinstance(data, dict):
-        return {k: _without_timings(v) for k, v in data.items() if "seconds" not in k}
-    if isinstance(data, list):
-        return [_without_timings(v) for v in data]
-    return data
+    from ..certify.serialize import strip_timings   # lazy, like the tmp import below
+    # without wall-clock fields, so the mission graph is reproducible
+    return {"status": status, "plan": strip_timings(data)}
 
 
 @dataclass(frozen=True)

@@ -40,11 +40,6 @@ def compile_formula(f, index: Mapping[str, int], step: bool = False) -> StatePre
     return _Compiler(index, step).formula(f)
 
 
-def evaluate_state(f, index: Mapping[str, int], s: tuple, s2: tuple | None = None) -> bool:
-    """Evaluate ``f`` once (compiles it; use :func:`compile_formula` in loops)."""
-    return compile_formula(f, index, step=s2 is not None)(s, s2)
-
-
 class _Compiler:
     def __init__(self, index: Mapping[str, int], step: bool = False):
         self.index, self.step = index, step

@@ -39,10 +39,6 @@ class Tunnel:
             b.append(c / n)
         return cls(np.array(A, dtype=float).reshape(-1, 2), np.array(b, dtype=float))
 
-    @classmethod
-    def from_hpolytope(cls, poly) -> "Tunnel":
-        return cls.from_rows((hp.h[0], hp.h[1], hp.c) for hp in poly.halfplanes)
-
     def values(self, pts) -> np.ndarray:
         """Signed distances (..., n) of points (..., 2) to each line (<= 0 inside)."""
         p = np.asarray(pts, dtype=float)
