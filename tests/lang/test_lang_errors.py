@@ -96,14 +96,20 @@ def test_non_utf8_bytes_point_at_the_bad_byte(tmp_path, capsys):
     assert shown == "# caf\ufffd au lait" and caret == "     ^"
 
 
-def test_unreadable_file(tmp_path, capsys):
+def test_unreadable_file(tmp_path, capsys, monkeypatch):
     import os
     path = tmp_path / "secret.rimmp"
     path.write_text("spec t\n")
     path.chmod(0)
     try:
-        if os.access(path, os.R_OK):
-            pytest.skip("running as a user who can read any file")
+        if os.access(path, os.R_OK):  # root reads any file: deny the read as the OS would
+            real = Path.read_bytes
+
+            def denied(self):
+                if Path(self) == path:
+                    raise PermissionError(13, "Permission denied", str(self))
+                return real(self)
+            monkeypatch.setattr(Path, "read_bytes", denied)
         assert main(["parse", str(path)]) == 2
         assert "error: cannot read the file" in capsys.readouterr().err
     finally:

@@ -12,6 +12,7 @@ from rimmp_fm import RimmpError, evaluate, parse_formula
 from rimmp_fm.logic import ast as A
 from rimmp_fm.logic.semantics import TraceError
 from logic_cases import EXAMPLES, random_formula, random_trace
+from literal_semantics import sat as _sat
 
 
 # ------------------------------------------------------------ ground truth
@@ -51,45 +52,6 @@ def test_enumeration_values_compare_by_name():
 
 
 # ------------------------------------------------------------ a second reading
-def _sat(f, tr, k, lasso):
-    """Def. 3 read literally (quantifiers over positions, recursion): for small inputs only."""
-    K = len(tr) - 1
-    if isinstance(f, A.BoolConst):
-        return f.value
-    if isinstance(f, A.Prop):
-        return tr[min(k + f.primes, K)][f.name]
-    if isinstance(f, A.Not):
-        return not _sat(f.arg, tr, k, lasso)
-    if isinstance(f, A.And):
-        return all(_sat(a, tr, k, lasso) for a in f.args)
-    if isinstance(f, A.Or):
-        return any(_sat(a, tr, k, lasso) for a in f.args)
-    if isinstance(f, A.Implies):
-        return not _sat(f.left, tr, k, lasso) or _sat(f.right, tr, k, lasso)
-    if isinstance(f, A.Iff):
-        return _sat(f.left, tr, k, lasso) == _sat(f.right, tr, k, lasso)
-    if isinstance(f, A.Next):
-        return _sat(f.arg, tr, min(k + 1, K), lasso) if k < K or lasso else True
-    if isinstance(f, A.Last):
-        return not lasso and k == K
-    if isinstance(f, A.Until):
-        return any(_sat(f.right, tr, i, lasso) and all(_sat(f.left, tr, j, lasso)
-                                                       for j in range(k, i))
-                   for i in range(k, K + 1))
-    if isinstance(f, A.Eventually):
-        return any(_sat(f.arg, tr, i, lasso) for i in range(k, K + 1))
-    if isinstance(f, A.Always):
-        return all(_sat(f.arg, tr, i, lasso) for i in range(k, K + 1))
-    if isinstance(f, A.Release):  # b holds up to and including the first a, or forever
-        return all(_sat(f.right, tr, i, lasso) or any(_sat(f.left, tr, j, lasso)
-                                                      for j in range(k, i))
-                   for i in range(k, K + 1))
-    if isinstance(f, A.WeakUntil):
-        return _sat(A.Until(f.left, f.right), tr, k, lasso) or \
-            all(_sat(f.left, tr, i, lasso) for i in range(k, K + 1))
-    raise TypeError(f)
-
-
 def test_evaluator_matches_the_definitions_read_literally():
     rng = random.Random(7)
     for _ in range(1500):

@@ -453,14 +453,16 @@ def tampered_task_plans(draw):
     plan = cases.Plan("t", list(res.actions), list(res.waypoints), list(res.tunnels),
                       [dict(s) for s in res.states])
     k = draw(st.integers(0, res.k))
-    what = draw(st.sampled_from(["n", "b", "e", "action"]))
-    if what == "action":
+    what = draw(st.sampled_from(["n", "b", "e", "action", "none"]))
+    if what == "none":   # the plan as found: the checker must accept it
+        pass
+    elif what == "action":
         names = [a.name for a in spec.tasks[0].actions]
         plan.actions[min(k, res.k - 1)] = draw(st.sampled_from(names))
     else:
         values = {"n": [-1, 0, 1, 2, 3], "b": [False, True], "e": ["x", "y", "z", "w"]}[what]
         plan.states[k][what] = draw(st.sampled_from(values))
-    return spec, plan
+    return spec, plan, what == "none"
 
 
 @settings(max_examples=80, **SETTINGS)
@@ -468,8 +470,10 @@ def tampered_task_plans(draw):
 def test_the_checker_accepts_only_valid_task_plans(case):
     if case is None:
         return
-    spec, plan = case
-    if check_plan(spec, plan, "reach").ok:
+    spec, plan, untouched = case
+    ok = check_plan(spec, plan, "reach").ok
+    assert ok or not untouched, "the checker rejects the planner's own plan"
+    if ok:
         assert oracle.task_failures(spec, "reach", plan) == []
         assert oracle.motion_failures(spec, "Rb", plan.waypoints) == []
     else:
