@@ -2,7 +2,7 @@
 from .errors import RimmpError, SolverNotAvailable, SpecError
 
 __all__ = ["RimmpError", "SpecError", "SolverNotAvailable"]
-__version__ = "0.1.0"
+from ._version import __version__  # noqa: E402
 
 from .logic.parse import parse_formula  # noqa: E402
 

@@ -9,7 +9,7 @@ must be discharged again.
 """
 from __future__ import annotations
 
-from .. import __version__
+from .._version import __version__
 from . import bundle as B
 from .discharge import discharge, verdict
 

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .. import __version__
+from .._version import __version__
 from . import bundle as B
 from .claims import lemma_claims, mission_claim, problem_claims
 from .discharge import SOLVERS
