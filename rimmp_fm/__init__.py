@@ -1,30 +1,46 @@
-"""rimmp-fm: reactive integrated mission and motion planning with formal guarantees."""
+"""rimmp-fm: reactive integrated mission and motion planning with formal guarantees.
+
+The public names are loaded lazily (PEP 562): ``import rimmp_fm`` imports only
+the error types and the version, so that importing one layer (say the trusted
+checking core :mod:`rimmp_fm.check`) does not drag in the encoder, ITMP, the
+games or the solvers.  ``rimmp_fm.plan`` and the others load on first use.
+"""
+from __future__ import annotations
+
+from importlib import import_module
+from typing import Any
+
+from ._version import __version__  # noqa: F401  (re-exported)
 from .errors import RimmpError, SolverNotAvailable, SpecError
 
-__all__ = ["RimmpError", "SpecError", "SolverNotAvailable"]
-from ._version import __version__  # noqa: E402
+# public name -> the module that defines it (relative to this package)
+_LAZY = {
+    "parse_formula": ".logic.parse",
+    "load_spec": ".lang.load",
+    "evaluate": ".logic.semantics",
+    "bounded_check": ".logic.bmc", "BMCSession": ".logic.bmc", "BMCResult": ".logic.bmc",
+    "available_backends": ".solvers",
+    "plan": ".tmp",
+    "synthesize": ".mission", "SynthesisResult": ".mission",
+    "simulate": ".motion", "SimResult": ".motion",
+    "certify": ".certify", "audit": ".certify", "CertifyResult": ".certify",
+    "AuditResult": ".certify",
+}
 
-from .logic.parse import parse_formula  # noqa: E402
+__all__ = ["RimmpError", "SpecError", "SolverNotAvailable", "parse_formula", "load_spec",
+           "evaluate", "bounded_check", "BMCSession", "BMCResult", "available_backends",
+           "plan", "synthesize", "SynthesisResult", "simulate", "SimResult", "certify", "audit",
+           "CertifyResult", "AuditResult"]
 
-__all__ += ["parse_formula"]
-from .lang.load import load_spec  # noqa: E402
 
-__all__ += ["load_spec"]
+def __getattr__(name: str) -> Any:
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'rimmp_fm' has no attribute {name!r}")
+    value = getattr(import_module(module, __name__), name)
+    globals()[name] = value          # later look-ups skip __getattr__
+    return value
 
-from .logic.semantics import evaluate  # noqa: E402
-from .logic.bmc import BMCResult, BMCSession, bounded_check  # noqa: E402
-from .solvers import available_backends  # noqa: E402
 
-__all__ += ["evaluate", "bounded_check", "BMCSession", "BMCResult", "available_backends"]
-from .tmp import plan  # noqa: E402
-
-__all__ += ["plan"]
-from .mission import SynthesisResult, synthesize  # noqa: E402
-
-__all__ += ["synthesize", "SynthesisResult"]
-from .motion import SimResult, simulate  # noqa: E402
-
-__all__ += ["simulate", "SimResult"]
-from .certify import AuditResult, CertifyResult, audit, certify  # noqa: E402
-
-__all__ += ["certify", "audit", "CertifyResult", "AuditResult"]
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

@@ -10,8 +10,8 @@ must be discharged again.
 from __future__ import annotations
 
 from .._version import __version__
+from ..check.lemmatext import check_lemma_texts
 from . import bundle as B
-from .discharge import discharge, verdict
 
 
 def check_lemmas(a, manifest: dict, claims: list[dict]) -> None:
@@ -22,30 +22,20 @@ def check_lemmas(a, manifest: dict, claims: list[dict]) -> None:
         if B.RESULTS not in a.bad_files:
             a.fail(B.RESULTS, "missing")
         return
-    rows = {r.get("file"): r for r in results.get("lemmas") or [] if isinstance(r, dict)}
+    lemma_rows = results.get("lemmas") if isinstance(results, dict) else None
+    if not isinstance(lemma_rows, list):
+        a.fail(B.RESULTS, "needs a 'lemmas' list")
+        return
+    rows = {r.get("file"): r for r in lemma_rows if isinstance(r, dict)}
     entries, _ = lemma_set(a.spec)
     want = {rel: lem for rel, lem in entries}
-    for rel in sorted(set(want) - set(rows)):
-        a.fail(B.RESULTS, f"lemma {rel} is missing")
-    for rel in sorted(set(rows) - set(want)):
-        a.fail(B.RESULTS, f"{rel} is not a lemma rimmp-fm derives for this spec")
-    same_tool = manifest.get("tool_version") == __version__
-    texts_ok = 0
-    for rel in sorted(set(want) & set(rows)):
-        path = a.dir / rel
-        if not path.is_file():
-            if rel not in a.bad_files:
-                a.fail(rel, "missing")
-        elif same_tool and path.read_text(encoding="utf-8") != want[rel].smt2():
-            a.fail(rel, "the lemma text differs from the statement rimmp-fm derives "
-                           "from the spec")
-        else:
-            texts_ok += 1
-    if texts_ok == len(want):
-        a.ok(f"{texts_ok} lemma texts are the statements rimmp-fm {__version__} derives "
-                "for this spec" if same_tool else
-                f"lemma texts not compared: the bundle is from rimmp-fm "
-                f"{manifest.get('tool_version')}, this is {__version__}")
+    failures, same = check_lemma_texts(a.dir, {rel: lem.smt2() for rel, lem in entries},
+                                       rows, frozenset(a.bad_files))
+    for f in failures:
+        a.fail(f.where, f.detail)
+    if not failures and same == len(want):
+        a.ok(f"{same} lemma texts are the statements rimmp-fm {__version__} derives "
+             "for this spec")
     scopes = scope_status(list(rows.values()))
     claimed = {c.get("id") for c in claims if c.get("kind") == "lemmas"}
     for scope in sorted({lem.scope for lem in want.values()}):
@@ -60,6 +50,7 @@ def check_lemmas(a, manifest: dict, claims: list[dict]) -> None:
     if not a.do_lemmas:
         a.ok("lemma solver runs skipped (lemmas=False)")
         return
+    from .discharge import discharge, verdict
     files = [rel for rel in sorted(set(want) & set(rows)) if (a.dir / rel).is_file()]
     runs = discharge([a.dir / rel for rel in files], [EXPECT] * len(files),
                      a.solvers, a.timeout, a.jobs)

@@ -22,13 +22,14 @@ it does not raise — STYLE item 11):
 """
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
-from pathlib import Path, PurePosixPath
+from pathlib import Path
 
+from ..check import reader as R
+from ..check.decode import plan_from_json
 from . import bundle as B
-from .discharge import SOLVERS
-from .serialize import bundle_plan_types, plan_from_json, read_json, sha256
+
+SOLVERS = ("z3", "cvc5")
 
 PASSED, FAILED, MALFORMED = "passed", "failed", "malformed"
 CHECKABLE = {"plan", "realizable", "unrealizable"}
@@ -89,24 +90,27 @@ class AuditResult:
 
 
 def audit(bundle_dir, *, solvers=SOLVERS, lemma_timeout: float | None = 60.0, jobs: int = 1,
-          lemmas: bool = True) -> AuditResult:
-    """Audit the bundle at ``bundle_dir`` (``lemmas=False`` skips the solver runs)."""
+          lemmas: bool = True, use_solvers: bool = True) -> AuditResult:
+    """Audit the bundle at ``bundle_dir``.  ``lemmas=False`` skips the lemma solver
+    runs; ``use_solvers=False`` runs no solver at all (no lemma re-runs and no
+    re-run of unsat claims, which are then reported as not re-checked)."""
     res = AuditResult(Path(bundle_dir))
     try:
-        _Audit(res, solvers, lemma_timeout, jobs, lemmas).run()
+        _Audit(res, solvers, lemma_timeout, jobs, lemmas and use_solvers, use_solvers).run()
     except Exception as e:  # a checker returns: an unforeseen defect is a failure too
         res.fail("(bundle)", f"could not be audited: {type(e).__name__}: {e}")
     return res
 
 
 def _safe_name(name) -> bool:
-    p = PurePosixPath(str(name))
-    return isinstance(name, str) and not p.is_absolute() and ".." not in p.parts and name != ""
+    return R.safe_name(name)
 
 
 class _Audit:
-    def __init__(self, res: AuditResult, solvers, timeout, jobs, lemmas: bool):
+    def __init__(self, res: AuditResult, solvers, timeout, jobs, lemmas: bool,
+                 use_solvers: bool = True):
         self.res, self.dir = res, res.path
+        self.use_solvers = use_solvers
         self.solvers, self.timeout, self.jobs, self.do_lemmas = solvers, timeout, jobs, lemmas
         self.spec = None
         self.bad_files: set[str] = set()
@@ -118,9 +122,15 @@ class _Audit:
         self.res.checked.append(what)
 
     def run(self) -> None:
-        if not self.dir.is_dir():
+        if not self.dir.is_dir() or self.dir.is_symlink():
             self.res.malformed(str(self.dir), "not a directory")
             return
+        try:
+            self.run_strict()
+        except R.BundleFormatError as e:
+            self.res.malformed(e.file, e.reason)
+
+    def run_strict(self) -> None:
         manifest = self.manifest()
         if manifest is None:
             return
@@ -146,55 +156,35 @@ class _Audit:
         self.guard(B.RESULTS, self.lemmas, manifest, claims)
 
     def guard(self, file: str, check, *args) -> None:
-        """Run one check; malformed content it trips over is a failure of ``file``."""
+        """Run one check; malformed content it trips over is a failure of ``file``
+        (unreadable files make the whole bundle malformed)."""
         try:
             check(*args)
+        except R.BundleFormatError:
+            raise
         except Exception as e:
             self.fail(file, f"malformed content: {type(e).__name__}: {e}")
 
     # ---------------------------------------------------------- 1. manifest, hashes
     def manifest(self) -> dict | None:
-        path = self.dir / B.MANIFEST
-        try:
-            m = json.loads(path.read_text(encoding="utf-8"))
-        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
-            self.res.malformed(B.MANIFEST, f"unreadable: {e}")
-            return None
-        if not isinstance(m, dict) or m.get("format") != B.FORMAT:
-            self.res.malformed(B.MANIFEST, f"not a {B.FORMAT!r} manifest")
-            return None
-        files, claims = m.get("files"), m.get("claims")
-        if not isinstance(files, dict) or not isinstance(claims, list) \
-                or not all(isinstance(c, dict) for c in claims) or "spec" not in m:
-            self.res.malformed(B.MANIFEST, "needs 'spec', a 'files' object and a 'claims' list")
-            return None
-        self.res.manifest_sha256 = sha256(path)
-        if m.get("format_version") != B.FORMAT_VERSION:
-            self.res.malformed(B.MANIFEST, f"format_version {m.get('format_version')!r}, this "
-                                           f"auditor reads {B.FORMAT_VERSION}")
-            return None
+        m, self.res.manifest_sha256 = R.read_manifest(self.dir)
         return m
 
     def hashes(self, files: dict) -> None:
+        present = R.list_files(self.dir)          # refuses symlinks and special files
         good = 0
         for name, digest in files.items():
-            if not _safe_name(name):
-                self.fail(B.MANIFEST, f"file name {name!r} leaves the bundle")
-                continue
             path = self.dir / name
-            if path.is_symlink():
-                self.fail(name, "a symbolic link: bundle files must be plain files")
-                self.bad_files.add(name)
-            elif not path.is_file():
+            if not path.is_file():
                 self.fail(name, "missing (listed in the manifest)")
                 self.bad_files.add(name)
-            elif sha256(path) != digest:
+            elif R.sha256_file(self.dir, name) != digest:
                 self.fail(name, "sha256 differs from the manifest: modified after signing")
                 self.bad_files.add(name)
             else:
                 good += 1
-        for name in B.bundle_files(self.dir):
-            if name not in files:
+        for name in present:
+            if name not in files and name != B.MANIFEST and name not in R.UNSIGNED:
                 self.fail(name, "not listed in the manifest (unsigned content)")
         if good == len(files):
             self.ok(f"sha256 of all {good} files matches the manifest")
@@ -204,11 +194,11 @@ class _Audit:
         from ..errors import RimmpError
         from ..lang.load import load_spec
         name = manifest.get("spec_file", B.SPEC_FILE)
-        if not _safe_name(name) or not (self.dir / name).is_file():
-            self.fail(str(name), "the spec copy is missing")
+        if name != B.SPEC_FILE or name in self.bad_files or not (self.dir / name).is_file():
+            self.fail(str(name), "the spec copy is missing or not signed")
             return False
         try:
-            self.spec = load_spec(self.dir / name)
+            self.spec = load_spec(R.read_text(self.dir, name), file=name)
         except RimmpError as e:
             self.fail(str(name), f"the spec copy does not load: {e}")
             return False
@@ -237,15 +227,15 @@ class _Audit:
 
     # ---------------------------------------------------------- 3. plans
     def read(self, name: str):
-        try:
-            return read_json(self.dir / name)
-        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
-            if name not in self.bad_files:
-                self.fail(name, f"unreadable: {e}")
+        if name in self.bad_files:
             return None
+        if not (self.dir / name).is_file():
+            self.fail(name, "missing")
+            return None
+        return R.read_json(self.dir, name)     # BundleFormatError: the bundle is malformed
 
     def plan(self, claim) -> None:
-        from ..tmp.check import check_plan
+        from ..check.plan import check_plan
         name = claim["id"].removeprefix("problem ")
         file = f"plans/{name}.json"
         if name not in {p.name for p in self.spec.problems}:
@@ -260,7 +250,7 @@ class _Audit:
                 or claim.get("claim") != f"plan K={k}":
             self.fail(file, f"the claim '{claim.get('claim')}' does not match the plan "
                             f"(status {d.get('status')!r}, k {d.get('k')!r}, {k} actions)")
-        types = bundle_plan_types(self.spec, problem.task)
+        types = self.spec.task(problem.task).var_types()
         check = check_plan(self.spec, plan_from_json(d, types), problem=problem)
         for f in check.failures:
             self.fail(file, f"check_plan: {f}")
@@ -284,9 +274,8 @@ class _Audit:
 
     # ---------------------------------------------------------- 4. strategy
     def strategy(self, claim) -> None:
-        from ..mission.games import mission_formula
-        from ..mission.verify import Evidence, check_outcome
-        from ..tmp.check import check_plan
+        from ..check.strategy import Evidence, check_outcome
+        from ..check.plan import check_plan
         mission = self.spec.mission
         owner = "sys" if claim["kind"] == "realizable" else "env"
         file = "strategy.json" if owner == "sys" else "counter_strategy.json"
@@ -302,7 +291,7 @@ class _Audit:
         plans, task = {}, None
         if computed:
             task = self.spec.task(mission.task)
-            types = bundle_plan_types(self.spec, task.name)
+            types = task.var_types()
             for i, mv in enumerate(doc.get("moves") or []):
                 src, dst, rec = mv.get("source"), mv.get("target"), mv.get("plan") or {}
                 plans[(_key(src), _key(dst))] = rec
@@ -311,7 +300,7 @@ class _Audit:
                 for f in check.failures:
                     self.fail(file, f"move {i} ({_show(src)} -> {_show(dst)}): check_plan: {f}")
         graph = {k: doc.get(k) for k in ("owner", "nodes", "initial", "edges")}
-        check = check_outcome(mission, graph, mission_formula(mission), Evidence(plans, task))
+        check = check_outcome(mission, graph, None, Evidence(plans, task))
         for f in check.failures:
             self.fail(file, f"verify: {f}")
         if check.ok:

@@ -20,13 +20,9 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
+from ..check.reader import FORMAT, FORMAT_VERSION, MANIFEST, UNSIGNED
 from ..errors import RimmpError
 from .serialize import sha256, write_json
-
-FORMAT = "rimmp-fm certificate bundle"
-FORMAT_VERSION = 1
-MANIFEST = "manifest.json"
-UNSIGNED = ("timings.json",)
 SPEC_FILE = "spec.rimmp"
 README = "README.txt"
 RESULTS = "lemmas/results.json"

@@ -2,10 +2,10 @@
 
 A plan file is :meth:`rimmp_fm.tmp.PlanResult.to_json` without wall-clock
 fields, plus the ``states`` (K+1 valuations of px, py and the task variables)
-that :func:`rimmp_fm.tmp.check.check_plan` re-checks.  Rationals are strings
+that :func:`rimmp_fm.check.plan.check_plan` re-checks.  Rationals are strings
 (``"3/10"``), booleans and integers are JSON ones, enumeration values strings;
-:func:`decode_states` turns them back using the types the re-loaded spec
-declares (never what the file claims).
+the trusted core reads them back (:mod:`rimmp_fm.check.decode`) using the types
+the re-loaded spec declares (never what the file claims).
 """
 from __future__ import annotations
 
@@ -13,11 +13,8 @@ import hashlib
 import json
 from fractions import Fraction
 from pathlib import Path
-from types import SimpleNamespace
-from typing import Any, Mapping
+from typing import Any
 
-from ..lang.model import PX, PY
-from ..logic.types import BoolType, EnumType, IntType
 
 
 def _value(v) -> Any:
@@ -55,42 +52,6 @@ def plan_json(res, spec_file: str | None = "spec.rimmp") -> dict:
     return d
 
 
-def _decode(ty, x):
-    if isinstance(ty, (BoolType, EnumType)) or isinstance(x, bool):
-        return x
-    if isinstance(x, (int, str)):
-        try:
-            q = Fraction(x)
-        except (ValueError, ZeroDivisionError):
-            return x
-        return int(q) if isinstance(ty, IntType) and q.denominator == 1 else q
-    return x
-
-
-def decode_states(states, types: Mapping[str, Any]) -> list[dict]:
-    """States from JSON with the spec's ``types`` (px, py are rationals)."""
-    real = object()
-    out = []
-    for s in states:
-        out.append({k: _decode(real if k in (PX, PY) else types.get(k, real), x)
-                    for k, x in dict(s).items()})
-    return out
-
-
-def bundle_plan_types(spec, task_name: str) -> dict:
-    """The variable types of a task of the (re-loaded) spec, for :func:`decode_states`."""
-    return spec.task(task_name).var_types()
-
-
-def plan_from_json(d: Mapping, types: Mapping[str, Any]) -> SimpleNamespace:
-    """A plan object for check_plan: actions, waypoints, tunnels (JSON), states."""
-    points = [tuple(Fraction(c) for c in w) for w in d.get("waypoints") or []]
-    return SimpleNamespace(actions=list(d.get("actions") or []), waypoints=points,
-                           tunnels=list(d.get("tunnels") or []),
-                           states=decode_states(d.get("states") or [], types),
-                           task=d.get("task"))
-
-
 # ------------------------------------------------------------ JSON text
 def dumps(obj, indent: int = 0) -> str:
     """Reproducible, compact-but-readable JSON: a value whose one-line form fits
@@ -123,6 +84,5 @@ def sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-__all__ = ["plan_json", "plan_from_json", "bundle_plan_types", "encode_states", "decode_states",
-           "strip_timings",
+__all__ = ["plan_json", "encode_states", "strip_timings",
            "dumps", "write_json", "read_json", "sha256"]

@@ -32,7 +32,7 @@ from ..lang.model import Mission, Spec
 from .arena import Arena, build_arena
 from .games import get_game, mission_formula
 from .strategy import OutcomeGraph, describe_lasso
-from .verify import CheckResult, Evidence, check_outcome
+from ..check.strategy import CheckResult, Evidence, check_outcome
 
 
 class StrategyCheckError(RuntimeError):

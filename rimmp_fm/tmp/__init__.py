@@ -1,6 +1,6 @@
 """Task language → LTL_K (seed Eq. (2), (3)), ITMP (seed Alg. 2) and the
 independent plan checker."""
-from .check import CheckResult, Failure, check_plan
+from ..check.plan import CheckResult, Failure, check_plan
 from .itmp import PlanCheckError, plan
 from .result import HorizonResult, PlanResult
 

@@ -23,7 +23,7 @@ from ..errors import RimmpError
 from ..geometry import HalfPlane, HPolytope
 from ..lang.model import PX, PY, Problem, Spec, Task
 from ..logic.types import BoolType, EnumType, IntType
-from .check import check_plan
+from ..check.plan import check_plan
 from .formulas import TaskEncoding, condition_groups, task_encoding
 from .result import HorizonResult, PlanResult
 

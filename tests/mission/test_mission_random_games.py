@@ -13,7 +13,7 @@ from rimmp_fm.mission import synthesize
 from rimmp_fm.mission.games import get_game, mission_formula
 from rimmp_fm.mission.games.gr1 import gr1_objective
 from rimmp_fm.mission.synth import evidence
-from rimmp_fm.mission.verify import check_outcome
+from rimmp_fm.check.strategy import check_outcome
 
 from mission_cases import RandomGame
 

@@ -160,7 +160,7 @@ def test_the_checker_replays_the_same_relaxation():
     """verify.reachable (the independent check's own position-free replay) and the
     relaxation agree: the check of a counter-strategy asks ITMP answers for exactly
     the pairs the arena did not prune."""
-    from rimmp_fm.mission.verify import reachable
+    from rimmp_fm.check.strategy import reachable
     specs = [rimmp_fm.load_spec(random_task_spec(s)) for s in range(30)]
     specs.append(rimmp_fm.load_spec(SPECS / "warehouse.rimmp"))
     for spec in specs:

@@ -11,7 +11,7 @@ from rimmp_fm.mission.games.base import GameSolution
 from rimmp_fm.mission.planners import DiscretePlanner
 from rimmp_fm.mission.strategy import unfold
 from rimmp_fm.mission.synth import evidence
-from rimmp_fm.mission.verify import check_outcome
+from rimmp_fm.check.strategy import check_outcome
 
 from mission_cases import SPECS
 

@@ -7,7 +7,7 @@ from fractions import Fraction as F
 import pytest
 
 from rimmp_fm.geometry import HPolytope
-from rimmp_fm.tmp.check import check_plan
+from rimmp_fm.check.plan import check_plan
 
 import cases
 

@@ -12,7 +12,7 @@ import pytest
 
 import rimmp_fm
 from rimmp_fm.cli.main import main
-from rimmp_fm.tmp.check import check_plan
+from rimmp_fm.check.plan import check_plan
 
 import cases
 

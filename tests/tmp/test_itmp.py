@@ -11,7 +11,7 @@ import pytest
 import rimmp_fm
 from rimmp_fm.logic.bmc import BMCResult, BMCSession, bounded_check
 from rimmp_fm.tmp import itmp
-from rimmp_fm.tmp.check import CheckResult, check_plan
+from rimmp_fm.check.plan import CheckResult, check_plan
 from rimmp_fm.tmp.formulas import condition_groups, task_encoding
 
 import cases

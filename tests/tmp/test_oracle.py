@@ -17,7 +17,7 @@ import rimmp_fm
 from rimmp_fm.geometry import HalfPlane, HPolytope, convex_hull
 from rimmp_fm.geometry._num import fmt_num
 from rimmp_fm.logic.bmc import bounded_check
-from rimmp_fm.tmp.check import check_plan
+from rimmp_fm.check.plan import check_plan
 from rimmp_fm.tmp.formulas import condition_groups, task_encoding
 
 import cases

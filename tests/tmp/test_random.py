@@ -8,7 +8,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 
 import rimmp_fm
 from rimmp_fm.logic.semantics import evaluate
-from rimmp_fm.tmp.check import check_plan
+from rimmp_fm.check.plan import check_plan
 from rimmp_fm.tmp.formulas import condition_groups, task_encoding
 
 coord = st.integers(0, 8)

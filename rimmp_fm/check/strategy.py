@@ -1,10 +1,12 @@
 """Independent check of strategies and counter-strategies (before anything is reported).
 
-Shares no code with the arena builder or the game solvers beyond the formula
-AST: it reads the outcome graph as JSON-like data (``OutcomeGraph.to_json``),
-evaluates formulas with its own small interpreter, enumerates moves by brute
-force over all valuations, and talks to Spot through its own translation
-(propositions named by the atom's text).  Checked, for a strategy of the
+Part of the trusted core (:mod:`rimmp_fm.check`).  Shares no code with the
+arena builder or the game solvers beyond the formula AST: it reads the
+outcome graph as JSON-like data (``OutcomeGraph.to_json``), evaluates
+formulas with its own small interpreter, enumerates moves by brute force
+(for each state and command, every value of the variables the effect primes;
+the frame rule fixes the others), and talks to Spot through its own printer
+(:mod:`.spot_text`, propositions named by the atom's text).  Checked, for a strategy of the
 system (owner "sys") and dually for a counter-strategy (owner "env"):
 
 1. shape: ids, alternating turns, values in their domains; the initial nodes
@@ -34,8 +36,8 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 
 from ..logic import ast as A
-from ..logic.printer import to_str
 from ..logic.types import BoolType, EnumType, IntType
+from .spot_text import mission_objective, spot_text
 
 
 @dataclass
@@ -130,24 +132,47 @@ def _primed(f) -> set[str]:
 
 
 class _Moves:
-    """Brute-force move semantics: s' ranges over *all* valuations (frame rule)."""
+    """Brute-force move semantics under the frame rule: from ``s``, a command may
+    change only the variables its effect primes, so the successors are ``s``
+    with those variables set to every combination of their domains' values for
+    which the effect holds (linear in the number of states, not quadratic)."""
 
     def __init__(self, variables):
         self.names = [v.name for v in variables]
         self.domains = {v.name: _domain(v.type) for v in variables}
-        self.all = [dict(zip(self.names, vals))
-                    for vals in itertools.product(*(self.domains[n] for n in self.names))]
+        self._primed: dict = {}
         self._cache: dict = {}
 
+    @property
+    def all(self) -> list[dict]:
+        """Every valuation of the mission variables (for ``init``)."""
+        return [dict(zip(self.names, vals))
+                for vals in itertools.product(*(self.domains[n] for n in self.names))]
+
+    def primed(self, cmd) -> list[str]:
+        if id(cmd) not in self._primed:
+            self._primed[id(cmd)] = (cmd, [n for n in self.names if n in _primed(cmd.effect)])
+        return self._primed[id(cmd)][1]
+
     def legal(self, cmd, s: dict, s2: dict) -> bool:
-        primed = _primed(cmd.effect)
+        primed = set(self.primed(cmd))
         return (holds(cmd.guard, s) is True and holds(cmd.effect, s, s2) is True
                 and all(s[n] == s2[n] for n in self.names if n not in primed))
+
+    def command_successors(self, cmd, s: dict):
+        """Every s2 with ``legal(cmd, s, s2)``, enumerating only the primed variables."""
+        if holds(cmd.guard, s) is not True:
+            return
+        primed = self.primed(cmd)
+        for vals in itertools.product(*(self.domains[n] for n in primed)):
+            s2 = {**s, **dict(zip(primed, vals))}
+            if holds(cmd.effect, s, s2) is True:
+                yield s2
 
     def successors(self, cmds, s: dict) -> set[tuple]:
         key = (id(cmds), _key(s))
         if key not in self._cache:
-            self._cache[key] = {_key(s2) for c in cmds for s2 in self.all if self.legal(c, s, s2)}
+            self._cache[key] = {_key(s2) for c in cmds for s2 in self.command_successors(c, s)}
         return self._cache[key]
 
 
@@ -217,9 +242,13 @@ class Evidence:
     k_max: int | None = None
 
 
-def check_outcome(mission, graph: dict, formula, evidence: Evidence = Evidence()) -> CheckResult:
-    """Check an outcome graph (``OutcomeGraph.to_json``) against the mission."""
+def check_outcome(mission, graph: dict, formula=None,
+                  evidence: Evidence = Evidence()) -> CheckResult:
+    """Check an outcome graph (``OutcomeGraph.to_json``) against the mission
+    (``formula``: the objective; by default the core's own ``assume -> guarantee``)."""
     res = CheckResult()
+    if formula is None:
+        formula = mission_objective(mission)
     owner = graph.get("owner")
     if owner not in ("sys", "env"):
         res.fail(f"owner must be 'sys' or 'env', not {owner!r}")
@@ -330,33 +359,10 @@ def _legal_move(turn, name, s, s2, env_cmds, sys_cmds, moves, ev: Evidence) -> b
 
 
 # ------------------------------------------------------------ LTL via Spot
-def _spot_text(f, atoms: dict) -> str:
-    """Our own AST -> Spot printer: atoms become double-quoted propositions."""
-    if isinstance(f, A.BoolConst):
-        return "true" if f.value else "false"
-    if isinstance(f, (A.Prop, A.Cmp)):
-        text = to_str(f)
-        atoms[text] = f
-        return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(f, A.Not):
-        return f"!({_spot_text(f.arg, atoms)})"
-    unary = {A.Next: "X", A.Eventually: "F", A.Always: "G"}
-    if type(f) in unary:
-        return f"{unary[type(f)]}({_spot_text(f.arg, atoms)})"
-    binary = {A.Until: "U", A.Release: "R", A.WeakUntil: "W", A.Implies: "->", A.Iff: "<->"}
-    if type(f) in binary:
-        return f"({_spot_text(f.left, atoms)}) {binary[type(f)]} ({_spot_text(f.right, atoms)})"
-    if isinstance(f, (A.And, A.Or)):
-        op = " & " if isinstance(f, A.And) else " | "
-        return "(" + op.join(f"({_spot_text(a, atoms)})" for a in f.args) + ")"
-    raise ValueError(f"cannot check {type(f).__name__} with Spot")
-
-
 def _check_ltl(graph, nodes, formula, owner, res: CheckResult) -> None:
     import spot
     import buddy
-    atoms: dict = {}
-    text = _spot_text(formula, atoms)
+    text, atoms = spot_text(formula)
     bad = spot.translate(f"!({text})" if owner == "sys" else text)
     d = bad.get_dict()
     aut = spot.make_twa_graph(d)
@@ -380,3 +386,6 @@ def _check_ltl(graph, nodes, formula, owner, res: CheckResult) -> None:
         run = aut.intersecting_word(bad)
         what = "violates" if owner == "sys" else "satisfies"
         res.fail(f"an outcome {what} the mission: {run}")
+
+
+__all__ = ["check_outcome", "CheckResult", "Evidence", "holds", "replay", "reachable"]

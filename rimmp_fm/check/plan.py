@@ -1,5 +1,6 @@
 """Independent re-check of a task-and-motion plan ξ^K = ⟨T, Y, P⟩ (seed Theorem 1,
-Def. "Valid Task Plan", Eq. (2), Eq. (3)).
+Def. "Valid Task Plan", Eq. (2), Eq. (3)).  Part of the trusted core
+(:mod:`rimmp_fm.check`).
 
 Shares no code with the encoder or the formula builders of
 :mod:`rimmp_fm.tmp.formulas`: the geometry is recomputed here from the model's
@@ -7,7 +8,7 @@ polygon vertices with exact Fractions, and the robot disc is checked against
 the *true* Euclidean offset (no norm bound): a facet n·p <= c keeps the disc of
 radius r inside iff c - n·p >= r‖n‖, decided exactly by comparing squares.
 Only the task formulas (pre, eff, init, goal, require) are evaluated with the
-reference semantics :func:`rimmp_fm.evaluate`, after this module's own
+reference semantics :func:`rimmp_fm.logic.semantics.evaluate`, after this module's own
 expansion of ``inside(r)`` and ``stay``.
 
 What is checked (every failure is listed, with its step):
