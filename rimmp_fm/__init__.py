@@ -7,6 +7,8 @@ games or the solvers.  ``rimmp_fm.plan`` and the others load on first use.
 """
 from __future__ import annotations
 
+import sys
+import types
 from importlib import import_module
 from typing import Any
 
@@ -44,3 +46,20 @@ def __getattr__(name: str) -> Any:
 
 def __dir__() -> list[str]:
     return sorted(set(globals()) | set(__all__))
+
+
+# ``certify`` is both a subpackage and the public function.  Importing the
+# subpackage binds the package attribute to the module; the eager root used to
+# re-bind it to the function, and this keeps that meaning: the attribute stays
+# the function (the module is always reachable as sys.modules["rimmp_fm.certify"]).
+_SHADOWED = frozenset({"certify"})
+
+
+class _Package(types.ModuleType):
+    def __setattr__(self, name: str, value: Any) -> None:
+        if name in _SHADOWED and isinstance(value, types.ModuleType):
+            return
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package

@@ -14,20 +14,24 @@ from ..check.lemmatext import check_lemma_texts
 from . import bundle as B
 
 
-def check_lemmas(a, manifest: dict, claims: list[dict]) -> None:
-    """``a``: the running audit (its spec, directory, fail/ok, solver options)."""
-    from .obligations import EXPECT, lemma_set, scope_status
+def check_lemmas(a, manifest: dict, claims: list) -> None:
+    """``a``: the running audit (its spec, directory, fail/ok/verdict, solver options);
+    ``claims``: the typed lemma claims (:class:`.claims.LemmaClaim`)."""
+    from .auditor import Verdict
+    from .obligations import EXPECT, lemma_set, results_json, scope_status
+    n0 = len(a.res.failures)
     results = a.read(B.RESULTS)
     if results is None:
         if B.RESULTS not in a.bad_files:
             a.fail(B.RESULTS, "missing")
+        _verdicts(a, claims, Verdict.FAILED, "see the failures")
         return
     lemma_rows = results.get("lemmas") if isinstance(results, dict) else None
-    if not isinstance(lemma_rows, list):
-        a.fail(B.RESULTS, "needs a 'lemmas' list")
+    if not isinstance(lemma_rows, list) or not all(isinstance(r, dict) for r in lemma_rows):
+        a.fail(B.RESULTS, "needs a 'lemmas' list of objects")
         return
-    rows = {r.get("file"): r for r in lemma_rows if isinstance(r, dict)}
-    entries, _ = lemma_set(a.spec)
+    rows = {r.get("file"): r for r in lemma_rows}
+    entries, robots = lemma_set(a.spec)
     want = {rel: lem for rel, lem in entries}
     failures, same = check_lemma_texts(a.dir, {rel: lem.smt2() for rel, lem in entries},
                                        rows, frozenset(a.bad_files))
@@ -36,36 +40,74 @@ def check_lemmas(a, manifest: dict, claims: list[dict]) -> None:
     if not failures and same == len(want):
         a.ok(f"{same} lemma texts are the statements rimmp-fm {__version__} derives "
              "for this spec")
+    # everything in results.json but the solvers' answers is regenerated and compared
+    regen = results_json([], {}, robots, list(results.get("solvers") or ()))
+    for key in ("invariant", "definitions", "form", "robots", "recorded_steps"):
+        if results.get(key) != regen[key]:
+            a.fail(B.RESULTS, f"'{key}' is not what rimmp-fm derives for this spec")
+    for rel, lem in want.items():
+        row = rows.get(rel)
+        if row is None:
+            continue
+        for key, value in (("id", lem.id), ("scope", lem.scope), ("title", lem.title),
+                           ("uses", list(lem.uses)), ("expect", EXPECT)):
+            if row.get(key) != value:
+                a.fail(B.RESULTS, f"{rel}: '{key}' is not the lemma's")
     scopes = scope_status(list(rows.values()))
-    claimed = {c.get("id") for c in claims if c.get("kind") == "lemmas"}
-    for scope in sorted({lem.scope for lem in want.values()}):
-        if f"braking invariant ({scope})" not in claimed:
-            a.fail(B.MANIFEST, f"no claim for the braking invariant ({scope})")
+    if results.get("scopes") != scopes:
+        a.fail(B.RESULTS, "'scopes' is not what the lemmas' statuses give")
     for c in claims:
-        if c.get("kind") == "lemmas" and c.get("status") != "not instantiated":
-            scope = c["id"].removeprefix("braking invariant (").removesuffix(")")
-            if scopes.get(scope) != c.get("status"):
-                a.fail(B.MANIFEST, f"claim '{c['id']}' says {c.get('status')}, "
-                                      f"results.json says {scopes.get(scope)}")
+        if c.status == "not instantiated":
+            row = next((r for r in robots if f"robot {r['robot']}" == c.scope), None)
+            if row is None or row.get("reason") != c.reason:
+                a.fail(B.MANIFEST, "the reason is not what rimmp-fm derives", c.id)
+            continue
+        mine = [r for r in lemma_rows if r.get("scope") == c.scope]
+        if scopes.get(c.scope) != c.status:
+            a.fail(B.MANIFEST, f"claim '{c.id}' says {c.status}, results.json says "
+                               f"{scopes.get(c.scope)}", c.id)
+        if list(c.files) != [r.get("file") for r in mine] + [B.RESULTS]:
+            a.fail(B.MANIFEST, "the claim's files are not its lemmas'", c.id)
+    static_ok = len(a.res.failures) == n0
     if not a.do_lemmas:
-        a.ok("lemma solver runs skipped (lemmas=False)")
+        a.ok("lemma solver runs skipped")
+        _verdicts(a, claims, Verdict.NOT_RECHECKED if static_ok else Verdict.FAILED,
+                  "no solvers were run" if static_ok else "see the failures")
         return
     from .discharge import discharge, verdict
     files = [rel for rel in sorted(set(want) & set(rows)) if (a.dir / rel).is_file()]
     runs = discharge([a.dir / rel for rel in files], [EXPECT] * len(files),
                      a.solvers, a.timeout, a.jobs)
-    good = 0
+    good, bad_scopes = 0, set()
     for rel, by_solver in zip(files, runs):
         status, reason = verdict(EXPECT, by_solver)
         claimed = rows[rel].get("status")
         if claimed == "discharged" and status != "discharged":
             a.fail(rel, f"recorded as discharged, but on re-run: {status} ({reason})")
+            bad_scopes.add(want[rel].scope)
         elif claimed != "discharged" and status == "discharged":
             a.ok(f"{rel}: recorded as {claimed}, discharged on re-run")
         else:
             good += 1
     if files and good == len(files):
         a.ok(f"{good} lemmas re-run on {' and '.join(a.solvers)}: as recorded")
+    for c in claims:
+        if c.scope in bad_scopes or not static_ok:
+            a.verdict(c.id, _statement(c), Verdict.FAILED, "see the failures")
+        elif c.status == "discharged":
+            a.verdict(c.id, _statement(c), Verdict.CONFIRMED,
+                      f"re-run now: discharged on {' and '.join(a.solvers)}")
+        else:
+            a.verdict(c.id, _statement(c), Verdict.NOT_RECHECKED, "nothing is claimed")
+
+
+def _statement(c) -> str:
+    return f"lemmas {c.status}"
+
+
+def _verdicts(a, claims, verdict, detail: str) -> None:
+    for c in claims:
+        a.verdict(c.id, _statement(c), verdict, detail)
 
 
 __all__ = ["check_lemmas"]

@@ -19,7 +19,7 @@ from typing import Any
 
 from .._version import __version__
 from . import bundle as B
-from .claims import lemma_claims, mission_claim, problem_claims
+from .claims import REFUTED_FILE, lemma_claims, mission_claim, problem_claim
 from .discharge import SOLVERS
 from .obligations import lemma_set, results_json, run_lemmas, write_lemmas
 from .readme import readme_text
@@ -49,10 +49,12 @@ class CertifyResult:
         something is undecided (unknown, disputed, a lemma not discharged), else 0."""
         kinds = {c["kind"] for c in self.claims}
         statuses = {c.get("status") for c in self.claims if c["kind"] == "lemmas"}
-        if kinds & {"no-plan", "unrealizable"} or "refuted" in statuses:
+        mission = {c["status"] for c in self.claims if c["kind"] == "mission"}
+        if "no-plan" in kinds or "unrealizable" in mission or "refuted" in statuses:
             return EXIT_FAILS
-        if "unknown" in kinds or statuses - {"discharged"} \
-                or any(c.get("evidence") == "disputed" for c in self.claims):
+        if "unknown" in kinds or "unknown" in mission or statuses - {"discharged"} \
+                or any("disputed" in (c.get("evidence"), c.get("shorter_evidence"))
+                       for c in self.claims):
             return EXIT_UNKNOWN
         return EXIT_OK
 
@@ -112,15 +114,18 @@ def certify(spec, out_dir, *, backend: str = "z3", game: str = "spot", jobs: int
         if confirm and (res.status == "unsat" or (res.status == "sat" and res.k and res.shortest)):
             upto = res.k_max if res.status == "unsat" else res.k - 1
             second = plan(spec, problem=p.name, backend=confirm, k_max=upto, timeout=timeout)
-        claims += problem_claims(p.name, res, second, confirm)
+        claims.append(problem_claim(p.name, res, second, confirm).to_json())
         timings["problems"][p.name] = {"seconds": round(time.perf_counter() - t1, 3),
                                        "per_k": [round(h.seconds, 4) for h in res.horizons]}
 
     if spec.mission is not None:
         t1 = time.perf_counter()
         result.synthesis = syn = _synthesize(spec, game, backend, jobs, timeout, progress)
-        file = _write_strategy(out, syn)
-        claims.append(mission_claim(syn, file))
+        _write_strategy(out, syn)
+        claim = mission_claim(syn)
+        if claim.rests_on_refuted:
+            write_json(out / REFUTED_FILE, refuted_json(spec, syn, backend))
+        claims.append(claim.to_json())
         timings["mission"] = {"seconds": round(time.perf_counter() - t1, 3)}
 
     t1 = time.perf_counter()
@@ -130,7 +135,7 @@ def certify(spec, out_dir, *, backend: str = "z3", game: str = "spot", jobs: int
                                          jobs if jobs and jobs > 0 else (os.cpu_count() or 1))
     result.lemmas = results_json(rows, versions, robots, solvers)
     write_json(out / B.RESULTS, result.lemmas)
-    claims += lemma_claims(result.lemmas)
+    claims += [c.to_json() for c in lemma_claims(result.lemmas)]
     timings["lemmas"] = {"seconds": round(time.perf_counter() - t1, 3), "per_file": seconds}
 
     head = {"tool": "rimmp-fm", "tool_version": __version__, "spec": spec.name,
@@ -179,6 +184,20 @@ def _write_strategy(out: Path, syn) -> str | None:
                                      "plan": rec})
     write_json(out / name, doc)
     return name
+
+
+def refuted_json(spec, syn, backend: str) -> dict:
+    """refuted.json: every (source, target) pair ITMP answered UNSAT while building the
+    mission graph, with its K_max and each K's answer (an ITMP unsat is unsat at every
+    K <= K_max), so that the audit can re-run them and check that the
+    counter-strategy misses no system move."""
+    arena, k_max = syn.arena, spec.mission.horizon
+    space = arena.space
+    pairs = sorted(arena.refuted, key=lambda p: (space.key(p[0]), space.key(p[1])))
+    rows = [{"source": space.as_dict(a), "target": space.as_dict(b),
+             "k_max": k_max, "answers": {backend: ["unsat"] * (k_max + 1)}}
+            for a, b in pairs]
+    return {"task": spec.mission.task, "k_max": k_max, "backend": backend, "pairs": rows}
 
 
 def _versions(lemma_versions: dict) -> dict:

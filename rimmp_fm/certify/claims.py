@@ -1,133 +1,366 @@
-"""The claims of a bundle, each with how much evidence stands behind it.
+"""The claims of a bundle as typed records: exactly one per ``problem``, one for
+the mission, one per lemma set (DESIGN.md "Trust").
 
-``evidence`` is one of
-  ``checked``      an independent checker re-verifies a witness in the bundle
-                   (a plan, a strategy): ``certified: true``;
-  ``two solvers``  two SMT solvers answer the same (unsat) question — what an
-                   unsat answer or a lemma can have: ``certified: false``,
-                   ``confirmed_by`` names them;
-  ``one solver``   one solver's word only;
-  ``disputed``     the solvers disagree;
-  ``none``         no answer (unknown, timeout).
-No claim is stronger than its evidence: an UNSAT answer has no witness a
-checker could re-check, so "no plan within K_max" is never ``certified``.
+A record holds only the facts (a plan's K, the K_max searched, each
+solver's answer per K, the game's answer, a lemma set's status); everything a
+reader sees — the claim's sentence, ``certified``, the evidence, the
+explanations — is *derived* from those facts by :meth:`to_json`.  The audit
+parses each manifest claim with :func:`claim_from_json`, which rebuilds the
+record and requires the manifest's JSON to be exactly ``record.to_json()``:
+a claim cannot carry a ``certified`` flag, a sentence or a note that its
+facts do not give, nor an unknown field.
+
+Evidence, from strongest to weakest: ``checked`` (a witness in the bundle
+that the trusted core re-checks: ``certified``), ``two solvers`` (two SMT
+solvers answered the unsat question), ``one solver``, ``disputed`` (they
+disagree), ``none`` (no answer).  An unsat answer has no witness, so "no plan
+within K_max" or a refuted move is never ``certified``.
 """
 from __future__ import annotations
 
-PLAN_CHECK = ("the independent plan checker rimmp_fm.tmp.check.check_plan re-checks the plan "
-              "from its JSON with exact rationals: waypoints in the shrunk workspace, segments "
-              "in their tunnels, tunnels clear of every obstacle by the true radius, shared "
-              "witnesses, actions' pre/eff and the frame rule, init, goal and every require")
-UNSAT_REASON = ("an unsat answer carries no witness that a checker could re-check; both answers "
-                "come from the same encoding (rimmp_fm.tmp.formulas), so an encoder error is not "
-                "excluded")
+import enum
+from dataclasses import dataclass
+from typing import Any, Mapping
+
+from ..status import GameStatus, SolverStatus
 
 
-def _answers(res) -> list[str]:
-    return [h.status for h in res.horizons]
+class ClaimKind(enum.StrEnum):
+    PLAN = "plan"                  # a problem with a plan
+    NO_PLAN = "no-plan"            # a problem without a plan within K_max
+    UNKNOWN = "unknown"            # a problem the solver did not decide
+    MISSION = "mission"
+    LEMMAS = "lemmas"
 
 
-def _confirmation(claim: dict, primary: str, answers: list[str], confirm,
-                  confirm_backend) -> dict:
-    """Fill evidence / confirmed_by from a second solver's run (``confirm``: a PlanResult)."""
-    claim["answers"] = {primary: answers}
-    if confirm is None:
-        claim.update(evidence="one solver", confirmed_by=[primary])
-        return claim
-    other = _answers(confirm)
-    claim["answers"][confirm_backend] = other
-    if other == ["unsat"] * len(answers):
-        claim.update(evidence="two solvers", confirmed_by=[primary, confirm_backend],
-                     statement_by=f"confirmed by {primary} and {confirm_backend}")
-    elif "sat" in other:
-        claim.update(evidence="disputed", confirmed_by=[primary],
-                     reason=f"{confirm_backend} finds a plan at K = {confirm.k}; " + UNSAT_REASON)
-    else:
-        claim.update(evidence="one solver", confirmed_by=[primary],
-                     note=f"{confirm_backend} did not decide every K: {', '.join(other)}")
-    return claim
+class Evidence(enum.StrEnum):
+    CHECKED = "checked"
+    TWO_SOLVERS = "two solvers"
+    ONE_SOLVER = "one solver"
+    DISPUTED = "disputed"
+    NONE = "none"
 
 
-def problem_claims(name: str, res, confirm=None, confirm_backend: str | None = None) -> list[dict]:
-    """Claims of one ``problem`` from its PlanResult (and a second solver's run)."""
-    file = f"plans/{name}.json"
-    base = {"id": f"problem {name}", "files": [file]}
-    if res.status == "sat":
-        out = [dict(base, kind="plan", claim=f"plan K={res.k}", k=res.k, certified=True,
-                    evidence="checked", how=PLAN_CHECK)]
-        if res.k and res.shortest:
-            c = dict(base, id=f"problem {name} (shortest)", kind="no-shorter-plan",
-                     claim=f"no plan with K < {res.k}", certified=False, reason=UNSAT_REASON)
-            out.append(_confirmation(c, res.backend, _answers(res)[:-1], confirm,
-                                     confirm_backend))
-        return out
-    if res.status == "unsat":
-        c = dict(base, kind="no-plan", claim=f"no plan within K_max = {res.k_max}",
-                 k_max=res.k_max, certified=False, reason=UNSAT_REASON)
-        return [_confirmation(c, res.backend, _answers(res), confirm, confirm_backend)]
-    return [dict(base, kind="unknown", claim=f"unknown within K_max = {res.k_max}",
-                 certified=False, evidence="none", reason=res.reason or "unknown",
-                 answers={res.backend: _answers(res)})]
+class LemmaStatus(enum.StrEnum):
+    DISCHARGED = "discharged"
+    REFUTED = "refuted"
+    UNKNOWN = "unknown"
+    VACUOUS = "vacuous"
+    NOT_INSTANTIATED = "not instantiated"
 
 
-def mission_claim(res, file: str | None) -> dict:
-    """The claim of the mission from a SynthesisResult."""
-    base = {"id": "mission", "files": [file] if file else []}
+PLAN_CHECK = ("the trusted core's plan checker (rimmp_fm.check.plan) re-checks the plan from "
+              "its JSON with exact rationals: waypoints in the shrunk workspace, segments in "
+              "their tunnels, tunnels clear of every obstacle by the true radius, shared "
+              "witnesses, actions' pre/eff and the frame rule, init, goal and every require; "
+              "K is at most the problem's horizon")
+UNSAT_REASON = ("an unsat answer carries no witness that a checker could re-check; the audit "
+                "re-runs the query on two solvers, but both read the same encoding "
+                "(rimmp_fm.tmp.formulas), so an encoder error is not excluded")
+STRATEGY_CHECK = ("the outcome graph is re-checked by the trusted core's strategy checker "
+                  "(rimmp_fm.check.strategy): alternating turns, initial states, every move a "
+                  "real one (guarded commands by enumeration under the frame rule), and the "
+                  "product with a Büchi automaton of the {neg}objective empty (Spot)")
+MOVES_CHECK = ("; every computed system move's plan is re-checked by the plan checker from "
+               "its source to its target state, with K at most the mission's horizon")
+REFUTED_REASON = ("the counter-strategy is checked, but that the system has no other move "
+                  "rests on the refuted pairs in refuted.json (ITMP unsat answers), which the "
+                  "audit re-runs on two solvers: confirmed, never certified")
+LEMMA_NOTE = ("the loop-invariant, differential-cut and dW steps are recorded, not "
+              "machine-checked")
+REFUTED_FILE = "refuted.json"
+
+
+def _unsat_evidence(answers: Mapping[str, tuple], upto: int) -> tuple[Evidence, list[str]]:
+    """Evidence that every K < ``upto`` is unsat, from each backend's per-K answers."""
+    full = [b for b, a in answers.items()
+            if len(a) >= upto and all(x == SolverStatus.UNSAT for x in a[:upto])]
+    if any(SolverStatus.SAT in a[:upto] for a in answers.values()):
+        return Evidence.DISPUTED, full
+    if len(full) >= 2:
+        return Evidence.TWO_SOLVERS, full
+    return (Evidence.ONE_SOLVER if full else Evidence.NONE), full
+
+
+def _statuses(x, what: str) -> tuple[SolverStatus, ...]:
+    if not isinstance(x, list):
+        raise ValueError(f"{what} must be a list of answers")
+    return tuple(SolverStatus(a) for a in x)
+
+
+def _int(x, what: str, none: bool = False) -> int | None:
+    if x is None and none:
+        return None
+    if type(x) is not int or x < 0:
+        raise ValueError(f"{what} must be a non-negative integer, not {x!r}")
+    return x
+
+
+def _str(x, what: str) -> str:
+    if not isinstance(x, str) or not x:
+        raise ValueError(f"{what} must be a name")
+    return x
+
+
+@dataclass(frozen=True)
+class ProblemClaim:
+    """A ``problem``: a plan of length ``k`` (the shortest if ``shortest``), or no
+    plan within ``k_max``, or undecided; ``answers``: each backend's per-K answers."""
+
+    problem: str
+    status: SolverStatus
+    k: int | None
+    k_max: int
+    shortest: bool
+    answers: tuple[tuple[str, tuple[SolverStatus, ...]], ...]
+
+    @property
+    def id(self) -> str:
+        return f"problem {self.problem}"
+
+    @property
+    def file(self) -> str:
+        return f"plans/{self.problem}.json"
+
+    @property
+    def kind(self) -> ClaimKind:
+        return {SolverStatus.SAT: ClaimKind.PLAN, SolverStatus.UNSAT: ClaimKind.NO_PLAN}.get(
+            self.status, ClaimKind.UNKNOWN)
+
+    @property
+    def certified(self) -> bool:
+        return self.status == SolverStatus.SAT
+
+    @property
+    def unsat_upto(self) -> int | None:
+        """The claim "no plan with K < n" this claim makes (n), if any."""
+        if self.status == SolverStatus.UNSAT:
+            return self.k_max + 1
+        if self.status == SolverStatus.SAT and self.shortest and self.k:
+            return self.k
+        return None
+
+    def unsat_evidence(self) -> tuple[Evidence, list[str]]:
+        return _unsat_evidence(dict(self.answers), self.unsat_upto or 0)
+
+    def to_json(self) -> dict:
+        d: dict[str, Any] = {"id": self.id, "kind": str(self.kind), "problem": self.problem,
+                             "files": [self.file]}
+        if self.status == SolverStatus.SAT:
+            text = f"plan K={self.k}"
+            if self.unsat_upto:
+                text += f"; no plan with K < {self.k}"
+        elif self.status == SolverStatus.UNSAT:
+            text = f"no plan within K_max = {self.k_max}"
+        else:
+            text = f"unknown within K_max = {self.k_max}"
+        d.update(claim=text, k=self.k, k_max=self.k_max, shortest=self.shortest,
+                 answers={b: [str(x) for x in a] for b, a in self.answers},
+                 certified=self.certified)
+        if self.status == SolverStatus.SAT:
+            d.update(evidence=str(Evidence.CHECKED), how=PLAN_CHECK)
+        if self.unsat_upto:
+            ev, full = self.unsat_evidence()
+            key = "evidence" if self.status == SolverStatus.UNSAT else "shorter_evidence"
+            d[key] = str(ev)
+            d["confirmed_by"] = full
+            if ev == Evidence.TWO_SOLVERS:
+                d["statement_by"] = f"confirmed by {' and '.join(full)}"
+            d["reason"] = UNSAT_REASON
+        if self.status == SolverStatus.UNKNOWN:
+            d["evidence"] = str(Evidence.NONE)
+        return d
+
+    @classmethod
+    def from_json(cls, d: Mapping) -> "ProblemClaim":
+        answers = d.get("answers")
+        if not isinstance(answers, dict):
+            raise ValueError("'answers' must map each backend to its answers")
+        status = {"plan": SolverStatus.SAT, "no-plan": SolverStatus.UNSAT,
+                  "unknown": SolverStatus.UNKNOWN}[d["kind"]]
+        return cls(_str(d.get("problem"), "problem"), status,
+                   _int(d.get("k"), "k", none=status != SolverStatus.SAT),
+                   _int(d.get("k_max"), "k_max"), d.get("shortest") is True,
+                   tuple((_str(b, "backend"), _statuses(a, f"answers of {b}"))
+                         for b, a in answers.items()))
+
+
+@dataclass(frozen=True)
+class MissionClaim:
+    """The mission: realizable (a strategy), unrealizable (a counter-strategy; over
+    computed moves also the refuted pairs) or unknown."""
+
+    status: GameStatus
+    computed: bool
+    refuted: int = 0          # number of refuted pairs recorded (computed, unrealizable)
+
+    id = "mission"
+    kind = ClaimKind.MISSION
+
+    @property
+    def file(self) -> str | None:
+        return {GameStatus.REALIZABLE: "strategy.json",
+                GameStatus.UNREALIZABLE: "counter_strategy.json"}.get(self.status)
+
+    @property
+    def certified(self) -> bool:
+        return self.status == GameStatus.REALIZABLE or (
+            self.status == GameStatus.UNREALIZABLE and not self.computed)
+
+    @property
+    def rests_on_refuted(self) -> bool:
+        return self.status == GameStatus.UNREALIZABLE and self.computed
+
+    def to_json(self) -> dict:
+        files = [self.file] if self.file else []
+        if self.rests_on_refuted:
+            files.append(REFUTED_FILE)
+        d: dict[str, Any] = {"id": self.id, "kind": str(self.kind), "files": files,
+                             "claim": str(self.status), "status": str(self.status),
+                             "computed_moves": self.computed, "certified": self.certified}
+        if self.status == GameStatus.UNKNOWN:
+            d["evidence"] = str(Evidence.NONE)
+            return d
+        how = STRATEGY_CHECK.format(neg="negated " if self.status == GameStatus.REALIZABLE
+                                    else "") + (MOVES_CHECK if self.computed else "")
+        d.update(evidence=str(Evidence.CHECKED), how=how)
+        if self.rests_on_refuted:
+            d.update(refuted_pairs=self.refuted, reason=REFUTED_REASON)
+        return d
+
+    @classmethod
+    def from_json(cls, d: Mapping) -> "MissionClaim":
+        status = GameStatus(d.get("status"))
+        computed = d.get("computed_moves")
+        if not isinstance(computed, bool):
+            raise ValueError("'computed_moves' must be true or false")
+        refuted = _int(d.get("refuted_pairs", 0), "refuted_pairs")
+        return cls(status, computed, refuted or 0)
+
+
+@dataclass(frozen=True)
+class LemmaClaim:
+    """One lemma set (``universal`` or ``robot NAME``): its status from
+    lemmas/results.json, its files and the solvers that discharged it."""
+
+    scope: str
+    status: LemmaStatus
+    files: tuple[str, ...]
+    solvers: tuple[str, ...] = ()
+    reason: str = ""          # why a robot's set is not instantiated
+
+    kind = ClaimKind.LEMMAS
+
+    @property
+    def id(self) -> str:
+        return f"braking invariant ({self.scope})"
+
+    certified = False
+
+    def to_json(self) -> dict:
+        if self.status == LemmaStatus.NOT_INSTANTIATED:
+            return {"id": self.id, "kind": str(self.kind), "scope": self.scope,
+                    "claim": "not instantiated", "certified": False,
+                    "evidence": str(Evidence.NONE), "status": str(self.status),
+                    "reason": self.reason, "files": []}
+        which = (" for all A >= 0, B > 0, eps > 0, V >= 0, D_s >= 0" if self.scope == "universal"
+                 else f" for the parameters of {self.scope}")
+        d: dict[str, Any] = {
+            "id": self.id, "kind": str(self.kind), "scope": self.scope,
+            "claim": "the arithmetic proof obligations of the passive-safety invariant hold"
+                     + which,
+            "certified": False, "status": str(self.status), "files": list(self.files),
+            "note": LEMMA_NOTE, "solvers": list(self.solvers)}
+        if self.status == LemmaStatus.DISCHARGED and len(self.solvers) >= 2:
+            d.update(evidence=str(Evidence.TWO_SOLVERS),
+                     statement_by=f"confirmed by {' and '.join(self.solvers)}")
+        else:
+            d.update(evidence=str(Evidence.DISPUTED if self.status == LemmaStatus.REFUTED
+                                  else Evidence.NONE),
+                     reason="not discharged: see lemmas/results.json")
+        return d
+
+    @classmethod
+    def from_json(cls, d: Mapping) -> "LemmaClaim":
+        files, solvers = d.get("files", []), d.get("solvers", [])
+        if not isinstance(files, list) or not isinstance(solvers, list):
+            raise ValueError("'files' and 'solvers' must be lists")
+        reason = d.get("reason", "") if d.get("status") == LemmaStatus.NOT_INSTANTIATED else ""
+        return cls(_str(d.get("scope"), "scope"), LemmaStatus(d.get("status")),
+                   tuple(_str(f, "file") for f in files),
+                   tuple(_str(s, "solver") for s in solvers),
+                   reason if isinstance(reason, str) else "")
+
+
+Claim = ProblemClaim | MissionClaim | LemmaClaim
+
+
+def claim_from_json(d: Mapping) -> Claim:
+    """The typed record of a manifest claim; ValueError if it is not exactly what
+    its record gives (unknown kind, a missing or extra field, a rewritten text or
+    a ``certified`` flag its facts do not allow)."""
+    if not isinstance(d, Mapping):
+        raise ValueError("a claim must be an object")
+    kind = d.get("kind")
+    try:
+        if kind in ("plan", "no-plan", "unknown"):
+            c: Claim = ProblemClaim.from_json(d)
+        elif kind == "mission":
+            c = MissionClaim.from_json(d)
+        elif kind == "lemmas":
+            c = LemmaClaim.from_json(d)
+        else:
+            raise ValueError(f"unknown kind {kind!r}")
+    except (KeyError, TypeError) as e:
+        raise ValueError(f"malformed claim: {e}") from None
+    want = c.to_json()
+    if dict(d) != want:
+        diff = sorted(k for k in set(d) | set(want) if d.get(k) != want.get(k))
+        raise ValueError(f"claim '{d.get('id')}' is not what its facts give (differs in: "
+                         f"{', '.join(diff)})")
+    return c
+
+
+# ------------------------------------------------------------ from the pipeline's results
+def _answers(res) -> tuple[SolverStatus, ...]:
+    return tuple(SolverStatus(h.status) for h in res.horizons)
+
+
+def problem_claim(name: str, res, confirm=None, confirm_backend: str | None = None
+                  ) -> ProblemClaim:
+    """The claim of one ``problem`` from its PlanResult (and a second solver's run)."""
+    answers = [(res.backend, _answers(res))]
+    if confirm is not None and confirm_backend:
+        answers.append((confirm_backend, _answers(confirm)))
+    return ProblemClaim(name, SolverStatus(res.status), res.k, res.k_max,
+                        bool(res.status == "sat" and res.shortest), tuple(answers))
+
+
+def mission_claim(res) -> MissionClaim:
+    status = GameStatus(res.status)
     computed = bool(res.arena.computed)
-    moves = ("; every computed system move's plan is re-checked by check_plan from its source "
-             "to its target state (the robot leaves and returns to its start pose)"
-             if computed else "")
-    how = ("the outcome graph is re-checked by rimmp_fm.mission.verify: alternating turns, "
-           "initial states, every move a real one (guarded commands by brute force over all "
-           "valuations), and the product with a Büchi automaton of the negated objective empty "
-           "(Spot)" + moves)
-    if res.status == "realizable":
-        return dict(base, kind="realizable", claim="realizable", certified=True,
-                    evidence="checked", how=how)
-    if res.status == "unrealizable":
-        c = dict(base, kind="unrealizable", claim="unrealizable", how=how.replace(
-            "negated objective", "objective"))
-        if not computed:
-            return dict(c, certified=True, evidence="checked")
-        refuted = len(getattr(res.arena, "refuted", ()) or ())
-        return dict(c, certified=False, evidence="one solver",
-                    reason=("the counter-strategy is checked, but that the system has no other "
-                            f"moves rests on {refuted} ITMP unsat answer(s) and on the pruning "
-                            "by the discrete relaxation, which no checker re-verifies"))
-    return dict(base, kind="unknown", claim="unknown", certified=False, evidence="none",
-                reason=res.explanation or "unknown")
+    refuted = len(getattr(res.arena, "refuted", ()) or ()) \
+        if status == GameStatus.UNREALIZABLE and computed else 0
+    return MissionClaim(status, computed, refuted)
 
 
-def lemma_claims(results: dict) -> list[dict]:
+def lemma_claims(results: dict) -> list[LemmaClaim]:
     """One claim per lemma scope (universal, robot R…) from ``lemmas/results.json``."""
     out = []
     rows = results["lemmas"]
     for scope, status in results["scopes"].items():
         mine = [r for r in rows if r["scope"] == scope]
-        solvers = list(dict.fromkeys(s for r in mine for s in r["answers"]))
-        c = {"id": f"braking invariant ({scope})", "kind": "lemmas",
-             "claim": ("the arithmetic proof obligations of the passive-safety invariant hold"
-                       + (" for all A >= 0, B > 0, eps > 0, V >= 0, D_s >= 0"
-                          if scope == "universal" else f" for the parameters of {scope}")),
-             "certified": False, "status": status,
-             "files": [r["file"] for r in mine] + ["lemmas/results.json"],
-             "note": "the loop-invariant, differential-cut and dW steps are recorded, not "
-                     "machine-checked"}
-        if status == "discharged":
-            c.update(evidence="two solvers", confirmed_by=solvers,
-                     statement_by=f"confirmed by {' and '.join(solvers)}")
-        else:
-            bad = [f"{r['id']}: {r['status']} ({r['reason']})" for r in mine
-                   if r["status"] != "discharged"]
-            c.update(evidence="disputed" if status == "refuted" else "none",
-                     reason="not discharged: " + "; ".join(bad))
-        out.append(c)
+        solvers = tuple(dict.fromkeys(s for r in mine for s in r["answers"]))
+        out.append(LemmaClaim(scope, LemmaStatus(status),
+                              tuple(r["file"] for r in mine) + ("lemmas/results.json",),
+                              solvers if status == LemmaStatus.DISCHARGED else ()))
     for row in results.get("robots", []):
         if row["status"] != "instantiated":
-            out.append({"id": f"braking invariant (robot {row['robot']})", "kind": "lemmas",
-                        "claim": "not instantiated", "certified": False, "evidence": "none",
-                        "status": "not instantiated", "reason": row["reason"], "files": []})
+            out.append(LemmaClaim(f"robot {row['robot']}", LemmaStatus.NOT_INSTANTIATED, (),
+                                  (), row["reason"]))
     return out
 
 
-__all__ = ["problem_claims", "mission_claim", "lemma_claims", "PLAN_CHECK", "UNSAT_REASON"]
+__all__ = ["ClaimKind", "Evidence", "LemmaStatus", "ProblemClaim", "MissionClaim", "LemmaClaim",
+           "Claim", "claim_from_json", "problem_claim", "mission_claim", "lemma_claims",
+           "PLAN_CHECK", "UNSAT_REASON", "REFUTED_FILE"]

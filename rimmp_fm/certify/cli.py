@@ -1,6 +1,7 @@
 """``rimmp-check audit DIR``: the command behind the thin ``run_audit`` of the CLI.
 
-Exit codes: 0 every check passes, 1 some check fails (each failure is printed
+The manifest's sha256 is printed first (text and ``--json``), for comparison
+with a published value.  Exit codes: 0 every check passes, 1 some check fails (each failure is printed
 as ``FILE: reason``), 2 the bundle is unreadable or malformed.
 """
 from __future__ import annotations
@@ -16,6 +17,12 @@ def add_arguments(p) -> None:
                    help="seconds per lemma and solver (default 60)")
     p.add_argument("--no-lemmas", action="store_true",
                    help="skip re-running the lemmas on the solvers")
+    p.add_argument("--no-solvers", action="store_true",
+                   help="run no solver: no lemma re-runs, and unsat claims are reported as "
+                        "not re-checked")
+    p.add_argument("--spec", metavar="FILE", default=None,
+                   help="your own copy of the spec: the audit fails unless the bundle's "
+                        "copy is byte-identical")
     p.add_argument("--json", action="store_true")
     p.add_argument("--quiet", action="store_true", help="print only failures")
 
@@ -24,7 +31,8 @@ def audit_command(args) -> int:
     from ..cli.main import print_json
     from .auditor import audit
     jobs = args.jobs if args.jobs and args.jobs > 0 else (os.cpu_count() or 1)
-    res = audit(args.dir, lemma_timeout=args.timeout, jobs=jobs, lemmas=not args.no_lemmas)
+    res = audit(args.dir, lemma_timeout=args.timeout, jobs=jobs, lemmas=not args.no_lemmas,
+                use_solvers=not args.no_solvers, spec_file=args.spec)
     if args.json:
         print_json(res.to_json())
     elif args.quiet:

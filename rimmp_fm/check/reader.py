@@ -30,7 +30,7 @@ from pathlib import Path, PurePosixPath
 from ..errors import RimmpError
 
 FORMAT = "rimmp-fm certificate bundle"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
 MANIFEST = "manifest.json"
 UNSIGNED = ("timings.json",)   # the only file a bundle may hold unsigned (wall-clock times)
 

@@ -22,10 +22,13 @@ def test_every_committed_bundle_passes_the_audit(name):
     text = "\n".join(res.checked)
     assert "sha256 of all" in text and "re-loaded" in text and "lemmas re-run" in text
     claims = {c["id"]: c for c in res.claims}
+    verdicts = {(v.claim, v.statement): str(v.verdict) for v in res.verdicts}
+    assert res.verdicts and set(verdicts.values()) <= {"certified", "confirmed"}
     if name == "zigzag":
         assert claims["problem reach"]["certified"] is True
-        assert claims["problem reach (shortest)"]["certified"] is False
-        assert claims["problem reach (shortest)"]["statement_by"] == "confirmed by z3 and cvc5"
+        assert claims["problem reach"]["statement_by"] == "confirmed by z3 and cvc5"
+        assert verdicts[("problem reach", "plan K=10")] == "certified"
+        assert verdicts[("problem reach", "no plan with K < 10")] == "confirmed"
     if name in ("relay", "warehouse"):
         assert claims["mission"]["claim"] == "realizable" and claims["mission"]["certified"]
     if name == "tug":
@@ -68,16 +71,19 @@ def test_a_deleted_plan_file_is_reported(tmp_path):
 
 def test_a_shorter_plan_claim_that_contradicts_the_plan_is_rejected(tmp_path):
     b = copy_bundle("zigzag", tmp_path)
-    edit_json(b / "manifest.json", lambda m: m["claims"][1].update(claim="no plan with K < 12"))
+    edit_json(b / "manifest.json",
+              lambda m: m["claims"][0].update(claim="plan K=10; no plan with K < 12"))
     res = rimmp_fm.audit(b, lemmas=False)
-    assert any("does not match the plan K=10" in r for r in reasons(res, "manifest.json"))
+    assert any("not what its facts give (differs in: claim)" in r
+               for r in reasons(res, "manifest.json"))
 
 
 def test_an_unsat_claim_marked_certified_is_rejected(tmp_path):
     b = copy_bundle("zigzag", tmp_path)
     edit_json(b / "manifest.json", lambda m: m["claims"][1].update(certified=True))
     res = rimmp_fm.audit(b, lemmas=False)
-    assert any("no checker can certify it" in r for r in reasons(res, "manifest.json"))
+    assert any("differs in: certified" in r for r in reasons(res, "manifest.json"))
+    assert any(f.claim == "braking invariant (universal)" for f in res.failures)
 
 
 # ------------------------------------------------------------ strategies
@@ -137,14 +143,13 @@ def test_a_missing_counter_strategy_is_reported(tmp_path):
 
 
 # ------------------------------------------------------------ lemmas
-def test_a_lemma_replaced_by_a_false_one_is_rejected(tmp_path, monkeypatch):
-    from rimmp_fm.certify import discharge as D
-    monkeypatch.setattr(D, "FIRST_TRY", 1.0)   # cvc5's first configuration cannot find models
+def test_a_lemma_replaced_by_a_false_one_is_rejected(tmp_path):
+    # generous limits: under load the honest lemmas must still finish (no 1 s first try)
     b = copy_bundle("relay", tmp_path)
     target = "lemmas/universal-L3_brake_step.smt2"
     (b / target).write_text(false_brake_with_A().smt2())
     rehash(b)
-    res = rimmp_fm.audit(b, jobs=2)
+    res = rimmp_fm.audit(b, jobs=2, lemma_timeout=300.0)
     found = reasons(res, target)
     assert any("differs from the statement" in r for r in found)
     assert any("recorded as discharged, but on re-run: refuted" in r and "answers sat" in r
@@ -203,7 +208,9 @@ def test_a_claim_without_an_id_is_reported_not_raised(tmp_path):
     b = copy_bundle("zigzag", tmp_path)
     edit_json(b / "manifest.json", lambda m: m["claims"][0].pop("id"))
     res = rimmp_fm.audit(b, lemmas=False)
-    assert reasons(res, "manifest.json") == ["claim 0 has no id", "no claim for problem reach"]
+    assert reasons(res, "manifest.json") == ["claim 0 has no id",
+                                             "missing: the spec needs this claim"]
+    assert res.failures[1].claim == "problem reach"
 
 
 def test_a_removed_lemma_claim_is_reported(tmp_path):
@@ -211,4 +218,5 @@ def test_a_removed_lemma_claim_is_reported(tmp_path):
     edit_json(b / "manifest.json", lambda m: m.update(
         claims=[c for c in m["claims"] if c["id"] != "braking invariant (robot R1)"]))
     res = rimmp_fm.audit(b, lemmas=False)
-    assert reasons(res, "manifest.json") == ["no claim for the braking invariant (robot R1)"]
+    assert reasons(res, "manifest.json") == ["missing: the spec needs this claim"]
+    assert res.failures[0].claim == "braking invariant (robot R1)"

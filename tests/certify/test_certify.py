@@ -38,7 +38,9 @@ def test_the_zigzag_bundle_layout_and_its_claims(tmp_path):
     assert plan["k"] == 10 and len(plan["states"]) == 11 and "seconds" not in json.dumps(plan)
     kinds = {c["id"]: (c["kind"], c["certified"], c.get("evidence")) for c in res.claims}
     assert kinds["problem reach"] == ("plan", True, "checked")
-    assert kinds["problem reach (shortest)"] == ("no-shorter-plan", False, "two solvers")
+    reach = next(c for c in res.claims if c["id"] == "problem reach")
+    assert reach["shorter_evidence"] == "two solvers" and reach["shortest"] is True
+    assert [c["id"] for c in res.claims].count("problem reach") == 1
     assert kinds["braking invariant (universal)"] == ("lemmas", False, "two solvers")
     assert kinds["braking invariant (robot R1)"] == ("lemmas", False, "two solvers")
     assert res.exit_code == 0
@@ -78,6 +80,10 @@ def test_without_confirmation_an_unsat_claim_rests_on_one_solver(tmp_path):
     res = rimmp_fm.certify(NO_PLAN, tmp_path / "far", confirm=None, jobs=2)
     claim = next(c for c in res.claims if c["id"] == "problem cross")
     assert claim["evidence"] == "one solver" and claim["confirmed_by"] == ["z3"]
+    # the audit re-runs it on two solvers now, whatever the bundle had
+    audit = rimmp_fm.audit(res.path, lemmas=False)
+    assert audit.ok and any(v.claim == "problem cross" and v.verdict == "confirmed"
+                            for v in audit.verdicts)
     assert "CLAIMED ONLY" in (res.path / "README.txt").read_text()
 
 
