@@ -4,7 +4,7 @@ from .errors import RimmpError, SolverNotAvailable, SpecError
 __all__ = ["RimmpError", "SpecError", "SolverNotAvailable"]
 from ._version import __version__  # noqa: E402
 
-from .logic.parse import parse_formula  # noqa: E402
+from .lang.formula import parse_formula  # noqa: E402
 
 __all__ += ["parse_formula"]
 from .lang.load import load_spec  # noqa: E402

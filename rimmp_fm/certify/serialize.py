@@ -18,6 +18,7 @@ from typing import Any, Mapping
 
 from ..lang.model import PX, PY
 from ..logic.types import BoolType, EnumType, IntType
+from ..tmp.result import strip_timings
 
 
 def _value(v) -> Any:
@@ -30,15 +31,6 @@ def _value(v) -> Any:
 
 def encode_states(states) -> list[dict]:
     return [{k: _value(x) for k, x in s.items()} for s in states]
-
-
-def strip_timings(data):
-    """``data`` without wall-clock fields (keys containing "seconds")."""
-    if isinstance(data, dict):
-        return {k: strip_timings(x) for k, x in data.items() if "seconds" not in k}
-    if isinstance(data, list):
-        return [strip_timings(x) for x in data]
-    return data
 
 
 def plan_json(res, spec_file: str | None = "spec.rimmp") -> dict:

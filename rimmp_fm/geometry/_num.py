@@ -6,7 +6,7 @@ from fractions import Fraction
 from numbers import Rational
 from typing import Sequence, Union
 
-from ..logic.printer import fmt_number
+from .._exact import decimal_str
 
 Point = tuple[Fraction, Fraction]
 Number = Union[int, Fraction, str, Decimal]
@@ -58,8 +58,8 @@ def sign(x: Fraction) -> int:
 def fmt_num(x: Fraction) -> str:
     """``x`` as written in a spec: '3', '19.5', or '1/3' when no finite decimal exists."""
     x = Fraction(x)
-    s = fmt_number(x)   # '3', '19.5' or '(1 / 3)'
-    return f"{x.numerator}/{x.denominator}" if s.startswith("(") else s
+    s = decimal_str(x)
+    return f"{x.numerator}/{x.denominator}" if s is None else s
 
 
 def fmt_point(p: Point) -> str:

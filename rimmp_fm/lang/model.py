@@ -13,7 +13,7 @@ from fractions import Fraction
 
 from ..errors import SourcePos
 from ..geometry import ConvexPolygon
-from ..logic.ast import Formula
+from ..logic.ast import Formula, Implies
 from ..logic.types import Type, domain_size
 
 _POS = dict(default=None, compare=False, repr=False)
@@ -155,6 +155,11 @@ class Mission:
 
     def var_types(self) -> dict[str, Type]:
         return {v.name: v.type for v in self.variables}
+
+    def objective(self) -> Formula:
+        """The mission objective ``assume -> guarantee`` (just ``guarantee`` without assume)."""
+        g = self.guarantee.formula
+        return g if self.assume is None else Implies(self.assume.formula, g)
 
     def valuation_count(self) -> int | None:
         """Number of valuations of the mission variables (None if infinite)."""

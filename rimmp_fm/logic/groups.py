@@ -40,7 +40,7 @@ def resolve_groups(groups, types=None) -> tuple[list[Group], dict[str, Type]]:
         names.add(g.name)
         f = g.formula
         if isinstance(f, str):
-            from .parse import parse_formula
+            from ..lang.formula import parse_formula  # text groups: see tests/test_layers.py
             f = parse_formula(f, env.variables)
         with _recursion_room(_depth(f)):
             out.append(Group(g.name, check_formula(f, env), g.origin))

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
+from .._exact import decimal_str
 from . import ast as A
 
 # precedence levels, loosest first (quantifiers bind loosest of all)
@@ -16,26 +17,10 @@ _T_SUM, _T_PROD, _T_NEG, _T_ATOM = range(4)
 
 
 def fmt_number(v: Fraction) -> str:
-    """An exact rational as the language writes it: 3, 0.25 or 1/3 -> (1/3)."""
+    """An exact rational as the language writes it: 3, 0.25 or 1/3 -> (1 / 3)."""
     v = Fraction(v)
-    if v.denominator == 1:
-        return str(v.numerator)
-    d = v.denominator
-    # a finite decimal iff the denominator has no prime factors but 2 and 5
-    while d % 2 == 0:
-        d //= 2
-    while d % 5 == 0:
-        d //= 5
-    if d == 1:
-        sign = "-" if v < 0 else ""
-        a = abs(v)
-        digits = 0
-        while (a * 10 ** digits).denominator != 1:
-            digits += 1
-        whole = int(a * 10 ** digits)
-        s = str(whole).rjust(digits + 1, "0")
-        return f"{sign}{s[:-digits]}.{s[-digits:]}"
-    return f"({v.numerator} / {v.denominator})"
+    s = decimal_str(v)
+    return s if s is not None else f"({v.numerator} / {v.denominator})"
 
 
 def _ref(name: str, index: str | None, primes: int) -> str:

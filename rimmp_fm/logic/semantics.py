@@ -56,7 +56,7 @@ def evaluate(formula, trace: Sequence[Mapping[str, Any]], semantics: str = "fini
     if semantics not in SEMANTICS:
         raise RimmpError(f"unknown semantics {semantics!r} (expected 'finite' or 'lasso')")
     if isinstance(formula, str):
-        from .parse import parse_formula
+        from ..lang.formula import parse_formula  # text formulas: see tests/test_layers.py
         formula = parse_formula(formula, types)
     if len(trace) == 0:
         raise TraceError("the trace is empty: a trace has at least one state s0")

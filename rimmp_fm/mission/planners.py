@@ -42,7 +42,7 @@ def plan_record(result) -> dict:
         data = json.loads(data)
     if data is None:
         data = {"status": status, "actions": list(getattr(result, "actions", ()) or ())}
-    from ..certify.serialize import strip_timings   # lazy, like the tmp import below
+    from ..tmp.result import strip_timings   # lazy, like the tmp import below
     # without wall-clock fields, so the mission graph is reproducible
     return {"status": status, "plan": strip_timings(data)}
 

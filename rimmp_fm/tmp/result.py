@@ -91,4 +91,17 @@ class PlanResult:
         return d
 
 
-__all__ = ["PlanResult", "HorizonResult"]
+def strip_timings(data):
+    """``data`` (a JSON value) without wall-clock fields (keys containing "seconds").
+
+    What makes a plan record reproducible: the mission graph and the
+    certificate bundles store plans through it.
+    """
+    if isinstance(data, dict):
+        return {k: strip_timings(x) for k, x in data.items() if "seconds" not in k}
+    if isinstance(data, list):
+        return [strip_timings(x) for x in data]
+    return data
+
+
+__all__ = ["PlanResult", "HorizonResult", "strip_timings"]

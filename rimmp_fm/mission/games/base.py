@@ -45,9 +45,8 @@ class GameBackend(Protocol):
 
 
 def mission_formula(mission) -> A.Formula:
-    """The mission objective ``assume -> guarantee`` (just ``guarantee`` without assume)."""
-    g = mission.guarantee.formula
-    return g if mission.assume is None else A.Implies(mission.assume.formula, g)
+    """The mission objective: :meth:`rimmp_fm.lang.model.Mission.objective`."""
+    return mission.objective()
 
 
 _LOADERS: dict[str, Callable[[], GameBackend]] = {}

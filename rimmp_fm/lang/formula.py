@@ -1,11 +1,15 @@
-"""``parse_formula``: the formula syntax of the spec language on its own."""
+"""``parse_formula``: the formula syntax of the spec language on its own.
+
+It lives in ``lang`` (above ``logic``): parsing text needs the grammar, and
+``logic`` holds only the AST, its types and its semantics.
+"""
 from __future__ import annotations
 
 from typing import Mapping
 
-from ..lang.parser import parse_formula_text
-from .typecheck import TypeEnv, check_formula, symbols_of
-from .types import Type, as_types
+from ..logic.typecheck import TypeEnv, check_formula, symbols_of
+from ..logic.types import Type, as_types
+from .parser import parse_formula_text
 
 
 def parse_formula(text: str, types: "Mapping[str, Type | str] | None" = None):

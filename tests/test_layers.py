@@ -1,0 +1,229 @@
+"""The package is layered: imports only go down (README "Layout").
+
+Built on the ``ast`` of every module, so a lazy import inside a function
+counts as much as one at the top.  ``if TYPE_CHECKING:`` imports are skipped
+(they never run).
+"""
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1] / "rimmp_fm"
+
+# lowest first; a module may import its own layer and any layer to its left
+LAYERS: tuple[tuple[str, ...], ...] = (
+    ("errors", "_version", "status", "_exact"),
+    ("solvers",),
+    ("logic",),
+    ("geometry",),
+    ("lang",),
+    ("check",),
+    ("tmp",),
+    ("mission",),
+    ("certify",),
+    ("motion",),
+    ("viz",),
+    ("bench",),
+    ("cli",),
+)
+RANK = {name: i for i, layer in enumerate(LAYERS) for name in layer}
+TOP = len(LAYERS)  # the package root rimmp_fm/__init__.py re-exports every layer
+
+# Upward edges that other branches of this session remove; empty it as they land.
+# (importing module, imported module): why it is still here
+ALLOWED_UPWARD: dict[tuple[str, str], str] = {
+    # the logic-level API accepts formula texts; parsing needs the grammar (lang)
+    ("rimmp_fm.logic.semantics", "rimmp_fm.lang.formula"): "evaluate(text): move text parsing to the API",
+    ("rimmp_fm.logic.groups", "rimmp_fm.lang.formula"): "BMCSession(text groups): same",
+    # command bodies still in domain packages; the CLI move (issue 11 item 1) takes them to cli/
+    ("rimmp_fm.tmp.report", "rimmp_fm.cli.main"): "CLI move",
+    ("rimmp_fm.mission.cli", "rimmp_fm.cli.main"): "CLI move",
+    ("rimmp_fm.certify.cli", "rimmp_fm.cli.main"): "CLI move",
+    ("rimmp_fm.motion.command", "rimmp_fm.cli.main"): "CLI move",
+    ("rimmp_fm.motion.command", "rimmp_fm.viz"): "CLI move",
+}
+
+# the trusted checking core imports only these (PLAN: "check" sits right after lang)
+CHECK_MAY_IMPORT = ("rimmp_fm.errors", "rimmp_fm.status", "rimmp_fm._version", "rimmp_fm._exact",
+                    "rimmp_fm.lang", "rimmp_fm.logic.ast", "rimmp_fm.logic.types",
+                    "rimmp_fm.logic.semantics", "rimmp_fm.geometry", "rimmp_fm.check")
+
+
+def module_name(path: Path) -> str:
+    parts = list(path.relative_to(ROOT.parent).with_suffix("").parts)
+    if parts[-1] == "__init__":
+        parts.pop()
+    return ".".join(parts)
+
+
+def _is_package(mod: str) -> bool:
+    return (ROOT.parent / mod.replace(".", "/") / "__init__.py").is_file()
+
+
+def _exists(mod: str) -> bool:
+    p = ROOT.parent / mod.replace(".", "/")
+    return p.with_suffix(".py").is_file() or (p / "__init__.py").is_file()
+
+
+def _type_checking_only(tree: ast.AST) -> set[int]:
+    """ids of import nodes under ``if TYPE_CHECKING:``."""
+    out: set[int] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.If):
+            t = node.test
+            name = t.id if isinstance(t, ast.Name) else t.attr if isinstance(t, ast.Attribute) else ""
+            if name == "TYPE_CHECKING":
+                out.update(id(n) for b in node.body for n in ast.walk(b))
+    return out
+
+
+def imports_of(path: Path) -> set[str]:
+    """Every rimmp_fm module ``path`` imports (top-level or lazy)."""
+    mod = module_name(path)
+    package = mod if path.name == "__init__.py" else mod.rpartition(".")[0]
+    tree = ast.parse(path.read_text(encoding="utf-8"), str(path))
+    skip = _type_checking_only(tree)
+    out: set[str] = set()
+    for node in ast.walk(tree):
+        if id(node) in skip:
+            continue
+        if isinstance(node, ast.Import):
+            out.update(a.name for a in node.names if a.name.split(".")[0] == "rimmp_fm")
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")
+                base = base[:len(base) - node.level + 1]
+                target = ".".join(base + ([node.module] if node.module else []))
+            else:
+                target = node.module or ""
+            if target.split(".")[0] != "rimmp_fm":
+                continue
+            # ``from pkg import sub`` imports the submodule pkg.sub
+            subs = [f"{target}.{a.name}" for a in node.names if _is_package(target)
+                    and _exists(f"{target}.{a.name}")]
+            out.update(subs or [target])
+    return out
+
+
+def graph() -> dict[str, set[str]]:
+    return {module_name(p): imports_of(p) for p in sorted(ROOT.rglob("*.py"))}
+
+
+def layer_of(mod: str) -> str | None:
+    parts = mod.split(".")
+    return parts[1] if len(parts) > 1 else None   # None: the package root
+
+
+def rank(mod: str) -> int:
+    layer = layer_of(mod)
+    if layer is None:
+        return TOP
+    if layer not in RANK:
+        raise AssertionError(f"{mod}: package {layer!r} is in no layer of tests/test_layers.py")
+    return RANK[layer]
+
+
+def upward_edges(g: dict[str, set[str]]) -> list[tuple[str, str]]:
+    return sorted((a, b) for a, targets in g.items() for b in targets if rank(b) > rank(a))
+
+
+def layer_cycles(g: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected sets of two or more layers (Tarjan, iteratively)."""
+    edges: dict[str, set[str]] = {}
+    for a, targets in g.items():
+        for b in targets:
+            la, lb = layer_of(a) or "<root>", layer_of(b) or "<root>"
+            if la != lb:
+                edges.setdefault(la, set()).add(lb)
+            edges.setdefault(lb, set())
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    on, stack, out = set(), [], []
+    for start in sorted(edges):
+        if start in index:
+            continue
+        work = [(start, iter(sorted(edges[start])))]
+        index[start] = low[start] = len(index)
+        stack.append(start)
+        on.add(start)
+        while work:
+            v, it = work[-1]
+            w = next(it, None)
+            if w is not None:
+                if w not in index:
+                    index[w] = low[w] = len(index)
+                    stack.append(w)
+                    on.add(w)
+                    work.append((w, iter(sorted(edges[w]))))
+                elif w in on:
+                    low[v] = min(low[v], index[w])
+                continue
+            work.pop()
+            if work:
+                low[work[-1][0]] = min(low[work[-1][0]], low[v])
+            if low[v] == index[v]:
+                comp = []
+                while True:
+                    w = stack.pop()
+                    on.discard(w)
+                    comp.append(w)
+                    if w == v:
+                        break
+                if len(comp) > 1:
+                    out.append(sorted(comp))
+    return out
+
+
+def test_no_module_imports_a_higher_layer():
+    found = [e for e in upward_edges(graph()) if e not in ALLOWED_UPWARD]
+    assert not found, "upward imports:\n" + "\n".join(f"  {a} -> {b}" for a, b in found)
+
+
+def test_the_allow_list_holds_only_edges_that_still_exist():
+    stale = set(ALLOWED_UPWARD) - set(upward_edges(graph()))
+    assert not stale, f"remove from ALLOWED_UPWARD: {sorted(stale)}"
+
+
+def test_no_cycle_across_layers_besides_the_allowed_edges():
+    g = {a: {b for b in targets if (a, b) not in ALLOWED_UPWARD} for a, targets in graph().items()}
+    assert layer_cycles(g) == []
+
+
+def test_the_leaf_modules_import_nothing_of_the_package():
+    g = graph()
+    for leaf in ("rimmp_fm.errors", "rimmp_fm._version", "rimmp_fm.status", "rimmp_fm._exact"):
+        assert g[leaf] == set(), leaf
+
+
+@pytest.mark.skipif(not (ROOT / "check").is_dir(), reason="the trusted core rimmp_fm/check is not built yet")
+def test_the_trusted_core_imports_only_what_it_may_trust():
+    bad = sorted((a, b) for a, targets in graph().items() if a.startswith("rimmp_fm.check")
+                 for b in targets if not any(b == m or b.startswith(m + ".") for m in CHECK_MAY_IMPORT))
+    assert not bad, bad
+
+
+# ---- the checker itself can fail: its parts on made-up graphs
+def test_an_upward_edge_is_found():
+    g = {"rimmp_fm.geometry.x": {"rimmp_fm.logic.ast"}, "rimmp_fm.logic.ast": {"rimmp_fm.lang.parser"}}
+    assert upward_edges(g) == [("rimmp_fm.logic.ast", "rimmp_fm.lang.parser")]
+
+
+def test_a_cycle_through_three_layers_is_found():
+    g = {"rimmp_fm.lang.a": {"rimmp_fm.logic.b"}, "rimmp_fm.logic.b": {"rimmp_fm.geometry.c"},
+         "rimmp_fm.geometry.c": {"rimmp_fm.lang.d"}, "rimmp_fm.tmp.e": {"rimmp_fm.lang.a"}}
+    assert layer_cycles(g) == [["geometry", "lang", "logic"]]
+
+
+def test_a_lazy_relative_import_inside_a_function_counts(tmp_path, monkeypatch):
+    pkg = tmp_path / "rimmp_fm" / "logic"
+    pkg.mkdir(parents=True)
+    (tmp_path / "rimmp_fm" / "__init__.py").write_text("")
+    (pkg / "__init__.py").write_text("")
+    (pkg / "m.py").write_text("def f():\n    from ..lang.parser import p\n    return p\n"
+                              "from typing import TYPE_CHECKING\n"
+                              "if TYPE_CHECKING:\n    from ..tmp import x\n")
+    monkeypatch.setattr(__import__(__name__), "ROOT", tmp_path / "rimmp_fm")
+    assert imports_of(pkg / "m.py") == {"rimmp_fm.lang.parser"}
