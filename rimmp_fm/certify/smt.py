@@ -13,6 +13,8 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Mapping, Union
 
+from ..logic import ast as A
+
 Value = Union[Fraction, bool]
 
 
@@ -80,12 +82,8 @@ def abs_(x: Term) -> Term:
 
 
 def symbols(t: Term) -> set[str]:
-    out, stack = set(), [t]
-    while stack:
-        n = stack.pop()
-        if n.op == "sym":
-            out.add(n.name)
-        stack.extend(n.args)
+    out: set[str] = set()
+    _fold(t, lambda n, xs: out.add(n.name) if n.op == "sym" else None)
     return out
 
 
@@ -99,18 +97,9 @@ def num_text(v: Fraction) -> str:
 
 
 def _fold(t: Term, combine):
-    """Post-order fold: ``combine(node, values of its args)``, iteratively (no
-    recursion limit on deep terms); shared subterms are computed once."""
-    done: dict[int, object] = {}
-    stack = [(t, False)]
-    while stack:
-        n, ready = stack.pop()
-        if n.args and not ready:
-            stack.append((n, True))
-            stack.extend((a, False) for a in n.args)
-            continue
-        done[id(n)] = combine(n, [done[id(a)] for a in n.args])
-    return done[id(t)]
+    """Post-order fold: ``combine(node, values of its args)`` — the formula fold
+    (:func:`rimmp_fm.logic.ast.fold`: iterative, shared subterms computed once)."""
+    return A.fold(t, lambda n, xs: combine(n, list(xs)), kids=lambda n: n.args)
 
 
 def to_smt2(t: Term) -> str:

@@ -21,18 +21,28 @@ Spec-level sugar, removed when a spec is grounded (``rimmp_fm.lang``):
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from fractions import Fraction
-from typing import Iterator, Union
+from typing import Any, Callable, Iterator, MutableMapping, Sequence, TypeVar, Union
 
 from ..errors import SourcePos
 
-_POS = dict(default=None, compare=False, repr=False)
+_POS: Any = dict(default=None, compare=False, repr=False)
+
+
+class Node:
+    """The base of every AST node (terms and formulas).
+
+    Traverse with :func:`children`, :func:`walk`, :func:`fold` and
+    :func:`transform`; they are iterative and visit a shared subformula once.
+    """
+
+    __slots__ = ()
 
 
 # --------------------------------------------------------------------- terms
 @dataclass(frozen=True)
-class Num:
+class Num(Node):
     """An exact rational constant."""
 
     value: Fraction
@@ -40,7 +50,7 @@ class Num:
 
 
 @dataclass(frozen=True)
-class Sym:
+class Sym(Node):
     """An enumeration constant (an element of a declared set)."""
 
     name: str
@@ -48,7 +58,7 @@ class Sym:
 
 
 @dataclass(frozen=True)
-class Var:
+class Var(Node):
     """A numeric or enum variable; ``primes`` = number of next operators (x')."""
 
     name: str
@@ -62,27 +72,27 @@ class Var:
 
 
 @dataclass(frozen=True)
-class Add:
+class Add(Node):
     left: "Term"
     right: "Term"
     pos: SourcePos | None = field(**_POS)
 
 
 @dataclass(frozen=True)
-class Sub:
+class Sub(Node):
     left: "Term"
     right: "Term"
     pos: SourcePos | None = field(**_POS)
 
 
 @dataclass(frozen=True)
-class Neg:
+class Neg(Node):
     arg: "Term"
     pos: SourcePos | None = field(**_POS)
 
 
 @dataclass(frozen=True)
-class Mul:
+class Mul(Node):
     """A product; linearity (one side constant) is checked by the type checker."""
 
     left: "Term"
@@ -96,13 +106,13 @@ TERM_TYPES = (Num, Sym, Var, Add, Sub, Neg, Mul)
 
 # ------------------------------------------------------------------ formulas
 @dataclass(frozen=True)
-class BoolConst:
+class BoolConst(Node):
     value: bool
     pos: SourcePos | None = field(**_POS)
 
 
 @dataclass(frozen=True)
-class Prop:
+class Prop(Node):
     """A boolean variable used as an atom; ``busy'`` has primes=1."""
 
     name: str
@@ -119,7 +129,7 @@ CMP_OPS = ("<", "<=", "=", "!=", ">=", ">")
 
 
 @dataclass(frozen=True)
-class Cmp:
+class Cmp(Node):
     """``left op right`` with op in :data:`CMP_OPS`."""
 
     op: str
@@ -129,13 +139,13 @@ class Cmp:
 
 
 @dataclass(frozen=True)
-class Not:
+class Not(Node):
     arg: "Formula"
     pos: SourcePos | None = field(**_POS)
 
 
 @dataclass(frozen=True)
-class And:
+class And(Node):
     """n-ary conjunction (a parsed chain ``a & b & c`` is one node)."""
 
     args: tuple["Formula", ...]
@@ -143,27 +153,27 @@ class And:
 
 
 @dataclass(frozen=True)
-class Or:
+class Or(Node):
     args: tuple["Formula", ...]
     pos: SourcePos | None = field(**_POS)
 
 
 @dataclass(frozen=True)
-class Implies:
+class Implies(Node):
     left: "Formula"
     right: "Formula"
     pos: SourcePos | None = field(**_POS)
 
 
 @dataclass(frozen=True)
-class Iff:
+class Iff(Node):
     left: "Formula"
     right: "Formula"
     pos: SourcePos | None = field(**_POS)
 
 
 @dataclass(frozen=True)
-class Next:
+class Next(Node):
     """X φ (weak at the last instant under the finite semantics)."""
 
     arg: "Formula"
@@ -171,40 +181,40 @@ class Next:
 
 
 @dataclass(frozen=True)
-class Until:
+class Until(Node):
     left: "Formula"
     right: "Formula"
     pos: SourcePos | None = field(**_POS)
 
 
 @dataclass(frozen=True)
-class Release:
+class Release(Node):
     left: "Formula"
     right: "Formula"
     pos: SourcePos | None = field(**_POS)
 
 
 @dataclass(frozen=True)
-class WeakUntil:
+class WeakUntil(Node):
     left: "Formula"
     right: "Formula"
     pos: SourcePos | None = field(**_POS)
 
 
 @dataclass(frozen=True)
-class Eventually:
+class Eventually(Node):
     arg: "Formula"
     pos: SourcePos | None = field(**_POS)
 
 
 @dataclass(frozen=True)
-class Always:
+class Always(Node):
     arg: "Formula"
     pos: SourcePos | None = field(**_POS)
 
 
 @dataclass(frozen=True)
-class Last:
+class Last(Node):
     """Holds exactly at the last instant K (≡ X false, finite semantics)."""
 
     pos: SourcePos | None = field(**_POS)
@@ -212,7 +222,7 @@ class Last:
 
 # ------------------------------------------------------- spec-level sugar
 @dataclass(frozen=True)
-class In:
+class In(Node):
     """``term in {v1, ..., vn}``."""
 
     term: Term
@@ -221,7 +231,7 @@ class In:
 
 
 @dataclass(frozen=True)
-class Quant:
+class Quant(Node):
     """``all x in S: body`` (kind 'all') or ``some x in S: body`` (kind 'some')."""
 
     kind: str
@@ -232,7 +242,7 @@ class Quant:
 
 
 @dataclass(frozen=True)
-class Inside:
+class Inside(Node):
     """The robot position is inside the named region (or parameter)."""
 
     region: str
@@ -240,7 +250,7 @@ class Inside:
 
 
 @dataclass(frozen=True)
-class Stay:
+class Stay(Node):
     """px' = px & py' = py."""
 
     pos: SourcePos | None = field(**_POS)
@@ -286,21 +296,100 @@ def disj(*fs: Formula) -> Formula:
     return out[0] if len(out) == 1 else Or(tuple(out))
 
 
-def children(node) -> tuple:
-    """The direct sub-nodes (terms and formulas) of ``node``."""
-    if isinstance(node, (Add, Sub, Mul, Implies, Iff, Until, Release, WeakUntil)):
-        return (node.left, node.right)
-    if isinstance(node, Cmp):
-        return (node.left, node.right)
-    if isinstance(node, (Neg, Not, Next, Eventually, Always)):
-        return (node.arg,)
-    if isinstance(node, (And, Or)):
-        return node.args
-    if isinstance(node, In):
-        return (node.term,) + node.values
-    if isinstance(node, Quant):
-        return (node.body,)
-    return ()
+_CHILD_FIELDS: dict[type, tuple[str, ...]] = {
+    Add: ("left", "right"), Sub: ("left", "right"), Mul: ("left", "right"), Neg: ("arg",),
+    Cmp: ("left", "right"), Not: ("arg",), And: ("args",), Or: ("args",),
+    Implies: ("left", "right"), Iff: ("left", "right"), Next: ("arg",),
+    Until: ("left", "right"), Release: ("left", "right"), WeakUntil: ("left", "right"),
+    Eventually: ("arg",), Always: ("arg",), In: ("term", "values"), Quant: ("body",),
+}
+_TUPLE_FIELDS = frozenset({"args", "values"})
+
+
+def children(node: object) -> tuple[Any, ...]:
+    """The direct sub-nodes (terms and formulas) of ``node``, left to right."""
+    t = type(node)
+    if t is And or t is Or:
+        return node.args  # type: ignore[union-attr]
+    names = _CHILD_FIELDS.get(t)
+    if names is None:
+        return ()
+    if len(names) == 2 and names[1] not in _TUPLE_FIELDS:
+        return (getattr(node, names[0]), getattr(node, names[1]))
+    out: tuple[Any, ...] = ()
+    for n in names:
+        v = getattr(node, n)
+        out += v if n in _TUPLE_FIELDS else (v,)
+    return out
+
+
+def rebuild(node: Node, kids: Sequence[Any]) -> Node:
+    """``node`` with its children (as :func:`children` lists them) replaced by ``kids``.
+
+    The source position and every other field are kept; ``node`` itself is
+    returned when no child changed.
+    """
+    old = children(node)
+    if len(kids) != len(old):
+        raise ValueError(f"{type(node).__name__} has {len(old)} children, got {len(kids)}")
+    if all(a is b for a, b in zip(kids, old)):
+        return node
+    names = _CHILD_FIELDS[type(node)]
+    changes: dict[str, Any] = {}
+    i = 0
+    for n in names:
+        if n in _TUPLE_FIELDS:
+            m = len(getattr(node, n))
+            changes[n] = tuple(kids[i:i + m])
+            i += m
+        else:
+            changes[n] = kids[i]
+            i += 1
+    return replace(node, **changes)  # type: ignore[type-var]
+
+
+R = TypeVar("R")
+
+
+def fold(root: Any, fn: Callable[[Any, tuple[Any, ...]], R], *,
+         kids: Callable[[Any], Sequence[Any]] = children,
+         memo: MutableMapping[int, tuple[Any, Any]] | None = None) -> R:
+    """``fn(node, results of its children)`` bottom-up over the DAG below ``root``.
+
+    The one traversal of formulas (pySMT's memoised DAG walker): iterative, so
+    any depth works; memoised by node identity, so a subformula shared ``n``
+    times is visited once; children are finished left to right before their
+    parent.  ``kids`` says what the children are (e.g. stop at comparisons,
+    or walk another library's formula objects); ``memo`` (id -> (node,
+    result)) can be shared by several folds with the same ``fn`` and keeps
+    every visited node alive, so identities stay unique.
+    """
+    done: MutableMapping[int, tuple[Any, Any]] = {} if memo is None else memo
+    if id(root) in done:
+        return done[id(root)][1]  # type: ignore[no-any-return]
+    stack: list[tuple[Any, Sequence[Any] | None]] = [(root, None)]
+    while stack:
+        node, ks = stack.pop()
+        if ks is None:
+            if id(node) in done:
+                continue
+            ks = kids(node)
+            if ks:
+                stack.append((node, ks))
+                stack.extend((k, None) for k in reversed(ks) if id(k) not in done)
+                continue
+        done[id(node)] = (node, fn(node, tuple(done[id(k)][1] for k in ks)))
+    return done[id(root)][1]  # type: ignore[no-any-return]
+
+
+def transform(root: Any, fn: Callable[[Any], Any], *,
+              memo: MutableMapping[int, tuple[Any, Any]] | None = None) -> Any:
+    """Rebuild the DAG below ``root`` bottom-up: every node, its children already
+    transformed, is replaced by ``fn(node)`` (return it unchanged to keep it).
+
+    Sharing is kept: a subformula shared ``n`` times is transformed once.
+    """
+    return fold(root, lambda n, ks: fn(rebuild(n, ks) if ks else n), memo=memo)
 
 
 def walk(node) -> Iterator:

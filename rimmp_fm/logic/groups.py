@@ -48,13 +48,8 @@ def resolve_groups(groups, types=None) -> tuple[list[Group], dict[str, Type]]:
 
 
 def _depth(root) -> int:
-    """The height of the AST ``root`` (formulas and terms), computed iteratively."""
-    best, stack = 0, [(root, 1)]
-    while stack:
-        n, d = stack.pop()
-        best = max(best, d)
-        stack.extend((c, d + 1) for c in A.children(n))
-    return best
+    """The height of the AST ``root`` (formulas and terms), one fold."""
+    return A.fold(root, lambda n, ks: 1 + max(ks, default=0))
 
 
 @contextmanager

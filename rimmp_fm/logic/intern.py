@@ -23,17 +23,17 @@ def _intern(roots) -> tuple[list, list[tuple[int, ...]], list[int]]:
     nodes: list = []
     kids: list[tuple[int, ...]] = []
     by_key: dict = {}
-    by_id: dict[int, int] = {}
     terms = _TermIds()
-    keep: list = []  # keeps visited nodes alive so that id() stays unique
 
-    def finish(n) -> int:
+    def finish(n, ch: tuple[int, ...]) -> int:
+        if isinstance(n, A.SUGAR):
+            raise RimmpError(f"{type(n).__name__} must be grounded before encoding")
         if isinstance(n, A.Cmp):
-            ch, key = (), (A.Cmp, n.op, terms.id(n.left), terms.id(n.right))
+            key = (A.Cmp, n.op, terms.id(n.left), terms.id(n.right))
         elif isinstance(n, _LEAVES):
-            ch, key = (), (type(n),) + _scalars(n)
+            key = (type(n),) + _scalars(n)
         else:
-            ch = tuple(by_id[id(c)] for c in A.children(n))
+            ch = ch[::-1]  # _formula_kids lists them right to left
             key = (type(n), ch)
         if key not in by_key:
             by_key[key] = len(nodes)
@@ -41,21 +41,18 @@ def _intern(roots) -> tuple[list, list[tuple[int, ...]], list[int]]:
             kids.append(ch)
         return by_key[key]
 
-    for root in roots:
-        stack = [(root, False)]
-        while stack:
-            n, expanded = stack.pop()
-            if id(n) in by_id:
-                continue
-            if isinstance(n, A.SUGAR):
-                raise RimmpError(f"{type(n).__name__} must be grounded before encoding")
-            if expanded or isinstance(n, _LEAVES) or not A.children(n):
-                by_id[id(n)] = finish(n)
-                keep.append(n)
-                continue
-            stack.append((n, True))
-            stack.extend((c, False) for c in A.children(n) if id(c) not in by_id)
-    return nodes, kids, [by_id[id(r)] for r in roots]
+    memo: dict = {}  # shared by the roots; it keeps visited nodes alive, so id() stays unique
+    ids = [A.fold(root, finish, kids=_formula_kids, memo=memo) for root in roots]
+    return nodes, kids, ids
+
+
+def _formula_kids(n) -> tuple:
+    """Children for hash-consing formulas: atoms and sugar are leaves (terms have ``_TermIds``).
+
+    Right to left: the post-order numbering of the nodes (and with it the
+    encoding the solvers see) stays what it has always been.
+    """
+    return () if isinstance(n, _LEAVES + A.SUGAR) else A.children(n)[::-1]
 
 
 def _scalars(n) -> tuple:
@@ -76,21 +73,11 @@ class _TermIds:
 
     def __init__(self):
         self._by_key: dict[tuple, int] = {}
-        self._by_obj: dict[int, int] = {}
-        self._keep: list = []
+        self._memo: dict = {}  # id -> (term, its id); keeps the terms alive
 
     def id(self, term) -> int:
-        stack = [(term, False)]
-        while stack:
-            t, expanded = stack.pop()
-            if id(t) in self._by_obj:
-                continue
-            ch = A.children(t)
-            if ch and not expanded:
-                stack.append((t, True))
-                stack.extend((c, False) for c in ch if id(c) not in self._by_obj)
-                continue
-            key = (type(t),) + _scalars(t) + tuple(self._by_obj[id(c)] for c in ch)
-            self._by_obj[id(t)] = self._by_key.setdefault(key, len(self._by_key))
-            self._keep.append(t)
-        return self._by_obj[id(term)]
+        return A.fold(term, self._key, memo=self._memo)
+
+    def _key(self, t, ch: tuple[int, ...]) -> int:
+        key = (type(t),) + _scalars(t) + ch
+        return self._by_key.setdefault(key, len(self._by_key))

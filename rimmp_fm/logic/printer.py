@@ -1,8 +1,8 @@
 """Print formulas and terms in the spec language's concrete syntax.
 
 ``parse_formula(to_str(f)) == f`` for every formula the parser produces
-(parenthesising exactly where precedence requires).  Printing is iterative
-(post-order with an explicit stack), so formulas of any depth print.
+(parenthesising exactly where precedence requires).  Printing is one
+:func:`~rimmp_fm.logic.ast.fold`, so formulas of any depth print.
 """
 from __future__ import annotations
 
@@ -35,20 +35,8 @@ def _wrap(part: tuple[str, int], level: int) -> str:
 
 
 def _render(root) -> tuple[str, int]:
-    """(text, own precedence level) of a term or formula, bottom-up without recursion."""
-    done: dict[int, tuple[str, int]] = {}
-    stack = [(root, False)]
-    while stack:
-        node, ready = stack.pop()
-        if id(node) in done:
-            continue
-        kids = A.children(node)
-        if kids and not ready:
-            stack.append((node, True))
-            stack.extend((k, False) for k in kids)
-            continue
-        done[id(node)] = _one(node, [done[id(k)] for k in kids])
-    return done[id(root)]
+    """(text, own precedence level) of a term or formula, bottom-up (:func:`~.ast.fold`)."""
+    return A.fold(root, _one)
 
 
 def term_str(t, level: int = _T_SUM) -> str:
@@ -68,7 +56,7 @@ _UNARY_OPS = ((A.Not, "!"), (A.Next, "X "), (A.Eventually, "F "), (A.Always, "G 
 _BINARY_TEMPORAL = ((A.Until, "U"), (A.Release, "R"), (A.WeakUntil, "W"))
 
 
-def _one(f, k: list[tuple[str, int]]) -> tuple[str, int]:
+def _one(f, k: tuple[tuple[str, int], ...]) -> tuple[str, int]:
     """Print node ``f`` from its children's printed parts ``k``."""
     # ---- terms (levels _T_*)
     if isinstance(f, A.Num):

@@ -66,21 +66,9 @@ def evaluate(formula, trace: Sequence[Mapping[str, Any]], semantics: str = "fini
     return _Evaluator(trace, semantics).run(formula)[position]
 
 
-def _postorder(root) -> list:
-    """Distinct formula nodes (by identity) below ``root``, children first."""
-    out, seen, stack = [], set(), [(root, False)]
-    while stack:
-        node, expanded = stack.pop()
-        if expanded:
-            out.append(node)
-            continue
-        if id(node) in seen:
-            continue
-        seen.add(id(node))
-        stack.append((node, True))
-        if not isinstance(node, (A.Cmp, A.In)):  # terms are evaluated by _term
-            stack.extend((c, False) for c in reversed(A.children(node)))
-    return out
+def _formula_kids(node) -> tuple:
+    """Children for the evaluator: comparisons are leaves (their terms go to ``_term``)."""
+    return () if isinstance(node, (A.Cmp, A.In)) else A.children(node)
 
 
 class _Evaluator:
@@ -90,12 +78,7 @@ class _Evaluator:
         self.lasso = semantics == "lasso"
 
     def run(self, root) -> list[bool]:
-        vals: dict[int, list[bool]] = {}
-        for node in _postorder(root):
-            kids = [vals[id(c)] for c in A.children(node)] \
-                if not isinstance(node, (A.Cmp, A.In)) else []
-            vals[id(node)] = self.node(node, kids)
-        return vals[id(root)]
+        return A.fold(root, self.node, kids=_formula_kids)
 
     # ------------------------------------------------------------ operators
     def node(self, f, kids) -> list[bool]:
@@ -178,29 +161,22 @@ class _Evaluator:
                 ">=": l >= r, ">": l > r}[f.op]
 
     def _term(self, t, k: int):
-        """Exact value of term ``t`` at instant k (Fraction, or str for enums), iteratively."""
-        out: list = []
-        stack: list = [(t, False)]
-        while stack:
-            node, done = stack.pop()
-            if isinstance(node, A.Num):
-                out.append(Fraction(node.value))
-            elif isinstance(node, A.Sym):
-                out.append(node.name)
-            elif isinstance(node, A.Var):
-                out.append(self._number(node, k))
-            elif not done:
-                stack.append((node, True))
-                stack.extend((c, False) for c in reversed(A.children(node)))
-            elif isinstance(node, A.Neg):
-                out.append(-_num(out.pop(), node))
-            elif isinstance(node, (A.Add, A.Sub, A.Mul)):
-                b, a = _num(out.pop(), node), _num(out.pop(), node)
-                out.append(a + b if isinstance(node, A.Add) else
-                           a - b if isinstance(node, A.Sub) else a * b)
-            else:
-                raise RimmpError(f"expected an arithmetic term, found {type(node).__name__}")
-        return out[0]
+        """Exact value of term ``t`` at instant k (Fraction, or str for enums)."""
+        return A.fold(t, lambda node, kids: self._term_node(node, kids, k))
+
+    def _term_node(self, node, kids: tuple, k: int):
+        if isinstance(node, A.Num):
+            return Fraction(node.value)
+        if isinstance(node, A.Sym):
+            return node.name
+        if isinstance(node, A.Var):
+            return self._number(node, k)
+        if isinstance(node, A.Neg):
+            return -_num(kids[0], node)
+        if isinstance(node, (A.Add, A.Sub, A.Mul)):
+            b, a = _num(kids[1], node), _num(kids[0], node)
+            return a + b if isinstance(node, A.Add) else a - b if isinstance(node, A.Sub) else a * b
+        raise RimmpError(f"expected an arithmetic term, found {type(node).__name__}")
 
     def _number(self, v: A.Var, k: int):
         x = self._state(v.key, k, v.primes, v.pos)

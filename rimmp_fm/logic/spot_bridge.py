@@ -20,24 +20,15 @@ from . import ast as A
 def to_spot(f) -> str:
     """Spot syntax for the propositional LTL formula ``f`` (our AST).
 
-    Iterative (an explicit stack), so a formula thousands of levels deep is fine;
+    One :func:`~rimmp_fm.logic.ast.fold`, so a formula thousands of levels deep is fine;
     the empty conjunction is ``1`` and the empty disjunction ``0``.
     """
-    out: list[str] = []
-    stack: list = [(f, False)]
-    while stack:
-        n, done = stack.pop()
-        if not done:
-            _check_spot_node(n)
-            kids = A.children(n)
-            stack.append((n, True))
-            stack.extend((c, False) for c in reversed(kids))
-            continue
-        k = len(A.children(n))
-        args = out[len(out) - k:] if k else []
-        del out[len(out) - k:]
-        out.append(_spot_node(n, args))
-    return out[0]
+    return A.fold(f, _spot_node, kids=_spot_kids)
+
+
+def _spot_kids(f) -> tuple:
+    _check_spot_node(f)  # refuse before descending, so the outermost bad node is named
+    return A.children(f)
 
 
 _UNARY_SPOT = ((A.Next, "X"), (A.Eventually, "F"), (A.Always, "G"))
@@ -54,7 +45,7 @@ def _check_spot_node(f) -> None:
                          "(only propositional LTL does)")
 
 
-def _spot_node(f, args: list[str]) -> str:
+def _spot_node(f, args: tuple[str, ...]) -> str:
     if isinstance(f, A.BoolConst):
         return "1" if f.value else "0"
     if isinstance(f, A.Prop):
@@ -78,24 +69,12 @@ def _spot_node(f, args: list[str]) -> str:
 
 
 def from_spot(g):
-    """Our AST for the ``spot.formula`` ``g`` (iterative, like :func:`to_spot`)."""
+    """Our AST for the ``spot.formula`` ``g`` (one fold over Spot's DAG, like :func:`to_spot`)."""
     import spot
-    out: list = []
-    stack: list = [(g, False)]
-    while stack:
-        n, done = stack.pop()
-        if not done:
-            stack.append((n, True))
-            stack.extend((c, False) for c in reversed(list(n)))
-            continue
-        k = n.size()
-        kids = out[len(out) - k:] if k else []
-        del out[len(out) - k:]
-        out.append(_from_spot_node(spot, n, kids))
-    return out[0]
+    return A.fold(g, lambda n, kids: _from_spot_node(spot, n, kids), kids=lambda n: tuple(n))
 
 
-def _from_spot_node(spot, g, kids: list):
+def _from_spot_node(spot, g, kids: tuple):
     k = g.kind()
     if k == spot.op_tt:
         return A.TRUE

@@ -44,6 +44,12 @@ class TypeEnv:
 
 
 _TEMPORAL = A.UNARY_TEMPORAL + A.BINARY_TEMPORAL + (A.Last,)
+_CONNECTIVES = (A.Not, A.And, A.Or, A.Implies, A.Iff) + A.UNARY_TEMPORAL + A.BINARY_TEMPORAL
+
+
+def _term_kids(t) -> tuple:
+    """Children for the term checker: a formula inside a term is a leaf (and an error)."""
+    return A.children(t) if isinstance(t, A.TERM_TYPES) else ()
 
 
 def check_formula(f, env: TypeEnv):
@@ -98,8 +104,18 @@ class _Checker:
 
     # ---------------------------------------------------------- formulas
     def formula(self, f):
+        """The resolved formula: one fold over the connectives (atoms are its leaves)."""
+        return A.fold(f, self._formula_node, kids=self._formula_kids)
+
+    def _formula_kids(self, f) -> tuple:
+        # called top-down, before the children: the outermost offending operator is named
         if isinstance(f, _TEMPORAL) and not self.env.allow_temporal:
             raise spec_error_at(f.pos, f"temporal operators are not allowed in {self.env.context}")
+        return A.children(f) if isinstance(f, _CONNECTIVES) else ()
+
+    def _formula_node(self, f, kids: tuple):
+        if isinstance(f, _CONNECTIVES):
+            return A.rebuild(f, kids)
         if isinstance(f, (A.BoolConst, A.Last, A.Stay, A.Inside)):
             return f
         if isinstance(f, A.Prop):
@@ -116,14 +132,6 @@ class _Checker:
         if isinstance(f, A.In):
             return self.formula(A.disj(*(A.Cmp("=", f.term, v, pos=v.pos or f.pos)
                                          for v in f.values)) if f.values else A.FALSE)
-        if isinstance(f, A.Not):
-            return A.Not(self.formula(f.arg), pos=f.pos)
-        if isinstance(f, (A.And, A.Or)):
-            return type(f)(tuple(self.formula(a) for a in f.args), pos=f.pos)
-        if isinstance(f, (A.Implies, A.Iff, A.Until, A.Release, A.WeakUntil)):
-            return type(f)(self.formula(f.left), self.formula(f.right), pos=f.pos)
-        if isinstance(f, (A.Next, A.Eventually, A.Always)):
-            return type(f)(self.formula(f.arg), pos=f.pos)
         if isinstance(f, A.Quant):
             raise spec_error_at(f.pos, "quantifiers need a spec that declares the set "
                                        f"'{f.set_name}'")
@@ -135,6 +143,9 @@ class _Checker:
     # ---------------------------------------------------------- terms
     def term(self, t):
         """(resolved term, its type) where an enum-valued term has an EnumType."""
+        return A.fold(t, self._term_node, kids=_term_kids)
+
+    def _term_node(self, t, kids: tuple):
         if isinstance(t, A.Num):
             return t, (IntType() if t.value.denominator == 1 else REAL)
         if isinstance(t, A.Sym):
@@ -149,8 +160,7 @@ class _Checker:
                                            "is a formula, not a number)")
             return t, ty
         if isinstance(t, (A.Add, A.Sub, A.Mul)):
-            l, lt = self.term(t.left)
-            r, rt = self.term(t.right)
+            (l, lt), (r, rt) = kids
             for side, ty in ((l, lt), (r, rt)):
                 if isinstance(ty, EnumType):
                     raise spec_error_at(side.pos, f"arithmetic on an enumeration value "
@@ -161,7 +171,7 @@ class _Checker:
             both_int = isinstance(lt, IntType) and isinstance(rt, IntType)
             return node, (IntType() if both_int else REAL)
         if isinstance(t, A.Neg):
-            a, at = self.term(t.arg)
+            ((a, at),) = kids
             if isinstance(at, EnumType):
                 raise spec_error_at(t.pos, "arithmetic on an enumeration value")
             return A.Neg(a, pos=t.pos), (IntType() if isinstance(at, IntType) else REAL)

@@ -21,7 +21,6 @@ itself to be strictly outside.
 """
 from __future__ import annotations
 
-import dataclasses
 import numbers
 from dataclasses import dataclass
 from decimal import Decimal
@@ -83,33 +82,17 @@ _BINARY = (A.Implies, A.Iff, A.Until, A.Release, A.WeakUntil)
 
 
 def _fkids(n) -> tuple:
-    if isinstance(n, (A.And, A.Or)):
-        return n.args
-    if isinstance(n, _UNARY):
-        return (n.arg,)
-    if isinstance(n, _BINARY):
-        return (n.left, n.right)
-    return ()
+    """Children for :func:`expand`: the connectives' operands (atoms and terms are leaves)."""
+    return A.children(n) if isinstance(n, (A.And, A.Or) + _UNARY + _BINARY) else ()
 
 
 def expand(f: A.Formula, regions: Mapping[str, Area]) -> A.Formula:
     """``f`` with ``inside(r)`` replaced by the closed half-planes of region r
     (the robot centre inside) and ``stay`` by px' = px ∧ py' = py.
 
-    Iterative post-order rebuild (no recursion limit on deep formulas)."""
-    memo: dict[int, A.Formula] = {}
-    stack: list[tuple[Any, bool]] = [(f, False)]
-    while stack:
-        n, ready = stack.pop()
-        if id(n) in memo:
-            continue
-        kids = _fkids(n)
-        if kids and not ready:
-            stack.append((n, True))
-            stack.extend((c, False) for c in kids)
-            continue
-        memo[id(n)] = _rebuild(n, [memo[id(c)] for c in kids], regions)
-    return memo[id(f)]
+    One :func:`~rimmp_fm.logic.ast.fold` (no recursion limit on deep formulas,
+    a shared subformula expanded once)."""
+    return A.fold(f, lambda n, kids: _rebuild(n, kids, regions), kids=_fkids)
 
 
 def _rebuild(n, kids, regions) -> A.Formula:
@@ -122,13 +105,7 @@ def _rebuild(n, kids, regions) -> A.Formula:
         return stay_formula(n.pos)
     if isinstance(n, (A.In, A.Quant)):
         raise RimmpError("internal: spec-level sugar left in a grounded formula")
-    if isinstance(n, (A.And, A.Or)):
-        return dataclasses.replace(n, args=tuple(kids))
-    if isinstance(n, _UNARY):
-        return dataclasses.replace(n, arg=kids[0])
-    if isinstance(n, _BINARY):
-        return dataclasses.replace(n, left=kids[0], right=kids[1])
-    return n
+    return A.rebuild(n, kids) if kids else n
 
 
 def primed_vars(f: A.Formula) -> set[str]:

@@ -41,38 +41,32 @@ class AtomTable:
 
 
 def to_spot(f, table: AtomTable) -> str:
-    """Spot's syntax for ``f`` (fully parenthesised; iterative over deep formulas)."""
-    out: list[str] = []
-    stack: list = [f]
-    while stack:
-        n = stack.pop()
-        if isinstance(n, str):
-            out.append(n)
-        elif isinstance(n, A.BoolConst):
-            out.append("1" if n.value else "0")
-        elif isinstance(n, (A.Prop, A.Cmp)):
+    """Spot's syntax for ``f`` (fully parenthesised; one fold, so deep formulas are fine)."""
+    def node(n, k: tuple[str, ...]) -> str:
+        if isinstance(n, A.BoolConst):
+            return "1" if n.value else "0"
+        if isinstance(n, (A.Prop, A.Cmp)):
             if any(isinstance(v, (A.Var, A.Prop)) and v.primes for v in A.walk(n)):
                 raise spec_error_at(n.pos, "a mission formula reads states, not steps: "
                                            "primed variables are not allowed")
-            out.append(table.name(n))
-        elif isinstance(n, A.Not):
-            stack.extend([")", n.arg, "!("])
-        elif type(n) in _UNARY:
-            stack.extend([")", n.arg, f"{_UNARY[type(n)]}("])
-        elif type(n) in _BINARY:
-            stack.extend(["))", n.right, f") {_BINARY[type(n)]} (", n.left, "(("])
-        elif isinstance(n, (A.And, A.Or)):
-            op = " & " if isinstance(n, A.And) else " | "
-            parts: list = [")"]
-            for k, a in enumerate(reversed(n.args)):
-                parts.append(a)
-                if k < len(n.args) - 1:
-                    parts.append(op)
-            parts.append("(")
-            stack.extend(parts)
-        elif isinstance(n, A.Last):
+            return table.name(n)
+        if isinstance(n, A.Not):
+            return f"!({k[0]})"
+        if type(n) in _UNARY:
+            return f"{_UNARY[type(n)]}({k[0]})"
+        if type(n) in _BINARY:
+            return f"(({k[0]}) {_BINARY[type(n)]} ({k[1]}))"
+        if isinstance(n, (A.And, A.Or)):
+            return "(" + (" & " if isinstance(n, A.And) else " | ").join(k) + ")"
+        if isinstance(n, A.Last):
             raise spec_error_at(n.pos, "'last' marks the end of a finite trace; plays of the "
                                        "mission game are infinite")
-        else:
-            raise RimmpError(f"cannot translate {type(n).__name__} to Spot")
-    return "".join(out)
+        raise RimmpError(f"cannot translate {type(n).__name__} to Spot")
+    return A.fold(f, node, kids=_connective_kids)
+
+
+def _connective_kids(n) -> tuple:
+    """Children for :func:`to_spot`: atoms (and anything it refuses) are leaves."""
+    if isinstance(n, (A.Not, A.And, A.Or)) or type(n) in _UNARY or type(n) in _BINARY:
+        return A.children(n)
+    return ()
