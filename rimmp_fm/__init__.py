@@ -17,7 +17,7 @@ from .errors import RimmpError, SolverNotAvailable, SpecError
 
 # public name -> the module that defines it (relative to this package)
 _LAZY = {
-    "parse_formula": ".logic.parse",
+    "parse_formula": ".lang.formula",
     "load_spec": ".lang.load",
     "evaluate": ".logic.semantics",
     "bounded_check": ".logic.bmc", "BMCSession": ".logic.bmc", "BMCResult": ".logic.bmc",

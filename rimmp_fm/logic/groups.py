@@ -40,7 +40,7 @@ def resolve_groups(groups, types=None) -> tuple[list[Group], dict[str, Type]]:
         names.add(g.name)
         f = g.formula
         if isinstance(f, str):
-            from .parse import parse_formula
+            from ..lang.formula import parse_formula  # text groups: see tests/test_layers.py
             f = parse_formula(f, env.variables)
         with _recursion_room(_depth(f)):
             out.append(Group(g.name, check_formula(f, env), g.origin))
@@ -48,13 +48,8 @@ def resolve_groups(groups, types=None) -> tuple[list[Group], dict[str, Type]]:
 
 
 def _depth(root) -> int:
-    """The height of the AST ``root`` (formulas and terms), computed iteratively."""
-    best, stack = 0, [(root, 1)]
-    while stack:
-        n, d = stack.pop()
-        best = max(best, d)
-        stack.extend((c, d + 1) for c in A.children(n))
-    return best
+    """The height of the AST ``root`` (formulas and terms), one fold."""
+    return A.fold(root, lambda n, ks: 1 + max(ks, default=0))
 
 
 @contextmanager

@@ -1,13 +1,14 @@
 """Print formulas and terms in the spec language's concrete syntax.
 
 ``parse_formula(to_str(f)) == f`` for every formula the parser produces
-(parenthesising exactly where precedence requires).  Printing is iterative
-(post-order with an explicit stack), so formulas of any depth print.
+(parenthesising exactly where precedence requires).  Printing is one
+:func:`~rimmp_fm.logic.ast.fold`, so formulas of any depth print.
 """
 from __future__ import annotations
 
 from fractions import Fraction
 
+from .._exact import decimal_str
 from . import ast as A
 
 # precedence levels, loosest first (quantifiers bind loosest of all)
@@ -16,26 +17,10 @@ _T_SUM, _T_PROD, _T_NEG, _T_ATOM = range(4)
 
 
 def fmt_number(v: Fraction) -> str:
-    """An exact rational as the language writes it: 3, 0.25 or 1/3 -> (1/3)."""
+    """An exact rational as the language writes it: 3, 0.25 or 1/3 -> (1 / 3)."""
     v = Fraction(v)
-    if v.denominator == 1:
-        return str(v.numerator)
-    d = v.denominator
-    # a finite decimal iff the denominator has no prime factors but 2 and 5
-    while d % 2 == 0:
-        d //= 2
-    while d % 5 == 0:
-        d //= 5
-    if d == 1:
-        sign = "-" if v < 0 else ""
-        a = abs(v)
-        digits = 0
-        while (a * 10 ** digits).denominator != 1:
-            digits += 1
-        whole = int(a * 10 ** digits)
-        s = str(whole).rjust(digits + 1, "0")
-        return f"{sign}{s[:-digits]}.{s[-digits:]}"
-    return f"({v.numerator} / {v.denominator})"
+    s = decimal_str(v)
+    return s if s is not None else f"({v.numerator} / {v.denominator})"
 
 
 def _ref(name: str, index: str | None, primes: int) -> str:
@@ -50,20 +35,8 @@ def _wrap(part: tuple[str, int], level: int) -> str:
 
 
 def _render(root) -> tuple[str, int]:
-    """(text, own precedence level) of a term or formula, bottom-up without recursion."""
-    done: dict[int, tuple[str, int]] = {}
-    stack = [(root, False)]
-    while stack:
-        node, ready = stack.pop()
-        if id(node) in done:
-            continue
-        kids = A.children(node)
-        if kids and not ready:
-            stack.append((node, True))
-            stack.extend((k, False) for k in kids)
-            continue
-        done[id(node)] = _one(node, [done[id(k)] for k in kids])
-    return done[id(root)]
+    """(text, own precedence level) of a term or formula, bottom-up (:func:`~.ast.fold`)."""
+    return A.fold(root, _one)
 
 
 def term_str(t, level: int = _T_SUM) -> str:
@@ -83,7 +56,7 @@ _UNARY_OPS = ((A.Not, "!"), (A.Next, "X "), (A.Eventually, "F "), (A.Always, "G 
 _BINARY_TEMPORAL = ((A.Until, "U"), (A.Release, "R"), (A.WeakUntil, "W"))
 
 
-def _one(f, k: list[tuple[str, int]]) -> tuple[str, int]:
+def _one(f, k: tuple[tuple[str, int], ...]) -> tuple[str, int]:
     """Print node ``f`` from its children's printed parts ``k``."""
     # ---- terms (levels _T_*)
     if isinstance(f, A.Num):
