@@ -180,6 +180,9 @@ class _Audit:
             check(*args)
         except R.BundleFormatError:
             raise
+        except R.BadNumber as e:
+            raise R.BundleFormatError(file, f"a number in a form the reader refuses: {e}") \
+                from None
         except Exception as e:
             self.fail(file, f"malformed content: {type(e).__name__}: {e}", claim)
         return self.failures() == n

@@ -54,29 +54,33 @@ class BundleFormatError(RimmpError):
 
 
 # ------------------------------------------------------------ numbers
+class BadNumber(ValueError):
+    """A number a bundle writes in a form this reader refuses (the bundle is malformed)."""
+
+
 def rational(x, where: str = "value") -> Fraction:
     """The exact rational a bundle writes as a JSON integer or a capped string."""
     if isinstance(x, bool) or not isinstance(x, (int, str)):
-        raise ValueError(f"{where}: {x!r} is not an integer or a rational string")
+        raise BadNumber(f"{where}: {x!r} is not an integer or a rational string")
     if isinstance(x, int):
         return Fraction(x)
     text = x.strip()
     m = _RATIONAL.fullmatch(text)
     if m:
         if len(m.group(1)) > MAX_DIGITS or len(m.group(2)) > MAX_DIGITS:
-            raise ValueError(f"{where}: {x[:40]!r} has more than {MAX_DIGITS} digits")
+            raise BadNumber(f"{where}: {x[:40]!r} has more than {MAX_DIGITS} digits")
         if int(m.group(2)) == 0:
-            raise ValueError(f"{where}: {x!r} divides by zero")
+            raise BadNumber(f"{where}: {x!r} divides by zero")
         return Fraction(text)
     m = _DECIMAL.fullmatch(text)
     if not m or not (m.group(1) or m.group(2)):
-        raise ValueError(f"{where}: {x[:40]!r} is not a rational number")
+        raise BadNumber(f"{where}: {x[:40]!r} is not a rational number")
     digits = len(m.group(1) or "") + len(m.group(2) or "")
     if digits > MAX_DIGITS:
-        raise ValueError(f"{where}: {x[:40]!r} has more than {MAX_DIGITS} digits")
+        raise BadNumber(f"{where}: {x[:40]!r} has more than {MAX_DIGITS} digits")
     exp = m.group(3)
     if exp is not None and (len(exp.lstrip("+-")) > 4 or abs(int(exp)) > MAX_EXPONENT):
-        raise ValueError(f"{where}: the exponent of {x[:40]!r} exceeds {MAX_EXPONENT}")
+        raise BadNumber(f"{where}: the exponent of {x[:40]!r} exceeds {MAX_EXPONENT}")
     return Fraction(text)
 
 
@@ -235,6 +239,7 @@ def read_manifest(root: Path) -> tuple[dict, str]:
     return m, digest
 
 
-__all__ = ["FORMAT", "FORMAT_VERSION", "MANIFEST", "UNSIGNED", "MAX_FILE_BYTES", "MAX_BUNDLE_BYTES",
-           "MAX_DIGITS", "MAX_EXPONENT", "BundleFormatError", "rational", "loads", "safe_name",
-           "read_bytes", "read_json", "read_text", "sha256_file", "list_files", "read_manifest"]
+__all__ = ["FORMAT", "FORMAT_VERSION", "MANIFEST", "UNSIGNED", "MAX_FILE_BYTES",
+           "MAX_BUNDLE_BYTES", "MAX_DIGITS", "MAX_EXPONENT", "BundleFormatError", "BadNumber",
+           "rational", "loads", "safe_name", "read_bytes", "read_json", "read_text",
+           "sha256_file", "list_files", "read_manifest"]
