@@ -178,11 +178,38 @@ class ProblemClaim:
             raise ValueError("'answers' must map each backend to its answers")
         status = {"plan": SolverStatus.SAT, "no-plan": SolverStatus.UNSAT,
                   "unknown": SolverStatus.UNKNOWN}[d["kind"]]
-        return cls(_str(d.get("problem"), "problem"), status,
-                   _int(d.get("k"), "k", none=status != SolverStatus.SAT),
-                   _int(d.get("k_max"), "k_max"), d.get("shortest") is True,
-                   tuple((_str(b, "backend"), _statuses(a, f"answers of {b}"))
-                         for b, a in answers.items()))
+        c = cls(_str(d.get("problem"), "problem"), status,
+                _int(d.get("k"), "k", none=status != SolverStatus.SAT),
+                _int(d.get("k_max"), "k_max"), d.get("shortest") is True,
+                tuple((_str(b, "backend"), _statuses(a, f"answers of {b}"))
+                      for b, a in answers.items()))
+        c.check_answers()
+        return c
+
+    def check_answers(self) -> None:
+        """The per-K answers have the shape an ITMP run gives (ValueError if not): the
+        first backend's run is the claim's own (K = 0..k ending in sat, or every K up
+        to k_max), a confirming run asks every K below the bound and stops only at a
+        plan; nothing follows a sat."""
+        if not self.answers:
+            raise ValueError("a problem claim needs the answers of the run it reports")
+        (_, own), *others = self.answers
+        sat = SolverStatus.SAT
+        for b, a in self.answers:
+            if sat in a[:-1] or len(a) > self.k_max + 1:
+                raise ValueError(f"the answers of {b} are not those of one ITMP run")
+        if self.status == SolverStatus.SAT:
+            if self.k is None or len(own) != self.k + 1 or own[-1] != sat:
+                raise ValueError("the plan's own run must answer K = 0..k, ending in sat")
+            if self.shortest and any(x != SolverStatus.UNSAT for x in own[:-1]):
+                raise ValueError("'shortest' needs unsat at every K < k")
+        elif len(own) != self.k_max + 1 or sat in own or (
+                self.status == SolverStatus.UNSAT and any(x != SolverStatus.UNSAT for x in own)):
+            raise ValueError("the claim's own run must answer every K up to k_max")
+        upto = self.unsat_upto or 0
+        for b, a in others:
+            if (not a or a[-1] != sat) and len(a) != upto:
+                raise ValueError(f"the confirming run of {b} must answer every K < {upto}")
 
 
 @dataclass(frozen=True)
