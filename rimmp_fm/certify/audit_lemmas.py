@@ -68,6 +68,9 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
                                f"{scopes.get(c.scope)}", c.id)
         if list(c.files) != [r.get("file") for r in mine] + [B.RESULTS]:
             a.fail(B.MANIFEST, "the claim's files are not its lemmas'", c.id)
+        solvers = list(dict.fromkeys(s for r in mine for s in r.get("answers") or {}))
+        if list(c.solvers) != (solvers if c.status == "discharged" else []):
+            a.fail(B.MANIFEST, "the claim's solvers are not those of results.json", c.id)
     static_ok = len(a.res.failures) == n0
     if not a.do_lemmas:
         a.ok("lemma solver runs skipped")

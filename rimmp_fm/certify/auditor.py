@@ -360,17 +360,18 @@ class _Audit:
             self.fail(c.file, "the record's per-K answers are not the claim's answers of "
                               f"{d.get('backend')!r}", c.id)
         kmax_option = (self.manifest_data.get("options") or {}).get("kmax")
+        bound = problem.horizon if problem.horizon is not None else (
+            self.spec.mission.horizon if self.spec.mission is not None else None)
+        searched = kmax_option if kmax_option is not None else bound
+        if c.k_max != searched:
+            self.fail(B.MANIFEST, f"k_max {c.k_max} is not the K_max the bundle's options give "
+                                  f"({searched})", c.id)
         if c.status != SolverStatus.SAT:
-            if kmax_option is not None and c.k_max != kmax_option:
-                self.fail(B.MANIFEST, f"k_max {c.k_max} is not the recorded kmax {kmax_option}",
-                          c.id)
             return
         k = len(d.get("actions") or [])
         if d.get("k") != k or c.k != k:
             self.fail(c.file, f"the claim says K={c.k}, the record k={d.get('k')!r}, but it has "
                               f"{k} actions", c.id)
-        bound = problem.horizon if problem.horizon is not None else (
-            self.spec.mission.horizon if self.spec.mission is not None else None)
         for what, limit in (("the problem's horizon", bound), ("the recorded kmax", kmax_option),
                             ("K_max", c.k_max)):
             if isinstance(limit, int) and k > limit:

@@ -7,13 +7,17 @@
     plans/NAME.json        one per ``problem``: the plan (with states) or the per-K answers
     strategy.json          the system's strategy (or counter_strategy.json), with the plan
                            of every computed move it uses
+    refuted.json           unrealizable over computed moves: the pairs ITMP refuted
+                           (source, target, K_max, each K's answer), re-run by the audit
     lemmas/SCOPE-ID.smt2   the braking-invariant lemmas (SCOPE: universal or a robot)
     lemmas/results.json    every lemma's answers from two solvers, the recorded proof steps
     README.txt             what is certified, what is only claimed, how to re-check
     timings.json           wall-clock times: NOT signed (bundles stay reproducible)
 
 The manifest is the root of trust: ``files`` maps every other file (except
-the unsigned ones it names) to its sha256.
+``timings.json``) to its sha256.  Reading is the trusted core's job
+(:mod:`rimmp_fm.check.reader`, which also holds :data:`FORMAT_VERSION`);
+this module writes.
 """
 from __future__ import annotations
 
