@@ -2,7 +2,7 @@
 
 The mission layer stores ``PlanResult.to_json()`` for every computed move, and
 that JSON has no states; the audit re-checks every move's plan with
-:func:`rimmp_fm.tmp.check.check_plan`, which needs them.  This planner (a
+:func:`rimmp_fm.check.plan.check_plan`, which needs them.  This planner (a
 ``planner(spec, source, target)`` of :func:`rimmp_fm.synthesize`) returns
 PlanResult-like objects whose ``to_json()`` is the bundle's plan record
 (:func:`.serialize.plan_json`).  It pickles, so it runs in worker processes.
