@@ -13,9 +13,10 @@ from __future__ import annotations
 
 import os
 import time
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from .._version import __version__
 from . import bundle as B
@@ -24,6 +25,9 @@ from .discharge import SOLVERS
 from .obligations import lemma_set, results_json, run_lemmas, write_lemmas
 from .readme import readme_text
 from .serialize import plan_json, write_json
+
+if TYPE_CHECKING:
+    from ..lang.model import Spec
 
 EXIT_OK, EXIT_FAILS, EXIT_UNKNOWN = 0, 1, 3
 
@@ -72,10 +76,11 @@ def _other_backend(backend: str) -> str:
     return "cvc5" if backend != "cvc5" else "z3"
 
 
-def certify(spec, out_dir, *, backend: str = "z3", game: str = "spot", jobs: int = 1,
-            confirm: str | None = "auto", kmax: int | None = None,
-            timeout: float | None = None, lemma_timeout: float | None = 60.0,
-            solvers=SOLVERS, progress: bool = False) -> CertifyResult:
+def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3",
+            game: str = "spot", jobs: int = 1, confirm: str | None = "auto",
+            k_max: int | None = None, timeout: float | None = None,
+            lemma_timeout: float | None = 60.0, solvers=SOLVERS, progress: bool = False,
+            kmax: int | None = None) -> CertifyResult:
     """Run the pipeline on ``spec`` (a Spec, a path or spec text) and write its
     certificate bundle to ``out_dir`` (replacing a previous bundle there).
 
@@ -83,7 +88,8 @@ def certify(spec, out_dir, *, backend: str = "z3", game: str = "spot", jobs: int
     re-derives unsat claims ("auto": cvc5, or z3 when ``backend`` is cvc5;
     None: no confirmation); ``game``: spot or tulip; ``jobs``: worker
     processes for the mission's ITMP calls and the lemma solvers (1 keeps
-    the plans reproducible); ``kmax``/``timeout``: as for :func:`rimmp_fm.plan`;
+    the plans reproducible); ``k_max``/``timeout``: as for :func:`rimmp_fm.plan`
+    (``kmax=`` is the old spelling of ``k_max``: deprecated);
     ``lemma_timeout``: seconds per lemma and solver; ``solvers``: the two (or
     more) solvers that discharge the lemmas.
     """
@@ -91,6 +97,12 @@ def certify(spec, out_dir, *, backend: str = "z3", game: str = "spot", jobs: int
     from ..lang.model import Spec
     from ..tmp import plan
     t0 = time.perf_counter()
+    if kmax is not None:
+        warnings.warn("certify(kmax=) is deprecated: use k_max=", DeprecationWarning, stacklevel=2)
+        if k_max is not None and k_max != kmax:
+            raise TypeError("certify() got both k_max and its deprecated spelling kmax")
+        k_max = kmax
+    kmax = k_max
     spec = spec if isinstance(spec, Spec) else load_spec(spec)
     if not spec.text:
         from ..errors import RimmpError

@@ -39,7 +39,7 @@ def check_command(args, warn=None) -> int:
     out_dir = Path(args.out) if getattr(args, "out", None) else Path("out") / spec.name
     jobs = args.jobs if args.jobs and args.jobs > 0 else (os.cpu_count() or 1)
     cert = certify(spec, out_dir, backend=args.backend, game=args.game, jobs=jobs,
-                   kmax=args.kmax, timeout=args.timeout,
+                   k_max=args.kmax, timeout=args.timeout,
                    progress=not args.quiet and not args.json)
     out = {"spec": spec.name, "summary": summary(spec), "problems": {}, "mission": None}
     text: list[str] = summary_lines(out["summary"])

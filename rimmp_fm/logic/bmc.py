@@ -32,14 +32,15 @@ from typing import Any, Iterable, Mapping
 from ..errors import RimmpError
 from ..solvers import registry
 from ..solvers.base import BackendError
+from ..status import SolverStatus
 from . import ast as A
 from .encode import SEMANTICS, Encoder
 from .groups import Group, logic_of, resolve_groups
 
 
-@dataclass
+@dataclass(frozen=True)
 class BMCResult:
-    """The answer for one bound k.
+    """The answer for one bound k (``status`` a :class:`~rimmp_fm.status.SolverStatus`).
 
     ``trace`` (when "sat"): k+1 states, each mapping every variable (of the
     formula and of ``types``) to an exact value: bool, int, Fraction, or the
@@ -47,7 +48,7 @@ class BMCResult:
     cores): the names of the groups in the core; None otherwise.
     """
 
-    status: str
+    status: SolverStatus
     k: int
     semantics: str
     backend: str
@@ -56,6 +57,9 @@ class BMCResult:
     core: list[str] | None = None
     core_origins: list[Any] | None = None
     stats: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "status", SolverStatus(self.status))
 
     @property
     def sat(self) -> bool:
@@ -69,7 +73,7 @@ class BMCResult:
 def as_groups(groups) -> list[Group]:
     """Normalise a formula (text or AST), a mapping name -> formula, or a list of
     :class:`Group` / ``(name, formula)`` / ``(name, formula, origin)``."""
-    if isinstance(groups, (str, Group)) or type(groups).__module__ == A.__name__:
+    if isinstance(groups, (str, Group, A.Node)):
         groups = [groups]
     elif isinstance(groups, Mapping):
         groups = list(groups.items())
@@ -79,7 +83,7 @@ def as_groups(groups) -> list[Group]:
             out.append(g)
         elif isinstance(g, tuple) and len(g) in (2, 3) and isinstance(g[0], str):
             out.append(Group(*g))
-        elif isinstance(g, str) or type(g).__module__ == A.__name__:
+        elif isinstance(g, (str, A.Node)):
             out.append(Group("formula" if len(groups) == 1 else f"formula{i}", g))
         else:
             raise RimmpError(f"a formula group is (name, formula[, origin]), not {g!r}")
@@ -149,7 +153,7 @@ class BMCSession:
                 raise
             except Exception as e:  # the solver itself failed to start
                 self.solver = None
-                out = BMCResult("unknown", k, self.semantics, self.backend,
+                out = BMCResult(SolverStatus.UNKNOWN, k, self.semantics, self.backend,
                                 reason=f"{self.backend} did not start: {type(e).__name__}: {e}")
                 self.history.append(out)
                 return out
@@ -171,20 +175,21 @@ class BMCSession:
                      incremental=self.incremental, logic=enc.logic)
         if self.recorder is not None:
             stats["smt2_file"] = self.recorder.check(assumptions, label=label).stats.get("file")
-        out = BMCResult(res.status, k, self.semantics, self.backend, reason=res.reason,
-                        stats=stats)
+        trace, reason, core, origins = None, res.reason, None, None
         if res.status == "sat" and self.capabilities.models:
             try:
                 values = self.solver.values(enc.state_symbols(k).values())
-                out.trace = enc.trace(values, k)
+                trace = enc.trace(values, k)
             except Exception as e:  # sat stands; only the witness is missing
-                out.reason = f"sat, but the model could not be read: {type(e).__name__}: {e}"
-                self.solver.broken = out.reason
+                reason = f"sat, but the model could not be read: {type(e).__name__}: {e}"
+                self.solver.broken = reason
         if res.status == "unsat" and res.core is not None:
             failed = set(res.core)
             chosen = [g for g, t in zip(self.groups, self._tracking) if t in failed]
-            out.core = [g.name for g in chosen]
-            out.core_origins = [g.origin for g in chosen]
+            core, origins = [g.name for g in chosen], [g.origin for g in chosen]
+        out = BMCResult(SolverStatus(res.status), k, self.semantics, self.backend, trace=trace,
+                        reason=reason,
+                        core=core, core_origins=origins, stats=stats)
         self.history.append(out)
         return out
 

@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 
 from ..errors import RimmpError, SpecError
 from ..lang.model import Mission, Spec
+from ..status import GameStatus
 from .arena import Arena, build_arena
 from .games import get_game, mission_formula
 from .strategy import OutcomeGraph, describe_lasso
@@ -39,9 +40,9 @@ class StrategyCheckError(RuntimeError):
     """The independent check rejected a solver's answer (an internal error)."""
 
 
-@dataclass
+@dataclass(frozen=True)
 class SynthesisResult:
-    """The answer of :func:`synthesize`.
+    """The answer of :func:`synthesize` (``status`` a :class:`~rimmp_fm.status.GameStatus`).
 
     ``realizable`` is True / False, or None when ``status`` is "unknown".
     ``graph`` is the checked outcome graph: the system's strategy, or the
@@ -50,7 +51,7 @@ class SynthesisResult:
     is the output of ``rimmp-check synth --json``.
     """
 
-    status: str                              # "realizable" | "unrealizable" | "unknown"
+    status: GameStatus                       # realizable | unrealizable | unknown
     game: str
     arena: Arena
     strategy: OutcomeGraph | None = None
@@ -59,6 +60,9 @@ class SynthesisResult:
     check: CheckResult | None = None
     explanation: str = ""
     info: dict = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "status", GameStatus(self.status))
 
     @property
     def realizable(self) -> bool | None:
@@ -140,7 +144,7 @@ def evidence(arena: Arena, spec: Spec) -> Evidence:
     return Evidence(plans, spec.task(spec.mission.task), refuted, spec.mission.horizon)
 
 
-def synthesize(spec, game: str = "spot", backend: str = "z3", jobs: int | None = 1,
+def synthesize(spec: Spec | Mission | str | os.PathLike[str], game: str = "spot", backend: str = "z3", jobs: int | None = 1,
                scheduler=None, planner=None, progress: bool = False) -> SynthesisResult:
     """Synthesize a mission strategy (or an environment counter-strategy), checked.
 
@@ -166,41 +170,43 @@ def _synthesize(spec: Spec, game, backend, jobs, scheduler, planner, progress):
         gr1_objective(formula)  # refuse before any ITMP call
     arena = mission_arena(spec, backend, jobs, scheduler, planner, progress)
     sol = solver.solve(arena, formula)
-    res = SynthesisResult("realizable" if sol.realizable else "unrealizable", game, arena,
-                          info={"game": sol.info})
     if not sol.realizable and arena.unknown:
-        res.status = "unknown"
-        res.explanation = (f"{len(arena.unknown)} ITMP call(s) answered unknown, so the mission "
-                           "graph may lack system moves; without them the system cannot win, "
-                           "which proves nothing")
-        return res
+        return SynthesisResult(
+            GameStatus.UNKNOWN, game, arena, info={"game": sol.info},
+            explanation=(f"{len(arena.unknown)} ITMP call(s) answered unknown, so the mission "
+                         "graph may lack system moves; without them the system cannot win, "
+                         "which proves nothing"))
+    strategy = counter = counter_game = None
     if sol.realizable:
-        res.strategy = sol.strategy
+        strategy = sol.strategy
     else:
-        res.counter_strategy = sol.counter_strategy
-        if res.counter_strategy is None:  # e.g. tulip: a backend that has the capability
+        counter = sol.counter_strategy
+        if counter is None:  # e.g. tulip: a backend that has the capability
             other = get_game("spot")
             dual = other.solve(arena, formula)
             if dual.realizable:
                 raise StrategyCheckError(f"game backends disagree: {game} says unrealizable, "
                                          "spot says realizable")
-            res.counter_strategy, res.counter_strategy_game = dual.counter_strategy, "spot"
-    graph = res.graph
-    res.check = check_outcome(spec.mission, graph.to_json(arena), formula, evidence(arena, spec))
-    if not res.check.ok:
+            counter, counter_game = dual.counter_strategy, "spot"
+    graph = strategy or counter
+    check = check_outcome(spec.mission, graph.to_json(arena), formula, evidence(arena, spec))
+    if not check.ok:
         raise StrategyCheckError("the independent check rejected the "
                                  f"{'strategy' if graph.owner == 'sys' else 'counter-strategy'}"
-                                 f" of the {game} backend: " + "; ".join(res.check.failures[:5]))
+                                 f" of the {game} backend: " + "; ".join(check.failures[:5]))
     if sol.realizable:
-        res.explanation = (f"the system wins from all {len(arena.initial)} initial state(s); "
-                           f"strategy with {len(graph.nodes)} nodes")
+        explanation = (f"the system wins from all {len(arena.initial)} initial state(s); "
+                       f"strategy with {len(graph.nodes)} nodes")
         stuck = sum(1 for i in arena.initial if not arena.env.get(i))
         if stuck:  # worth saying: the guarantee is not even looked at there
-            res.explanation += (f"; in {stuck} of them the environment has no move, a win "
-                                "for the system whatever the guarantee (DESIGN.md)")
+            explanation += (f"; in {stuck} of them the environment has no move, a win "
+                            "for the system whatever the guarantee (DESIGN.md)")
         if arena.unknown:
-            res.explanation += (f" (sound although {len(arena.unknown)} ITMP call(s) were "
-                                "unknown: the strategy does not use those moves)")
+            explanation += (f" (sound although {len(arena.unknown)} ITMP call(s) were "
+                            "unknown: the strategy does not use those moves)")
     else:
-        res.explanation = "a losing play for the system: " + describe_lasso(graph, arena)
-    return res
+        explanation = "a losing play for the system: " + describe_lasso(graph, arena)
+    return SynthesisResult(GameStatus.REALIZABLE if sol.realizable else GameStatus.UNREALIZABLE,
+                           game, arena, strategy=strategy, counter_strategy=counter,
+                           counter_strategy_game=counter_game, check=check,
+                           explanation=explanation, info={"game": sol.info})

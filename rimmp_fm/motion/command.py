@@ -46,7 +46,7 @@ def simulate_command(args: argparse.Namespace, warn=None) -> int:
     obstacles = "none" if args.no_obstacles else (
         args.obstacles if args.obstacles is not None else "spec")
     try:
-        res = simulate(spec, problem=args.problem, strategy_steps=args.mission_steps,
+        res = simulate(spec, problem=args.problem, mission_steps=args.mission_steps,
                        seed=args.seed, dt=args.dt, max_time=args.max_time,
                        obstacles=obstacles, backend=args.backend)
     except NoPlanError as e:

@@ -12,7 +12,9 @@ of its step — and whether every waypoint was reached.
 """
 from __future__ import annotations
 
+import os
 import time
+import warnings
 from dataclasses import dataclass, field, replace
 from typing import Callable, Sequence, Union
 
@@ -60,11 +62,13 @@ class SimConfig:
 ObstacleArg = Union[str, int, Sequence[MovingObstacle], Callable, None]
 
 
-def simulate(spec, problem=None, strategy_steps: int | None = None, seed: int = 0,
-             dt: float = 0.02, max_time: float | None = None, obstacles: ObstacleArg = "spec",
-             *, backend: str = "z3", plan=None, synthesis=None, moving_speed: float | None = None,
-             config: SimConfig | None = None, supervise: bool | None = None) -> SimResult:
-    """Simulate a problem's plan, or ``strategy_steps`` steps of the mission's strategy.
+def simulate(spec: Spec | str | os.PathLike[str], problem=None, mission_steps: int | None = None,
+             seed: int = 0, dt: float = 0.02, max_time: float | None = None,
+             obstacles: ObstacleArg = "spec", *, backend: str = "z3", plan=None, synthesis=None,
+             moving_speed: float | None = None, config: SimConfig | None = None,
+             supervise: bool | None = None, strategy_steps: int | None = None) -> SimResult:
+    """Simulate a problem's plan, or ``mission_steps`` steps of the mission's strategy
+    (``strategy_steps=`` is its old, deprecated spelling).
 
     ``obstacles``: "spec" (the spec's environment robots with a radius and a
     speed, on random paths that cross the route), "none", an int (that many
@@ -76,13 +80,20 @@ def simulate(spec, problem=None, strategy_steps: int | None = None, seed: int = 
     synthesis.  ``supervise=False`` turns the supervisor off — for tests only.
     """
     t0 = time.perf_counter()
+    if strategy_steps is not None:
+        warnings.warn("simulate(strategy_steps=) is deprecated: use mission_steps=",
+                      DeprecationWarning, stacklevel=2)
+        if mission_steps is not None and mission_steps != strategy_steps:
+            raise TypeError("simulate() got both mission_steps and its deprecated spelling "
+                            "strategy_steps")
+        mission_steps = strategy_steps
     cfg = config or SimConfig()
     if supervise is not None:
         cfg = replace(cfg, supervise=supervise)
     if dt <= 0:
         raise RimmpError(f"dt must be positive (got {dt})")
     spec = _as_spec(spec)
-    plans, robot_name, mode, pname, steps = _plans(spec, problem, strategy_steps, seed,
+    plans, robot_name, mode, pname, steps = _plans(spec, problem, mission_steps, seed,
                                                    backend, plan, synthesis)
     robot = spec.robot(robot_name)
     lim = Limits.of(robot, cfg.default_turn)

@@ -92,7 +92,7 @@ def horizon(spec: Spec, problem, k_max) -> int:
 
 
 # ------------------------------------------------------------ the planner
-def plan(spec, problem=None, source: Mapping | None = None, target: Mapping | None = None,
+def plan(spec: Spec | str | os.PathLike[str], problem=None, source: Mapping | None = None, target: Mapping | None = None,
          backend: str = "z3", k_max: int | None = None, incremental: bool = True,
          timeout: float | None = None, smt2_dir=None, minimize: bool = False) -> PlanResult:
     """ITMP (seed Alg. 2): the shortest plan with K <= k_max, or why there is none.

@@ -7,6 +7,7 @@ from typing import Any
 
 from ..errors import SourcePos
 from ..geometry import HPolytope
+from ..status import SolverStatus
 
 Point = tuple[Fraction, Fraction]
 
@@ -16,10 +17,13 @@ class HorizonResult:
     """The solver's answer for one horizon K."""
 
     k: int
-    status: str                 # sat / unsat / unknown
+    status: SolverStatus        # sat / unsat / unknown
     seconds: float              # wall time of this K: encoding and solving
     reason: str | None = None   # why "unknown"
     solver_seconds: float = 0.0  # of which the solver's check
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "status", SolverStatus(self.status))
 
 
 @dataclass
@@ -35,9 +39,13 @@ class PlanResult:
     half-plane per C-obstacle, Eq. (2)).  For "unsat": ``blame``, the groups of
     the union of the unsat cores of every K <= ``k_max`` with their spec
     positions (those groups alone admit no plan at any K <= ``k_max``).
+
+    ``status`` is a :class:`~rimmp_fm.status.SolverStatus` (a ``str``: it
+    compares equal to "sat" and serialises as one).  Unlike the other results
+    this one is not frozen: ITMP fills it in as it deepens.
     """
 
-    status: str
+    status: SolverStatus
     k: int | None
     k_max: int
     backend: str
@@ -55,6 +63,11 @@ class PlanResult:
     seconds: float = 0.0
     build_seconds: float = 0.0
     check: Any = None           # the independent checker's CheckResult
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        if name == "status":   # every assignment, the constructor's included
+            value = SolverStatus(value)
+        object.__setattr__(self, name, value)
 
     @property
     def ok(self) -> bool:

@@ -22,7 +22,7 @@ def warehouse():
 @pytest.fixture(scope="module")
 def run(warehouse):
     spec, syn = warehouse
-    return simulate(spec, strategy_steps=3, synthesis=syn, seed=0, dt=0.05)
+    return simulate(spec, mission_steps=3, synthesis=syn, seed=0, dt=0.05)
 
 
 def test_the_strategy_is_played_and_its_plans_are_driven(run):
