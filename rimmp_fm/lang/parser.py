@@ -1,4 +1,4 @@
-"""Parse spec files and formulas with the Lark grammar in ``grammar/rimmp.lark``.
+"""Parse spec files and formulas with the Lark grammar in ``rimmp_fm/grammar/rimmp.lark``.
 
 :func:`parse_spec_text` gives the raw syntax tree (:mod:`.syntax`);
 :func:`parse_formula_text` a formula of :mod:`rimmp_fm.logic.ast`.  Syntax
@@ -9,8 +9,6 @@ what the grammar accepts there.
 from __future__ import annotations
 
 import functools
-from importlib import resources
-from pathlib import Path
 
 from lark import Lark, Token
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, VisitError
@@ -20,24 +18,22 @@ from . import syntax as S
 from .build_formula import as_formula, check_nesting
 from .build_spec import SpecBuilder
 
-_GRAMMAR = "rimmp.lark"
-
-
-def _grammar_dir() -> Path:
-    """The folder of the .lark files: the installed data package, else the repo's."""
-    try:
-        d = Path(str(resources.files("rimmp_fm.grammar")))
-        if (d / _GRAMMAR).is_file():
-            return d
-    except (ModuleNotFoundError, TypeError):
-        pass
-    return Path(__file__).resolve().parents[2] / "grammar"
+_GRAMMAR = "rimmp.lark"   # package data of rimmp_fm.grammar
 
 
 @functools.lru_cache(maxsize=1)
 def _parser() -> Lark:
-    return Lark.open(str(_grammar_dir() / _GRAMMAR), parser="lalr", start=["start", "formula"],
-                     propagate_positions=True, maybe_placeholders=False)
+    """The LALR parser of ``rimmp_fm/grammar/rimmp.lark``.
+
+    Loaded as package data (``open_from_package``: an installation without
+    the grammar fails here, loudly, instead of finding a copy elsewhere), with
+    Lark's table cache (``cache=True``: the LALR tables are pickled in the
+    temporary directory, keyed by the grammar text, the options and Lark's
+    version), which takes building the parser from about 0.1 s to 0.01 s.
+    """
+    return Lark.open_from_package("rimmp_fm.grammar", _GRAMMAR, parser="lalr",
+                                  start=["start", "formula"], propagate_positions=True,
+                                  maybe_placeholders=False, cache=True)
 
 
 @functools.lru_cache(maxsize=1)
