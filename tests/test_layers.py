@@ -19,7 +19,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("solvers",),
     ("logic",),
     ("geometry",),
-    ("lang",),
+    ("lang", "grammar"),
     ("check",),
     ("tmp",),
     ("mission",),

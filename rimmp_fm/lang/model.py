@@ -13,10 +13,9 @@ from fractions import Fraction
 
 from ..errors import SourcePos
 from ..geometry import ConvexPolygon
-from ..logic.ast import Formula, Implies
+from ..logic.ast import Formula, Implies, pos_field
 from ..logic.types import Type, domain_size
 
-_POS = dict(default=None, compare=False, repr=False)
 
 #: the robot position variables every task language has
 PX, PY = "px", "py"
@@ -28,7 +27,7 @@ class Area:
 
     name: str | None
     polygon: ConvexPolygon
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -43,7 +42,7 @@ class Robot:
     turn: Fraction | None = None             # |omega| bound
     delay: Fraction | None = None            # epsilon
     start: tuple[Fraction, Fraction, Fraction] | None = None  # (x, y, theta)
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
     @property
     def braking(self) -> Fraction | None:
@@ -60,7 +59,7 @@ class Robot:
 class VarDecl:
     name: str            # grounded name: busy, loc[o1]
     type: Type
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -72,7 +71,7 @@ class Action:
     args: tuple[str, ...]
     pre: Formula
     eff: Formula
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
     @property
     def is_motion(self) -> bool:
@@ -89,7 +88,7 @@ class Task:
     robot: str
     variables: tuple[VarDecl, ...]
     actions: tuple[Action, ...]
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
     def var_types(self) -> dict[str, Type]:
         return {v.name: v.type for v in self.variables}
@@ -106,7 +105,7 @@ class Clause:
     """A formula with the position of the clause it came from (for blame)."""
 
     formula: Formula
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -120,7 +119,7 @@ class Problem:
     goal: Clause | None
     horizon: int | None
     require: tuple[Clause, ...]
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -130,7 +129,7 @@ class Command:
     name: str
     guard: Formula
     effect: Formula
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -151,7 +150,7 @@ class Mission:
     environment_robot: str | None
     assume: Clause | None
     guarantee: Clause
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
     def var_types(self) -> dict[str, Type]:
         return {v.name: v.type for v in self.variables}
@@ -177,7 +176,7 @@ class Warning_:
     """A non-fatal remark about the spec (e.g. a region that meets an obstacle)."""
 
     message: str
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)

@@ -10,9 +10,8 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 
 from ..errors import SourcePos
-from ..logic.ast import Formula
+from ..logic.ast import Formula, pos_field
 
-_POS = dict(default=None, compare=False, repr=False)
 
 Point = tuple[Fraction, Fraction]
 
@@ -23,7 +22,7 @@ class RawShape:
     points: tuple[Point, ...]  # box: (x0, y0), (x1, y1); polygon: its vertices
     # positions: box: of x0, y0, x1, y1; polygon: of each vertex
     point_pos: tuple[SourcePos | None, ...] = field(default=(), compare=False, repr=False)
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -31,8 +30,8 @@ class RawNamedShape:
     keyword: str  # "workspace" | "obstacle" | "region"
     name: str | None
     shape: RawShape
-    pos: SourcePos | None = field(**_POS)
-    name_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    name_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -42,7 +41,7 @@ class RawAttr:
     name: str
     values: tuple[Fraction, ...]
     value_pos: tuple[SourcePos | None, ...] = field(default=(), compare=False, repr=False)
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
     def at(self, i: int) -> SourcePos | None:
         """The position of value ``i`` (else of the attribute keyword)."""
@@ -54,23 +53,23 @@ class RawRobot:
     name: str
     controllable: bool
     attrs: tuple[RawAttr, ...]
-    pos: SourcePos | None = field(**_POS)
-    name_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    name_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class RawMoving:
     speed: Fraction
-    pos: SourcePos | None = field(**_POS)
-    value_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    value_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class RawSet:
     name: str
     elements: tuple[tuple[str, SourcePos | None], ...]
-    pos: SourcePos | None = field(**_POS)
-    name_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    name_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -79,7 +78,7 @@ class RawDomain:
 
     set_name: str | None
     elements: tuple[tuple[str, SourcePos | None], ...] = ()
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -88,16 +87,16 @@ class RawType:
     lo: Fraction | None = None
     hi: Fraction | None = None
     domain: RawDomain | None = None
-    pos: SourcePos | None = field(**_POS)
-    lo_pos: SourcePos | None = field(**_POS)
-    hi_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    lo_pos: SourcePos | None = pos_field()
+    hi_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class RawParam:
     name: str
     domain: RawDomain
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -105,7 +104,7 @@ class RawVar:
     name: str
     index: RawParam | None
     type: RawType
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -114,7 +113,7 @@ class RawAction:
     params: tuple[RawParam, ...]
     pre: Formula | None
     eff: Formula | None
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -123,9 +122,9 @@ class RawTask:
     robot: str
     variables: tuple[RawVar, ...]
     actions: tuple[RawAction, ...]
-    pos: SourcePos | None = field(**_POS)
-    robot_pos: SourcePos | None = field(**_POS)
-    name_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    robot_pos: SourcePos | None = pos_field()
+    name_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -135,8 +134,8 @@ class RawClause:
     keyword: str
     formula: Formula | None = None
     number: Fraction | None = None
-    pos: SourcePos | None = field(**_POS)
-    value_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    value_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -145,10 +144,10 @@ class RawProblem:
     robot: str
     task: str
     clauses: tuple[RawClause, ...]
-    pos: SourcePos | None = field(**_POS)
-    robot_pos: SourcePos | None = field(**_POS)
-    task_pos: SourcePos | None = field(**_POS)
-    name_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    robot_pos: SourcePos | None = pos_field()
+    task_pos: SourcePos | None = pos_field()
+    name_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -157,7 +156,7 @@ class RawCommand:
     params: tuple[RawParam, ...]
     guard: Formula
     effect: Formula
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -167,8 +166,8 @@ class RawBlock:
     player: str  # "system" | "environment"
     robot: str | None
     commands: tuple[RawCommand, ...]
-    pos: SourcePos | None = field(**_POS)
-    robot_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    robot_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -178,15 +177,15 @@ class RawMission:
     variables: tuple[RawVar, ...]
     clauses: tuple[RawClause, ...]
     blocks: tuple[RawBlock, ...]
-    pos: SourcePos | None = field(**_POS)
-    robot_pos: SourcePos | None = field(**_POS)
-    task_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    robot_pos: SourcePos | None = pos_field()
+    task_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class RawSpec:
     name: str
     items: tuple
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
     #: node position -> its second name's (see build_formula.FormulaBuilder)
     aux_pos: dict = field(default_factory=dict, compare=False, repr=False)

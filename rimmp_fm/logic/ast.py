@@ -27,7 +27,11 @@ from typing import Any, Callable, Iterator, MutableMapping, Sequence, TypeVar, U
 
 from ..errors import SourcePos
 
-_POS: Any = dict(default=None, compare=False, repr=False)
+
+
+def pos_field() -> Any:
+    """The ``pos`` field of a node: optional, and no part of equality, hashing or repr."""
+    return field(default=None, compare=False, repr=False)
 
 
 class Node:
@@ -46,7 +50,7 @@ class Num(Node):
     """An exact rational constant."""
 
     value: Fraction
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -54,7 +58,7 @@ class Sym(Node):
     """An enumeration constant (an element of a declared set)."""
 
     name: str
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -64,7 +68,7 @@ class Var(Node):
     name: str
     primes: int = 0
     index: str | None = None  # array index before grounding: loc[o]
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
     @property
     def key(self) -> str:
@@ -75,20 +79,20 @@ class Var(Node):
 class Add(Node):
     left: "Term"
     right: "Term"
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class Sub(Node):
     left: "Term"
     right: "Term"
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class Neg(Node):
     arg: "Term"
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -97,7 +101,7 @@ class Mul(Node):
 
     left: "Term"
     right: "Term"
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 Term = Union[Num, Sym, Var, Add, Sub, Neg, Mul]
@@ -108,7 +112,7 @@ TERM_TYPES = (Num, Sym, Var, Add, Sub, Neg, Mul)
 @dataclass(frozen=True)
 class BoolConst(Node):
     value: bool
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -118,7 +122,7 @@ class Prop(Node):
     name: str
     primes: int = 0
     index: str | None = None
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
     @property
     def key(self) -> str:
@@ -135,13 +139,13 @@ class Cmp(Node):
     op: str
     left: Term
     right: Term
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class Not(Node):
     arg: "Formula"
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -149,27 +153,27 @@ class And(Node):
     """n-ary conjunction (a parsed chain ``a & b & c`` is one node)."""
 
     args: tuple["Formula", ...]
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class Or(Node):
     args: tuple["Formula", ...]
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class Implies(Node):
     left: "Formula"
     right: "Formula"
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class Iff(Node):
     left: "Formula"
     right: "Formula"
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -177,47 +181,47 @@ class Next(Node):
     """X φ (weak at the last instant under the finite semantics)."""
 
     arg: "Formula"
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class Until(Node):
     left: "Formula"
     right: "Formula"
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class Release(Node):
     left: "Formula"
     right: "Formula"
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class WeakUntil(Node):
     left: "Formula"
     right: "Formula"
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class Eventually(Node):
     arg: "Formula"
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class Always(Node):
     arg: "Formula"
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class Last(Node):
     """Holds exactly at the last instant K (≡ X false, finite semantics)."""
 
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 # ------------------------------------------------------- spec-level sugar
@@ -227,7 +231,7 @@ class In(Node):
 
     term: Term
     values: tuple[Term, ...]
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -238,7 +242,7 @@ class Quant(Node):
     var: str
     set_name: str
     body: "Formula"
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -246,14 +250,14 @@ class Inside(Node):
     """The robot position is inside the named region (or parameter)."""
 
     region: str
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class Stay(Node):
     """px' = px & py' = py."""
 
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 Formula = Union[BoolConst, Prop, Cmp, Not, And, Or, Implies, Iff, Next, Until,
@@ -308,10 +312,9 @@ _TUPLE_FIELDS = frozenset({"args", "values"})
 
 def children(node: object) -> tuple[Any, ...]:
     """The direct sub-nodes (terms and formulas) of ``node``, left to right."""
-    t = type(node)
-    if t is And or t is Or:
-        return node.args  # type: ignore[union-attr]
-    names = _CHILD_FIELDS.get(t)
+    if type(node) is And or type(node) is Or:
+        return node.args
+    names = _CHILD_FIELDS.get(type(node))
     if names is None:
         return ()
     if len(names) == 2 and names[1] not in _TUPLE_FIELDS:
@@ -392,7 +395,7 @@ def transform(root: Any, fn: Callable[[Any], Any], *,
     return fold(root, lambda n, ks: fn(rebuild(n, ks) if ks else n), memo=memo)
 
 
-def walk(node) -> Iterator:
+def walk(node: Any) -> Iterator[Any]:
     """Every node below and including ``node``, pre-order, iteratively."""
     stack = [node]
     while stack:
@@ -401,17 +404,17 @@ def walk(node) -> Iterator:
         stack.extend(reversed(children(n)))
 
 
-def variables(node) -> set[str]:
+def variables(node: Any) -> set[str]:
     """Names of the variables (boolean and numeric) that occur in ``node``."""
     return {n.key for n in walk(node) if isinstance(n, (Var, Prop))}
 
 
-def max_primes(node) -> int:
+def max_primes(node: Any) -> int:
     """The largest number of primes on any variable in ``node``."""
     return max((n.primes for n in walk(node) if isinstance(n, (Var, Prop))), default=0)
 
 
-def is_temporal(node) -> bool:
+def is_temporal(node: Any) -> bool:
     """True iff ``node`` contains a temporal operator (X F G U R W last)."""
     return any(isinstance(n, UNARY_TEMPORAL + BINARY_TEMPORAL + (Last,)) for n in walk(node))
 

@@ -25,7 +25,7 @@ class LinearForm:
         return sum((c * value(n, p) for (n, p), c in self.coeffs), self.const)
 
 
-def linearize(term, sym_value: Callable[[str], int] | None = None) -> LinearForm:
+def linearize(term: A.Node, sym_value: Callable[[str], int] | None = None) -> LinearForm:
     """The linear form of ``term``; a product of two non-constant terms is a
     :class:`~rimmp_fm.SpecError` at the product.  ``sym_value`` maps enumeration
     constants to their integer codes (an error if None and a Sym occurs)."""
@@ -34,11 +34,16 @@ def linearize(term, sym_value: Callable[[str], int] | None = None) -> LinearForm
     return LinearForm(items, const)
 
 
-def _lin(term, sym_value) -> tuple[dict[VarKey, Fraction], Fraction]:
+def _lin(term: A.Node, sym_value: Callable[[str], int] | None
+         ) -> tuple[dict[VarKey, Fraction], Fraction]:
     """(coefficients, constant) of ``term``, post-order with an explicit stack, so that a
-    sum of thousands of terms (built programmatically) does not hit the recursion limit."""
+    sum of thousands of terms (built programmatically) does not hit the recursion limit.
+
+    Its own loop rather than :func:`~rimmp_fm.logic.ast.fold` on purpose: a long sum
+    extends one coefficient dict in place (linear, not quadratic), and a memoised
+    fold would hand the same dict to every parent of a shared subterm."""
     out: list[tuple[dict[VarKey, Fraction], Fraction]] = []
-    stack: list = [(term, False)]
+    stack: list[tuple[A.Node, bool]] = [(term, False)]
     while stack:
         t, done = stack.pop()
         if isinstance(t, A.Num):

@@ -34,29 +34,31 @@ def _wrap(part: tuple[str, int], level: int) -> str:
     return s if own >= level else f"({s})"
 
 
-def _render(root) -> tuple[str, int]:
+def _render(root: A.Node) -> tuple[str, int]:
     """(text, own precedence level) of a term or formula, bottom-up (:func:`~.ast.fold`)."""
     return A.fold(root, _one)
 
 
-def term_str(t, level: int = _T_SUM) -> str:
+def term_str(t: object, level: int = _T_SUM) -> str:
     if not isinstance(t, A.TERM_TYPES):
         raise TypeError(f"not a term: {t!r}")
     return _wrap(_render(t), level)
 
 
-def to_str(f, level: int = _QUANT) -> str:
+def to_str(f: object, level: int = _QUANT) -> str:
     """The concrete syntax of formula (or term) ``f``."""
     if isinstance(f, A.TERM_TYPES):
         return term_str(f)
+    if not isinstance(f, A.Node):
+        raise TypeError(f"not a formula: {f!r}")
     return _wrap(_render(f), level)
 
 
-_UNARY_OPS = ((A.Not, "!"), (A.Next, "X "), (A.Eventually, "F "), (A.Always, "G "))
-_BINARY_TEMPORAL = ((A.Until, "U"), (A.Release, "R"), (A.WeakUntil, "W"))
+_UNARY_OPS: tuple[tuple[type[A.Node], str], ...] = ((A.Not, "!"), (A.Next, "X "), (A.Eventually, "F "), (A.Always, "G "))
+_BINARY_TEMPORAL: tuple[tuple[type[A.Node], str], ...] = ((A.Until, "U"), (A.Release, "R"), (A.WeakUntil, "W"))
 
 
-def _one(f, k: tuple[tuple[str, int], ...]) -> tuple[str, int]:
+def _one(f: A.Node, k: tuple[tuple[str, int], ...]) -> tuple[str, int]:
     """Print node ``f`` from its children's printed parts ``k``."""
     # ---- terms (levels _T_*)
     if isinstance(f, A.Num):

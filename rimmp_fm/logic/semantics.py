@@ -44,8 +44,8 @@ class TraceError(RimmpError, ValueError):
     """A trace that does not fit the formula: missing variable, wrong value type."""
 
 
-def evaluate(formula, trace: Sequence[Mapping[str, Any]], semantics: str = "finite",
-             position: int = 0, types=None) -> bool:
+def evaluate(formula: A.Node | str, trace: Sequence[Mapping[str, Any]], semantics: str = "finite",
+             position: int = 0, types: Mapping[str, Any] | None = None) -> bool:
     """``trace ⊨_position formula`` under ``semantics`` ("finite" or "lasso").
 
     ``formula`` is an AST or a formula text (parsed with ``types``).  Raises
@@ -57,31 +57,33 @@ def evaluate(formula, trace: Sequence[Mapping[str, Any]], semantics: str = "fini
         raise RimmpError(f"unknown semantics {semantics!r} (expected 'finite' or 'lasso')")
     if isinstance(formula, str):
         from ..lang.formula import parse_formula  # text formulas: see tests/test_layers.py
-        formula = parse_formula(formula, types)
+        root: A.Node = parse_formula(formula, types)
+    else:
+        root = formula
     if len(trace) == 0:
         raise TraceError("the trace is empty: a trace has at least one state s0")
     last = len(trace) - 1
     if not isinstance(position, int) or not 0 <= position <= last:
         raise RimmpError(f"position {position!r} is outside the trace (0..{last})")
-    return _Evaluator(trace, semantics).run(formula)[position]
+    return _Evaluator(trace, semantics).run(root)[position]
 
 
-def _formula_kids(node) -> tuple:
+def _formula_kids(node: A.Node) -> tuple[A.Node, ...]:
     """Children for the evaluator: comparisons are leaves (their terms go to ``_term``)."""
     return () if isinstance(node, (A.Cmp, A.In)) else A.children(node)
 
 
 class _Evaluator:
-    def __init__(self, trace, semantics):
+    def __init__(self, trace: Sequence[Mapping[str, Any]], semantics: str) -> None:
         self.trace = trace
         self.K = len(trace) - 1
         self.lasso = semantics == "lasso"
 
-    def run(self, root) -> list[bool]:
+    def run(self, root: A.Node) -> list[bool]:
         return A.fold(root, self.node, kids=_formula_kids)
 
     # ------------------------------------------------------------ operators
-    def node(self, f, kids) -> list[bool]:
+    def node(self, f: A.Node, kids: tuple[list[bool], ...]) -> list[bool]:
         n = self.K + 1
         if isinstance(f, A.BoolConst):
             return [f.value] * n
@@ -126,7 +128,7 @@ class _Evaluator:
         return a[1:] + [a[self.K] if self.lasso else True]
 
     # ------------------------------------------------------------ atoms
-    def _state(self, name: str, k: int, primes: int, pos):
+    def _state(self, name: str, k: int, primes: int, pos: object) -> Any:
         if isinstance(primes, bool) or not isinstance(primes, int) or primes < 0:
             raise RimmpError(f"variable '{name}' has primes={primes!r}: the number of primes "
                              "is an integer >= 0")
@@ -160,11 +162,11 @@ class _Evaluator:
         return {"<": l < r, "<=": l <= r, "=": l == r, "!=": l != r,
                 ">=": l >= r, ">": l > r}[f.op]
 
-    def _term(self, t, k: int):
+    def _term(self, t: A.Node, k: int) -> Fraction | str:
         """Exact value of term ``t`` at instant k (Fraction, or str for enums)."""
         return A.fold(t, lambda node, kids: self._term_node(node, kids, k))
 
-    def _term_node(self, node, kids: tuple, k: int):
+    def _term_node(self, node: A.Node, kids: tuple[Fraction | str, ...], k: int) -> Fraction | str:
         if isinstance(node, A.Num):
             return Fraction(node.value)
         if isinstance(node, A.Sym):
@@ -178,7 +180,7 @@ class _Evaluator:
             return a + b if isinstance(node, A.Add) else a - b if isinstance(node, A.Sub) else a * b
         raise RimmpError(f"expected an arithmetic term, found {type(node).__name__}")
 
-    def _number(self, v: A.Var, k: int):
+    def _number(self, v: A.Var, k: int) -> Fraction | str:
         x = self._state(v.key, k, v.primes, v.pos)
         if isinstance(x, str):
             return x
@@ -190,7 +192,7 @@ class _Evaluator:
         return Fraction(x)
 
 
-def _num(x, node):
+def _num(x: Fraction | str, node: A.Node) -> Fraction:
     if isinstance(x, str):
         raise TraceError(f"arithmetic on the enumeration value {x!r}")
     return x
@@ -217,6 +219,6 @@ def _until(a: list[bool], b: list[bool]) -> list[bool]:
     return out
 
 
-def _show(f) -> str:
+def _show(f: A.Node) -> str:
     from .printer import to_str
     return to_str(f)

@@ -13,11 +13,13 @@ and for Spot's LTL on infinite words (where ``X 0`` never holds, as our lasso
 """
 from __future__ import annotations
 
+from typing import Any
+
 from ..errors import RimmpError
 from . import ast as A
 
 
-def to_spot(f) -> str:
+def to_spot(f: A.Node) -> str:
     """Spot syntax for the propositional LTL formula ``f`` (our AST).
 
     One :func:`~rimmp_fm.logic.ast.fold`, so a formula thousands of levels deep is fine;
@@ -26,17 +28,17 @@ def to_spot(f) -> str:
     return A.fold(f, _spot_node, kids=_spot_kids)
 
 
-def _spot_kids(f) -> tuple:
+def _spot_kids(f: A.Node) -> tuple[A.Node, ...]:
     _check_spot_node(f)  # refuse before descending, so the outermost bad node is named
     return A.children(f)
 
 
-_UNARY_SPOT = ((A.Next, "X"), (A.Eventually, "F"), (A.Always, "G"))
-_BINARY_SPOT = ((A.Implies, "->"), (A.Iff, "<->"), (A.Until, "U"), (A.Release, "R"),
+_UNARY_SPOT: tuple[tuple[type[A.Node], str], ...] = ((A.Next, "X"), (A.Eventually, "F"), (A.Always, "G"))
+_BINARY_SPOT: tuple[tuple[type[A.Node], str], ...] = ((A.Implies, "->"), (A.Iff, "<->"), (A.Until, "U"), (A.Release, "R"),
                 (A.WeakUntil, "W"))
 
 
-def _check_spot_node(f) -> None:
+def _check_spot_node(f: A.Node) -> None:
     if isinstance(f, A.Prop) and f.primes:
         raise RimmpError(f"primed variable {f.key}' has no Spot counterpart")
     if not isinstance(f, (A.BoolConst, A.Prop, A.Last, A.Not, A.And, A.Or)
@@ -45,7 +47,7 @@ def _check_spot_node(f) -> None:
                          "(only propositional LTL does)")
 
 
-def _spot_node(f, args: tuple[str, ...]) -> str:
+def _spot_node(f: A.Node, args: tuple[str, ...]) -> str:
     if isinstance(f, A.BoolConst):
         return "1" if f.value else "0"
     if isinstance(f, A.Prop):
@@ -68,13 +70,13 @@ def _spot_node(f, args: tuple[str, ...]) -> str:
     raise AssertionError(type(f).__name__)  # _check_spot_node lets nothing else through
 
 
-def from_spot(g):
+def from_spot(g: Any) -> A.Node:
     """Our AST for the ``spot.formula`` ``g`` (one fold over Spot's DAG, like :func:`to_spot`)."""
     import spot
     return A.fold(g, lambda n, kids: _from_spot_node(spot, n, kids), kids=lambda n: tuple(n))
 
 
-def _from_spot_node(spot, g, kids: tuple):
+def _from_spot_node(spot: Any, g: Any, kids: tuple[Any, ...]) -> A.Node:
     k = g.kind()
     if k == spot.op_tt:
         return A.TRUE

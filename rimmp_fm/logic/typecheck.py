@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import difflib
 from dataclasses import dataclass, field
-from typing import Mapping
+from typing import Any, Mapping
 
 from ..errors import spec_error_at
 from . import ast as A
@@ -47,22 +47,22 @@ _TEMPORAL = A.UNARY_TEMPORAL + A.BINARY_TEMPORAL + (A.Last,)
 _CONNECTIVES = (A.Not, A.And, A.Or, A.Implies, A.Iff) + A.UNARY_TEMPORAL + A.BINARY_TEMPORAL
 
 
-def _term_kids(t) -> tuple:
+def _term_kids(t: A.Node) -> tuple[A.Node, ...]:
     """Children for the term checker: a formula inside a term is a leaf (and an error)."""
     return A.children(t) if isinstance(t, A.TERM_TYPES) else ()
 
 
-def check_formula(f, env: TypeEnv):
+def check_formula(f: A.Node, env: TypeEnv) -> A.Node:
     """The resolved formula ``f``; raises SpecError on a type error."""
     return _Checker(env).formula(f)
 
 
 class _Checker:
-    def __init__(self, env: TypeEnv):
+    def __init__(self, env: TypeEnv) -> None:
         self.env = env
 
     # ---------------------------------------------------------- names
-    def _primes(self, node):
+    def _primes(self, node: A.Var | A.Prop) -> None:
         if node.primes and not self.env.allow_primes:
             raise spec_error_at(node.pos, f"primed variable {node.key}{chr(39) * node.primes} "
                                           f"is not allowed in {self.env.context}")
@@ -71,7 +71,7 @@ class _Checker:
                                           f"{node.primes} steps ahead; {self.env.context} relates "
                                           "a state and the next one only (one prime at most)")
 
-    def _var_type(self, node, as_bool: bool) -> Type:
+    def _var_type(self, node: A.Var | A.Prop, as_bool: bool) -> Type | None:
         t = self.env.variables.get(node.key)
         if t is None:
             if node.key in self.env.symbols:
@@ -103,17 +103,17 @@ class _Checker:
         return msg
 
     # ---------------------------------------------------------- formulas
-    def formula(self, f):
+    def formula(self, f: A.Node) -> A.Node:
         """The resolved formula: one fold over the connectives (atoms are its leaves)."""
         return A.fold(f, self._formula_node, kids=self._formula_kids)
 
-    def _formula_kids(self, f) -> tuple:
+    def _formula_kids(self, f: A.Node) -> tuple[A.Node, ...]:
         # called top-down, before the children: the outermost offending operator is named
         if isinstance(f, _TEMPORAL) and not self.env.allow_temporal:
             raise spec_error_at(f.pos, f"temporal operators are not allowed in {self.env.context}")
         return A.children(f) if isinstance(f, _CONNECTIVES) else ()
 
-    def _formula_node(self, f, kids: tuple):
+    def _formula_node(self, f: A.Node, kids: tuple[A.Node, ...]) -> A.Node:
         if isinstance(f, _CONNECTIVES):
             return A.rebuild(f, kids)
         if isinstance(f, (A.BoolConst, A.Last, A.Stay, A.Inside)):
@@ -141,11 +141,12 @@ class _Checker:
         raise TypeError(f"not a formula: {f!r}")
 
     # ---------------------------------------------------------- terms
-    def term(self, t):
+    def term(self, t: A.Node) -> tuple[Any, Type | None]:
         """(resolved term, its type) where an enum-valued term has an EnumType."""
         return A.fold(t, self._term_node, kids=_term_kids)
 
-    def _term_node(self, t, kids: tuple):
+    def _term_node(self, t: A.Node, kids: tuple[tuple[Any, Type | None], ...]
+                   ) -> tuple[Any, Type | None]:
         if isinstance(t, A.Num):
             return t, (IntType() if t.value.denominator == 1 else REAL)
         if isinstance(t, A.Sym):
@@ -178,7 +179,7 @@ class _Checker:
         raise spec_error_at(getattr(t, "pos", None), "expected an arithmetic term (a number or a "
                                                      "variable), found a formula")
 
-    def comparison(self, f: A.Cmp):
+    def comparison(self, f: A.Cmp) -> A.Node:
         for side in (f.left, f.right):  # b = ... with b boolean: say how to write it
             if isinstance(side, A.Var) and isinstance(self.env.variables.get(side.key), BoolType):
                 self._primes(side)
@@ -193,7 +194,7 @@ class _Checker:
             self._domain_check(r, rt, l)
         return A.Cmp(f.op, l, r, pos=f.pos)
 
-    def _enum_comparison(self, f, l, lt, r, rt):
+    def _enum_comparison(self, f: A.Cmp, l: Any, lt: Any, r: Any, rt: Any) -> A.Node:
         if f.op not in ("=", "!="):
             raise spec_error_at(f.pos, f"enumeration values can only be compared with = or != "
                                        f"(found {f.op})")
@@ -215,7 +216,7 @@ class _Checker:
         return A.Cmp(f.op, l, r, pos=f.pos)
 
     @staticmethod
-    def _domain_check(side, ty, other):
+    def _domain_check(side: A.Node, ty: Type | None, other: A.Node) -> None:
         # x = 7 with x : 0..3 can never hold: almost certainly a mistake
         if isinstance(side, A.Var) and isinstance(ty, IntType) and isinstance(other, A.Num) \
                 and (ty.lo is not None or ty.hi is not None):
@@ -226,7 +227,7 @@ class _Checker:
                                                f"{ty} of '{side.key}'")
 
 
-def _show(t) -> str:
+def _show(t: A.Node) -> str:
     return f"'{t.key}'" if isinstance(t, A.Var) else (f"'{t.name}'" if isinstance(t, A.Sym)
                                                       else "the term")
 

@@ -47,7 +47,7 @@ class EnumType:
 Type = Union[BoolType, IntType, RealType, EnumType]
 BOOL, INT, REAL = BoolType(), IntType(), RealType()
 
-_BY_NAME = {"bool": BOOL, "int": INT, "real": REAL}
+_BY_NAME: dict[str, Type] = {"bool": BOOL, "int": INT, "real": REAL}
 
 
 def as_type(t: "Type | str") -> Type:
