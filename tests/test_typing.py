@@ -1,4 +1,5 @@
-"""The formula core type checks under ``mypy --strict`` (pyproject.toml [tool.mypy])."""
+"""The formula core and what the trusted core reads type check under ``mypy --strict``
+(pyproject.toml [tool.mypy])."""
 from __future__ import annotations
 
 import subprocess
@@ -8,7 +9,12 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-STRICT = ["rimmp_fm/logic"] + (["rimmp_fm/check"] if (ROOT / "rimmp_fm" / "check").is_dir() else [])
+# the formula core, the geometry and the parts of lang the trusted core reads
+STRICT = ["rimmp_fm/logic", "rimmp_fm/geometry", "rimmp_fm/lang/model.py",
+          "rimmp_fm/lang/session.py", "rimmp_fm/lang/formula.py", "rimmp_fm/status.py",
+          "rimmp_fm/_exact.py"]
+if (ROOT / "rimmp_fm" / "check").is_dir():
+    STRICT.append("rimmp_fm/check")
 
 
 def test_the_strict_packages_pass_mypy_strict(request):

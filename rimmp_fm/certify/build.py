@@ -93,8 +93,7 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
     ``lemma_timeout``: seconds per lemma and solver; ``solvers``: the two (or
     more) solvers that discharge the lemmas.
     """
-    from ..lang.load import load_spec
-    from ..lang.model import Spec
+    from ..lang.session import as_spec
     from ..tmp import plan
     t0 = time.perf_counter()
     if kmax is not None:
@@ -103,7 +102,7 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
             raise TypeError("certify() got both k_max and its deprecated spelling kmax")
         k_max = kmax
     kmax = k_max
-    spec = spec if isinstance(spec, Spec) else load_spec(spec)
+    spec = as_spec(spec)
     if not spec.text:
         from ..errors import RimmpError
         raise RimmpError("certify needs the spec text (load it with rimmp_fm.load_spec)")

@@ -37,6 +37,7 @@ def solve_1d(rows: Iterable[tuple[Fraction, Fraction, bool]]) -> Fraction | None
     if lo is None and hi is None:
         return Fraction(0)
     if lo is None:
+        assert hi is not None
         return hi[0] - 1 if hi[1] else hi[0]
     if hi is None:
         return lo[0] + 1 if lo[1] else lo[0]

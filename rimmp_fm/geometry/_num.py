@@ -31,7 +31,7 @@ def to_point(p: Sequence[object]) -> Point:
     """``p`` as a pair of Fractions: ValueError if it is not a pair, TypeError
     for a coordinate that is not exact."""
     if type(p) is tuple and len(p) == 2 and type(p[0]) is Fraction and type(p[1]) is Fraction:
-        return p  # already exact: the common case, kept fast
+        return p  # type: ignore[return-value]  # already exact: the common case, kept fast
     if isinstance(p, (str, bytes)) or len(p) != 2:
         raise ValueError(f"a point has two coordinates, got {p!r}")
     return (to_fraction(p[0]), to_fraction(p[1]))

@@ -125,7 +125,7 @@ class HPolytope:
         return ConvexPolygon(vs)  # unreachable for a bounded polygon; harmless
 
 
-def as_hpolytope(shape) -> HPolytope:
+def as_hpolytope(shape: ConvexPolygon | HPolytope) -> HPolytope:
     """``shape`` (ConvexPolygon or HPolytope) as an HPolytope."""
     if isinstance(shape, HPolytope):
         return shape

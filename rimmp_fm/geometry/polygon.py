@@ -10,11 +10,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import cached_property
-from typing import Iterable, Sequence
+from typing import TYPE_CHECKING, Iterable, Sequence
 
 from ._num import Point, cross, fmt_num, fmt_point, orient, sign, sub, to_fraction, to_point
 from .errors import GeometryError
 from .halfplane import HalfPlane
+
+if TYPE_CHECKING:
+    from .hpolytope import HPolytope
 
 
 def _half(d: Point) -> int:
@@ -83,7 +86,7 @@ class ConvexPolygon:
                 return False
         return True
 
-    def contains_polygon(self, other, strict: bool = False) -> bool:
+    def contains_polygon(self, other: ConvexPolygon | HPolytope, strict: bool = False) -> bool:
         """Whether ``other`` (a ConvexPolygon or HPolytope) is a subset of this polygon.
 
         With ``strict``, whether the closure of ``other`` lies in the interior.

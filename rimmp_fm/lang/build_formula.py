@@ -205,12 +205,20 @@ MAX_NESTING = 200
 
 
 def check_nesting(f) -> None:
-    """Reject a formula nested more than :data:`MAX_NESTING` levels deep."""
-    stack = [(f, 1)]
-    while stack:
-        n, d = stack.pop()
-        if d > MAX_NESTING:
-            raise spec_error_at(getattr(n, "pos", None) or formula_start(f),
-                                f"formula nested too deeply (more than {MAX_NESTING} levels); "
-                                "split it into several clauses")
-        stack.extend((c, d + 1) for c in A.children(n))
+    """Reject a formula nested more than :data:`MAX_NESTING` levels deep.
+
+    The error points at the first node too deep in a depth-first search that
+    visits the last operand first: one fold gives every node's height, and the
+    descent takes the last operand deep enough at each level.
+    """
+    memo: dict = {}
+    height = A.fold(f, lambda n, ks: 1 + max(ks, default=0), memo=memo)
+    if height <= MAX_NESTING:
+        return
+    n, d = f, 1
+    while d <= MAX_NESTING:
+        n = next(c for c in reversed(A.children(n)) if d + memo[id(c)][1] > MAX_NESTING)
+        d += 1
+    raise spec_error_at(getattr(n, "pos", None) or formula_start(f),
+                        f"formula nested too deeply (more than {MAX_NESTING} levels); "
+                        "split it into several clauses")

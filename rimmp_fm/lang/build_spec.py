@@ -9,7 +9,8 @@ from .build_formula import FormulaBuilder, as_formula, at, formula_start, pos_of
 
 @v_args(meta=True, inline=True)
 class SpecBuilder(FormulaBuilder):
-    """Every rule of ``rimmp_fm/grammar/rimmp.lark``; positions point at names where there is one."""
+    """Every rule of the grammar (``rimmp_fm/grammar/rimmp.lark``); positions point at names
+    where there is one."""
 
     # ---- shapes
     def point(self, meta, x, y):

@@ -7,12 +7,13 @@ from __future__ import annotations
 
 from typing import Mapping
 
+from ..logic.ast import Node
 from ..logic.typecheck import TypeEnv, check_formula, symbols_of
 from ..logic.types import Type, as_types
 from .parser import parse_formula_text
 
 
-def parse_formula(text: str, types: "Mapping[str, Type | str] | None" = None):
+def parse_formula(text: str, types: Mapping[str, Type | str] | None = None) -> Node:
     """Parse and type check an LTL_K formula.
 
     Variables are boolean when used as atoms and real when used in
@@ -32,7 +33,8 @@ def parse_formula(text: str, types: "Mapping[str, Type | str] | None" = None):
         raise
 
 
-def formula_types(formula, types: "Mapping[str, Type | str] | None" = None) -> dict[str, Type]:
+def formula_types(formula: Node, types: Mapping[str, Type | str] | None = None
+                  ) -> dict[str, Type]:
     """The types of every variable of ``formula`` (declared or inferred)."""
     declared = as_types(types)
     env = TypeEnv(variables=dict(declared), symbols=symbols_of(declared), infer=True)

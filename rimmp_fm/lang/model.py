@@ -197,6 +197,12 @@ class Spec:
     warnings: tuple[Warning_, ...] = ()
     text: str | None = field(default=None, compare=False, repr=False)
 
+    @classmethod
+    def of_mission(cls, mission: Mission, name: str = "mission") -> "Spec":
+        """A spec holding only ``mission`` (an abstract game given without a spec file)."""
+        return cls(name=name, file=None, workspace=None, obstacles=(), regions=(), robots=(),
+                   moving_obstacle_speed=None, sets={}, tasks=(), problems=(), mission=mission)
+
     def robot(self, name: str) -> Robot:
         return next(r for r in self.robots if r.name == name)
 

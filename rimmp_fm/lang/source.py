@@ -29,7 +29,7 @@ def looks_like_path(source: str) -> bool:
     return _TEXT_START.match(source) is None
 
 
-def read_source(source: "str | bytes | os.PathLike", file: str | None
+def read_source(source: "str | bytes | os.PathLike[str]", file: str | None
                 ) -> tuple[str, str | None]:
     """(text, file name) of a spec given as text, UTF-8 bytes or a path; SpecError if
     unreadable."""

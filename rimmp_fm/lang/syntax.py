@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from fractions import Fraction
+from typing import Any
 
 from ..errors import SourcePos
 from ..logic.ast import Formula, pos_field
@@ -185,7 +186,7 @@ class RawMission:
 @dataclass(frozen=True)
 class RawSpec:
     name: str
-    items: tuple
+    items: tuple[Any, ...]
     pos: SourcePos | None = pos_field()
     #: node position -> its second name's (see build_formula.FormulaBuilder)
-    aux_pos: dict = field(default_factory=dict, compare=False, repr=False)
+    aux_pos: dict[SourcePos, SourcePos] = field(default_factory=dict, compare=False, repr=False)

@@ -43,7 +43,8 @@ def _intern(roots: Iterable[A.Node]) -> tuple[list[A.Node], list[tuple[int, ...]
             kids.append(ch)
         return by_key[key]
 
-    memo: dict[int, tuple[Any, Any]] = {}  # shared by the roots; it keeps visited nodes alive, so id() stays unique
+    # shared by the roots; it keeps visited nodes alive, so id() stays unique
+    memo: dict[int, tuple[Any, Any]] = {}
     ids = [A.fold(root, finish, kids=_formula_kids, memo=memo) for root in roots]
     return nodes, kids, ids
 

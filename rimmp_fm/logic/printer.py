@@ -54,8 +54,9 @@ def to_str(f: object, level: int = _QUANT) -> str:
     return _wrap(_render(f), level)
 
 
-_UNARY_OPS: tuple[tuple[type[A.Node], str], ...] = ((A.Not, "!"), (A.Next, "X "), (A.Eventually, "F "), (A.Always, "G "))
-_BINARY_TEMPORAL: tuple[tuple[type[A.Node], str], ...] = ((A.Until, "U"), (A.Release, "R"), (A.WeakUntil, "W"))
+_Ops = tuple[tuple[type[A.Node], str], ...]
+_UNARY_OPS: _Ops = ((A.Not, "!"), (A.Next, "X "), (A.Eventually, "F "), (A.Always, "G "))
+_BINARY_TEMPORAL: _Ops = ((A.Until, "U"), (A.Release, "R"), (A.WeakUntil, "W"))
 
 
 def _one(f: A.Node, k: tuple[tuple[str, int], ...]) -> tuple[str, int]:

@@ -33,8 +33,9 @@ def _spot_kids(f: A.Node) -> tuple[A.Node, ...]:
     return A.children(f)
 
 
-_UNARY_SPOT: tuple[tuple[type[A.Node], str], ...] = ((A.Next, "X"), (A.Eventually, "F"), (A.Always, "G"))
-_BINARY_SPOT: tuple[tuple[type[A.Node], str], ...] = ((A.Implies, "->"), (A.Iff, "<->"), (A.Until, "U"), (A.Release, "R"),
+_Ops = tuple[tuple[type[A.Node], str], ...]
+_UNARY_SPOT: _Ops = ((A.Next, "X"), (A.Eventually, "F"), (A.Always, "G"))
+_BINARY_SPOT: _Ops = ((A.Implies, "->"), (A.Iff, "<->"), (A.Until, "U"), (A.Release, "R"),
                 (A.WeakUntil, "W"))
 
 

@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 
 from ..errors import RimmpError, SpecError
 from ..lang.model import Mission, Spec
+from ..lang.session import Session, as_spec
 from ..status import GameStatus
 from .arena import Arena, build_arena
 from .games import get_game, mission_formula
@@ -100,17 +101,6 @@ class SynthesisResult:
         return to_hoa(self.graph, self.arena) if self.graph else ""
 
 
-def _as_spec(spec) -> Spec:
-    if isinstance(spec, Spec):
-        return spec
-    if isinstance(spec, Mission):
-        return Spec("mission", None, None, (), (), (), None, {}, (), (), spec)
-    if isinstance(spec, (str, os.PathLike)):
-        from ..lang.load import load_spec
-        return load_spec(spec)
-    raise TypeError(f"synthesize() takes a Spec, a Mission or a path, not {type(spec).__name__}")
-
-
 def mission_arena(spec: Spec, backend: str = "z3", jobs: int | None = 1, scheduler=None,
                   planner=None, progress: bool = False) -> Arena:
     """The arena of the spec's mission (declared or computed system moves)."""
@@ -144,16 +134,19 @@ def evidence(arena: Arena, spec: Spec) -> Evidence:
     return Evidence(plans, spec.task(spec.mission.task), refuted, spec.mission.horizon)
 
 
-def synthesize(spec: Spec | Mission | str | os.PathLike[str], game: str = "spot", backend: str = "z3", jobs: int | None = 1,
-               scheduler=None, planner=None, progress: bool = False) -> SynthesisResult:
+def synthesize(spec: Spec | Mission | str | os.PathLike[str], game: str = "spot",
+               backend: str = "z3", jobs: int | None = 1,
+               scheduler=None, planner=None, progress: bool = False,
+               session: Session | None = None) -> SynthesisResult:
     """Synthesize a mission strategy (or an environment counter-strategy), checked.
 
     ``spec`` is a :class:`~rimmp_fm.lang.model.Spec`, a bare
     :class:`~rimmp_fm.lang.model.Mission` (abstract games) or a path.
     ``planner(spec, source, target)`` replaces ITMP for computed moves (it
-    must pickle when ``jobs > 1`` or with ``scheduler``).
+    must pickle when ``jobs > 1`` or with ``scheduler``).  ``session``: whose
+    spec cache to use (:class:`~rimmp_fm.lang.session.Session`).
     """
-    spec = _as_spec(spec)
+    spec = as_spec(spec, session)
     try:
         return _synthesize(spec, game, backend, jobs, scheduler, planner, progress)
     except SpecError as e:   # e.g. an infinite mission variable, an empty init: say where

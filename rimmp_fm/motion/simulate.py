@@ -22,6 +22,7 @@ import numpy as np
 
 from ..errors import RimmpError
 from ..lang.model import Spec
+from ..lang.session import Session, as_spec
 from .dwa import DWA, DWAConfig
 from .dynamics import DEFAULT_TURN, Limits, State
 from .engine import run
@@ -66,7 +67,8 @@ def simulate(spec: Spec | str | os.PathLike[str], problem=None, mission_steps: i
              seed: int = 0, dt: float = 0.02, max_time: float | None = None,
              obstacles: ObstacleArg = "spec", *, backend: str = "z3", plan=None, synthesis=None,
              moving_speed: float | None = None, config: SimConfig | None = None,
-             supervise: bool | None = None, strategy_steps: int | None = None) -> SimResult:
+             supervise: bool | None = None, strategy_steps: int | None = None,
+             session: Session | None = None) -> SimResult:
     """Simulate a problem's plan, or ``mission_steps`` steps of the mission's strategy
     (``strategy_steps=`` is its old, deprecated spelling).
 
@@ -92,9 +94,9 @@ def simulate(spec: Spec | str | os.PathLike[str], problem=None, mission_steps: i
         cfg = replace(cfg, supervise=supervise)
     if dt <= 0:
         raise RimmpError(f"dt must be positive (got {dt})")
-    spec = _as_spec(spec)
+    spec = as_spec(spec, session)
     plans, robot_name, mode, pname, steps = _plans(spec, problem, mission_steps, seed,
-                                                   backend, plan, synthesis)
+                                                   backend, plan, synthesis, session)
     robot = spec.robot(robot_name)
     lim = Limits.of(robot, cfg.default_turn)
     segs = []
@@ -126,22 +128,15 @@ def simulate(spec: Spec | str | os.PathLike[str], problem=None, mission_steps: i
     return res
 
 
-def _as_spec(spec) -> Spec:
-    if isinstance(spec, Spec):
-        return spec
-    from ..tmp.itmp import as_spec
-    return as_spec(spec)
-
-
-def _plans(spec: Spec, problem, steps, seed, backend, plan, synthesis):
+def _plans(spec: Spec, problem, steps, seed, backend, plan, synthesis, session=None):
     """(plans to drive, robot, mode, problem name, mission steps)."""
     mission = spec.mission
     if plan is None and problem is None and mission is not None and (
             mission.task is not None or not spec.problems):
-        return _mission_plans(spec, steps, seed, backend, synthesis)
+        return _mission_plans(spec, steps, seed, backend, synthesis, session)
     if plan is None:
         from ..tmp import plan as itmp
-        plan = itmp(spec, problem=problem, backend=backend)
+        plan = itmp(spec, problem=problem, backend=backend, session=session)
         if plan.status != "sat":
             what = plan.reason or ("no plan within K_max" if plan.status == "unsat"
                                    else "the solver could not decide")
@@ -152,14 +147,14 @@ def _plans(spec: Spec, problem, steps, seed, backend, plan, synthesis):
     return [rec], robot, "problem", name, []
 
 
-def _mission_plans(spec: Spec, steps, seed, backend, synthesis):
+def _mission_plans(spec: Spec, steps, seed, backend, synthesis, session=None):
     mission = spec.mission
     if mission.task is None:
         raise RimmpError(f"the mission of spec '{spec.name}' is abstract (declared system "
                          "moves, no robot): there is no motion to simulate")
     if synthesis is None:
         from ..mission import synthesize
-        synthesis = synthesize(spec, backend=backend)
+        synthesis = synthesize(spec, backend=backend, session=session)
     if synthesis.strategy is None:
         raise NoPlanError(f"the mission is {synthesis.status}: no strategy to simulate",
                           "unrealizable" if synthesis.status == "unrealizable" else "unknown")

@@ -30,6 +30,7 @@ from typing import Any, Mapping
 from ..errors import RimmpError, SourcePos
 from ..geometry import HalfPlane, HPolytope, grow, shrink
 from ..lang.model import PX, PY, Area, Robot, Spec, Task
+from ..lang.session import Session, default_session
 from ..logic import ast as A
 from ..logic.types import REAL, BoolType, EnumType, IntType, Type
 
@@ -235,19 +236,11 @@ def build_task_encoding(spec: Spec, task: Task) -> TaskEncoding:
                         tuple(groups))
 
 
-_CACHE: list[tuple[Spec, str, TaskEncoding]] = []
-_CACHE_SIZE = 8
-
-
-def task_encoding(spec: Spec, task: Task) -> TaskEncoding:
-    """:func:`build_task_encoding`, cached per (spec object, task name)."""
-    for s, name, enc in _CACHE:
-        if s is spec and name == task.name:
-            return enc
-    enc = build_task_encoding(spec, task)
-    _CACHE.append((spec, task.name, enc))
-    del _CACHE[:-_CACHE_SIZE]
-    return enc
+def task_encoding(spec: Spec, task: Task, session: Session | None = None) -> TaskEncoding:
+    """:func:`build_task_encoding`, cached per (spec object, task name) by ``session``
+    (:class:`~rimmp_fm.lang.session.Session`; default: the shared one)."""
+    return (session or default_session()).derived(
+        spec, ("task_encoding", task.name), lambda: build_task_encoding(spec, task))
 
 
 # ---------------------------------------------------------- per query

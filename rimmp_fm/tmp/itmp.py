@@ -16,12 +16,12 @@ from __future__ import annotations
 import os
 import time
 from fractions import Fraction
-from pathlib import Path
 from typing import Any, Mapping
 
 from ..errors import RimmpError
 from ..geometry import HalfPlane, HPolytope
 from ..lang.model import PX, PY, Problem, Spec, Task
+from ..lang.session import Session, as_spec
 from ..logic.types import BoolType, EnumType, IntType
 from .check import check_plan
 from .formulas import TaskEncoding, condition_groups, task_encoding
@@ -30,29 +30,6 @@ from .result import HorizonResult, PlanResult
 
 class PlanCheckError(RuntimeError):
     """The independent checker rejected a plan the solver returned: an internal error."""
-
-
-# ------------------------------------------------------------ inputs
-_SPECS: dict[tuple, Spec] = {}
-
-
-def as_spec(spec: "Spec | str | os.PathLike") -> Spec:
-    """A Spec from a Spec, a path or spec text; loaded specs are cached (per path,
-    mtime and size, or per text) so repeated calls reuse one task encoding."""
-    if isinstance(spec, Spec):
-        return spec
-    from ..lang.load import load_spec
-    key: tuple
-    try:
-        st = os.stat(spec) if "\n" not in str(spec) else None
-    except (OSError, ValueError):
-        st = None
-    key = (str(spec), st.st_mtime_ns, st.st_size) if st else ("text", str(spec))
-    if key not in _SPECS:
-        if len(_SPECS) >= 8:
-            _SPECS.pop(next(iter(_SPECS)))
-        _SPECS[key] = load_spec(Path(spec) if st else spec)
-    return _SPECS[key]
 
 
 def resolve(spec: Spec, problem, source, target) -> tuple[Problem | None, Task]:
@@ -92,9 +69,11 @@ def horizon(spec: Spec, problem, k_max) -> int:
 
 
 # ------------------------------------------------------------ the planner
-def plan(spec: Spec | str | os.PathLike[str], problem=None, source: Mapping | None = None, target: Mapping | None = None,
+def plan(spec: Spec | str | os.PathLike[str], problem=None, source: Mapping | None = None,
+         target: Mapping | None = None,
          backend: str = "z3", k_max: int | None = None, incremental: bool = True,
-         timeout: float | None = None, smt2_dir=None, minimize: bool = False) -> PlanResult:
+         timeout: float | None = None, smt2_dir=None, minimize: bool = False,
+         session: Session | None = None) -> PlanResult:
     """ITMP (seed Alg. 2): the shortest plan with K <= k_max, or why there is none.
 
     ``spec``: a Spec, a path or spec text (all picklable).  ``problem``: a
@@ -104,24 +83,26 @@ def plan(spec: Spec | str | os.PathLike[str], problem=None, source: Mapping | No
     pose.  ``timeout``: seconds per solver call (one K).  The blame of an "unsat"
     answer is the union of the unsat cores of every K; ``minimize`` shrinks it
     by deletion (one extra K = 0..k_max deepening per blamed group).
+    ``session``: whose caches (loaded specs, task encodings) to use
+    (:class:`~rimmp_fm.lang.session.Session`; default: the shared one).
     """
     from ..logic.bmc import BMCSession
     t0 = time.perf_counter()
-    spec = as_spec(spec)
+    spec = as_spec(spec, session)
     prob, task = resolve(spec, problem, source, target)
     k_max = horizon(spec, prob, k_max)
-    enc = task_encoding(spec, task)
+    enc = task_encoding(spec, task, session)
     groups = list(enc.groups) + condition_groups(enc, prob, source, target)
     res = PlanResult("unsat", None, k_max, backend, task.name,
                      prob.name if prob else None, spec.file)
     res.build_seconds = time.perf_counter() - t0
-    session = BMCSession(groups, types=enc.types, semantics="finite", backend=backend,
-                         incremental=incremental, timeout=timeout, smt2_dir=smt2_dir)
+    bmc = BMCSession(groups, types=enc.types, semantics="finite", backend=backend,
+                     incremental=incremental, timeout=timeout, smt2_dir=smt2_dir)
     cores: list[list[str] | None] = []   # the unsat core of every K (None: no core)
     try:
         for k in range(k_max + 1):
             t1 = time.perf_counter()
-            last = session.check(k)
+            last = bmc.check(k)
             cores.append(last.core if last.status == "unsat" else None)
             status, reason = last.status, last.reason
             if status == "sat" and last.trace is None:   # a backend without models
@@ -137,7 +118,7 @@ def plan(spec: Spec | str | os.PathLike[str], problem=None, source: Mapping | No
                                          f"at K = {k}: {res.check}")
                 break
     finally:
-        _close(session)
+        _close(bmc)
     if res.status != "sat":
         unknown = [h for h in res.horizons if h.status == "unknown"]
         if unknown:
