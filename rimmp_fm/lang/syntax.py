@@ -8,11 +8,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from fractions import Fraction
+from typing import Any
 
 from ..errors import SourcePos
-from ..logic.ast import Formula
+from ..logic.ast import Formula, pos_field
 
-_POS = dict(default=None, compare=False, repr=False)
 
 Point = tuple[Fraction, Fraction]
 
@@ -23,7 +23,7 @@ class RawShape:
     points: tuple[Point, ...]  # box: (x0, y0), (x1, y1); polygon: its vertices
     # positions: box: of x0, y0, x1, y1; polygon: of each vertex
     point_pos: tuple[SourcePos | None, ...] = field(default=(), compare=False, repr=False)
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -31,8 +31,8 @@ class RawNamedShape:
     keyword: str  # "workspace" | "obstacle" | "region"
     name: str | None
     shape: RawShape
-    pos: SourcePos | None = field(**_POS)
-    name_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    name_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -42,7 +42,7 @@ class RawAttr:
     name: str
     values: tuple[Fraction, ...]
     value_pos: tuple[SourcePos | None, ...] = field(default=(), compare=False, repr=False)
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
     def at(self, i: int) -> SourcePos | None:
         """The position of value ``i`` (else of the attribute keyword)."""
@@ -54,23 +54,23 @@ class RawRobot:
     name: str
     controllable: bool
     attrs: tuple[RawAttr, ...]
-    pos: SourcePos | None = field(**_POS)
-    name_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    name_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class RawMoving:
     speed: Fraction
-    pos: SourcePos | None = field(**_POS)
-    value_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    value_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class RawSet:
     name: str
     elements: tuple[tuple[str, SourcePos | None], ...]
-    pos: SourcePos | None = field(**_POS)
-    name_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    name_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -79,7 +79,7 @@ class RawDomain:
 
     set_name: str | None
     elements: tuple[tuple[str, SourcePos | None], ...] = ()
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -88,16 +88,16 @@ class RawType:
     lo: Fraction | None = None
     hi: Fraction | None = None
     domain: RawDomain | None = None
-    pos: SourcePos | None = field(**_POS)
-    lo_pos: SourcePos | None = field(**_POS)
-    hi_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    lo_pos: SourcePos | None = pos_field()
+    hi_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class RawParam:
     name: str
     domain: RawDomain
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -105,7 +105,7 @@ class RawVar:
     name: str
     index: RawParam | None
     type: RawType
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -114,7 +114,7 @@ class RawAction:
     params: tuple[RawParam, ...]
     pre: Formula | None
     eff: Formula | None
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -123,9 +123,9 @@ class RawTask:
     robot: str
     variables: tuple[RawVar, ...]
     actions: tuple[RawAction, ...]
-    pos: SourcePos | None = field(**_POS)
-    robot_pos: SourcePos | None = field(**_POS)
-    name_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    robot_pos: SourcePos | None = pos_field()
+    name_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -135,8 +135,8 @@ class RawClause:
     keyword: str
     formula: Formula | None = None
     number: Fraction | None = None
-    pos: SourcePos | None = field(**_POS)
-    value_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    value_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -145,10 +145,10 @@ class RawProblem:
     robot: str
     task: str
     clauses: tuple[RawClause, ...]
-    pos: SourcePos | None = field(**_POS)
-    robot_pos: SourcePos | None = field(**_POS)
-    task_pos: SourcePos | None = field(**_POS)
-    name_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    robot_pos: SourcePos | None = pos_field()
+    task_pos: SourcePos | None = pos_field()
+    name_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -157,7 +157,7 @@ class RawCommand:
     params: tuple[RawParam, ...]
     guard: Formula
     effect: Formula
-    pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -167,8 +167,8 @@ class RawBlock:
     player: str  # "system" | "environment"
     robot: str | None
     commands: tuple[RawCommand, ...]
-    pos: SourcePos | None = field(**_POS)
-    robot_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    robot_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
@@ -178,15 +178,15 @@ class RawMission:
     variables: tuple[RawVar, ...]
     clauses: tuple[RawClause, ...]
     blocks: tuple[RawBlock, ...]
-    pos: SourcePos | None = field(**_POS)
-    robot_pos: SourcePos | None = field(**_POS)
-    task_pos: SourcePos | None = field(**_POS)
+    pos: SourcePos | None = pos_field()
+    robot_pos: SourcePos | None = pos_field()
+    task_pos: SourcePos | None = pos_field()
 
 
 @dataclass(frozen=True)
 class RawSpec:
     name: str
-    items: tuple
-    pos: SourcePos | None = field(**_POS)
+    items: tuple[Any, ...]
+    pos: SourcePos | None = pos_field()
     #: node position -> its second name's (see build_formula.FormulaBuilder)
-    aux_pos: dict = field(default_factory=dict, compare=False, repr=False)
+    aux_pos: dict[SourcePos, SourcePos] = field(default_factory=dict, compare=False, repr=False)

@@ -1,0 +1,25 @@
+"""The formula core and what the trusted core reads type check under ``mypy --strict``
+(pyproject.toml [tool.mypy])."""
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+# the formula core, the geometry and the parts of lang the trusted core reads
+STRICT = ["rimmp_fm/logic", "rimmp_fm/geometry", "rimmp_fm/lang/model.py",
+          "rimmp_fm/lang/session.py", "rimmp_fm/lang/formula.py", "rimmp_fm/status.py",
+          "rimmp_fm/_exact.py"]
+if (ROOT / "rimmp_fm" / "check").is_dir():
+    STRICT.append("rimmp_fm/check")
+
+
+def test_the_strict_packages_pass_mypy_strict(request):
+    pytest.importorskip("mypy", reason="mypy is in the test extras: pip install -e '.[test]'")
+    cache = request.config.cache.mkdir("mypy")
+    run = subprocess.run([sys.executable, "-m", "mypy", "--strict", "--cache-dir", str(cache),
+                          *STRICT], cwd=ROOT, capture_output=True, text=True, timeout=900)
+    assert run.returncode == 0, run.stdout + run.stderr
