@@ -1,4 +1,5 @@
-"""Parse spec files and formulas with the Lark grammar in ``rimmp_fm/grammar/rimmp.lark``.
+"""Parse spec files and formulas with the Lark grammar ``grammar/rimmp.lark``
+(shipped as the data package ``rimmp_fm.grammar``).
 
 :func:`parse_spec_text` gives the raw syntax tree (:mod:`.syntax`);
 :func:`parse_formula_text` a formula of :mod:`rimmp_fm.logic.ast`.  Syntax
@@ -23,7 +24,7 @@ _GRAMMAR = "rimmp.lark"   # package data of rimmp_fm.grammar
 
 @functools.lru_cache(maxsize=1)
 def _parser() -> Lark:
-    """The LALR parser of ``rimmp_fm/grammar/rimmp.lark``.
+    """The LALR parser of ``grammar/rimmp.lark``.
 
     Loaded as package data (``open_from_package``: an installation without
     the grammar fails here, loudly, instead of finding a copy elsewhere), with

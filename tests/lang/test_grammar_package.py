@@ -21,8 +21,9 @@ def wheel(tmp_path_factory) -> Path:
     src.mkdir()
     for name in ("pyproject.toml", "README.md"):
         shutil.copy(ROOT / name, src / name)
-    shutil.copytree(ROOT / "rimmp_fm", src / "rimmp_fm",
-                    ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+    for tree in ("rimmp_fm", "grammar"):
+        shutil.copytree(ROOT / tree, src / tree,
+                        ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
     out = tmp / "dist"
     run = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation",
                           "-q", str(src), "-w", str(out)], capture_output=True, text=True,
@@ -42,7 +43,17 @@ def test_the_wheel_holds_the_grammar_and_the_typing_marker(wheel):
 
 def test_the_grammar_in_the_wheel_is_the_one_in_the_sources(wheel):
     shipped = zipfile.ZipFile(wheel).read("rimmp_fm/grammar/rimmp.lark")
-    assert shipped == (ROOT / "rimmp_fm" / "grammar" / "rimmp.lark").read_bytes()
+    assert shipped == (ROOT / "grammar" / "rimmp.lark").read_bytes()
+
+
+def test_the_wheel_holds_every_subpackage_of_the_sources(wheel):
+    """pyproject lists the packages (the grammar is a mapped one): a new subpackage
+    missing from that list would silently not ship."""
+    names = set(zipfile.ZipFile(wheel).namelist())
+    packages = sorted(p.parent.relative_to(ROOT).as_posix()
+                      for p in (ROOT / "rimmp_fm").rglob("__init__.py"))
+    assert packages and all(f"{p}/__init__.py" in names for p in packages), \
+        [p for p in packages if f"{p}/__init__.py" not in names]
 
 
 def test_the_unpacked_wheel_parses_a_spec_with_its_own_grammar(wheel, tmp_path):
