@@ -1,34 +1,40 @@
-"""``rimmp-check``: the command line.
+"""``rimmp-check``: the command line (the only layer that parses arguments or prints).
 
-Exit codes (DESIGN.md "Interfaces"): 0 success, 1 the property does not hold,
-2 bad input or usage, 3 a solver answered unknown or timed out.  Errors in
-user input print ``FILE:LINE:COL: error: message`` with a caret excerpt and
-never a traceback (``--debug`` shows one).
+Exit codes (:class:`rimmp_fm.status.ExitCode`): 0 success, 1 the property does
+not hold, 2 bad input or usage (spec errors, bad options, unwritable output),
+3 a solver answered unknown or timed out, 70 an internal error (a bug), 130
+interrupted by Ctrl-C, 143 terminated by SIGTERM.  Errors in user input print
+``FILE:LINE:COL: error: message`` with a caret excerpt and never a traceback
+(``--debug`` shows one).
 """
 from __future__ import annotations
 
 import argparse
-import json
+import errno
+import os
 import sys
 
+from .. import cancel
 from ..errors import RimmpError, SpecError
+from ..status import ExitCode
 from . import commands
+from .common import print_json  # noqa: F401  (re-exported for callers of cli.main)
+from .options import Parser
+from .streams import Streams
 
-EXIT_OK, EXIT_FAILS, EXIT_USAGE, EXIT_UNKNOWN = 0, 1, 2, 3
-
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message):  # usage errors exit 2 like every bad input
-        self.print_usage(sys.stderr)
-        print(f"{self.prog}: error: {message}", file=sys.stderr)
-        raise SystemExit(EXIT_USAGE)
+#: OSErrors that are the environment's or the user's doing, not a bug: exit 2
+USER_ERRNOS = {errno.ENOSPC, errno.EROFS, errno.EACCES, errno.EPERM, errno.ENOENT,
+               errno.EISDIR, errno.ENOTDIR, errno.EDQUOT, errno.EEXIST, errno.ENOTEMPTY,
+               errno.EIO, errno.EFBIG, errno.ENAMETOOLONG, errno.EMFILE, errno.ENFILE,
+               errno.EXDEV, errno.ELOOP, errno.EBUSY}
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="rimmp-check", description="Reactive integrated mission and motion planning: "
-                "parse, plan, synthesize, certify.")
+    p = Parser(prog="rimmp-check", description="Reactive integrated mission and motion "
+               "planning: parse, plan, synthesize, certify.",
+               epilog="Run 'rimmp-check COMMAND --help' for a command's options and exit codes.")
     p.add_argument("--debug", action="store_true", help="show tracebacks of internal errors")
-    sub = p.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub = p.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
     commands.register(sub)
     return p
 
@@ -43,45 +49,84 @@ def report_error(e: Exception) -> None:
         print(f"rimmp-check: error: {e}", file=sys.stderr)
 
 
+def _what(args) -> str:
+    target = getattr(args, "spec", None) or getattr(args, "dir", None) or ""
+    what = f"'{args.command} {target}'".replace(" '", "'")
+    bundle = getattr(args, "bundle", None)
+    if bundle is not None:
+        what += f" (bundle {bundle.out} left unchanged)"
+    return what
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
-    parser = build_parser()
     # --debug may stand anywhere; `rimmp-check [options] SPEC` is `check`
     debug = "--debug" in argv
     argv = [a for a in argv if a != "--debug"]
     first = next((a for a in argv if not a.startswith("-")), None)
     if first is not None and first not in commands.NAMES and argv[0] not in ("-h", "--help"):
         argv.insert(0, "check")
-    args = parser.parse_args(argv)
-    args.debug = debug
-    if args.command is None:
-        parser.print_help(sys.stderr)
-        return EXIT_USAGE
-    try:
-        return args.run(args)
-    except RimmpError as e:
-        report_error(e)
-        if args.debug:
-            raise
-        return EXIT_USAGE
-    except BrokenPipeError:  # `rimmp-check … | head`: the reader left, not an error
-        import os
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        return EXIT_OK
-    except KeyboardInterrupt:
-        print("rimmp-check: interrupted", file=sys.stderr)
-        return 130
-    except Exception as e:  # an internal error, not the user's: say so plainly
-        if args.debug:
-            raise
-        print(f"rimmp-check: internal error: {type(e).__name__}: {e} (run with --debug for a "
-              "traceback, and please report it)", file=sys.stderr)
-        return 70
+    with Streams() as streams:
+        try:  # usage errors and --help raise SystemExit (2 and 0), as argparse does
+            args = build_parser().parse_args(argv)
+        except KeyboardInterrupt:
+            return streams.finish(ExitCode.SIGINT)
+        args.debug = debug
+        if args.command is None:
+            build_parser().print_help(sys.stderr)
+            return streams.finish(ExitCode.USAGE)
+        return streams.finish(_run(args))
 
 
-def print_json(data) -> None:
-    json.dump(data, sys.stdout, indent=2)
-    sys.stdout.write("\n")
+def _run(args) -> int:
+    from .interrupt import SignalGuard, quiet_z3, say_interrupted
+    cancel.reset()
+    if args.command != "parse":
+        quiet_z3()
+    with SignalGuard(_what(args)) as guard:
+        try:
+            return args.run(args)
+        except cancel.Interrupted as e:
+            guard.what = _what(args)
+            say_interrupted(e.signum, guard.what)
+            return 128 + e.signum
+        except KeyboardInterrupt:  # raised before the guard took over the signal
+            say_interrupted(2, _what(args))
+            return ExitCode.SIGINT
+        except RimmpError as e:
+            if cancel.cancelled():  # an error caused by the interrupt itself
+                say_interrupted(cancel.cancelled(), _what(args))
+                return 128 + cancel.cancelled()
+            report_error(e)
+            if args.debug:
+                raise
+            return ExitCode.USAGE
+        except BrokenPipeError:  # `rimmp-check … | head`: handled by Streams; never a bug
+            return ExitCode.OK
+        except OSError as e:
+            if cancel.cancelled():
+                say_interrupted(cancel.cancelled(), _what(args))
+                return 128 + cancel.cancelled()
+            if args.debug:
+                raise
+            if e.errno in USER_ERRNOS:
+                where = f"{e.filename}: " if e.filename else ""
+                print(f"rimmp-check: error: {where}{e.strerror or e}", file=sys.stderr)
+                return ExitCode.USAGE
+            return _internal(e)
+        except Exception as e:  # an internal error, not the user's: say so plainly
+            if cancel.cancelled():  # e.g. a pool broken because its workers were stopped
+                say_interrupted(cancel.cancelled(), _what(args))
+                return 128 + cancel.cancelled()
+            if args.debug:
+                raise
+            return _internal(e)
+
+
+def _internal(e: Exception) -> int:
+    print(f"rimmp-check: internal error: {type(e).__name__}: {e} (run with --debug for a "
+          "traceback, and please report it)", file=sys.stderr)
+    return ExitCode.INTERNAL
 
 
 if __name__ == "__main__":  # pragma: no cover

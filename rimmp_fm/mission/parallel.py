@@ -72,7 +72,21 @@ _WORKER: dict = {}
 
 
 def _init_worker(payload, planner) -> None:
+    _quiet_worker()
     _WORKER["payload"], _WORKER["planner"] = payload, planner
+
+
+def _quiet_worker() -> None:
+    """Ctrl-C reaches the whole process group: the parent stops the workers, so they
+    ignore SIGINT (no worker tracebacks), and die with their parent (no orphans)."""
+    import signal
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    try:  # Linux: SIGTERM when the parent dies, even if it is killed with SIGKILL
+        import ctypes
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):  # pragma: no cover - not Linux
+        pass
 
 
 def _worker_pair(src: dict, dst: dict) -> dict:
@@ -83,68 +97,160 @@ def _ready() -> bool:
     return True
 
 
-class ProcessRunner:
-    """``jobs`` local worker processes (concurrent.futures, the platform's start method).
+def unknown_record(reason: str) -> dict:
+    """The record of an ITMP call that gave no answer (a lost worker): adds no move."""
+    return {"status": "unknown", "plan": {"status": "unknown", "reason": reason}}
 
-    All workers are started here, before any progress-bar thread exists (with
-    the ``fork`` start method a thread must not be running while forking).
-    With ``spawn``/``forkserver`` (macOS, Windows, Python >= 3.14) a script
-    using ``jobs > 1`` needs the usual ``if __name__ == "__main__":`` guard.
+
+class ProcessRunner:
+    """At most ``jobs`` local worker processes (concurrent.futures, the platform's start
+    method), never more than the calls waiting to run.
+
+    The pool is started by the first :meth:`run` with ``min(jobs, pairs)``
+    workers and restarted larger when a later layer has more pairs waiting
+    than it has workers (``--jobs 1000`` for 108 calls starts at most 108).
+    Workers ignore SIGINT; an interrupt (:mod:`rimmp_fm.cancel`) terminates
+    them, and leaving the runner always reaps them.  With
+    ``spawn``/``forkserver`` (macOS, Windows, Python >= 3.14) a script using
+    ``jobs > 1`` needs the usual ``if __name__ == "__main__":`` guard.
     """
 
     def __init__(self, spec, planner, jobs: int):
         import concurrent.futures as cf
+        from .. import cancel
         self._cf = cf
-        self._pool = cf.ProcessPoolExecutor(max_workers=jobs, initializer=_init_worker,
-                                            initargs=(spec_payload(spec), planner))
-        for f in [self._pool.submit(_ready) for _ in range(jobs)]:
+        self.jobs = max(1, int(jobs))
+        self._initargs = (spec_payload(spec), planner)
+        self._pool = None
+        self.size = 0
+        self._remove = cancel.on_cancel(self._terminate)
+
+    def _ensure(self, waiting: int) -> None:
+        want = min(self.jobs, max(1, waiting))
+        if self._pool is not None and self.size >= want:
+            return
+        if self._pool is not None:
+            self._pool.shutdown(wait=True)
+        self._pool = self._cf.ProcessPoolExecutor(max_workers=want, initializer=_init_worker,
+                                                  initargs=self._initargs)
+        self.size = want
+        for f in [self._pool.submit(_ready) for _ in range(want)]:
             f.result()
+
+    def _terminate(self) -> None:
+        pool = self._pool
+        if pool is None:
+            return
+        for proc in list(getattr(pool, "_processes", {}).values()):
+            try:
+                proc.terminate()
+            except Exception:
+                pass
 
     def __enter__(self):
         return self
 
     def __exit__(self, *exc):
+        self._remove()
+        if self._pool is None:
+            return None
+        if exc and exc[0] is not None:  # interrupted or failed: stop the workers now
+            self._terminate()
         self._pool.shutdown(wait=True, cancel_futures=True)
+        self._pool = None
+        return None
 
     def run(self, pairs: Sequence[Pair], on_done: OnDone) -> list[dict]:
+        from .. import cancel
+        if not pairs:
+            return []
+        cancel.check()
+        self._ensure(len(pairs))
         futures = [self._pool.submit(_worker_pair, src, dst) for src, dst in pairs]
         for f in self._cf.as_completed(futures):
+            cancel.check()
             on_done(f.result())
         return [f.result() for f in futures]
 
 
 class DaskRunner:
-    """The ITMP calls as tasks on a dask.distributed cluster at ``address``."""
+    """The ITMP calls as tasks on a dask.distributed cluster at ``address``.
 
-    def __init__(self, spec, planner, address):
+    An unreachable scheduler is a :class:`~rimmp_fm.errors.RimmpError` after
+    ``connect_timeout`` seconds.  A task whose worker died is retried once on
+    another worker by the scheduler (``allowed_failures``); if that one dies
+    too, the call is recorded as unknown (it adds no move, so nothing is
+    claimed from it).
+    """
+
+    def __init__(self, spec, planner, address, connect_timeout: float = 5.0):
         try:
             from dask.distributed import Client
         except ImportError:
             from ..errors import SolverNotAvailable
             raise SolverNotAvailable("--scheduler needs dask.distributed: "
                                      "pip install 'dask[distributed]'") from None
-        from ..errors import restore_pickling
+        import dask
+        from ..errors import RimmpError, restore_pickling
         restore_pickling()  # importing distributed registered our exceptions with tblib
-        self._client = Client(address)
+        try:
+            with dask.config.set({"distributed.comm.timeouts.connect": f"{connect_timeout}s"}):
+                self._client = Client(address, timeout=f"{connect_timeout}s")
+        except (OSError, TimeoutError, ValueError) as e:
+            raise RimmpError(f"cannot reach the dask scheduler at {address}: "
+                             f"{type(e).__name__}: {e}") from None
+        try:  # one retry on another worker after a worker died running a task
+            self._client.run_on_scheduler(_allow_one_retry)
+        except Exception:
+            pass
         self._payload = self._client.scatter(spec_payload(spec), broadcast=True)
         self._planner = planner
+        self._futures: list = []
 
     def __enter__(self):
         return self
 
     def __exit__(self, *exc):
-        self._client.close()
+        try:
+            if self._futures:
+                self._client.cancel(self._futures)
+        finally:
+            self._client.close(timeout=2)
+        return None
 
     def run(self, pairs: Sequence[Pair], on_done: OnDone) -> list[dict]:
         from dask.distributed import as_completed
+        from .. import cancel
         if not pairs:
             return []
+        cancel.check()
         futures = self._client.map(run_pair, [self._payload] * len(pairs),
                                    [self._planner] * len(pairs),
                                    [p[0] for p in pairs], [p[1] for p in pairs], pure=False)
+        self._futures = futures
+        out: dict = {}
         for f in as_completed(futures):
-            on_done(f.result())
-        return self._client.gather(futures)
+            cancel.check()
+            out[f.key] = rec = self._result(f)
+            on_done(rec)
+        self._futures = []
+        return [out[f.key] for f in futures]
+
+    @staticmethod
+    def _result(f) -> dict:
+        try:
+            return f.result()
+        except Exception as e:
+            from distributed.scheduler import KilledWorker
+            if isinstance(e, KilledWorker):
+                return unknown_record("the dask workers running this call died twice")
+            raise
+
+
+def _allow_one_retry(dask_scheduler=None) -> None:
+    """On the scheduler: a task is lost (KilledWorker) after two workers died running it."""
+    if dask_scheduler is not None:
+        dask_scheduler.allowed_failures = 1
 
 
 def make_runner(spec, planner, jobs: int = 1, scheduler=None):

@@ -80,6 +80,8 @@ class Z3Session(_PysmtNative):
                 if logic in Z3Solver.SOLVERFOR_LOGIC_NAMES else z3.Solver(ctx=self.context))
         s.options(s)  # model generation, random seed, timeout, user options
         s.converter = Z3Converter(env, z3_ctx=self.context)
+        from .. import cancel
+        cancel.track(self.context)  # an interrupt stops a running check (Context.interrupt)
 
     def _default_options(self) -> dict:
         return {} if self.timeout is None else {"timeout": ms(self.timeout)}
@@ -88,6 +90,9 @@ class Z3Session(_PysmtNative):
         z = self.solver.z3
         conv = [self.solver.converter.convert(a) for a in assumptions]
         res = str(z.check(*conv))
+        if res == "unknown":
+            from .. import cancel
+            cancel.check()  # "canceled" by an interrupt is no answer: stop, do not report it
         stats = self._stats()
         if res == "sat":
             return SolverResult("sat", stats=stats)

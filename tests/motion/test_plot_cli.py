@@ -87,7 +87,9 @@ def test_cli_exit_1_without_a_plan_and_2_on_bad_input(tmp_path, capsys):
     assert main(["simulate", str(SPECS / "tug.rimmp")]) == 2            # abstract mission
     assert main(["simulate", str(SPECS / "zigzag.rimmp"), "--problem", "nope"]) == 2
     assert main(["simulate", str(tmp_path / "missing.rimmp")]) == 2
-    assert main(["simulate", str(SPECS / "zigzag.rimmp"), "--dt", "0"]) == 2
+    with pytest.raises(SystemExit) as e:  # a usage error, found by argparse
+        main(["simulate", str(SPECS / "zigzag.rimmp"), "--dt", "0"])
+    assert e.value.code == 2
 
 
 def test_api_is_exported():

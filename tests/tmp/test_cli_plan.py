@@ -18,7 +18,10 @@ import cases
 
 
 def _run(capsys, *argv):
-    code = main(["plan", *map(str, argv)])
+    try:
+        code = main(["plan", *map(str, argv)])
+    except SystemExit as e:  # a usage error found by argparse
+        code = e.code
     out, err = capsys.readouterr()
     return code, out, err
 
@@ -84,14 +87,14 @@ def test_bad_input_exit_2(capsys, tmp_path):
 
 
 def test_unknown_exit_3(capsys, monkeypatch):
-    from rimmp_fm.tmp import report
+    from rimmp_fm.tmp import itmp
     from rimmp_fm.tmp.result import HorizonResult, PlanResult
 
     def fake(spec, **kw):
         return PlanResult("unknown", None, 20, "z3", "go", "reach", str(cases.ZIGZAG),
                           horizons=[HorizonResult(0, "unknown", 0.1, "timeout")],
                           reason="K = 0: timeout")
-    monkeypatch.setattr(report, "plan", fake)
+    monkeypatch.setattr(itmp, "plan", fake)
     code, out, _ = _run(capsys, cases.ZIGZAG)
     assert code == 3 and "unknown (K = 0: timeout)" in out
 

@@ -1,48 +1,59 @@
-"""``rimmp-check simulate``: the command's arguments and its run function.
+"""``rimmp-check simulate SPEC``: drive a plan or a mission strategy.
 
-Exit codes (DESIGN.md "Interfaces"): 0 the run was safe (no active collision,
-no static contact, every sample in its tunnel) and reached every waypoint;
-1 a safety violation was observed, a waypoint was not reached in time, or
-there was nothing to drive (no plan, unrealizable mission); 2 bad input
-(raised as RimmpError, printed by the CLI); 3 ITMP or synthesis answered
+Exit codes: 0 the run was safe (no active collision, no static contact, every
+sample in its tunnel) and reached every waypoint; 1 a safety violation was
+observed, a waypoint was not reached in time, or there was nothing to drive
+(no plan, unrealizable mission); 2 bad input; 3 ITMP or synthesis answered
 unknown.
 """
 from __future__ import annotations
 
-import argparse
 import sys
 
+from .. import cancel
+from .common import load, print_json, warn
+from .options import (add_backend, add_spec, epilog, nonneg_int, output_file, positive_float,
+                      refuse_non_deciding)
 
-def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("spec")
+PLOT_FORMATS = (".png", ".pdf", ".svg")
+
+
+def register(sub) -> None:
+    p = sub.add_parser("simulate", help="drive a plan or a mission strategy: unicycle, DWA in "
+                                        "the tunnels, safety supervisor, moving obstacles",
+                       epilog=epilog("simulate"))
+    add_spec(p)
     p.add_argument("--problem", help="simulate this problem's plan (default: the mission, "
                                      "or the spec's only problem)")
-    p.add_argument("--mission-steps", type=int, metavar="N",
+    p.add_argument("--mission-steps", type=nonneg_int, metavar="N",
                    help="mission steps (environment move + system move) to play (default 4)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the environment's choices and "
-                                                       "of the moving obstacles' paths")
+    p.add_argument("--seed", type=nonneg_int, default=0, metavar="S",
+                   help="seed (>= 0) of the environment's choices and of the moving "
+                        "obstacles' paths (default 0)")
     p.add_argument("--no-obstacles", action="store_true", help="no moving obstacles")
-    p.add_argument("--obstacles", type=int, metavar="N",
+    p.add_argument("--obstacles", type=nonneg_int, metavar="N",
                    help="N random moving obstacles instead of the spec's environment robots")
-    p.add_argument("--dt", type=float, default=0.02, help="sampling step in seconds")
-    p.add_argument("--max-time", type=float, help="simulated seconds before giving up")
-    p.add_argument("--backend", default="z3", choices=("z3", "cvc5", "yices"))
-    p.add_argument("--plot", metavar="FILE.png", help="write the map and speed plot (PNG)")
-    p.add_argument("--csv", metavar="FILE", help="write the trajectory as CSV")
+    p.add_argument("--dt", type=positive_float, default=0.02, metavar="S",
+                   help="sampling step in seconds (default 0.02)")
+    p.add_argument("--max-time", type=positive_float, metavar="S",
+                   help="simulated seconds before giving up")
+    add_backend(p)
+    p.add_argument("--plot", metavar="FILE", type=output_file(*PLOT_FORMATS),
+                   help="write the map and speed plot (.png, .pdf or .svg)")
+    p.add_argument("--csv", metavar="FILE", type=output_file(),
+                   help="write the trajectory as CSV")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
+    p.set_defaults(run=run)
 
 
-def simulate_command(args: argparse.Namespace, warn=None) -> int:
-    from ..errors import RimmpError
-    from ..lang import load_spec
-    from .simulate import NoPlanError, simulate
-    spec = load_spec(args.spec)
-    if warn is not None:
-        warn(spec)
-    if args.mission_steps is not None and args.mission_steps < 0:
-        raise RimmpError("--mission-steps must be >= 0")
-    if args.dt <= 0:
-        raise RimmpError("--dt must be positive")
+def run(args) -> int:
+    from ..motion.simulate import NoPlanError, simulate
+    from .output import atomic_path, write_text
+    spec = load(args)
+    warn(spec)
+    refused = refuse_non_deciding(args, "the simulation")
+    if refused is not None:
+        return refused
     obstacles = "none" if args.no_obstacles else (
         args.obstacles if args.obstacles is not None else "spec")
     try:
@@ -50,15 +61,17 @@ def simulate_command(args: argparse.Namespace, warn=None) -> int:
                        seed=args.seed, dt=args.dt, max_time=args.max_time,
                        obstacles=obstacles, backend=args.backend)
     except NoPlanError as e:
+        cancel.check()
         print(f"rimmp-check: {e}", file=sys.stderr)
         return 3 if e.status == "unknown" else 1
+    cancel.check()
     if args.plot:
         from ..viz import plot_simulation
-        plot_simulation(res, args.plot)
+        with atomic_path(args.plot) as tmp:
+            plot_simulation(res, tmp)
     if args.csv:
-        res.write_csv(args.csv)
+        write_text(args.csv, res.csv_text())
     if args.json:
-        from ..cli.main import print_json
         print_json(res.to_json())
     else:
         print("\n".join(summary_lines(res)))

@@ -1,0 +1,37 @@
+"""``rimmp-check audit DIR``: re-verify a certificate bundle without trusting the encoder.
+
+Exit codes: 0 every check passes, 1 some check fails (each failure is printed
+as ``FILE: reason``), 2 the bundle is unreadable or malformed.
+"""
+from __future__ import annotations
+
+from .common import print_json
+from .options import add_jobs, epilog, positive_float, resolve_jobs
+
+
+def register(sub) -> None:
+    p = sub.add_parser("audit", help="re-verify a certificate bundle (hashes, plans, strategy, "
+                                     "lemmas on two solvers)", epilog=epilog("audit"))
+    p.add_argument("dir", metavar="DIR", help="the certificate bundle directory")
+    add_jobs(p)
+    p.add_argument("--timeout", type=positive_float, default=60.0, metavar="S",
+                   help="seconds per lemma and solver (default 60)")
+    p.add_argument("--no-lemmas", action="store_true",
+                   help="skip re-running the lemmas on the solvers")
+    p.add_argument("--json", action="store_true", help="print the audit as JSON")
+    p.add_argument("--quiet", action="store_true", help="print only failures")
+    p.set_defaults(run=run)
+
+
+def run(args) -> int:
+    from ..certify.auditor import audit
+    res = audit(args.dir, lemma_timeout=args.timeout, jobs=resolve_jobs(args.jobs),
+                lemmas=not args.no_lemmas)
+    if args.json:
+        print_json(res.to_json())
+    elif args.quiet:
+        for f in res.failures:
+            print(f"{args.dir}/{f.file}: {f.reason}")
+    else:
+        print("\n".join(res.lines()))
+    return res.exit_code

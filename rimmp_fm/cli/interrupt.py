@@ -1,0 +1,182 @@
+"""Ctrl-C and SIGTERM: stop every command within about a second, leave nothing behind.
+
+:class:`SignalGuard` installs handlers for SIGINT and SIGTERM around a command:
+
+- the Python-level handler raises :class:`~rimmp_fm.cancel.Interrupted` in the
+  main thread (once; later signals are ignored while the command unwinds);
+- a watchdog thread woken through :func:`signal.set_wakeup_fd` runs, at the
+  moment the signal arrives, :func:`rimmp_fm.cancel.cancel` (``z3.Context.interrupt``
+  of every live z3 session, the pool and dask hooks) and terminates every child
+  process (worker processes, the yices and lemma-solver processes): native code
+  that does not return to Python (cvc5, a solver process) cannot delay the stop;
+- if the main thread has not unwound after ``grace`` seconds, the watchdog runs
+  the registered emergency clean-ups (temporary bundle directories), kills the
+  remaining children and ends the process with the same exit code.
+
+Either way one line says what was interrupted and the exit code is 130 (SIGINT)
+or 143 (SIGTERM).  z3's own Ctrl-C handler (``ctrl_c``), which would turn the
+signal into a silent "unknown" answer, is switched off.
+"""
+from __future__ import annotations
+
+import os
+import signal
+import sys
+import threading
+from typing import Callable
+
+from .. import cancel
+
+_CLEANUPS: dict[int, Callable[[], None]] = {}
+_LOCK = threading.Lock()
+_SAID: list[bool] = []
+
+
+def add_cleanup(fn: Callable[[], None]) -> Callable[[], None]:
+    """Run ``fn`` if the process must be ended hard; returns the remover."""
+    key = id(fn)
+    with _LOCK:
+        _CLEANUPS[key] = fn
+
+    def remove() -> None:
+        with _LOCK:
+            _CLEANUPS.pop(key, None)
+    return remove
+
+
+def run_cleanups() -> None:
+    with _LOCK:
+        fns = list(_CLEANUPS.values())
+        _CLEANUPS.clear()
+    for fn in fns:
+        try:
+            fn()
+        except Exception:
+            pass
+
+
+def exit_code(signum: int) -> int:
+    return 128 + int(signum)
+
+
+def say_interrupted(signum: int, what: str) -> None:
+    """The one line (printed once per process, whichever path gets here first)."""
+    with _LOCK:
+        if _SAID:
+            return
+        _SAID.append(True)
+    name = signal.Signals(signum).name
+    msg = f"rimmp-check: {what} interrupted by {name}; no answer was given\n"
+    try:
+        os.write(2, msg.encode("ascii", "replace"))
+    except OSError:
+        pass
+
+
+def children(recursive: bool = True) -> list:
+    try:
+        import psutil
+        return psutil.Process().children(recursive=recursive)
+    except Exception:  # pragma: no cover - psutil comes with dask.distributed
+        return []
+
+
+def kill_children(grace: float = 0.3) -> None:
+    """SIGTERM every descendant, then SIGKILL those still alive after ``grace`` s."""
+    procs = children()
+    if not procs:
+        return
+    import psutil
+    for p in procs:
+        try:
+            p.terminate()
+        except psutil.Error:
+            pass
+    _, alive = psutil.wait_procs(procs, timeout=grace)
+    for p in alive:
+        try:
+            p.kill()
+        except psutil.Error:
+            pass
+    psutil.wait_procs(alive, timeout=grace)
+
+
+def quiet_z3() -> None:
+    """Stop z3 from catching SIGINT itself (it would answer "unknown" and swallow it)."""
+    try:
+        import z3
+        z3.set_param("ctrl_c", False)
+    except Exception:  # pragma: no cover - z3 is a dependency
+        pass
+
+
+class SignalGuard:
+    """Context manager: SIGINT/SIGTERM -> Interrupted, watchdog, hard stop after ``grace``."""
+
+    def __init__(self, what: str, grace: float = 0.8):
+        self.what = what
+        self.grace = grace
+        self._done = threading.Event()
+        self._old: dict = {}
+        self._fds: tuple[int, int] | None = None
+        self._old_wakeup = -1
+        self.signum: int | None = None
+
+    def _handler(self, signum, frame):
+        if self.signum is not None:
+            return  # already unwinding: a second Ctrl-C must not interrupt the clean-up
+        self.signum = signum
+        raise cancel.Interrupted(signum)
+
+    def __enter__(self):
+        if threading.current_thread() is not threading.main_thread():
+            return self
+        r, w = os.pipe()
+        os.set_blocking(w, False)
+        self._fds = (r, w)
+        for s in (signal.SIGINT, signal.SIGTERM):
+            self._old[s] = signal.signal(s, self._handler)
+        self._old_wakeup = signal.set_wakeup_fd(w, warn_on_full_buffer=False)
+        threading.Thread(target=self._watch, name="rimmp-signal-watchdog", daemon=True).start()
+        return self
+
+    def _watch(self) -> None:
+        r = self._fds[0]
+        try:
+            data = os.read(r, 1)
+        except OSError:
+            return
+        if not data or self._done.is_set():
+            os.close(r)
+            return
+        signum = data[0]
+        if signum not in (signal.SIGINT, signal.SIGTERM):
+            signum = signal.SIGINT
+        cancel.cancel(signum)
+        kill_children()
+        if self._done.wait(self.grace):
+            return
+        # the main thread is stuck in native code: clean up and leave from here
+        run_cleanups()
+        kill_children(grace=0.1)
+        say_interrupted(signum, self.what)
+        os._exit(exit_code(signum))
+
+    def __exit__(self, *exc):
+        self._done.set()
+        if self._fds is None:
+            return None
+        signal.set_wakeup_fd(self._old_wakeup)
+        for s, h in self._old.items():
+            signal.signal(s, h)
+        r, w = self._fds
+        try:
+            os.write(w, b"\0")  # wake the watchdog so it ends
+        except OSError:
+            pass
+        os.close(w)
+        return None
+
+
+__all__ = ["SignalGuard", "add_cleanup", "run_cleanups", "say_interrupted", "kill_children",
+           "exit_code", "quiet_z3"]
