@@ -70,7 +70,9 @@ class SpecError(RimmpError, ValueError):
         if len(src) > 2 * span:  # keep long lines readable around the column
             start = max(0, col - 1 - span)
             src = src[start:start + 2 * span]
-        return f"{src}\n{' ' * (col - 1 - start)}^"
+        # control characters (ESC[2J clears a terminal) are shown escaped, not sent
+        before = _printable(src[:col - 1 - start])
+        return f"{_printable(src)}\n{' ' * len(before)}^"
 
     def location(self) -> str:
         """``FILE:LINE:COL`` (parts that are unknown are left out)."""
@@ -83,6 +85,13 @@ class SpecError(RimmpError, ValueError):
 
     def __str__(self) -> str:
         return f"{self.location()}: error: {self.message}"
+
+
+def _printable(s: str) -> str:
+    """``s`` with control characters escaped (``\\x1b``), others unchanged."""
+    if s.isprintable():
+        return s
+    return "".join(c if c.isprintable() or c == " " else repr(c)[1:-1] for c in s)
 
 
 def spec_error_at(pos: "SourcePos | None", message: str) -> SpecError:

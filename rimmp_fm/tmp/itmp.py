@@ -85,7 +85,8 @@ def horizon(spec: Spec, problem, k_max) -> int:
     if k_max is None and spec.mission is not None:
         k_max = spec.mission.horizon
     if k_max is None:
-        raise RimmpError("no horizon: the problem and the mission give none; pass k_max")
+        raise RimmpError("no horizon: the problem and the mission give none; give --kmax N "
+                         "(k_max= in the API)")
     if isinstance(k_max, bool) or not isinstance(k_max, int) or k_max < 0:
         raise RimmpError(f"k_max must be a non-negative integer, not {k_max!r}")
     return k_max
