@@ -52,7 +52,8 @@ def _problem_lines(name: str, res) -> list[str]:
 
 def run(args) -> int:
     from ..certify import certify
-    from .output import BundleWriter
+    from .main import USER_ERRNOS
+    from .output import BundleWriter, io_error
     from .summary import summary, summary_lines
     from .synth import result_lines
 
@@ -65,9 +66,14 @@ def run(args) -> int:
     out_dir = Path(args.out) if args.out else Path("out") / spec.name
     with BundleWriter(out_dir) as bundle:
         args.bundle = bundle  # the interrupt message says the bundle was left alone
-        cert = certify(spec, bundle.tmp, backend=args.backend, game=args.game,
-                       jobs=resolve_jobs(args.jobs), kmax=args.kmax, timeout=args.timeout,
-                       progress=not args.quiet and not args.json)
+        try:
+            cert = certify(spec, bundle.tmp, backend=args.backend, game=args.game,
+                           jobs=resolve_jobs(args.jobs), kmax=args.kmax, timeout=args.timeout,
+                           progress=not args.quiet and not args.json)
+        except OSError as e:  # a full disk, a file system gone read-only: name DIR
+            if e.errno not in USER_ERRNOS:
+                raise
+            raise io_error(out_dir, e, "cannot write the bundle") from None
         cancel.check()  # an answer computed while interrupted is no answer
         cert.path = bundle.commit()
     out = {"spec": spec.name, "summary": summary(spec), "problems": {}, "mission": None}

@@ -193,6 +193,7 @@ class DaskRunner:
         import dask
         from ..errors import RimmpError, restore_pickling
         restore_pickling()  # importing distributed registered our exceptions with tblib
+        _probe_scheduler(address, connect_timeout)
         try:
             with dask.config.set({"distributed.comm.timeouts.connect": f"{connect_timeout}s"}):
                 self._client = Client(address, timeout=f"{connect_timeout}s")
@@ -245,6 +246,21 @@ class DaskRunner:
             if isinstance(e, KilledWorker):
                 return unknown_record("the dask workers running this call died twice")
             raise
+
+
+def _probe_scheduler(address: str, timeout: float) -> None:
+    """Fail at once, not after dask's connect retries, when nothing listens at a
+    tcp:// address."""
+    import socket
+    from ..errors import RimmpError
+    if not address.startswith("tcp://"):
+        return
+    host, _, port = address[len("tcp://"):].rpartition(":")
+    try:
+        socket.create_connection((host.strip("[]"), int(port)), timeout=timeout).close()
+    except (OSError, ValueError) as e:
+        raise RimmpError(f"cannot reach the dask scheduler at {address}: "
+                         f"{getattr(e, 'strerror', None) or e}") from None
 
 
 def _allow_one_retry(dask_scheduler=None) -> None:
