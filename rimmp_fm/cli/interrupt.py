@@ -2,13 +2,16 @@
 
 :class:`SignalGuard` installs handlers for SIGINT and SIGTERM around a command:
 
-- the Python-level handler raises :class:`~rimmp_fm.cancel.Interrupted` in the
-  main thread (once; later signals are ignored while the command unwinds);
+- the Python-level handler only records the signal: an exception raised at an
+  arbitrary bytecode (inside ``z3.Context.__init__``, a ``__del__``) corrupts
+  z3's reference counts and can abort the process;
 - a watchdog thread woken through :func:`signal.set_wakeup_fd` runs, at the
   moment the signal arrives, :func:`rimmp_fm.cancel.cancel` (``z3.Context.interrupt``
   of every live z3 session, the pool and dask hooks) and terminates every child
-  process (worker processes, the yices and lemma-solver processes): native code
-  that does not return to Python (cvc5, a solver process) cannot delay the stop;
+  process (worker processes, the yices and lemma-solver processes).  The main
+  thread then stops at the next safe point: a z3 check returns "canceled" and
+  :func:`rimmp_fm.cancel.check` raises :class:`~rimmp_fm.cancel.Interrupted`,
+  a pool whose workers were stopped raises, every runner polls ``check``;
 - if the main thread has not unwound after ``grace`` seconds, the watchdog runs
   the registered emergency clean-ups (temporary bundle directories), kills the
   remaining children and ends the process with the same exit code.
@@ -59,14 +62,16 @@ def exit_code(signum: int) -> int:
     return 128 + int(signum)
 
 
-def say_interrupted(signum: int, what: str) -> None:
+def say_interrupted(signum: int, what) -> None:
     """The one line (printed once per process, whichever path gets here first)."""
     with _LOCK:
         if _SAID:
             return
         _SAID.append(True)
+    if callable(what):
+        what = what()
     name = signal.Signals(signum).name
-    msg = f"rimmp-check: {what} interrupted by {name}; no answer was given\n"
+    msg = f"rimmp-check: interrupted by {name}: {what}; no answer was given\n"
     try:
         os.write(2, msg.encode("ascii", "replace"))
     except OSError:
@@ -110,6 +115,36 @@ def quiet_z3() -> None:
         pass
 
 
+_EARLY: list[int] = []
+
+
+def _early_handler(signum, frame) -> None:
+    if not _EARLY:
+        _EARLY.append(signum)
+
+
+def install_early() -> Callable[[], None]:
+    """Record SIGINT/SIGTERM from the start of ``main`` until :class:`SignalGuard` acts;
+    returns the function that puts the previous handlers back."""
+    _EARLY.clear()
+    if threading.current_thread() is not threading.main_thread():
+        return lambda: None
+    old = {s: signal.signal(s, _early_handler) for s in (signal.SIGINT, signal.SIGTERM)}
+
+    def restore() -> None:
+        for s, h in old.items():
+            signal.signal(s, h)
+    return restore
+
+
+def _name_thread(name: bytes) -> None:
+    try:
+        import ctypes
+        ctypes.CDLL(None).prctl(15, name, 0, 0, 0)  # PR_SET_NAME (Linux)
+    except (OSError, AttributeError):  # pragma: no cover - not Linux
+        pass
+
+
 class SignalGuard:
     """Context manager: SIGINT/SIGTERM -> Interrupted, watchdog, hard stop after ``grace``."""
 
@@ -123,10 +158,15 @@ class SignalGuard:
         self.signum: int | None = None
 
     def _handler(self, signum, frame):
-        if self.signum is not None:
-            return  # already unwinding: a second Ctrl-C must not interrupt the clean-up
-        self.signum = signum
-        raise cancel.Interrupted(signum)
+        if self.signum is None:
+            self.signum = signum
+            self._wake(signum)  # a signal that came before the wakeup fd was set
+
+    def _wake(self, signum: int) -> None:
+        try:
+            os.write(self._fds[1], bytes([signum]))
+        except (OSError, TypeError):
+            pass
 
     def __enter__(self):
         if threading.current_thread() is not threading.main_thread():
@@ -137,10 +177,13 @@ class SignalGuard:
         for s in (signal.SIGINT, signal.SIGTERM):
             self._old[s] = signal.signal(s, self._handler)
         self._old_wakeup = signal.set_wakeup_fd(w, warn_on_full_buffer=False)
-        threading.Thread(target=self._watch, name="rimmp-signal-watchdog", daemon=True).start()
+        threading.Thread(target=self._watch, name="rimmp-watchdog", daemon=True).start()
+        if _EARLY:  # a signal came while the command was starting
+            self._handler(_EARLY[0], None)
         return self
 
     def _watch(self) -> None:
+        _name_thread(b"rimmp-watchdog")  # visible in /proc/PID/task/*/comm
         r = self._fds[0]
         try:
             data = os.read(r, 1)

@@ -50,16 +50,26 @@ def report_error(e: Exception) -> None:
 
 
 def _what(args) -> str:
+    """What an interrupt stopped, for its one line."""
     target = getattr(args, "spec", None) or getattr(args, "dir", None) or ""
-    what = f"'{args.command} {target}'".replace(" '", "'")
+    what = f"{args.command} {target}".strip()
     bundle = getattr(args, "bundle", None)
-    if bundle is not None:
-        what += f" (bundle {bundle.out} left unchanged)"
+    out = bundle.out if bundle is not None else getattr(args, "out", None)
+    if out:
+        what += f" stopped; {out} left unchanged"
     return what
 
 
 def main(argv: list[str] | None = None) -> int:
-    argv = list(sys.argv[1:] if argv is None else argv)
+    from .interrupt import install_early
+    restore = install_early()  # a Ctrl-C from here on is handled, not a traceback
+    try:
+        return _main(list(sys.argv[1:] if argv is None else argv))
+    finally:
+        restore()
+
+
+def _main(argv: list[str]) -> int:
     # --debug may stand anywhere; `rimmp-check [options] SPEC` is `check`
     debug = "--debug" in argv
     argv = [a for a in argv if a != "--debug"]
@@ -83,12 +93,13 @@ def _run(args) -> int:
     cancel.reset()
     if args.command != "parse":
         quiet_z3()
-    with SignalGuard(_what(args)) as guard:
+    with SignalGuard(lambda: _what(args)):
         try:
-            return args.run(args)
+            code = args.run(args)
+            cancel.check()  # whatever it computed after an interrupt is no answer
+            return code
         except cancel.Interrupted as e:
-            guard.what = _what(args)
-            say_interrupted(e.signum, guard.what)
+            say_interrupted(e.signum, lambda: _what(args))
             return 128 + e.signum
         except KeyboardInterrupt:  # raised before the guard took over the signal
             say_interrupted(2, _what(args))

@@ -60,8 +60,10 @@ class SerialRunner:
         return None
 
     def run(self, pairs: Sequence[Pair], on_done: OnDone) -> list[dict]:
+        from .. import cancel
         out = []
         for src, dst in pairs:
+            cancel.check()
             rec = plan_record(self.planner(self.spec, src, dst))
             on_done(rec)
             out.append(rec)
@@ -207,11 +209,18 @@ class DaskRunner:
         self._payload = self._client.scatter(spec_payload(spec), broadcast=True)
         self._planner = planner
         self._futures: list = []
+        from .. import cancel
+        self._remove = cancel.on_cancel(self._cancel)
+
+    def _cancel(self) -> None:
+        if self._futures:
+            self._client.cancel(self._futures)
 
     def __enter__(self):
         return self
 
     def __exit__(self, *exc):
+        self._remove()
         try:
             if self._futures:
                 self._client.cancel(self._futures)

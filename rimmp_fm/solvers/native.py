@@ -87,12 +87,12 @@ class Z3Session(_PysmtNative):
         return {} if self.timeout is None else {"timeout": ms(self.timeout)}
 
     def _check(self, assumptions, label) -> SolverResult:
+        from .. import cancel
+        cancel.check()  # after an interrupt no new check starts
         z = self.solver.z3
         conv = [self.solver.converter.convert(a) for a in assumptions]
         res = str(z.check(*conv))
-        if res == "unknown":
-            from .. import cancel
-            cancel.check()  # "canceled" by an interrupt is no answer: stop, do not report it
+        cancel.check()  # "canceled" by an interrupt is no answer: stop, do not report it
         stats = self._stats()
         if res == "sat":
             return SolverResult("sat", stats=stats)
@@ -131,9 +131,12 @@ class CVC5Session(_PysmtNative):
         return opts
 
     def _check(self, assumptions, label) -> SolverResult:
+        from .. import cancel
+        cancel.check()  # after an interrupt no new check starts
         c = self.solver.cvc5
         conv = [self.solver.converter.convert(a) for a in assumptions]
         res = c.checkSatAssuming(*conv) if conv else c.checkSat()
+        cancel.check()
         if res.isSat():
             return SolverResult("sat")
         if res.isUnsat():
