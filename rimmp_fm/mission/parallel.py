@@ -206,7 +206,10 @@ class DaskRunner:
             self._client.run_on_scheduler(_allow_one_retry)
         except Exception:
             pass
-        self._payload = self._client.scatter(spec_payload(spec), broadcast=True)
+        # the spec travels inside each task (a few kB of text), not scattered: scattered
+        # data dies with its worker, and the calls on it could not be retried
+        self._payload = spec_payload(spec)
+        self._address = address
         self._planner = planner
         self._futures: list = []
         from .. import cancel
@@ -234,15 +237,22 @@ class DaskRunner:
         if not pairs:
             return []
         cancel.check()
-        futures = self._client.map(run_pair, [self._payload] * len(pairs),
-                                   [self._planner] * len(pairs),
-                                   [p[0] for p in pairs], [p[1] for p in pairs], pure=False)
-        self._futures = futures
-        out: dict = {}
-        for f in as_completed(futures):
+        from distributed.comm.core import CommClosedError
+        from ..errors import RimmpError
+        try:
+            futures = self._client.map(run_pair, [self._payload] * len(pairs),
+                                       [self._planner] * len(pairs),
+                                       [p[0] for p in pairs], [p[1] for p in pairs],
+                                       pure=False)
+            self._futures = futures
+            out: dict = {}
+            for f in as_completed(futures):
+                cancel.check()
+                out[f.key] = rec = self._result(f)
+                on_done(rec)
+        except (CommClosedError, OSError) as e:
             cancel.check()
-            out[f.key] = rec = self._result(f)
-            on_done(rec)
+            raise RimmpError(f"lost the dask scheduler at {self._address}: {e}") from None
         self._futures = []
         return [out[f.key] for f in futures]
 
@@ -254,6 +264,10 @@ class DaskRunner:
             from distributed.scheduler import KilledWorker
             if isinstance(e, KilledWorker):
                 return unknown_record("the dask workers running this call died twice")
+            if isinstance(e, RuntimeError) and "deserializ" in str(e):
+                from ..errors import RimmpError
+                raise RimmpError("the dask cluster cannot run rimmp-fm's calls (install the "
+                                 f"same rimmp-fm on the scheduler and workers): {e}") from None
             raise
 
 

@@ -361,3 +361,71 @@ def test_every_option_has_help_and_every_command_lists_its_exit_codes():
         assert "exit codes:" in text and text.endswith("143 terminated (SIGTERM)."), name
     r = faults.run("check", "--help")
     assert r.returncode == 0 and "130 interrupted" in r.stdout
+
+
+# ---------------------------------------------------------------- dask
+
+def test_a_call_lost_with_two_dask_workers_is_unknown_not_an_answer():
+    from distributed.scheduler import KilledWorker
+    from rimmp_fm.mission.parallel import DaskRunner
+
+    class Lost:
+        def result(self):
+            raise KilledWorker("run_pair-1", None, 1)
+    rec = DaskRunner._result(Lost())
+    assert rec["status"] == "unknown" and "died" in rec["plan"]["reason"]
+
+
+def _free_port() -> int:
+    import socket
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_a_killed_dask_worker_is_retried_and_the_answer_stands(tmp_path):
+    import psutil
+    # scheduler and workers run this interpreter, so they import this rimmp_fm
+    scheduler_cmd = [sys.executable, "-m", "distributed.cli.dask_scheduler"]
+    worker_cmd = [sys.executable, "-m", "distributed.cli.dask_worker"]
+    port = _free_port()
+    addr = f"127.0.0.1:{port}"
+    env = dict(os.environ, DASK_DISTRIBUTED__WORKER__DAEMON="False")
+    sched = subprocess.Popen([*scheduler_cmd, "--host", "127.0.0.1", "--port", str(port),
+                              "--no-dashboard"], stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL, env=env, start_new_session=True)
+    workers = subprocess.Popen([*worker_cmd, f"tcp://{addr}", "--nworkers", "2",
+                                "--nthreads", "1", "--no-dashboard"],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env,
+                               start_new_session=True)
+    try:
+        def worker_processes():  # the nannies' worker processes (spawned)
+            out = []
+            for p in faults.descendants(workers.pid):
+                try:
+                    if "spawn_main" in " ".join(p.cmdline()):
+                        out.append(p)
+                except psutil.Error:
+                    pass
+            return out
+        assert faults.wait_for(lambda: len(worker_processes()) >= 2, timeout=120)
+        proc = faults.start("synth", WAREHOUSE, "--scheduler", addr, "--quiet")
+        _started(proc)
+        faults.wait_for(lambda: proc.poll() is not None, timeout=4.0)
+        worker_processes()[0].send_signal(signal.SIGKILL)  # its nanny starts a new one
+        out, err = proc.communicate(timeout=600)
+        assert "Traceback" not in err
+        assert proc.returncode in (0, 3), err
+        if proc.returncode == 0:
+            assert "realizable" in out
+    finally:
+        for p in (workers, sched):
+            try:
+                os.killpg(p.pid, signal.SIGTERM)
+            except ProcessLookupError:
+                pass
+        for p in (workers, sched):
+            try:
+                p.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, signal.SIGKILL)
