@@ -15,7 +15,7 @@ ROOT = Path(__file__).resolve().parents[1] / "rimmp_fm"
 
 # lowest first; a module may import its own layer and any layer to its left
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("errors", "_version", "status", "_exact"),
+    ("errors", "_version", "status", "_exact", "cancel"),
     ("solvers",),
     ("logic",),
     ("geometry",),
@@ -38,12 +38,6 @@ ALLOWED_UPWARD: dict[tuple[str, str], str] = {
     # the logic-level API accepts formula texts; parsing needs the grammar (lang)
     ("rimmp_fm.logic.semantics", "rimmp_fm.lang.formula"): "evaluate(text): move text parsing to the API",
     ("rimmp_fm.logic.groups", "rimmp_fm.lang.formula"): "BMCSession(text groups): same",
-    # command bodies still in domain packages; the CLI move (issue 11 item 1) takes them to cli/
-    ("rimmp_fm.tmp.report", "rimmp_fm.cli.main"): "CLI move",
-    ("rimmp_fm.mission.cli", "rimmp_fm.cli.main"): "CLI move",
-    ("rimmp_fm.certify.cli", "rimmp_fm.cli.main"): "CLI move",
-    ("rimmp_fm.motion.command", "rimmp_fm.cli.main"): "CLI move",
-    ("rimmp_fm.motion.command", "rimmp_fm.viz"): "CLI move",
 }
 
 # the trusted checking core imports only these (PLAN: "check" sits right after lang)

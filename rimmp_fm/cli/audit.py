@@ -1,4 +1,4 @@
-"""``rimmp-check audit DIR``: the command behind the thin ``run_audit`` of the CLI.
+"""``rimmp-check audit DIR``: re-verify a certificate bundle without trusting the encoder.
 
 The manifest's sha256 is printed first (text and ``--json``), for comparison
 with a published value.  Exit codes: 0 every check passes, 1 some check fails (each failure is printed
@@ -6,14 +6,16 @@ as ``FILE: reason``), 2 the bundle is unreadable or malformed.
 """
 from __future__ import annotations
 
-import os
+from .common import print_json
+from .options import add_jobs, epilog, positive_float, resolve_jobs
 
 
-def add_arguments(p) -> None:
-    p.add_argument("dir", help="the certificate bundle directory")
-    p.add_argument("--jobs", type=int, default=0,
-                   help="solver processes at a time (0: one per CPU)")
-    p.add_argument("--timeout", type=float, default=60.0,
+def register(sub) -> None:
+    p = sub.add_parser("audit", help="re-verify a certificate bundle (hashes, plans, strategy, "
+                                     "lemmas on two solvers)", epilog=epilog("audit"))
+    p.add_argument("dir", metavar="DIR", help="the certificate bundle directory")
+    add_jobs(p)
+    p.add_argument("--timeout", type=positive_float, default=60.0, metavar="S",
                    help="seconds per lemma and solver (default 60)")
     p.add_argument("--no-lemmas", action="store_true",
                    help="skip re-running the lemmas on the solvers")
@@ -23,16 +25,16 @@ def add_arguments(p) -> None:
     p.add_argument("--spec", metavar="FILE", default=None,
                    help="your own copy of the spec: the audit fails unless the bundle's "
                         "copy is byte-identical")
-    p.add_argument("--json", action="store_true")
+    p.add_argument("--json", action="store_true", help="print the audit as JSON")
     p.add_argument("--quiet", action="store_true", help="print only failures")
+    p.set_defaults(run=run)
 
 
-def audit_command(args) -> int:
-    from ..cli.main import print_json
-    from .auditor import audit
-    jobs = args.jobs if args.jobs and args.jobs > 0 else (os.cpu_count() or 1)
-    res = audit(args.dir, lemma_timeout=args.timeout, jobs=jobs, lemmas=not args.no_lemmas,
-                use_solvers=not args.no_solvers, spec_file=args.spec)
+def run(args) -> int:
+    from ..certify.auditor import audit
+    res = audit(args.dir, lemma_timeout=args.timeout, jobs=resolve_jobs(args.jobs),
+                lemmas=not args.no_lemmas, use_solvers=not args.no_solvers,
+                spec_file=args.spec)
     if args.json:
         print_json(res.to_json())
     elif args.quiet:
@@ -41,6 +43,3 @@ def audit_command(args) -> int:
     else:
         print("\n".join(res.lines()))
     return res.exit_code
-
-
-__all__ = ["add_arguments", "audit_command"]
