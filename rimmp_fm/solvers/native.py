@@ -19,7 +19,10 @@ anything is asserted): the same sequence of assertions and checks then gives
 the same model whatever the process did before, as it does in a fresh
 process.  A context costs a few milliseconds to create and delete; a
 benchmark that opens many short sessions and needs no reproducible traces
-can pass ``backend_options={"private_context": False}``.  cvc5 (a new
+can pass ``backend_options={"private_context": False}``.  z3's statistics
+(``statistics()``, one FFI call per key) cost about as much as the checks of
+a long deepening, so they are collected only when asked for:
+``backend_options={"statistics": True}`` puts them under ``stats["solver"]``.  cvc5 (a new
 ``cvc5.Solver`` per session) and yices (a process per session) need nothing
 of the kind; ``tests/logic/test_bmc_adversarial.py`` checks all three.  This
 holds as long as the solvers' own options are left alone (``random_seed``,
@@ -66,8 +69,9 @@ class Z3Session(_PysmtNative):
     capabilities = CAPABILITIES["z3"]
 
     def __init__(self, env, logic: str, timeout: float | None = None,
-                 private_context: bool = True, **solver_options):
+                 private_context: bool = True, statistics: bool = False, **solver_options):
         super().__init__(env, logic, timeout, **solver_options)
+        self.statistics = bool(statistics)
         self.context = None
         if not private_context:  # z3's global context: a few ms faster, not reproducible
             return
@@ -88,7 +92,7 @@ class Z3Session(_PysmtNative):
         z = self.solver.z3
         conv = [self.solver.converter.convert(a) for a in assumptions]
         res = str(z.check(*conv))
-        stats = self._stats()
+        stats = self._stats() if self.statistics else {}
         if res == "sat":
             return SolverResult("sat", stats=stats)
         if res == "unsat":

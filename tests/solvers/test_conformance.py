@@ -106,3 +106,22 @@ def test_sessions_never_touch_pysmts_global_environment(backend, tmp_path):
         assert any(sym.symbol_name() == "x@2" for sym in s.env.formula_manager.get_all_symbols())
     assert set(penv.get_env().formula_manager.get_all_symbols()) == before
     assert len(penv.ENVIRONMENTS_STACK) == depth
+
+
+def test_z3_statistics_only_when_asked_for():
+    from pysmt.environment import Environment
+    from pysmt.typing import REAL
+    if "z3" not in SOLVERS:
+        pytest.skip("z3 is not installed")
+    for asked in (False, True):
+        env = Environment()
+        m = env.formula_manager
+        x = m.Symbol("x", REAL)
+        with open_session("z3", env, "QF_LRA", statistics=asked) as s:
+            s.add(m.GT(x, m.Real(1)))
+            r = s.check([])
+        assert r.status == "sat"
+        assert ("solver" in r.stats) == asked
+        if asked:
+            assert r.stats["solver"] and all(isinstance(v, (int, float))
+                                             for v in r.stats["solver"].values())
