@@ -126,6 +126,7 @@ class BMCSession:
         self.history: list[BMCResult] = []
         self._bounds: dict[int, Any] = {}
         self._tracking: list = []
+        self._selectors: dict[tuple[int, ...], Any] = {}
         self.constraints = 0  # constraints sent to the current solver
 
     @property
@@ -133,10 +134,24 @@ class BMCSession:
         return logic_of(self.types)
 
     # ------------------------------------------------------------ public
-    def check(self, k: int) -> BMCResult:
-        """Is there a trace s0 … sk satisfying every group at instant 0?"""
+    def check(self, k: int, only: Iterable[int] | None = None,
+              any_of: Iterable[int] | None = None) -> BMCResult:
+        """Is there a trace s0 … sk satisfying every group at instant 0?
+
+        ``only``: the indices of the groups that must hold (default: all); the
+        other groups are simply not assumed.  ``any_of``: indices of groups of
+        which at least one must hold as well (one query for "some target": the
+        mission graph's per-source sessions).  Both reuse the session's encoding.
+        """
         if isinstance(k, bool) or not isinstance(k, int) or k < 0:
             raise RimmpError(f"the bound k must be an integer >= 0, not {k!r}")
+        chosen = None if only is None else sorted(set(only))
+        either = None if any_of is None else tuple(sorted(set(any_of)))
+        for i in list(chosen or ()) + list(either or ()):
+            if not (isinstance(i, int) and 0 <= i < len(self.groups)):
+                raise RimmpError(f"no group with index {i!r}")
+        if either is not None and not either:
+            raise RimmpError("any_of needs at least one group")
         t0 = time.perf_counter()
         if (not self.incremental or self.solver is None or not self.solver.alive
                 or k < self.encoder.K):
@@ -159,7 +174,11 @@ class BMCSession:
         if first:
             self._tracking = [m.Symbol(f"grp${i}") for i in range(len(self.groups))]
             self._add_all(m.Implies(t, enc.group_literal(i)) for i, t in enumerate(self._tracking))
-        assumptions = list(self._tracking)
+            self._selectors = {}
+        assumptions = (list(self._tracking) if chosen is None
+                       else [self._tracking[i] for i in chosen])
+        if either is not None:
+            assumptions.append(self._selector(either))
         if self.incremental:
             assumptions.append(self._bound(k))
         else:
@@ -182,9 +201,9 @@ class BMCSession:
                 self.solver.broken = out.reason
         if res.status == "unsat" and res.core is not None:
             failed = set(res.core)
-            chosen = [g for g, t in zip(self.groups, self._tracking) if t in failed]
-            out.core = [g.name for g in chosen]
-            out.core_origins = [g.origin for g in chosen]
+            blamed = [g for g, t in zip(self.groups, self._tracking) if t in failed]
+            out.core = [g.name for g in blamed]
+            out.core_origins = [g.origin for g in blamed]
         self.history.append(out)
         return out
 
@@ -240,6 +259,16 @@ class BMCSession:
         if self.recorder is not None:  # scripts keep one assertion per constraint
             for f in formulas:
                 self.recorder.add(f)
+
+    def _selector(self, either: tuple[int, ...]):
+        """A fresh literal implying that some group of ``either`` holds (kept per set)."""
+        sel = self._selectors.get(either)
+        if sel is None:
+            m = self.env.formula_manager
+            sel = m.Symbol(f"any${len(self._selectors)}")
+            self._add_all([m.Implies(sel, m.Or([self.encoder.group_literal(i) for i in either]))])
+            self._selectors[either] = sel
+        return sel
 
     def _bound(self, k: int):
         """The assumption literal under which K = k is the boundary (old ones retired)."""

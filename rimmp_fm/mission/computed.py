@@ -16,6 +16,7 @@ from __future__ import annotations
 from collections import Counter
 from typing import Sequence
 
+from .planners import BATCH, Targets
 from .progress import PairProgress
 from .relax import Relaxation
 from .states import StateSpace
@@ -31,8 +32,9 @@ class ComputedMoves:
     """The system-move oracle for :func:`~.arena.build_arena` over a task."""
 
     def __init__(self, space: StateSpace, relaxation: Relaxation, runner,
-                 progress: PairProgress | None = None):
+                 progress: PairProgress | None = None, batches: bool = False):
         self.space, self.relaxation, self.runner = space, relaxation, runner
+        self.batches = batches  # one planner call per source (planner.batches)
         self.progress = progress or PairProgress(False)
         self.plans: dict[tuple[tuple, tuple], dict] = {}
         self.unknown: list[tuple[tuple, tuple]] = []
@@ -53,8 +55,11 @@ class ComputedMoves:
         self.stats["pruned"] += layer_pruned
         self.stats["sent"] += len(pairs)
         self.progress.add_pairs(layer_total, layer_pruned)
-        records = self.runner.run([(space.as_dict(s), space.as_dict(t)) for s, t in pairs],
-                                  lambda rec: self.progress.done(rec["status"]))
+        if self.batches:
+            records = self._batched(pairs)
+        else:
+            records = self.runner.run([(space.as_dict(s), space.as_dict(t)) for s, t in pairs],
+                                      lambda rec: self.progress.done(rec["status"]))
         out: dict[tuple, list[tuple[tuple, str]]] = {s: [(s, STAY)] for s in batch}
         for s in batch:
             self.plans[(s, s)] = dict(EMPTY_PLAN)
@@ -68,6 +73,34 @@ class ComputedMoves:
             else:
                 self.refuted.append((s, t))
         return {s: sorted(ms, key=lambda m: space.key(m[0])) for s, ms in out.items()}
+
+    def _batched(self, pairs: list[tuple[tuple, tuple]]) -> list[dict]:
+        """The records of ``pairs``, asked one source at a time (:class:`~.planners.Targets`)."""
+        space, by_source = self.space, {}
+        for s, t in pairs:
+            by_source.setdefault(s, []).append(t)
+        sources = list(by_source)
+        jobs = [(space.as_dict(s), Targets(tuple(space.as_dict(t) for t in by_source[s])))
+                for s in sources]
+
+        def done(rec: dict) -> None:  # a non-batch answer is re-asked per pair (ticks then)
+            for r in rec.get("records", []) if rec.get("status") == BATCH else ():
+                self.progress.done(r["status"])
+
+        answers, again = {}, []
+        for s, rec in zip(sources, self.runner.run(jobs, done)):
+            recs = rec.get("records") if rec.get("status") == BATCH else None
+            if recs is None or len(recs) != len(by_source[s]):
+                again.extend((s, t) for t in by_source[s])  # not a batch answer: ask per pair
+                continue
+            answers.update(((s, t), r) for t, r in zip(by_source[s], recs))
+        self.stats["calls"] += len(jobs)
+        if again:
+            recs = self.runner.run([(space.as_dict(s), space.as_dict(t)) for s, t in again],
+                                   lambda rec: self.progress.done(rec["status"]))
+            answers.update(zip(again, recs))
+            self.stats["calls"] += len(again)
+        return [answers[p] for p in pairs]
 
     def summary(self) -> dict:
         return {k: self.stats[k] for k in ("pairs", "pruned", "sent", "sat", "unsat", "unknown")}

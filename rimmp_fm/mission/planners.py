@@ -32,8 +32,26 @@ class SimplePlan:
         return {"status": self.status, "k": self.k, "actions": list(self.actions)}
 
 
+@dataclass(frozen=True)
+class Targets:
+    """Several targets for one source: a planner with ``batches = True`` takes this
+    in place of one target and answers with a :class:`PlanBatch` (plain data)."""
+
+    targets: tuple[dict, ...]
+
+
+class PlanBatch(list):
+    """The answers of a batched planner call, one per target, in target order."""
+
+
+BATCH = "batch"
+
+
 def plan_record(result) -> dict:
-    """A plain, picklable ``{"status", "plan"}`` record of a PlanResult-like object."""
+    """A plain, picklable ``{"status", "plan"}`` record of a PlanResult-like object
+    (for a :class:`PlanBatch`: ``{"status": "batch", "records": [...]}``)."""
+    if isinstance(result, PlanBatch):
+        return {"status": BATCH, "records": [plan_record(r) for r in result]}
     status = str(getattr(result, "status", "unknown"))
     if status not in ("sat", "unsat", "unknown"):
         status = "unknown"
@@ -49,19 +67,29 @@ def plan_record(result) -> dict:
 
 @dataclass(frozen=True)
 class ItmpPlanner:
-    """ITMP (seed Alg. 2) through ``rimmp_fm.tmp.plan``."""
+    """ITMP (seed Alg. 2) through ``rimmp_fm.tmp.plan``.
+
+    With ``batches`` (the default) the mission graph sends all candidate
+    targets of one source at once (:class:`Targets`), planned in one
+    incremental session by ``rimmp_fm.tmp.itmp.plan_targets``: the same
+    answers as one ``plan`` per pair, for the encoding cost of one.
+    """
 
     backend: str = "z3"
     k_max: int | None = None
+    batches: bool = True
 
-    def __call__(self, spec, source: dict, target: dict):
+    def __call__(self, spec, source: dict, target):
         try:
-            from .. import tmp
-            plan = tmp.plan
-        except (ImportError, AttributeError):
+            from ..tmp import itmp
+        except ImportError:
             raise SolverNotAvailable("computed system moves need ITMP (rimmp_fm.tmp.plan), "
                                      "which is not available in this installation") from None
-        return plan(spec, source=source, target=target, backend=self.backend, k_max=self.k_max)
+        if isinstance(target, Targets):
+            return PlanBatch(itmp.plan_targets(spec, source, target.targets,
+                                               backend=self.backend, k_max=self.k_max))
+        return itmp.plan(spec, source=source, target=target, backend=self.backend,
+                         k_max=self.k_max)
 
 
 @dataclass

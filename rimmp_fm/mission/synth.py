@@ -126,7 +126,8 @@ def mission_arena(spec: Spec, backend: str = "z3", jobs: int | None = 1, schedul
     planner = planner or ItmpPlanner(backend, mission.horizon)
     with make_runner(spec, planner, jobs or 1, scheduler) as runner, \
             PairProgress(progress) as bar:
-        return build_arena(mission, space, ComputedMoves(space, relax, runner, bar))
+        return build_arena(mission, space, ComputedMoves(space, relax, runner, bar,
+                                                         getattr(planner, "batches", False)))
 
 
 def evidence(arena: Arena, spec: Spec) -> Evidence:

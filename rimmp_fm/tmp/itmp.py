@@ -153,6 +153,100 @@ def plan(spec, problem=None, source: Mapping | None = None, target: Mapping | No
     return res
 
 
+def plan_targets(spec, source: Mapping, targets, backend: str = "z3",
+                 k_max: int | None = None, timeout: float | None = None) -> list[PlanResult]:
+    """``plan(spec, source=source, target=t)`` for every ``t`` of ``targets``, in one session.
+
+    The mission graph asks ITMP for every candidate successor of a state
+    (seed Alg. 1).  Those queries differ only in the target, so one
+    incremental session per source holds the task encoding, the source and
+    the return to the start pose, with every target as a named group, and
+    deepens once: at each K one query asks for *some* remaining target
+    (``any_of``).  UNSAT there is UNSAT at K for every remaining target; SAT
+    gives a plan for the target the last state reaches, which is then removed
+    and the query repeated.  An "unknown" is resolved by asking the remaining
+    targets one by one at that K.  So each answer (status, shortest K, every
+    horizon's status) is the one ``plan`` gives for the pair; only the plan a
+    solver picks among several may differ.  Every plan is re-checked by the
+    independent checker.  The blame of an UNSAT answer is not computed (the
+    mission graph keeps only the status); ``blame`` is None.
+    """
+    from ..logic.bmc import BMCSession
+    t0 = time.perf_counter()
+    spec = as_spec(spec)
+    targets = [dict(t) for t in targets]
+    prob, task = resolve(spec, None, source, targets[0] if targets else {})
+    k_max = horizon(spec, prob, k_max)
+    results = [PlanResult("unsat", None, k_max, backend, task.name, None, spec.file)
+               for _ in targets]
+    if not targets:
+        return results
+    enc = task_encoding(spec, task)
+    base = list(enc.groups) + [g for g in condition_groups(enc, None, source, None)]
+    mine = []  # the index of each target's group
+    groups = list(base)
+    for i, t in enumerate(targets):
+        tg = [g for g in condition_groups(enc, None, None, t) if g[0] == "target"]
+        mine.append(len(groups))
+        groups.append((f"target {i}",) + tuple(tg[0][1:]))
+    base_idx = list(range(len(base)))
+    open_ = set(range(len(targets)))
+    session = BMCSession(groups, types=enc.types, semantics="finite", backend=backend,
+                         incremental=True, timeout=timeout)
+
+    def record(i: int, k: int, r, seconds: float) -> None:
+        status, reason = r.status, r.reason
+        if status == "sat" and r.trace is None:
+            status, reason = "unknown", f"{backend} answered sat but gave no model"
+        results[i].horizons.append(HorizonResult(k, status, seconds, reason,
+                                                 float(r.stats.get("seconds", 0.0))))
+        if status == "sat":
+            res = results[i]
+            _fill(res, enc, k, r.trace)
+            res.shortest = all(h.status == "unsat" for h in res.horizons[:-1])
+            res.check = check_plan(spec, res, None, source, targets[i], task.name)
+            if not res.check.ok:
+                raise PlanCheckError(f"the independent checker rejects the {backend} plan "
+                                     f"at K = {k}: {res.check}")
+            open_.discard(i)
+
+    def reached(trace) -> int | None:
+        last = trace[-1]
+        hits = [i for i in sorted(open_) if all(last.get(v) == x for v, x in targets[i].items())]
+        return hits[0] if len(hits) == 1 else None
+
+    try:
+        for k in range(k_max + 1):
+            while open_:
+                t1 = time.perf_counter()
+                r = session.check(k, only=base_idx, any_of=[mine[i] for i in open_])
+                if r.status == "unsat":
+                    for i in open_:
+                        record(i, k, r, time.perf_counter() - t1)
+                    break
+                i = reached(r.trace) if r.status == "sat" and r.trace is not None else None
+                if i is not None:
+                    record(i, k, r, time.perf_counter() - t1)
+                    continue
+                for i in sorted(open_):  # unknown, or a model we cannot attribute: one by one
+                    t2 = time.perf_counter()
+                    record(i, k, session.check(k, only=base_idx + [mine[i]]),
+                           time.perf_counter() - t2)
+                break
+            if not open_:
+                break
+    finally:
+        _close(session)
+    for res in results:
+        if res.status != "sat":
+            unknown = [h for h in res.horizons if h.status == "unknown"]
+            if unknown:
+                res.status = "unknown"
+                res.reason = f"K = {unknown[0].k}: {unknown[0].reason or 'unknown'}"
+        res.seconds = time.perf_counter() - t0
+    return results
+
+
 def union_core(cores: list, groups) -> list[str] | None:
     """The groups (in group order) that are in the unsat core of some K.
 
@@ -247,4 +341,4 @@ def tunnel(enc: TaskEncoding, p, q) -> HPolytope:
     return HPolytope(tuple(hps))
 
 
-__all__ = ["plan", "PlanResult", "PlanCheckError", "as_spec", "resolve", "horizon", "tunnel"]
+__all__ = ["plan", "plan_targets", "PlanResult", "PlanCheckError", "as_spec", "resolve", "horizon", "tunnel"]
