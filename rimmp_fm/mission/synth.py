@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 from ..errors import RimmpError, SpecError
 from ..lang.model import Mission, Spec
 from .arena import Arena, build_arena
-from .games import get_game, mission_formula
+from .games import GameUnknown, get_game, mission_formula
 from .strategy import OutcomeGraph, describe_lasso
 from .verify import CheckResult, Evidence, check_outcome
 
@@ -166,7 +166,12 @@ def _synthesize(spec: Spec, game, backend, jobs, scheduler, planner, progress):
         from .games.gr1 import gr1_objective
         gr1_objective(formula)  # refuse before any ITMP call
     arena = mission_arena(spec, backend, jobs, scheduler, planner, progress)
-    sol = solver.solve(arena, formula)
+    try:
+        sol = solver.solve(arena, formula)
+    except GameUnknown as e:   # a limit of the game solver: no answer, and say why
+        res = SynthesisResult("unknown", game, arena, info={"game": {}})
+        res.explanation = f"the {game} backend cannot decide the game: {e}"
+        return res
     res = SynthesisResult("realizable" if sol.realizable else "unrealizable", game, arena,
                           info={"game": sol.info})
     if not sol.realizable and arena.unknown:
@@ -187,7 +192,15 @@ def _synthesize(spec: Spec, game, backend, jobs, scheduler, planner, progress):
                                          "spot says realizable")
             res.counter_strategy, res.counter_strategy_game = dual.counter_strategy, "spot"
     graph = res.graph
-    res.check = check_outcome(spec.mission, graph.to_json(arena), formula, evidence(arena, spec))
+    try:
+        res.check = check_outcome(spec.mission, graph.to_json(arena), formula,
+                                  evidence(arena, spec))
+    except RuntimeError as e:   # Spot's limit of 32 acceptance sets, in the checker's automaton
+        if "acceptance sets" not in str(e):
+            raise
+        unchecked = SynthesisResult("unknown", game, arena, info=res.info)
+        unchecked.explanation = f"the independent check cannot run (Spot: {e}), so no answer"
+        return unchecked
     if not res.check.ok:
         raise StrategyCheckError("the independent check rejected the "
                                  f"{'strategy' if graph.owner == 'sys' else 'counter-strategy'}"

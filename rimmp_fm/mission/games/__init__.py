@@ -1,5 +1,5 @@
 """Game backends for the mission game (see :mod:`.base` for the interface)."""
-from .base import (GameBackend, GameSolution, available_games, game_names, get_game,
+from .base import (GameBackend, GameSolution, GameUnknown, available_games, game_names, get_game,
                    mission_formula, register_game)
 
 
@@ -16,5 +16,5 @@ def _load_tulip():
 register_game("spot", _load_spot)
 register_game("tulip", _load_tulip)
 
-__all__ = ["GameBackend", "GameSolution", "available_games", "game_names", "get_game",
+__all__ = ["GameBackend", "GameSolution", "GameUnknown", "available_games", "game_names", "get_game",
            "mission_formula", "register_game"]

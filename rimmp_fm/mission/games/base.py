@@ -34,6 +34,11 @@ class GameSolution:
     info: dict = field(default_factory=dict)
 
 
+class GameUnknown(RimmpError):
+    """The backend cannot decide this game (a limit of the solver, not of the input):
+    synthesis answers "unknown" (exit 3) with this reason, never a crash."""
+
+
 @runtime_checkable
 class GameBackend(Protocol):
     name: str

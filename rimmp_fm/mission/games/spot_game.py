@@ -22,7 +22,7 @@ from ...errors import RimmpError, SolverNotAvailable
 from ...logic import ast as A
 from ..arena import ENV, SYS, Arena
 from ..strategy import unfold
-from .base import GameSolution
+from .base import GameSolution, GameUnknown
 from .ltl import AtomTable, to_spot
 
 
@@ -36,12 +36,53 @@ def _spot():
     return spot, buddy
 
 
+#: Spot's compile-time limit on acceptance sets (``SPOT_MAX_ACCSETS``, 32 by default).
+MAX_SETS = 32
+
+
+def _too_many_sets(e: Exception) -> bool:
+    return isinstance(e, RuntimeError) and "acceptance sets" in str(e)
+
+
+def _translations(spot, text: str):
+    """Ways to a deterministic parity automaton, cheapest first.
+
+    1. ``translate`` straight to a coloured parity max odd automaton;
+    2. ``translate`` to any deterministic automaton, then ``postprocess`` to parity
+       (Spot may pick a smaller acceptance on the way);
+    3. a generic deterministic automaton made parity by the alternating cycle
+       decomposition (``acd_transform``), which keeps the colours few.
+    Each step is tried only if the previous one hit Spot's limit on acceptance sets.
+    """
+    yield lambda: spot.translate(text, "parity max odd", "deterministic", "complete",
+                                 "colored")
+    yield lambda: spot.postprocess(spot.translate(text, "generic", "deterministic"),
+                                   "parity max odd", "deterministic", "complete", "colored")
+    yield lambda: spot.acd_transform(spot.translate(text, "generic", "deterministic"), True)
+
+
 def parity_automaton(formula: A.Formula):
-    """(D, atom table): a deterministic complete parity-max-odd automaton of ``formula``."""
+    """(D, atom table): a deterministic complete parity-max-odd automaton of ``formula``.
+
+    :class:`GameUnknown` when every translation exceeds Spot's 32 acceptance sets.
+    """
     spot, _ = _spot()
     table = AtomTable.of(formula)
-    aut = spot.translate(to_spot(formula, table), "parity max odd", "deterministic",
-                         "complete", "colored")
+    text = to_spot(formula, table)
+    aut, why = None, None
+    for make in _translations(spot, text):
+        try:
+            aut = make()
+            if not spot.is_complete(aut):
+                aut = spot.complete(aut)
+            break
+        except RuntimeError as e:
+            if not _too_many_sets(e):
+                raise
+            why = str(e)
+    if aut is None:
+        raise GameUnknown(f"Spot cannot build a parity automaton of the mission: {why} "
+                          "(even through postprocess and the alternating cycle decomposition)")
     is_par, is_max, is_odd = aut.acc().is_parity(True)
     if not (is_par and is_max and is_odd):  # normalise (Spot may pick another kind)
         aut = spot.change_parity(aut, spot.parity_kind_max, spot.parity_style_odd)
@@ -68,6 +109,9 @@ class SpotGame:
         aut, table = parity_automaton(formula)
         delta = self._transitions(aut, table, arena)
         nsets = max(aut.num_sets(), 2)
+        if nsets > MAX_SETS:
+            raise GameUnknown(f"the parity automaton of the mission has {nsets} colours; "
+                              f"Spot's games allow at most {MAX_SETS}")
         game = spot.make_twa_graph(spot.make_bdd_dict())
         game.set_acceptance(nsets, spot.acc_code.parity_max_odd(nsets))
         vid: dict[tuple, int] = {}
