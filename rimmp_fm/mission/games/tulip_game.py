@@ -33,7 +33,7 @@ from ...errors import SolverNotAvailable
 from ...logic import ast as A
 from ..arena import ENV, SYS, Arena
 from ..strategy import unfold
-from .base import GameSolution
+from .base import GameSolution, GameUnknown
 from .gr1 import gr1_objective
 
 
@@ -59,6 +59,28 @@ def _tulip():
 MP, CP = "m'", "c'"   # the primed (next-step) state and choice variables
 
 
+def _balanced(op: str, parts: list[str]) -> str:
+    """``parts`` joined by ``op`` as a balanced tree: omega's parser recurses once per
+    operator of a flat chain (a RecursionError from about 300 states), log2(n) here."""
+    if not parts:
+        raise ValueError("nothing to join")
+    while len(parts) > 1:
+        parts = [f"({parts[i]} {op} {parts[i + 1]})" if i + 1 < len(parts) else parts[i]
+                 for i in range(0, len(parts), 2)]
+    return parts[0]
+
+
+def _runs(idx) -> list[tuple[int, int]]:
+    """Maximal runs lo..hi of consecutive integers in ``idx``."""
+    out: list[tuple[int, int]] = []
+    for i in sorted(idx):
+        if out and out[-1][1] == i - 1:
+            out[-1] = (out[-1][0], i)
+        else:
+            out.append((i, i))
+    return out
+
+
 class _Encoder:
     """State predicates as TuLiP formulas over ``m`` / ``m'``."""
 
@@ -81,7 +103,9 @@ class _Encoder:
             return "FALSE"
         if len(idx) == self.n:  # all states, but not the unused codes of m's bits
             return f"({var} <= {self.n - 1})"
-        return "(" + " | ".join(f"({var} = {i})" for i in sorted(idx)) + ")"
+        parts = [f"({var} = {lo})" if lo == hi else
+                 f"(({var} >= {lo}) & ({var} <= {hi}))" for lo, hi in _runs(idx)]
+        return "(" + _balanced("|", parts) + ")"
 
 
 class TulipGame:
@@ -108,7 +132,7 @@ class TulipGame:
                 nxt = enc.of({j for j, _ in ms}, var) if ms else f"({var} = {dead})"
                 out.append(f"((m = {i}) & {nxt})")
             out.extend(f"((m = {k}) & ({var} = {k}))" for k in (sw, ew))
-            return " | ".join(out)
+            return _balanced("|", out)
         safety.append(f"t -> ({relation(arena.sys, MP, ew)})")
         env_safety = [f"!t -> ({relation(arena.env, CP, sw)})", "t -> (c' = 0)"]
 
@@ -162,9 +186,15 @@ class TulipGame:
     def solve(self, arena: Arena, formula: A.Formula) -> GameSolution:
         spec = self.spec(arena, formula)
         with _quiet():
-            realizable = bool(self.synth.is_realizable(spec, solver="omega"))
-            mealy = (self.synth.synthesize(spec, solver="omega", rm_deadends=False)
-                     if realizable else None)
+            # one game solution: synthesize answers None when unrealizable (calling
+            # is_realizable first converted the spec to BDDs and solved it twice)
+            try:
+                mealy = self.synth.synthesize(spec, solver="omega", rm_deadends=False)
+                realizable = mealy is not None
+            except AssertionError:  # omega refuses a system safety that is FALSE
+                mealy, realizable = None, bool(self.synth.is_realizable(spec, solver="omega"))
+        if realizable and mealy is None:
+            raise GameUnknown("omega found the game realizable but gave no strategy")
         info = {"sys_vars": sorted(spec.sys_vars), "env_prog": len(spec.env_prog),
                 "sys_prog": len(spec.sys_prog)}
         if not realizable:
