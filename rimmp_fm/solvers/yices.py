@@ -13,7 +13,10 @@ needs three additions for us (subclass :class:`_YicesSmtLib`):
   frame), and reading the newline after the answer (pySMT's parser stops at
   the closing parenthesis, so the next ``success`` would read as "");
 * assertions are sent as built (pySMT's ``add_assertion`` simplifies them
-  first, through ``FNode.simplify``, i.e. the global environment).
+  first, through ``FNode.simplify``, i.e. the global environment);
+* silent commands are batched: written without a round trip each, their
+  acknowledgements read before the next question (a rejected assertion then
+  shows as the reason of the next check's "unknown").
 
 Timeouts: ``--timeout=N`` (whole seconds, per ``check-sat``; yices then
 answers ``unknown`` and stays usable) and a watchdog that kills the process
@@ -53,6 +56,38 @@ def _solver_class():
     from pysmt.exceptions import UnknownSolverAnswerError
 
     class _YicesSmtLib(SmtLibSolver):
+        # Silent commands (declarations, assertions) are written without waiting:
+        # their "success" lines are read in one go before the next question
+        # (check-sat-assuming, get-value, ...), at the latest every BATCH commands
+        # so that yices never blocks on a full output pipe.  pySMT's own
+        # _send_command also serialised every command a second time for a
+        # debug message, even with debugging off; here only when it is on.
+        BATCH = 512
+        _pending = 0
+
+        def _send_command(self, cmd):
+            if self.options.debug_interaction:
+                self._debug("Sending: %s", cmd.serialize_to_string())
+            cmd.serialize(self.solver_stdin, daggify=True)
+            self.solver_stdin.write("\n")
+
+        def _send_silent_command(self, cmd):
+            self._send_command(cmd)
+            self._pending += 1
+            if self._pending >= self.BATCH:
+                self._sync()
+
+        def _sync(self):
+            """Flush the pipe and read the "success" of every pending command."""
+            self.solver_stdin.flush()
+            pending, self._pending = self._pending, 0
+            for _ in range(pending):
+                self._check_success()
+
+        def _exit(self):
+            self._sync()
+            super()._exit()
+
         def set_option(self, name, value):
             # pySMT sends :diagnostic-output-channel "stdout", which yices-smt2
             # takes as a file name and creates ./stdout; its errors reach the
@@ -71,6 +106,7 @@ def _solver_class():
             return any(symbol in dv for dv in self.declared_vars)
 
         def check_assuming(self, assumptions) -> str:
+            self._sync()
             p = SmtPrinter(self.solver_stdin)
             self.solver_stdin.write("(check-sat-assuming (")
             for a in assumptions:
@@ -81,6 +117,7 @@ def _solver_class():
             return self._get_answer()
 
         def unsat_assumptions(self) -> list[str]:
+            self._sync()
             self.solver_stdin.write("(get-unsat-assumptions)\n")
             self.solver_stdin.flush()
             text = self._get_answer()
@@ -94,7 +131,9 @@ def _solver_class():
         def get_values(self, symbols) -> dict:
             if not symbols:
                 return {}
+            self._sync()
             self._send_command(SmtLibCommand(smtcmd.GET_VALUE, list(symbols)))
+            self.solver_stdin.flush()
             got = dict(self._get_value_answer())
             self.solver_stdout.readline()  # the parser stops at ')': eat the newline
             return got
