@@ -45,8 +45,9 @@ class ComputedMoves:
         space = self.space
         pairs: list[tuple[tuple, tuple]] = []
         layer_total = layer_pruned = 0
+        self._dist = {}
         for s in batch:
-            reach = self.relaxation.reachable(s)
+            reach = self._dist[s] = self.relaxation.distances(s)
             cands = [t for t in space.sort(reach) if t != s]
             layer_total += space.size() - 1
             layer_pruned += space.size() - 1 - len(cands)
@@ -80,7 +81,8 @@ class ComputedMoves:
         for s, t in pairs:
             by_source.setdefault(s, []).append(t)
         sources = list(by_source)
-        jobs = [(space.as_dict(s), Targets(tuple(space.as_dict(t) for t in by_source[s])))
+        jobs = [(space.as_dict(s), Targets(tuple(space.as_dict(t) for t in by_source[s]),
+                                           tuple(self._dist[s][t] for t in by_source[s])))
                 for s in sources]
 
         def done(rec: dict) -> None:  # a non-batch answer is re-asked per pair (ticks then)

@@ -38,6 +38,8 @@ class Targets:
     in place of one target and answers with a :class:`PlanBatch` (plain data)."""
 
     targets: tuple[dict, ...]
+    #: a sound lower bound on K per target (the relaxation's distance), or None
+    lower: tuple[int, ...] | None = None
 
 
 class PlanBatch(list):
@@ -87,7 +89,8 @@ class ItmpPlanner:
                                      "which is not available in this installation") from None
         if isinstance(target, Targets):
             return PlanBatch(itmp.plan_targets(spec, source, target.targets,
-                                               backend=self.backend, k_max=self.k_max))
+                                               backend=self.backend, k_max=self.k_max,
+                                               lower=target.lower))
         return itmp.plan(spec, source=source, target=target, backend=self.backend,
                          k_max=self.k_max)
 

@@ -72,7 +72,14 @@ class Relaxation:
 
     def reachable(self, source: tuple) -> set[tuple]:
         """Every valuation reachable from ``source`` in at most K_max abstract steps."""
-        seen = {source}
+        return set(self.distances(source))
+
+    def distances(self, source: tuple) -> dict[tuple, int]:
+        """The fewest abstract steps from ``source`` to every valuation reachable in at
+        most K_max of them (breadth-first).  Every concrete plan is an abstract path, so
+        a plan from ``source`` to ``t`` has K >= ``distances(source)[t]``: ITMP may skip
+        the horizons below it (they are UNSAT)."""
+        dist = {source: 0}
         frontier = [source]
         depth = 0
         while frontier and (self.k_max is None or depth < self.k_max):
@@ -81,8 +88,8 @@ class Relaxation:
             for s in frontier:
                 for act in self.actions:
                     for s2 in act.successors(s):
-                        if s2 not in seen:
-                            seen.add(s2)
+                        if s2 not in dist:
+                            dist[s2] = depth
                             nxt.append(s2)
             frontier = nxt
-        return seen
+        return dist

@@ -30,6 +30,8 @@ or z3's global ``z3.set_param``, change models too).
 """
 from __future__ import annotations
 
+from fractions import Fraction
+
 from .base import CAPABILITIES, BaseSession, SolverResult, core_from, ms, numeric_stats
 
 
@@ -109,8 +111,23 @@ class Z3Session(_PysmtNative):
             return {}
 
     def _values(self, symbols: list) -> dict:
-        model = self.solver.get_model()  # one z3 model, completed on demand
-        return {s: model.get_value(s, model_completion=True) for s in symbols}
+        # z3's own model, read directly: pySMT's get_model/get_value walk every value
+        # back through its converter (a third of the time of a long deepening's checks)
+        import z3
+        model = self.solver.z3.model()
+        conv, mgr = self.solver.converter, self.env.formula_manager
+        out = {}
+        for s in symbols:
+            v = model.eval(conv.convert(s), model_completion=True)
+            if z3.is_true(v) or z3.is_false(v):
+                out[s] = mgr.Bool(z3.is_true(v))
+            elif z3.is_int_value(v):
+                out[s] = mgr.Int(v.as_long())
+            elif z3.is_rational_value(v):
+                out[s] = mgr.Real(Fraction(v.numerator_as_long(), v.denominator_as_long()))
+            else:  # anything else (not in our linear logics): pySMT's general way back
+                out[s] = conv.back(v)
+        return out
 
     def _close(self) -> None:
         super()._close()

@@ -153,8 +153,12 @@ def plan(spec, problem=None, source: Mapping | None = None, target: Mapping | No
     return res
 
 
+SKIPPED = "below the lower bound of the discrete relaxation"
+
+
 def plan_targets(spec, source: Mapping, targets, backend: str = "z3",
-                 k_max: int | None = None, timeout: float | None = None) -> list[PlanResult]:
+                 k_max: int | None = None, timeout: float | None = None,
+                 lower=None) -> list[PlanResult]:
     """``plan(spec, source=source, target=t)`` for every ``t`` of ``targets``, in one session.
 
     The mission graph asks ITMP for every candidate successor of a state
@@ -170,6 +174,11 @@ def plan_targets(spec, source: Mapping, targets, backend: str = "z3",
     solver picks among several may differ.  Every plan is re-checked by the
     independent checker.  The blame of an UNSAT answer is not computed (the
     mission graph keeps only the status); ``blame`` is None.
+
+    ``lower``: per target, a *sound* lower bound on K (the caller's proof that
+    no shorter plan exists, e.g. the number of discrete actions the task
+    relaxation needs, :meth:`rimmp_fm.mission.relax.Relaxation.distances`).
+    Horizons below it are not asked and recorded UNSAT with that reason.
     """
     from ..logic.bmc import BMCSession
     t0 = time.perf_counter()
@@ -190,6 +199,9 @@ def plan_targets(spec, source: Mapping, targets, backend: str = "z3",
         mine.append(len(groups))
         groups.append((f"target {i}",) + tuple(tg[0][1:]))
     base_idx = list(range(len(base)))
+    floor = [0] * len(targets) if lower is None else [max(0, int(x)) for x in lower]
+    if len(floor) != len(targets):
+        raise RimmpError(f"{len(floor)} lower bounds for {len(targets)} targets")
     open_ = set(range(len(targets)))
     session = BMCSession(groups, types=enc.types, semantics="finite", backend=backend,
                          incremental=True, timeout=timeout)
@@ -210,25 +222,32 @@ def plan_targets(spec, source: Mapping, targets, backend: str = "z3",
                                      f"at K = {k}: {res.check}")
             open_.discard(i)
 
-    def reached(trace) -> int | None:
+    def reached(trace, k: int) -> int | None:
         last = trace[-1]
-        hits = [i for i in sorted(open_) if all(last.get(v) == x for v, x in targets[i].items())]
+        hits = [i for i in sorted(open_) if k >= floor[i]
+                and all(last.get(v) == x for v, x in targets[i].items())]
         return hits[0] if len(hits) == 1 else None
 
     try:
         for k in range(k_max + 1):
+            for i in sorted(open_):
+                if k < floor[i]:
+                    results[i].horizons.append(HorizonResult(k, "unsat", 0.0, SKIPPED, 0.0))
             while open_:
+                ready = [i for i in sorted(open_) if k >= floor[i]]
+                if not ready:
+                    break
                 t1 = time.perf_counter()
-                r = session.check(k, only=base_idx, any_of=[mine[i] for i in open_])
+                r = session.check(k, only=base_idx, any_of=[mine[i] for i in ready])
                 if r.status == "unsat":
-                    for i in open_:
+                    for i in ready:
                         record(i, k, r, time.perf_counter() - t1)
                     break
-                i = reached(r.trace) if r.status == "sat" and r.trace is not None else None
+                i = reached(r.trace, k) if r.status == "sat" and r.trace is not None else None
                 if i is not None:
                     record(i, k, r, time.perf_counter() - t1)
                     continue
-                for i in sorted(open_):  # unknown, or a model we cannot attribute: one by one
+                for i in ready:  # unknown, or a model we cannot attribute: one by one
                     t2 = time.perf_counter()
                     record(i, k, session.check(k, only=base_idx + [mine[i]]),
                            time.perf_counter() - t2)

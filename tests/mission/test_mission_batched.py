@@ -69,3 +69,25 @@ def test_batched_planner_answers_plain_records_in_target_order():
     assert rec["status"] == "batch"
     assert [r["status"] for r in rec["records"]] == ["sat", "unsat"]
     assert "pick(o2,W1)" in rec["records"][0]["plan"]["actions"]
+
+
+def test_horizons_below_the_relaxation_distance_are_skipped_with_the_same_answers():
+    from rimmp_fm.mission.relax import Relaxation
+    from rimmp_fm.mission.states import StateSpace
+    from rimmp_fm.tmp.itmp import SKIPPED
+    spec = rimmp_fm.load_spec(SPECS / "warehouse.rimmp")
+    space = StateSpace.of(spec.mission.variables)
+    rel = Relaxation.of(spec.task(spec.mission.task), space, 12)
+    source = {"loc[o1]": "W1", "loc[o2]": "W2", "busy": False}
+    dist = rel.distances(space.from_dict(source))
+    targets = [{"loc[o1]": "W3", "loc[o2]": "W2", "busy": False},
+               {"loc[o1]": "W3", "loc[o2]": "W4", "busy": False}]
+    lower = [dist[space.from_dict(t)] for t in targets]
+    assert lower == [2, 4]
+    free = plan_targets(spec, source, targets, backend="z3", k_max=12, timeout=120)
+    bounded = plan_targets(spec, source, targets, backend="z3", k_max=12, timeout=120,
+                           lower=lower)
+    for a, b, low in zip(free, bounded, lower):
+        assert (a.status, a.k) == (b.status, b.k) and b.status == "sat" and b.check.ok
+        assert [(h.k, h.status) for h in a.horizons] == [(h.k, h.status) for h in b.horizons]
+        assert [h.reason for h in b.horizons[:low]] == [SKIPPED] * low
