@@ -32,7 +32,7 @@ from ..lang.model import Mission, Spec
 from ..lang.session import Session, as_spec
 from ..status import GameStatus
 from .arena import Arena, build_arena
-from .games import get_game, mission_formula
+from .games import GameUnknown, get_game, mission_formula
 from .strategy import OutcomeGraph, describe_lasso
 from ..check.strategy import CheckResult, Evidence, check_outcome
 
@@ -120,7 +120,8 @@ def mission_arena(spec: Spec, backend: str = "z3", jobs: int | None = 1, schedul
     planner = planner or ItmpPlanner(backend, mission.horizon)
     with make_runner(spec, planner, jobs or 1, scheduler) as runner, \
             PairProgress(progress) as bar:
-        return build_arena(mission, space, ComputedMoves(space, relax, runner, bar))
+        return build_arena(mission, space, ComputedMoves(space, relax, runner, bar,
+                                                         getattr(planner, "batches", False)))
 
 
 def evidence(arena: Arena, spec: Spec) -> Evidence:
@@ -162,7 +163,11 @@ def _synthesize(spec: Spec, game, backend, jobs, scheduler, planner, progress):
         from .games.gr1 import gr1_objective
         gr1_objective(formula)  # refuse before any ITMP call
     arena = mission_arena(spec, backend, jobs, scheduler, planner, progress)
-    sol = solver.solve(arena, formula)
+    try:
+        sol = solver.solve(arena, formula)
+    except GameUnknown as e:   # a limit of the game solver: no answer, and say why
+        return SynthesisResult(GameStatus.UNKNOWN, game, arena, info={"game": {}},
+                               explanation=f"the {game} backend cannot decide the game: {e}")
     if not sol.realizable and arena.unknown:
         return SynthesisResult(
             GameStatus.UNKNOWN, game, arena, info={"game": sol.info},
@@ -182,7 +187,14 @@ def _synthesize(spec: Spec, game, backend, jobs, scheduler, planner, progress):
                                          "spot says realizable")
             counter, counter_game = dual.counter_strategy, "spot"
     graph = strategy or counter
-    check = check_outcome(spec.mission, graph.to_json(arena), formula, evidence(arena, spec))
+    try:
+        check = check_outcome(spec.mission, graph.to_json(arena), formula, evidence(arena, spec))
+    except RuntimeError as e:   # Spot's limit of 32 acceptance sets, in the checker's automaton
+        if "acceptance sets" not in str(e):
+            raise
+        return SynthesisResult(GameStatus.UNKNOWN, game, arena, info={"game": sol.info},
+                               explanation=("the independent check cannot run (Spot: "
+                                            f"{e}), so no answer"))
     if not check.ok:
         raise StrategyCheckError("the independent check rejected the "
                                  f"{'strategy' if graph.owner == 'sys' else 'counter-strategy'}"

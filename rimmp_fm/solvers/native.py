@@ -19,13 +19,18 @@ anything is asserted): the same sequence of assertions and checks then gives
 the same model whatever the process did before, as it does in a fresh
 process.  A context costs a few milliseconds to create and delete; a
 benchmark that opens many short sessions and needs no reproducible traces
-can pass ``backend_options={"private_context": False}``.  cvc5 (a new
+can pass ``backend_options={"private_context": False}``.  z3's statistics
+(``statistics()``, one FFI call per key) cost about as much as the checks of
+a long deepening, so they are collected only when asked for:
+``backend_options={"statistics": True}`` puts them under ``stats["solver"]``.  cvc5 (a new
 ``cvc5.Solver`` per session) and yices (a process per session) need nothing
 of the kind; ``tests/logic/test_bmc_adversarial.py`` checks all three.  This
 holds as long as the solvers' own options are left alone (``random_seed``,
 or z3's global ``z3.set_param``, change models too).
 """
 from __future__ import annotations
+
+from fractions import Fraction
 
 from .base import CAPABILITIES, BaseSession, SolverResult, core_from, ms, numeric_stats
 
@@ -66,8 +71,9 @@ class Z3Session(_PysmtNative):
     capabilities = CAPABILITIES["z3"]
 
     def __init__(self, env, logic: str, timeout: float | None = None,
-                 private_context: bool = True, **solver_options):
+                 private_context: bool = True, statistics: bool = False, **solver_options):
         super().__init__(env, logic, timeout, **solver_options)
+        self.statistics = bool(statistics)
         self.context = None
         if not private_context:  # z3's global context: a few ms faster, not reproducible
             return
@@ -93,7 +99,7 @@ class Z3Session(_PysmtNative):
         conv = [self.solver.converter.convert(a) for a in assumptions]
         res = str(z.check(*conv))
         cancel.check()  # "canceled" by an interrupt is no answer: stop, do not report it
-        stats = self._stats()
+        stats = self._stats() if self.statistics else {}
         if res == "sat":
             return SolverResult("sat", stats=stats)
         if res == "unsat":
@@ -110,8 +116,23 @@ class Z3Session(_PysmtNative):
             return {}
 
     def _values(self, symbols: list) -> dict:
-        model = self.solver.get_model()  # one z3 model, completed on demand
-        return {s: model.get_value(s, model_completion=True) for s in symbols}
+        # z3's own model, read directly: pySMT's get_model/get_value walk every value
+        # back through its converter (a third of the time of a long deepening's checks)
+        import z3
+        model = self.solver.z3.model()
+        conv, mgr = self.solver.converter, self.env.formula_manager
+        out = {}
+        for s in symbols:
+            v = model.eval(conv.convert(s), model_completion=True)
+            if z3.is_true(v) or z3.is_false(v):
+                out[s] = mgr.Bool(z3.is_true(v))
+            elif z3.is_int_value(v):
+                out[s] = mgr.Int(v.as_long())
+            elif z3.is_rational_value(v):
+                out[s] = mgr.Real(Fraction(v.numerator_as_long(), v.denominator_as_long()))
+            else:  # anything else (not in our linear logics): pySMT's general way back
+                out[s] = conv.back(v)
+        return out
 
     def _close(self) -> None:
         super()._close()
