@@ -17,7 +17,7 @@ from .reader import rational
 _REAL = object()
 
 
-def _decode(ty, x):
+def _decode(ty: object, x: Any) -> Any:
     if isinstance(ty, (BoolType, EnumType)) or isinstance(x, bool):
         return x
     if isinstance(x, (int, str)):
@@ -31,19 +31,19 @@ def _decode(ty, x):
     return x
 
 
-def decode_states(states, types: Mapping[str, Any]) -> list[dict]:
+def decode_states(states: list[Any], types: Mapping[str, Any]) -> list[dict[str, Any]]:
     """States from JSON with the spec's ``types`` (px, py are rationals)."""
     return [{k: _decode(_REAL if k in (PX, PY) else types.get(k, _REAL), x)
              for k, x in dict(s).items()} for s in states]
 
 
-def _halfplane(hp) -> list:
+def _halfplane(hp: Any) -> list[Any]:
     if not isinstance(hp, list) or len(hp) != 4:
         raise ValueError(f"a tunnel half-plane is [hx, hy, c, op], not {hp!r:.60}")
     return [rational(hp[0], "hx"), rational(hp[1], "hy"), rational(hp[2], "c"), hp[3]]
 
 
-def _as_list(d: Mapping, key: str) -> list:
+def _as_list(d: Mapping[str, Any], key: str) -> list[Any]:
     v = d.get(key)
     if v is None:
         return []
@@ -52,7 +52,7 @@ def _as_list(d: Mapping, key: str) -> list:
     return v
 
 
-def plan_from_json(d: Mapping, types: Mapping[str, Any]) -> SimpleNamespace:
+def plan_from_json(d: Mapping[str, Any], types: Mapping[str, Any]) -> SimpleNamespace:
     """A plan object for :func:`.plan.check_plan`: actions, waypoints, tunnels, states."""
     if not isinstance(d, Mapping):
         raise ValueError("a plan record must be an object")

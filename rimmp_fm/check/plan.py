@@ -27,6 +27,8 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any, Mapping, Sequence
 
+from ..errors import SourcePos
+
 from ..lang.model import PX, PY, Problem, Spec
 from ..logic import ast as A
 from ..logic.semantics import evaluate
@@ -58,7 +60,11 @@ class CheckResult:
 
 
 # ------------------------------------------------------------ geometry
-def _edges(vertices) -> list[tuple[Fraction, Fraction, Fraction]]:
+Point = tuple[Fraction, Fraction]
+HalfPlane = tuple[Fraction, Fraction, Fraction, bool]   # (hx, hy, c, strict)
+
+
+def _edges(vertices: Sequence[Any]) -> list[tuple[Fraction, Fraction, Fraction]]:
     """(nx, ny, c) with interior n·p <= c for each edge, whatever the orientation."""
     vs = [(Fraction(x), Fraction(y)) for x, y in vertices]
     area2 = sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(vs, vs[1:] + vs[:1]))
@@ -78,7 +84,7 @@ def _margin_at_least(d: Fraction, r: Fraction, nx: Fraction, ny: Fraction, stric
     return d >= 0 and d * d >= rhs
 
 
-def _as_hp(x) -> tuple[Fraction, Fraction, Fraction, bool]:
+def _as_hp(x: Any) -> HalfPlane:
     """(hx, hy, c, strict) from a HalfPlane-like object or [hx, hy, c, op]."""
     if hasattr(x, "h"):
         return Fraction(x.h[0]), Fraction(x.h[1]), Fraction(x.c), bool(x.strict)
@@ -88,21 +94,21 @@ def _as_hp(x) -> tuple[Fraction, Fraction, Fraction, bool]:
     return Fraction(hx), Fraction(hy), Fraction(c), op == "<"
 
 
-def _in_hp(hp, p) -> bool:
+def _in_hp(hp: HalfPlane, p: Point) -> bool:
     v = hp[0] * p[0] + hp[1] * p[1]
-    return v < hp[2] if hp[3] else v <= hp[2]
+    return bool(v < hp[2]) if hp[3] else bool(v <= hp[2])
 
 
 # ------------------------------------------------------------ formulas
-def _inside_atoms(vertices, pos) -> A.Formula:
+def _inside_atoms(vertices: Sequence[Any], pos: SourcePos | None) -> A.Formula:
     return A.And(tuple(A.Cmp("<=", A.Add(A.Mul(A.Num(nx), A.Var(PX)), A.Mul(A.Num(ny), A.Var(PY))),
                              A.Num(c), pos=pos) for nx, ny, c in _edges(vertices)))
 
 
-def _ground(f, regions) -> A.Formula:
+def _ground(f: A.Formula, regions: Mapping[str, Sequence[Any]]) -> A.Formula:
     """``f`` with inside(r) and stay expanded (iterative, post-order)."""
     done: dict[int, Any] = {}
-    stack = [(f, False)]
+    stack: list[tuple[Any, bool]] = [(f, False)]
     while stack:
         n, ready = stack.pop()
         kids = [getattr(n, k) for k in ("arg", "left", "right") if hasattr(n, k)] \
@@ -125,10 +131,11 @@ def _ground(f, regions) -> A.Formula:
         else:
             out = n
         done[id(n)] = out
-    return done[id(f)]
+    out_f: A.Formula = done[id(f)]
+    return out_f
 
 
-def _in_domain(ty, v) -> bool:
+def _in_domain(ty: Any, v: Any) -> bool:
     if isinstance(ty, BoolType):
         return isinstance(v, bool)
     if isinstance(ty, EnumType):
@@ -141,8 +148,9 @@ def _in_domain(ty, v) -> bool:
 
 
 # ------------------------------------------------------------ the checker
-def check_plan(spec: Spec, plan, problem: "Problem | str | None" = None,
-               source: Mapping | None = None, target: Mapping | None = None,
+def check_plan(spec: Spec, plan: Any, problem: "Problem | str | None" = None,
+               source: Mapping[str, Any] | None = None,
+               target: Mapping[str, Any] | None = None,
                task: str | None = None) -> CheckResult:
     """Re-check ``plan`` (``.actions``, ``.waypoints``, ``.tunnels``, ``.states``;
     ``.task`` names the task if neither ``problem`` nor ``task`` does)."""
@@ -155,7 +163,9 @@ def check_plan(spec: Spec, plan, problem: "Problem | str | None" = None,
 
 
 class _Checker:
-    def __init__(self, spec, plan, problem, source, target, task, res: CheckResult):
+    def __init__(self, spec: Spec, plan: Any, problem: "Problem | str | None",
+                 source: Mapping[str, Any] | None, target: Mapping[str, Any] | None,
+                 task: str | None, res: CheckResult):
         if isinstance(problem, str):
             problem = spec.problem(problem)
         self.spec, self.problem, self.res = spec, problem, res
@@ -164,14 +174,14 @@ class _Checker:
         self.task = spec.task(tname)
         self.robot = spec.robot(self.task.robot)
         self.r = Fraction(self.robot.radius or 0)
-        self.regions = {a.name: a.polygon.vertices for a in spec.regions}
+        self.regions: dict[str, Any] = {str(a.name): a.polygon.vertices for a in spec.regions}
         self.actions = list(plan.actions)
         self.points = [(Fraction(x), Fraction(y)) for x, y in plan.waypoints]
         self.tunnels = [[_as_hp(hp) for hp in (t.halfplanes if hasattr(t, "halfplanes") else t)]
                         for t in plan.tunnels]
         self.states = [dict(s) for s in plan.states]
 
-    def fail(self, step, reason):
+    def fail(self, step: int | None, reason: str) -> None:
         self.res.fail(step, reason)
 
     def run(self) -> None:
@@ -199,6 +209,9 @@ class _Checker:
 
     # ---------------------------------------------------------- motion, Eq. (2)
     def check_motion(self) -> None:
+        if self.spec.workspace is None:
+            self.fail(None, "the spec has no workspace")
+            return
         ws = _edges(self.spec.workspace.polygon.vertices)
         obstacles = [(o.name, o.polygon.vertices) for o in self.spec.obstacles]
         for k, p in enumerate(self.points):
@@ -251,6 +264,9 @@ class _Checker:
     # ---------------------------------------------------------- v0, vf, require
     def check_conditions(self) -> None:
         K = len(self.actions)
+        if self.robot.start is None:
+            self.fail(0, f"robot {self.robot.name} has no start pose")
+            return
         start = (Fraction(self.robot.start[0]), Fraction(self.robot.start[1]))
         if self.points[0] != start:
             self.fail(0, f"the plan starts at {_pt(self.points[0])}, not at the start {_pt(start)}")
@@ -276,7 +292,8 @@ class _Checker:
                 self.fail(None, f"require {i}{where} does not hold on the plan")
 
 
-def _implies_facet(hp, nx, ny, c, r) -> bool:
+def _implies_facet(hp: HalfPlane, nx: Fraction, ny: Fraction, c: Fraction, r: Fraction
+                   ) -> bool:
     """hp (h·p op c') implies n·p <= c - r‖n‖: h = λn with λ > 0 and c'/λ <= c - r‖n‖."""
     hx, hy, hc, _ = hp
     if hx * ny != hy * nx:
@@ -285,7 +302,7 @@ def _implies_facet(hp, nx, ny, c, r) -> bool:
     return lam > 0 and _margin_at_least(c - hc / lam, r, nx, ny, False)
 
 
-def _separates(hp, vertices: Sequence, r) -> bool:
+def _separates(hp: HalfPlane, vertices: Sequence[Any], r: Fraction) -> bool:
     """Every point of hp is farther than r from the obstacle: h·q - c >= r‖h‖ for
     every vertex q (strictly if hp is closed)."""
     hx, hy, c, strict = hp
@@ -295,7 +312,7 @@ def _separates(hp, vertices: Sequence, r) -> bool:
                                 not strict) for q in vertices)
 
 
-def _pt(p) -> str:
+def _pt(p: Point) -> str:
     return f"({p[0]}, {p[1]})"
 
 

@@ -26,6 +26,7 @@ import re
 import stat
 from fractions import Fraction
 from pathlib import Path, PurePosixPath
+from typing import Any, NoReturn
 
 from ..errors import RimmpError
 
@@ -58,7 +59,7 @@ class BadNumber(ValueError):
     """A number a bundle writes in a form this reader refuses (the bundle is malformed)."""
 
 
-def rational(x, where: str = "value") -> Fraction:
+def rational(x: object, where: str = "value") -> Fraction:
     """The exact rational a bundle writes as a JSON integer or a capped string."""
     if isinstance(x, bool) or not isinstance(x, (int, str)):
         raise BadNumber(f"{where}: {x!r} is not an integer or a rational string")
@@ -85,8 +86,8 @@ def rational(x, where: str = "value") -> Fraction:
 
 
 # ------------------------------------------------------------ JSON
-def _pairs(pairs):
-    out = {}
+def _pairs(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
     for k, v in pairs:
         if k in out:
             raise ValueError(f"duplicate key {k!r}")
@@ -94,21 +95,21 @@ def _pairs(pairs):
     return out
 
 
-def _no_float(text):
+def _no_float(text: str) -> NoReturn:
     raise ValueError(f"the number {text[:40]} is not an integer (write rationals as \"p/q\")")
 
 
-def _capped_int(text):
+def _capped_int(text: str) -> int:
     if len(text.lstrip("-")) > MAX_DIGITS:
         raise ValueError(f"an integer with more than {MAX_DIGITS} digits")
     return int(text)
 
 
-def _no_constant(text):
+def _no_constant(text: str) -> NoReturn:
     raise ValueError(f"{text} is not a JSON number")
 
 
-def loads(data: bytes, file: str):
+def loads(data: bytes, file: str) -> Any:
     """Strict JSON from bytes (BundleFormatError naming ``file``)."""
     try:
         text = data.decode("utf-8")
@@ -119,7 +120,7 @@ def loads(data: bytes, file: str):
 
 
 # ------------------------------------------------------------ files
-def safe_name(name) -> bool:
+def safe_name(name: object) -> bool:
     """A relative '/'-separated name that stays inside the bundle."""
     if not isinstance(name, str) or not name or "\\" in name or "\x00" in name:
         return False
@@ -156,7 +157,7 @@ def read_bytes(root: Path, name: str) -> bytes:
     return data
 
 
-def read_json(root: Path, name: str):
+def read_json(root: Path, name: str) -> Any:
     return loads(read_bytes(root, name), name)
 
 
@@ -211,7 +212,7 @@ def list_files(root: Path) -> list[str]:
     return sorted(out)
 
 
-def read_manifest(root: Path) -> tuple[dict, str]:
+def read_manifest(root: Path) -> tuple[dict[str, Any], str]:
     """(manifest, its sha256) if it is a manifest this version reads; else
     BundleFormatError: unreadable, another format, or a ``format_version``
     other than :data:`FORMAT_VERSION` (never trusted on its own word)."""

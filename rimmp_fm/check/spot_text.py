@@ -12,7 +12,9 @@ name, and the checker evaluates each atom in each state itself.  Iterative
 from __future__ import annotations
 
 from fractions import Fraction
+from typing import Any
 
+from ..lang.model import Mission
 from ..logic import ast as A
 
 _UNARY = {A.Not: "!", A.Next: "X", A.Eventually: "F", A.Always: "G"}
@@ -20,10 +22,10 @@ _BINARY = {A.Until: "U", A.Release: "R", A.WeakUntil: "W", A.Implies: "->", A.If
 _TERM_OPS = {A.Add: "+", A.Sub: "-", A.Mul: "*"}
 
 
-def term_text(t) -> str:
+def term_text(t: A.Term) -> str:
     """A term as fully parenthesised text (names carry their primes)."""
     done: dict[int, str] = {}
-    stack = [(t, False)]
+    stack: list[tuple[Any, bool]] = [(t, False)]
     while stack:
         n, ready = stack.pop()
         if isinstance(n, A.Num):
@@ -47,7 +49,7 @@ def term_text(t) -> str:
     return done[id(t)]
 
 
-def atom_text(f) -> str:
+def atom_text(f: A.Prop | A.Cmp) -> str:
     if isinstance(f, A.Prop):
         return f.key + "'" * f.primes
     return f"{term_text(f.left)} {f.op} {term_text(f.right)}"
@@ -57,7 +59,7 @@ def _quote(text: str) -> str:
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
-def spot_text(f) -> tuple[str, dict]:
+def spot_text(f: A.Formula) -> tuple[str, dict[str, A.Formula]]:
     """(Spot formula text, {proposition name: atom}) of an LTL formula over state atoms.
 
     ``x in {a, b}`` is printed as the disjunction of its equalities; ``last``,
@@ -65,7 +67,7 @@ def spot_text(f) -> tuple[str, dict]:
     (ValueError)."""
     atoms: dict[str, A.Formula] = {}
     done: dict[int, str] = {}
-    stack = [(f, False)]
+    stack: list[tuple[Any, bool]] = [(f, False)]
     while stack:
         n, ready = stack.pop()
         if id(n) in done:
@@ -108,7 +110,7 @@ def spot_text(f) -> tuple[str, dict]:
     return done[id(f)], atoms
 
 
-def mission_objective(mission) -> A.Formula:
+def mission_objective(mission: Mission) -> A.Formula:
     """The mission objective ``assume -> guarantee`` (DESIGN.md "Mission game"),
     built here rather than taken from the game layer."""
     g = mission.guarantee.formula

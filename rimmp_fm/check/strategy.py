@@ -1,12 +1,13 @@
 """Independent check of strategies and counter-strategies (before anything is reported).
 
-Part of the trusted core (:mod:`rimmp_fm.check`).  Shares no code with the
-arena builder or the game solvers beyond the formula AST: it reads the
-outcome graph as JSON-like data (``OutcomeGraph.to_json``), evaluates
-formulas with its own small interpreter, enumerates moves by brute force
-(for each state and command, every value of the variables the effect primes;
-the frame rule fixes the others), and talks to Spot through its own printer
-(:mod:`.spot_text`, propositions named by the atom's text).  Checked, for a strategy of the
+Part of the trusted core (:mod:`rimmp_fm.check`; the move semantics is in
+:mod:`.moves`).  Shares no code with the arena builder or the game solvers
+beyond the formula AST: it reads the outcome graph as JSON-like data
+(``OutcomeGraph.to_json``), evaluates formulas with its own small
+interpreter, enumerates moves by brute force (for each state and command,
+every value of the variables the effect primes; the frame rule fixes the
+others), and talks to Spot through its own printer (:mod:`.spot_text`,
+propositions named by the atom's text).  Checked, for a strategy of the
 system (owner "sys") and dually for a counter-strategy (owner "env"):
 
 1. shape: ids, alternating turns, values in their domains; the initial nodes
@@ -31,197 +32,25 @@ Returns a :class:`CheckResult` listing every failure (unified-planning's
 """
 from __future__ import annotations
 
-import itertools
 from dataclasses import dataclass, field
-from fractions import Fraction
+from typing import Any
 
 from ..logic import ast as A
-from ..logic.types import BoolType, EnumType, IntType
+from .moves import Key, Moves, State, _in_domain, _key, holds, reachable, replay
 from .spot_text import mission_objective, spot_text
+
 
 
 @dataclass
 class CheckResult:
     ok: bool = True
     failures: list[str] = field(default_factory=list)
-    checked: dict = field(default_factory=dict)
+    checked: dict[str, Any] = field(default_factory=dict)
 
     def fail(self, msg: str) -> None:
         self.ok = False
         if len(self.failures) < 50:
             self.failures.append(msg)
-
-
-# ------------------------------------------------------------ evaluation
-def _val(t, s, s2):
-    if isinstance(t, A.Num):
-        return t.value
-    if isinstance(t, A.Sym):
-        return t.name
-    if isinstance(t, A.Var):
-        src = s2 if t.primes else s
-        return None if t.key not in src else src[t.key]
-    if isinstance(t, A.Neg):
-        v = _val(t.arg, s, s2)
-        return None if v is None else -v
-    left, right = _val(t.left, s, s2), _val(t.right, s, s2)
-    if left is None or right is None:
-        return None
-    if isinstance(t, A.Add):
-        return left + right
-    if isinstance(t, A.Sub):
-        return left - right
-    return left * right
-
-
-def holds(f, s: dict, s2: dict | None = None):
-    """Kleene truth value of a non-temporal formula: True, False or None (unknown:
-    the formula mentions the robot position or a variable not in the state)."""
-    if isinstance(f, A.BoolConst):
-        return f.value
-    if isinstance(f, (A.Inside, A.Stay)):
-        return None
-    if isinstance(f, A.Prop):
-        src = s2 if f.primes else s
-        return None if f.key not in src else bool(src[f.key])
-    if isinstance(f, A.Cmp):
-        a, b = _val(f.left, s, s2), _val(f.right, s, s2)
-        if a is None or b is None:
-            return None
-        if isinstance(a, str) or isinstance(b, str):
-            return (a == b) if f.op == "=" else (a != b) if f.op == "!=" else None
-        a, b = Fraction(a), Fraction(b)
-        return {"<": a < b, "<=": a <= b, "=": a == b, "!=": a != b, ">=": a >= b,
-                ">": a > b}[f.op]
-    if isinstance(f, A.Not):
-        v = holds(f.arg, s, s2)
-        return None if v is None else not v
-    if isinstance(f, (A.And, A.Or)):
-        vals = [holds(a, s, s2) for a in f.args]
-        dominant = isinstance(f, A.Or)   # True dominates a disjunction, False a conjunction
-        if dominant in vals:
-            return dominant
-        return None if None in vals else not dominant
-    if isinstance(f, A.Implies):
-        return holds(A.Or((A.Not(f.left), f.right)), s, s2)
-    if isinstance(f, A.Iff):
-        a, b = holds(f.left, s, s2), holds(f.right, s, s2)
-        return None if a is None or b is None else a == b
-    if isinstance(f, A.In):
-        return holds(A.Or(tuple(A.Cmp("=", f.term, v) for v in f.values)), s, s2)
-    raise ValueError(f"not a state formula: {type(f).__name__}")
-
-
-def _domain(t):
-    if isinstance(t, BoolType):
-        return [False, True]
-    if isinstance(t, IntType):
-        return list(range(t.lo, t.hi + 1))
-    if isinstance(t, EnumType):
-        return list(t.values)
-    raise ValueError(f"not a finite type: {t}")
-
-
-def _in_domain(v, dom) -> bool:
-    """``v`` is one of ``dom``'s values *with its type* (``True in [0, 1]`` is no proof)."""
-    return any(type(v) is type(d) and v == d for d in dom)
-
-
-def _primed(f) -> set[str]:
-    return {n.key for n in A.walk(f) if isinstance(n, (A.Var, A.Prop)) and n.primes}
-
-
-class _Moves:
-    """Brute-force move semantics under the frame rule: from ``s``, a command may
-    change only the variables its effect primes, so the successors are ``s``
-    with those variables set to every combination of their domains' values for
-    which the effect holds (linear in the number of states, not quadratic)."""
-
-    def __init__(self, variables):
-        self.names = [v.name for v in variables]
-        self.domains = {v.name: _domain(v.type) for v in variables}
-        self._primed: dict = {}
-        self._cache: dict = {}
-
-    @property
-    def all(self) -> list[dict]:
-        """Every valuation of the mission variables (for ``init``)."""
-        return [dict(zip(self.names, vals))
-                for vals in itertools.product(*(self.domains[n] for n in self.names))]
-
-    def primed(self, cmd) -> list[str]:
-        if id(cmd) not in self._primed:
-            self._primed[id(cmd)] = (cmd, [n for n in self.names if n in _primed(cmd.effect)])
-        return self._primed[id(cmd)][1]
-
-    def legal(self, cmd, s: dict, s2: dict) -> bool:
-        primed = set(self.primed(cmd))
-        return (holds(cmd.guard, s) is True and holds(cmd.effect, s, s2) is True
-                and all(s[n] == s2[n] for n in self.names if n not in primed))
-
-    def command_successors(self, cmd, s: dict):
-        """Every s2 with ``legal(cmd, s, s2)``, enumerating only the primed variables."""
-        if holds(cmd.guard, s) is not True:
-            return
-        primed = self.primed(cmd)
-        for vals in itertools.product(*(self.domains[n] for n in primed)):
-            s2 = {**s, **dict(zip(primed, vals))}
-            if holds(cmd.effect, s, s2) is True:
-                yield s2
-
-    def successors(self, cmds, s: dict) -> set[tuple]:
-        key = (id(cmds), _key(s))
-        if key not in self._cache:
-            self._cache[key] = {_key(s2) for c in cmds for s2 in self.command_successors(c, s)}
-        return self._cache[key]
-
-
-def _key(s: dict) -> tuple:
-    return tuple(sorted(s.items()))
-
-
-def _step(act, layer: set, domains: dict, names) -> set:
-    """The keys one action leads to from the keys in ``layer`` (discrete semantics,
-    position atoms unknown, so only a definite False rules a step out)."""
-    primed = sorted(_primed(act.eff) & set(names))
-    nxt = set()
-    for k in layer:
-        cur = dict(k)
-        if holds(act.pre, cur) is False:
-            continue
-        for vals in itertools.product(*(domains[n] for n in primed)):
-            s2 = {**cur, **dict(zip(primed, vals))}
-            if holds(act.eff, cur, s2) is not False:
-                nxt.add(_key(s2))
-    return nxt
-
-
-def replay(task, actions, s: dict, t: dict, names) -> bool:
-    """Can the action sequence lead from s to t in the task's discrete semantics?"""
-    by_name = {a.name: a for a in task.actions}
-    domains = {v.name: _domain(v.type) for v in task.variables}
-    layer = {_key(s)}
-    for name in actions:
-        act = by_name.get(name)
-        if act is None:
-            return False
-        layer = _step(act, layer, domains, names)
-    return _key(t) in layer
-
-
-def reachable(task, s: dict, k_max: int | None, names) -> set:
-    """Keys of every valuation some sequence of at most ``k_max`` actions may reach
-    from ``s`` in the task's discrete semantics (an over-approximation of ITMP)."""
-    domains = {v.name: _domain(v.type) for v in task.variables}
-    seen = {_key(s)}
-    frontier = set(seen)
-    depth = 0
-    while frontier and (k_max is None or depth < k_max):
-        depth += 1
-        frontier = {k for act in task.actions
-                    for k in _step(act, frontier, domains, names)} - seen
-        seen |= frontier
-    return seen
 
 
 # ------------------------------------------------------------ the check
@@ -236,13 +65,13 @@ class Evidence:
     needed to check a counter-strategy over computed moves).
     """
 
-    plans: dict | None = None
-    task: object = None
-    refuted: frozenset | None = None
+    plans: dict[tuple[Key, Key], Any] | None = None
+    task: Any = None
+    refuted: frozenset[tuple[Key, Key]] | None = None
     k_max: int | None = None
 
 
-def check_outcome(mission, graph: dict, formula=None,
+def check_outcome(mission: Any, graph: dict[str, Any], formula: Any = None,
                   evidence: Evidence = Evidence()) -> CheckResult:
     """Check an outcome graph (``OutcomeGraph.to_json``) against the mission
     (``formula``: the objective; by default the core's own ``assume -> guarantee``)."""
@@ -253,11 +82,11 @@ def check_outcome(mission, graph: dict, formula=None,
     if owner not in ("sys", "env"):
         res.fail(f"owner must be 'sys' or 'env', not {owner!r}")
         return res
-    moves = _Moves(mission.variables)
+    moves = Moves(mission.variables)
     nodes = {n["id"]: n for n in graph["nodes"]}
     if len(nodes) != len(graph["nodes"]):
         res.fail("duplicate node ids")
-    succ: dict = {i: [] for i in nodes}
+    succ: dict[Any, list[tuple[Any, str]]] = {i: [] for i in nodes}
     for a, b, name in graph["edges"]:
         if a not in nodes or b not in nodes:
             res.fail(f"edge {a}->{b} refers to a missing node")
@@ -275,7 +104,7 @@ def check_outcome(mission, graph: dict, formula=None,
             return res
     _check_initial(mission, graph, nodes, owner, moves, res)
     env_cmds, sys_cmds = tuple(mission.environment), mission.system
-    reach: dict = {}   # cache of the position-free reachable sets
+    reach: dict[Key, set[Key]] = {}   # cache of the position-free reachable sets
     for i, n in nodes.items():
         turn, s = n["turn"], n["state"]
         out = succ[i]
@@ -304,7 +133,8 @@ def check_outcome(mission, graph: dict, formula=None,
     return res
 
 
-def _check_initial(mission, graph, nodes, owner, moves, res) -> None:
+def _check_initial(mission: Any, graph: dict[str, Any], nodes: dict[Any, Any], owner: str,
+                   moves: Moves, res: CheckResult) -> None:
     init = mission.init.formula if mission.init else A.TRUE
     want = {_key(s) for s in moves.all if holds(init, s) is True}
     got = [nodes[i] for i in graph["initial"] if i in nodes]
@@ -318,7 +148,7 @@ def _check_initial(mission, graph, nodes, owner, moves, res) -> None:
         res.fail("a counter-strategy starts in exactly one initial state")
 
 
-def _sys_moves(s, sys_cmds, moves, ev: Evidence) -> set:
+def _sys_moves(s: State, sys_cmds: Any, moves: Moves, ev: Evidence) -> set[Key]:
     if sys_cmds is not None:
         return moves.successors(sys_cmds, s)
     k = _key(s)
@@ -326,7 +156,8 @@ def _sys_moves(s, sys_cmds, moves, ev: Evidence) -> set:
                   if a == k and rec.get("status", "sat") == "sat"}
 
 
-def _check_unplanned(i, s, want, moves, ev: Evidence, reach: dict, res) -> None:
+def _check_unplanned(i: Any, s: State, want: set[Key], moves: Moves, ev: Evidence,
+                     reach: dict[Key, set[Key]], res: CheckResult) -> None:
     """A system node of a counter-strategy over computed moves: no move may be
     missing, so every state the position-free replay reaches from ``s`` within
     K_max actions must have an ITMP answer (a plan, then it is in ``want``, or UNSAT)."""
@@ -343,7 +174,8 @@ def _check_unplanned(i, s, want, moves, ev: Evidence, reach: dict, res) -> None:
                  f"task's discrete semantics have no ITMP answer, e.g. {missing[0]}")
 
 
-def _legal_move(turn, name, s, s2, env_cmds, sys_cmds, moves, ev: Evidence) -> bool:
+def _legal_move(turn: str, name: str, s: State, s2: State, env_cmds: Any, sys_cmds: Any,
+                moves: Moves, ev: Evidence) -> bool:
     cmds = env_cmds if turn == "env" else sys_cmds
     if cmds is not None:
         return any(c.name == name and moves.legal(c, s, s2) for c in cmds)
@@ -359,9 +191,10 @@ def _legal_move(turn, name, s, s2, env_cmds, sys_cmds, moves, ev: Evidence) -> b
 
 
 # ------------------------------------------------------------ LTL via Spot
-def _check_ltl(graph, nodes, formula, owner, res: CheckResult) -> None:
-    import spot
-    import buddy
+def _check_ltl(graph: dict[str, Any], nodes: dict[Any, Any], formula: Any, owner: str,
+               res: CheckResult) -> None:
+    import spot  # type: ignore[import-untyped]
+    import buddy  # type: ignore[import-not-found]  # noqa: I001 (Spot's BDD library, after spot)
     text, atoms = spot_text(formula)
     bad = spot.translate(f"!({text})" if owner == "sys" else text)
     d = bad.get_dict()
@@ -372,7 +205,7 @@ def _check_ltl(graph, nodes, formula, owner, res: CheckResult) -> None:
     aut.set_init_state(start)
     aut.set_acceptance(0, spot.acc_code("t"))
 
-    def letter(i):
+    def letter(i: Any) -> Any:
         m = buddy.bddtrue
         for t, v in vars_.items():
             m &= buddy.bdd_ithvar(v) if holds(atoms[t], nodes[i]["state"]) else buddy.bdd_nithvar(v)

@@ -8,6 +8,7 @@ import itertools
 import pytest
 
 import rimmp_fm
+from rimmp_fm.check import moves as M
 from rimmp_fm.check import strategy as S
 
 SPEC = """
@@ -41,11 +42,11 @@ def mission():
 
 def _quadratic(moves, cmds, s):
     """The definition: every valuation s2 with guard, effect and frame rule."""
-    return {S._key(s2) for c in cmds for s2 in moves.all if moves.legal(c, s, s2)}
+    return {M._key(s2) for c in cmds for s2 in moves.all if moves.legal(c, s, s2)}
 
 
 def test_primed_enumeration_gives_the_same_successors_as_every_valuation(mission):
-    moves = S._Moves(mission.variables)
+    moves = M.Moves(mission.variables)
     assert len(moves.all) == 7 * 2 * 2
     for cmds in (tuple(mission.system), tuple(mission.environment)):
         for s in moves.all:
@@ -53,23 +54,23 @@ def test_primed_enumeration_gives_the_same_successors_as_every_valuation(mission
 
 
 def test_a_disjunctive_effect_lets_every_primed_variable_change(mission):
-    moves = S._Moves(mission.variables)
+    moves = M.Moves(mission.variables)
     either = next(c for c in mission.system if c.name == "either")
-    got = {S._key(s2) for s2 in moves.command_successors(either, {"s": 2, "b": False,
+    got = {M._key(s2) for s2 in moves.command_successors(either, {"s": 2, "b": False,
                                                                    "c": "red"})}
     # s' = 0 & c' = green (b free), or b' (s and c free): the frame rule fixes nothing here
-    assert S._key({"s": 0, "b": True, "c": "green"}) in got
-    assert S._key({"s": 5, "b": True, "c": "red"}) in got
-    assert S._key({"s": 2, "b": False, "c": "red"}) not in got
+    assert M._key({"s": 0, "b": True, "c": "green"}) in got
+    assert M._key({"s": 5, "b": True, "c": "red"}) in got
+    assert M._key({"s": 2, "b": False, "c": "red"}) not in got
 
 
 def test_a_move_that_changes_an_unprimed_variable_is_rejected(mission):
-    moves = S._Moves(mission.variables)
+    moves = M.Moves(mission.variables)
     up = next(c for c in mission.system if c.name == "up")
     s = {"s": 1, "b": False, "c": "red"}
     assert moves.legal(up, s, {**s, "s": 2})
     assert not moves.legal(up, s, {**s, "s": 2, "b": True})        # b is not primed by 'up'
-    assert {S._key({**s, "s": 2})} == {S._key(x) for x in moves.command_successors(up, s)}
+    assert {M._key({**s, "s": 2})} == {M._key(x) for x in moves.command_successors(up, s)}
 
 
 def test_a_strategy_edge_breaking_the_frame_rule_fails_the_check():
@@ -115,12 +116,12 @@ mission {
     res = rimmp_fm.synthesize(spec)
     g = res.strategy.to_json(res.arena)
     calls = itertools.count()
-    real = S.holds
+    real = M.holds
 
     def counting(f, s, s2=None):
         next(calls)
         return real(f, s, s2)
-    monkeypatch.setattr(S, "holds", counting)
+    monkeypatch.setattr(M, "holds", counting)
     out = S.check_outcome(spec.mission, g)
     assert out.ok, out.failures
     n = next(calls)
