@@ -158,6 +158,7 @@ class _Audit:
         self.manifest_data: dict = {}
         self.bad_files: set[str] = set()
         self.refuted_rows: list[dict] = []
+        self.refuted_used: set = set()      # the refuted pairs the strategy check relied on
 
     # ---------------------------------------------------------- plumbing
     def fail(self, file, reason, claim=None):
@@ -454,7 +455,10 @@ class _Audit:
         self.refuted_rows = rows
 
     def refuted_part(self, c: MissionClaim, ok: bool) -> None:
-        text = f"no other system move: {len(self.refuted_rows)} refuted pair(s)"
+        used = [r for r in self.refuted_rows
+                if (_key(r["source"]), _key(r["target"])) in self.refuted_used]
+        text = (f"no other system move: {len(used)} refuted pair(s) the counter-strategy "
+                f"relies on (of {len(self.refuted_rows)} recorded)")
         if not ok:
             self.verdict(c.id, text, Verdict.FAILED, "see the failures")
             return
@@ -465,6 +469,8 @@ class _Audit:
         upto = self.spec.mission.horizon + 1
         bad = []
         for i, r in enumerate(self.refuted_rows):
+            if r not in used:
+                continue
             rr = rerun(self.spec, upto, source=r["source"], target=r["target"],
                        timeout=self.rerun_timeout)
             if not rr.confirmed:
@@ -518,6 +524,7 @@ class _Audit:
         graph = {k: doc.get(k) for k in ("owner", "nodes", "initial", "edges")}
         check = check_outcome(mission, graph, None,
                               Evidence(plans, task, refuted, mission.horizon))
+        self.refuted_used = check.refuted_used
         for f in check.failures:
             self.fail(file, f"verify: {f}", c.id)
         if check.ok:

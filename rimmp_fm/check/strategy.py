@@ -46,6 +46,7 @@ class CheckResult:
     ok: bool = True
     failures: list[str] = field(default_factory=list)
     checked: dict[str, Any] = field(default_factory=dict)
+    refuted_used: set[tuple[Key, Key]] = field(default_factory=set)   # refuted pairs relied on
 
     def fail(self, msg: str) -> None:
         self.ok = False
@@ -169,6 +170,7 @@ def _check_unplanned(i: Any, s: State, want: set[Key], moves: Moves, ev: Evidenc
     if k not in reach:
         reach[k] = reachable(ev.task, s, ev.k_max, moves.names)
     missing = sorted(t for t in reach[k] - want if (k, t) not in ev.refuted)
+    res.refuted_used.update((k, t) for t in reach[k] - want if (k, t) in ev.refuted)
     if missing:
         res.fail(f"node {i} (sys to move): {len(missing)} state(s) reachable from {s} in the "
                  f"task's discrete semantics have no ITMP answer, e.g. {missing[0]}")

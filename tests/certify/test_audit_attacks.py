@@ -343,13 +343,16 @@ def test_an_honest_unrealizable_bundle_over_computed_moves_passes_its_own_audit(
     audit = rimmp_fm.audit(res.path, lemmas=False, rerun_timeout=300.0)
     assert audit.ok, audit.lines()
     verdicts = {v.statement: str(v.verdict) for v in audit.verdicts if v.claim == "mission"}
+    refuted_part = next(s for s in verdicts if s.startswith("no other system move: "))
     assert verdicts == {
         "unrealizable: the counter-strategy against the recorded system moves": "certified",
-        f"no other system move: {len(pairs)} refuted pair(s)": "confirmed"}
-    # drop one refuted pair: the counter-strategy no longer shows that no move is missing
-    edit_json(res.path / "refuted.json", lambda d: d["pairs"].pop(0))
+        refuted_part: "confirmed"}
+    used = int(refuted_part.split()[4])
+    assert 0 < used <= len(pairs) and refuted_part.endswith(f"(of {len(pairs)} recorded)")
+    # drop the refuted pairs: the counter-strategy no longer shows that no move is missing
+    edit_json(res.path / "refuted.json", lambda d: d["pairs"].clear())
     edit_json(res.path / "manifest.json", lambda m: next(
-        c for c in m["claims"] if c["id"] == "mission").update(refuted_pairs=len(pairs) - 1))
+        c for c in m["claims"] if c["id"] == "mission").update(refuted_pairs=0))
     _rewrite_readme(res.path)
     rehash(res.path)
     bad = rimmp_fm.audit(res.path, use_solvers=False)
