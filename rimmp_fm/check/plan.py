@@ -28,6 +28,7 @@ from fractions import Fraction
 from typing import Any, Mapping, Sequence
 
 from ..errors import SourcePos
+from ..status import CheckFailure
 
 from ..lang.model import PX, PY, Problem, Spec
 from ..logic import ast as A
@@ -36,24 +37,30 @@ from ..logic.types import BoolType, EnumType, IntType
 
 
 @dataclass(frozen=True)
-class Failure:
-    step: int | None      # the step k (None: the plan as a whole)
-    reason: str
+class Failure(CheckFailure):
+    """A :class:`~rimmp_fm.status.CheckFailure` of the plan checker: ``code`` is the
+    part of the check (shape, state, motion, action, condition, malformed),
+    ``where`` "step k" (or empty for the plan as a whole), ``step`` that k."""
 
-    def __str__(self) -> str:
-        return f"step {self.step}: {self.reason}" if self.step is not None else self.reason
+    step: int | None = None
+
+    @property
+    def reason(self) -> str:
+        return self.detail
 
 
 @dataclass
 class CheckResult:
     failures: list[Failure] = field(default_factory=list)
+    part: str = field(default="plan", repr=False)      # the code of the next failures
 
     @property
     def ok(self) -> bool:
         return not self.failures
 
     def fail(self, step: int | None, reason: str) -> None:
-        self.failures.append(Failure(step, reason))
+        where = f"step {step}" if step is not None else ""
+        self.failures.append(Failure(self.part, where, reason, step))
 
     def __str__(self) -> str:
         return "plan ok" if self.ok else "; ".join(map(str, self.failures))
@@ -158,6 +165,7 @@ def check_plan(spec: Spec, plan: Any, problem: "Problem | str | None" = None,
     try:
         _Checker(spec, plan, problem, source, target, task, res).run()
     except Exception as e:  # a checker returns: a malformed plan is a failure too
+        res.part = "malformed"
         res.fail(None, f"plan could not be checked: {type(e).__name__}: {e}")
     return res
 
@@ -186,14 +194,15 @@ class _Checker:
 
     def run(self) -> None:
         K = len(self.actions)
+        self.res.part = "shape"
         if len(self.points) != K + 1 or len(self.states) != K + 1 or len(self.tunnels) != K:
             self.fail(None, f"{K} actions need {K + 1} waypoints, {K + 1} states and {K} tunnels "
                             f"(got {len(self.points)}, {len(self.states)}, {len(self.tunnels)})")
             return
-        self.check_states()
-        self.check_motion()
-        self.check_actions()
-        self.check_conditions()
+        for part, check in (("state", self.check_states), ("motion", self.check_motion),
+                            ("action", self.check_actions), ("condition", self.check_conditions)):
+            self.res.part = part
+            check()
 
     # ---------------------------------------------------------- states
     def check_states(self) -> None:
