@@ -1,11 +1,12 @@
 """The trusted checking core: what an audit of a certificate bundle rests on.
 
 ``plan`` re-checks a task-and-motion plan with exact rationals, ``strategy``
-re-checks a strategy or counter-strategy (moves by brute force, Spot
-emptiness through its own printer ``spot_text``), ``reader`` reads bundle
-files strictly (no floats, no duplicate keys, capped numbers and sizes, no
-symlinks), ``lemmatext`` compares the bundle's lemma texts with the
-statements derived from its spec.
+re-checks a strategy or counter-strategy (moves by enumeration in ``moves``,
+Spot emptiness through its own printer ``spot_text``), ``reader`` reads
+bundle files strictly (no floats, no duplicate keys, capped numbers and
+sizes, no symlinks) and ``decode`` turns plan records into exact values,
+``lemmatext`` compares the bundle's lemma texts with the statements derived
+from its spec.
 
 It imports only the error types, the statuses, the version, the spec loader
 and model (:mod:`rimmp_fm.lang`), the formula AST and types, the reference
