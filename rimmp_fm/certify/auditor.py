@@ -256,8 +256,9 @@ class _Audit:
         if self.spec_file is not None:
             try:
                 mine = Path(self.spec_file).read_bytes()
-            except OSError as e:
-                self.fail(str(self.spec_file), f"the reviewer's spec is unreadable: {e}")
+            except OSError as e:          # bad input of the reviewer: exit 2
+                self.res.malformed(str(self.spec_file), f"the reviewer's spec is unreadable: "
+                                                        f"{e.strerror or e}")
                 return False
             if mine != data:
                 self.fail(name, f"not byte-identical to the reviewer's spec {self.spec_file}")

@@ -312,6 +312,8 @@ def test_audit_against_the_reviewers_own_spec(tmp_path):
     res = _audit(b, spec_file=mine)
     assert res.exit_code == 1
     assert any("not byte-identical" in f.reason for f in _failed_on(res, "spec.rimmp"))
+    missing = _audit(b, spec_file=tmp_path / "nowhere.rimmp")
+    assert missing.exit_code == 2 and "unreadable" in missing.failures[0].reason
 
 
 def test_the_cli_prints_the_manifest_sha256_first(tmp_path, capsys):
