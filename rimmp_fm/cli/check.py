@@ -52,8 +52,7 @@ def _problem_lines(name: str, res) -> list[str]:
 
 def run(args) -> int:
     from ..certify import certify
-    from .main import USER_ERRNOS
-    from .output import BundleWriter, io_error
+    from .output import USER_ERRNOS, BundleWriter, io_error
     from .summary import summary, summary_lines
     from .synth import result_lines
 

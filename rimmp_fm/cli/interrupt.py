@@ -58,6 +58,12 @@ def run_cleanups() -> None:
             pass
 
 
+def reset() -> None:
+    """Forget that the interrupt line was printed (in-process callers of ``main``)."""
+    with _LOCK:
+        _SAID.clear()
+
+
 def exit_code(signum: int) -> int:
     return 128 + int(signum)
 

@@ -10,8 +10,6 @@ interrupted by Ctrl-C, 143 terminated by SIGTERM.  Errors in user input print
 from __future__ import annotations
 
 import argparse
-import errno
-import os
 import sys
 
 from .. import cancel
@@ -20,14 +18,8 @@ from ..status import ExitCode
 from . import commands
 from .common import print_json  # noqa: F401  (re-exported for callers of cli.main)
 from .options import Parser
+from .output import USER_ERRNOS
 from .streams import Streams
-
-#: OSErrors that are the environment's or the user's doing, not a bug: exit 2
-USER_ERRNOS = {errno.ENOSPC, errno.EROFS, errno.EACCES, errno.EPERM, errno.ENOENT,
-               errno.EISDIR, errno.ENOTDIR, errno.EDQUOT, errno.EEXIST, errno.ENOTEMPTY,
-               errno.EIO, errno.EFBIG, errno.ENAMETOOLONG, errno.EMFILE, errno.ENFILE,
-               errno.EXDEV, errno.ELOOP, errno.EBUSY}
-
 
 def build_parser() -> argparse.ArgumentParser:
     p = Parser(prog="rimmp-check", description="Reactive integrated mission and motion "
@@ -89,8 +81,9 @@ def _main(argv: list[str]) -> int:
 
 
 def _run(args) -> int:
-    from .interrupt import SignalGuard, quiet_z3, say_interrupted
+    from .interrupt import SignalGuard, quiet_z3, reset, say_interrupted
     cancel.reset()
+    reset()
     if args.command != "parse":
         quiet_z3()
     with SignalGuard(lambda: _what(args)):

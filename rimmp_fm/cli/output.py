@@ -30,6 +30,12 @@ from .interrupt import add_cleanup
 
 MANIFEST = "manifest.json"
 
+#: OSErrors that are the environment's or the user's doing, not a bug: exit 2
+USER_ERRNOS = {errno.ENOSPC, errno.EROFS, errno.EACCES, errno.EPERM, errno.ENOENT,
+               errno.EISDIR, errno.ENOTDIR, errno.EDQUOT, errno.EEXIST, errno.ENOTEMPTY,
+               errno.EIO, errno.EFBIG, errno.ENAMETOOLONG, errno.EMFILE, errno.ENFILE,
+               errno.EXDEV, errno.ELOOP, errno.EBUSY}
+
 
 def io_error(path, e: OSError, doing: str = "cannot write") -> RimmpError:
     """A user-facing error for an OSError on ``path`` (exit 2)."""
