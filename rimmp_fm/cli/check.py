@@ -53,6 +53,7 @@ def _problem_lines(name: str, res) -> list[str]:
 def run(args) -> int:
     from ..certify import certify
     from .output import USER_ERRNOS, BundleWriter, io_error
+    from .progress import pair_bar
     from .summary import summary, summary_lines
     from .synth import result_lines
 
@@ -68,7 +69,7 @@ def run(args) -> int:
         try:
             cert = certify(spec, bundle.tmp, backend=args.backend, game=args.game,
                            jobs=resolve_jobs(args.jobs), kmax=args.kmax, timeout=args.timeout,
-                           progress=not args.quiet and not args.json)
+                           progress=pair_bar(not args.quiet and not args.json))
         except OSError as e:  # a full disk, a file system gone read-only: name DIR
             if e.errno not in USER_ERRNOS:
                 raise

@@ -58,13 +58,14 @@ def result_lines(res) -> list[str]:
 def run(args) -> int:
     from ..mission.synth import synthesize
     from .output import write_text
+    from .progress import pair_bar
     spec = load(args)
     refused = refuse_non_deciding(args, "the synthesis")
     if refused is not None:
         return refused
     warn(spec, args.quiet)
     res = synthesize(spec, game=args.game, backend=args.backend, jobs=resolve_jobs(args.jobs),
-                     scheduler=args.scheduler, progress=not args.quiet)
+                     scheduler=args.scheduler, progress=pair_bar(not args.quiet))
     cancel.check()
     for path, text in ((args.dot, res.to_dot), (args.hoa, res.to_hoa)):
         if path:

@@ -1,55 +1,45 @@
-"""The progress bar of mission graph construction (rich, on stderr).
+"""The progress of mission graph construction, as counts (this package never prints).
 
-It shows the (state, state) pairs done out of those known so far, and how many
-were pruned by the relaxation, found SAT, UNSAT or unknown by ITMP.  It is
-off unless asked for and stderr is a terminal.
+:class:`PairProgress` counts the (state, state) pairs known so far, how many
+were pruned by the relaxation and how many ITMP found SAT, UNSAT or unknown.
+``show`` is what draws them: ``False``/``True`` draw nothing (a library call
+stays silent), a callable ``show(counts)`` is called after every change and
+``show(None)`` at the end.  The command line passes its rich progress bar
+(:class:`rimmp_fm.cli.progress.PairBar`).
 """
 from __future__ import annotations
 
-import sys
 from collections import Counter
+from typing import Callable
+
+Show = Callable[["Counter | None"], None]
 
 
 class PairProgress:
-    """Counts pair outcomes and, when enabled, draws them with rich."""
+    """Counts pair outcomes and hands them to ``show`` (if callable)."""
 
-    def __init__(self, enabled: bool = False):
+    def __init__(self, show: "bool | Show" = False):
         self.counts: Counter = Counter()
-        self._bar = None
-        self._task = None
-        if enabled and sys.stderr.isatty():
-            from rich.console import Console
-            from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
-            self._bar = Progress(
-                TextColumn("mission graph"), BarColumn(), MofNCompleteColumn(),
-                TextColumn("pruned {task.fields[pruned]}  sat {task.fields[sat]}  "
-                           "unsat {task.fields[unsat]}  unknown {task.fields[unknown]}"),
-                console=Console(stderr=True), transient=True)
-            self._task = self._bar.add_task("pairs", total=0, pruned=0, sat=0, unsat=0, unknown=0)
+        self._show = show if callable(show) else None
 
     def __enter__(self):
-        if self._bar is not None:
-            self._bar.start()
         return self
 
     def __exit__(self, *exc):
-        if self._bar is not None:
-            self._bar.stop()
+        if self._show is not None:
+            self._show(None)
 
-    def _refresh(self, advance: int = 0) -> None:
-        if self._bar is not None:
-            c = self.counts
-            self._bar.update(self._task, advance=advance, total=c["pairs"],
-                             pruned=c["pruned"], sat=c["sat"], unsat=c["unsat"],
-                             unknown=c["unknown"])
+    def _refresh(self) -> None:
+        if self._show is not None:
+            self._show(self.counts)
 
     def add_pairs(self, total: int, pruned: int) -> None:
         """A layer brought ``total`` new pairs of which ``pruned`` need no ITMP call."""
         self.counts["pairs"] += total
         self.counts["pruned"] += pruned
-        self._refresh(advance=pruned)
+        self._refresh()
 
     def done(self, status: str) -> None:
         """One ITMP call finished with ``status``."""
         self.counts[status] += 1
-        self._refresh(advance=1)
+        self._refresh()
