@@ -13,12 +13,13 @@ import tempfile
 from pathlib import Path
 
 from .. import cancel
+from ..status import ExitCode
 from ..errors import RimmpError
 from .common import load, print_json, warn
 from .options import (add_backend, add_spec, backend_decides, epilog, nonneg_int, output_dir,
                       positive_float)
 
-EXIT = {"sat": 0, "unsat": 1, "unknown": 3}
+EXIT = {"sat": ExitCode.OK, "unsat": ExitCode.FAILS, "unknown": ExitCode.UNKNOWN}
 
 
 def register(sub) -> None:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import sys
 
 from .. import cancel
+from ..status import ExitCode
 from .common import load, print_json, warn
 from .options import (add_backend, add_spec, epilog, nonneg_int, output_file, positive_float,
                       refuse_non_deciding)
@@ -63,7 +64,7 @@ def run(args) -> int:
     except NoPlanError as e:
         cancel.check()
         print(f"rimmp-check: {e}", file=sys.stderr)
-        return 3 if e.status == "unknown" else 1
+        return ExitCode.UNKNOWN if e.status == "unknown" else ExitCode.FAILS
     cancel.check()
     if args.plot:
         from ..viz import plot_simulation
@@ -75,7 +76,7 @@ def run(args) -> int:
         print_json(res.to_json())
     else:
         print("\n".join(summary_lines(res)))
-    return 0 if res.ok else 1
+    return ExitCode.OK if res.ok else ExitCode.FAILS
 
 
 def summary_lines(res) -> list[str]:

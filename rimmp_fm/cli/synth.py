@@ -9,11 +9,13 @@ from __future__ import annotations
 import sys
 
 from .. import cancel
+from ..status import ExitCode
 from .common import load, print_json, warn
 from .options import (refuse_non_deciding, add_backend, add_game, add_jobs, add_spec, epilog, output_file,
                       resolve_jobs, scheduler_address)
 
-EXIT = {"realizable": 0, "unrealizable": 1, "unknown": 3}
+EXIT = {"realizable": ExitCode.OK, "unrealizable": ExitCode.FAILS,
+        "unknown": ExitCode.UNKNOWN}
 
 
 def register(sub) -> None:
