@@ -52,8 +52,8 @@ def _problem_lines(name: str, res) -> list[str]:
 
 def run(args) -> int:
     from ..certify import certify
-    from .main import USER_ERRNOS
-    from .output import BundleWriter, io_error
+    from .output import USER_ERRNOS, BundleWriter, io_error
+    from .progress import pair_bar
     from .summary import summary, summary_lines
     from .synth import result_lines
 
@@ -69,7 +69,7 @@ def run(args) -> int:
         try:
             cert = certify(spec, bundle.tmp, backend=args.backend, game=args.game,
                            jobs=resolve_jobs(args.jobs), k_max=args.kmax, timeout=args.timeout,
-                           progress=not args.quiet and not args.json)
+                           progress=pair_bar(not args.quiet and not args.json))
         except OSError as e:  # a full disk, a file system gone read-only: name DIR
             if e.errno not in USER_ERRNOS:
                 raise

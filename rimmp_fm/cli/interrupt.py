@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import os
 import signal
-import sys
 import threading
 from typing import Callable
 
@@ -56,6 +55,12 @@ def run_cleanups() -> None:
             fn()
         except Exception:
             pass
+
+
+def reset() -> None:
+    """Forget that the interrupt line was printed (in-process callers of ``main``)."""
+    with _LOCK:
+        _SAID.clear()
 
 
 def exit_code(signum: int) -> int:

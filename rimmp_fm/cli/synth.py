@@ -9,11 +9,13 @@ from __future__ import annotations
 import sys
 
 from .. import cancel
+from ..status import ExitCode
 from .common import load, print_json, warn
 from .options import (refuse_non_deciding, add_backend, add_game, add_jobs, add_spec, epilog, output_file,
                       resolve_jobs, scheduler_address)
 
-EXIT = {"realizable": 0, "unrealizable": 1, "unknown": 3}
+EXIT = {"realizable": ExitCode.OK, "unrealizable": ExitCode.FAILS,
+        "unknown": ExitCode.UNKNOWN}
 
 
 def register(sub) -> None:
@@ -58,13 +60,14 @@ def result_lines(res) -> list[str]:
 def run(args) -> int:
     from ..mission.synth import synthesize
     from .output import write_text
+    from .progress import pair_bar
     spec = load(args)
     refused = refuse_non_deciding(args, "the synthesis")
     if refused is not None:
         return refused
     warn(spec, args.quiet)
     res = synthesize(spec, game=args.game, backend=args.backend, jobs=resolve_jobs(args.jobs),
-                     scheduler=args.scheduler, progress=not args.quiet)
+                     scheduler=args.scheduler, progress=pair_bar(not args.quiet))
     cancel.check()
     for path, text in ((args.dot, res.to_dot), (args.hoa, res.to_hoa)):
         if path:
