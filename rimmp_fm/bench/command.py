@@ -18,6 +18,13 @@ def bench_command(args, warn=None) -> int:
     from ..errors import RimmpError
     from ..lang.load import load_spec
     from ..solvers import available_backends
+    if getattr(args, "suite", None):
+        from .suite_command import suite_command
+        return suite_command(args)
+    if getattr(args, "spec", None) is None:
+        raise RimmpError("bench needs a spec file or --suite quick|full|DIRECTORY")
+    if args.repeat is None:
+        args.repeat = 3
     spec = load_spec(args.spec)
     backends = args.backends.split(",") if args.backends else \
         [b for b in ("z3", "cvc5", "yices") if b in available_backends()]

@@ -34,14 +34,18 @@ def register(sub) -> None:
     u.set_defaults(run=run_audit)
 
     b = sub.add_parser("bench", help="benchmark ITMP: backends x variants, as a table (and CSV)")
-    b.add_argument("spec")
+    b.add_argument("spec", nargs="?", help="a spec file (or use --suite)")
+    b.add_argument("--suite", help="generated families: quick (about 2 min), full, or a "
+                                   "directory of .rimmp files")
+    b.add_argument("--plot", metavar="FILE.png", help="with --suite: time against size")
     b.add_argument("--problem", help="benchmark this problem (default: every problem)")
     b.add_argument("--backends", help="comma-separated (default: every installed one)")
     b.add_argument("--variants", default="incremental,fresh",
                    help="comma-separated: incremental (one session), fresh (re-encode per K)")
     b.add_argument("--jobs", default="1,2",
                    help="comma-separated worker counts for the mission graph (default 1,2)")
-    b.add_argument("--repeat", type=int, default=3, help="runs per cell (median reported)")
+    b.add_argument("--repeat", type=int, default=None, help="runs per cell (median reported; "
+                                                          "default 3, --suite: 1)")
     b.add_argument("--kmax", type=int)
     b.add_argument("--timeout", type=float, help="seconds per solver call")
     b.add_argument("--csv", metavar="FILE", help="also write the rows as CSV")
