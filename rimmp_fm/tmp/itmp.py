@@ -115,11 +115,13 @@ def plan(spec, problem=None, source: Mapping | None = None, target: Mapping | No
     res = PlanResult("unsat", None, k_max, backend, task.name,
                      prob.name if prob else None, spec.file)
     res.build_seconds = time.perf_counter() - t0
+    cores: list[list[str] | None] = []   # the unsat core of every K (None: no core)
+    k_min = _free_space_bound(res, cores, groups, enc, k_max, backend, timeout) \
+        if incremental else 0
     session = BMCSession(groups, types=enc.types, semantics="finite", backend=backend,
                          incremental=incremental, timeout=timeout, smt2_dir=smt2_dir)
-    cores: list[list[str] | None] = []   # the unsat core of every K (None: no core)
     try:
-        for k in range(k_max + 1):
+        for k in range(k_min, k_max + 1):
             t1 = time.perf_counter()
             last = session.check(k)
             cores.append(last.core if last.status == "unsat" else None)
@@ -154,6 +156,39 @@ def plan(spec, problem=None, source: Mapping | None = None, target: Mapping | No
 
 
 SKIPPED = "below the lower bound of the discrete relaxation"
+
+
+RELAXED = "UNSAT without the obstacles (a relaxation of the query)"
+
+
+def _free_space_bound(res: PlanResult, cores: list, groups, enc, k_max: int, backend: str,
+                      timeout) -> int:
+    """The first K at which the query *without the obstacle groups* is not UNSAT.
+
+    Dropping constraints relaxes the query, so UNSAT without the obstacles is UNSAT
+    with them (and its core, a set of the remaining groups, explains it): those
+    horizons need no full query.  The free-space query is much smaller (no
+    separating facets), so its deepening is cheap; the full session then starts at
+    this K.  Horizons below it are recorded UNSAT with the reason and core.
+    """
+    from ..logic.bmc import BMCSession
+    free = [g for g in groups if not g[0].startswith("obstacle ")]
+    if len(free) == len(groups) or k_max < 1:
+        return 0
+    session = BMCSession(free, types=enc.types, semantics="finite", backend=backend,
+                         timeout=timeout)
+    try:
+        for k in range(k_max + 1):
+            t1 = time.perf_counter()
+            r = session.check(k)
+            if r.status != "unsat":
+                return k
+            res.horizons.append(HorizonResult(k, "unsat", time.perf_counter() - t1, RELAXED,
+                                              float(r.stats.get("seconds", 0.0))))
+            cores.append(r.core)
+    finally:
+        _close(session)
+    return k_max + 1
 
 
 def plan_targets(spec, source: Mapping, targets, backend: str = "z3",
