@@ -18,7 +18,13 @@ from .options import (backend_decides, epilog, job_list, nonneg_int, output_file
 def register(sub) -> None:
     b = sub.add_parser("bench", help="benchmark ITMP: backends x variants, as a table (and CSV)",
                        epilog=epilog("bench"))
-    b.add_argument("spec", metavar="SPEC", help="the spec file (.rimmp)")
+    b.add_argument("spec", metavar="SPEC", nargs="?",
+                   help="the spec file (.rimmp); or use --suite")
+    b.add_argument("--suite", metavar="NAME",
+                   help="generated, seeded families instead of one spec: quick (about 2 min), "
+                        "full, or a directory of .rimmp files; prints every limit figure")
+    b.add_argument("--plot", metavar="FILE.png", type=output_file(".png", ".pdf", ".svg"),
+                   help="with --suite: time against size, one line per backend and variant")
     b.add_argument("--problem", help="benchmark this problem (default: every problem)")
     b.add_argument("--backends", help="comma-separated (default: every installed one that "
                                       "solves)")
@@ -27,8 +33,8 @@ def register(sub) -> None:
     b.add_argument("--jobs", type=job_list, default=[1, 2], metavar="N,N",
                    help="comma-separated worker counts (>= 1) for the mission graph "
                         "(default 1,2)")
-    b.add_argument("--repeat", type=positive_int, default=3, metavar="N",
-                   help="runs per cell, >= 1 (median reported; default 3)")
+    b.add_argument("--repeat", type=positive_int, default=None, metavar="N",
+                   help="runs per cell, >= 1 (median reported; default 3, with --suite 1)")
     b.add_argument("--kmax", type=nonneg_int, metavar="N",
                    help="the largest horizon K (default: each problem's)")
     b.add_argument("--timeout", type=positive_float, metavar="S", help="seconds per solver call")
@@ -44,6 +50,13 @@ def run(args) -> int:
     from ..solvers import available_backends
     from ..solvers.registry import backend_names
     from .output import atomic_path
+    if args.suite:
+        from .bench_suite import suite_command
+        return suite_command(args)
+    if args.spec is None:
+        raise RimmpError("bench needs a spec file or --suite quick|full|DIRECTORY")
+    if args.repeat is None:
+        args.repeat = 3
     spec = load(args)
     warn(spec)
     if args.backends:
