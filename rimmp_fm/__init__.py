@@ -11,8 +11,8 @@ from .lang.load import load_spec  # noqa: E402
 
 __all__ += ["load_spec"]
 
-from .logic.semantics import evaluate  # noqa: E402
-from .logic.bmc import BMCResult, BMCSession, bounded_check  # noqa: E402
+from .lang.text_api import BMCSession, bounded_check, evaluate  # noqa: E402
+from .logic.bmc import BMCResult  # noqa: E402
 from .solvers import available_backends  # noqa: E402
 
 __all__ += ["evaluate", "bounded_check", "BMCSession", "BMCResult", "available_backends"]

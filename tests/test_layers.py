@@ -35,9 +35,6 @@ TOP = len(LAYERS)  # the package root rimmp_fm/__init__.py re-exports every laye
 # Upward edges that other branches of this session remove; empty it as they land.
 # (importing module, imported module): why it is still here
 ALLOWED_UPWARD: dict[tuple[str, str], str] = {
-    # the logic-level API accepts formula texts; parsing needs the grammar (lang)
-    ("rimmp_fm.logic.semantics", "rimmp_fm.lang.formula"): "evaluate(text): move text parsing to the API",
-    ("rimmp_fm.logic.groups", "rimmp_fm.lang.formula"): "BMCSession(text groups): same",
     # command bodies still in domain packages; the CLI move (issue 11 item 1) takes them to cli/
     ("rimmp_fm.tmp.report", "rimmp_fm.cli.main"): "CLI move",
     ("rimmp_fm.mission.cli", "rimmp_fm.cli.main"): "CLI move",

@@ -11,8 +11,8 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 # the formula core, the geometry and the parts of lang the trusted core reads
 STRICT = ["rimmp_fm/logic", "rimmp_fm/geometry", "rimmp_fm/lang/model.py",
-          "rimmp_fm/lang/session.py", "rimmp_fm/lang/formula.py", "rimmp_fm/status.py",
-          "rimmp_fm/_exact.py"]
+          "rimmp_fm/lang/session.py", "rimmp_fm/lang/formula.py", "rimmp_fm/lang/text_api.py",
+          "rimmp_fm/status.py", "rimmp_fm/_exact.py"]
 if (ROOT / "rimmp_fm" / "check").is_dir():
     STRICT.append("rimmp_fm/check")
 

@@ -24,7 +24,7 @@ class Group:
 
 def resolve_groups(groups: Iterable[Group], types: Mapping[str, Type | str] | None = None
                    ) -> tuple[list[Group], dict[str, Type]]:
-    """Type check every group (parsing texts) and infer the types of all variables.
+    """Type check every group (ASTs) and infer the types of all variables.
 
     Variables are typed by ``types`` where given, else inferred (bool as an
     atom, real in arithmetic) consistently across the groups.
@@ -38,9 +38,9 @@ def resolve_groups(groups: Iterable[Group], types: Mapping[str, Type | str] | No
             raise RimmpError(f"two formula groups are named {g.name!r}")
         names.add(g.name)
         f = g.formula
-        if isinstance(f, str):
-            from ..lang.formula import parse_formula  # text groups: see tests/test_layers.py
-            f = parse_formula(f, env.variables)
+        if isinstance(f, str):   # texts are parsed a layer up: rimmp_fm.lang.text_api
+            raise RimmpError(f"group {g.name!r} is a formula text: use rimmp_fm.BMCSession or "
+                             "rimmp_fm.bounded_check, or parse it with rimmp_fm.parse_formula")
         # the type checker is one fold: no recursion limit on deep formulas
         out.append(Group(g.name, check_formula(f, env), g.origin))
     return out, dict(env.variables)

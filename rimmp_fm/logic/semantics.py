@@ -44,22 +44,21 @@ class TraceError(RimmpError, ValueError):
     """A trace that does not fit the formula: missing variable, wrong value type."""
 
 
-def evaluate(formula: A.Node | str, trace: Sequence[Mapping[str, Any]], semantics: str = "finite",
-             position: int = 0, types: Mapping[str, Any] | None = None) -> bool:
+def evaluate(formula: A.Node, trace: Sequence[Mapping[str, Any]], semantics: str = "finite",
+             position: int = 0) -> bool:
     """``trace ⊨_position formula`` under ``semantics`` ("finite" or "lasso").
 
-    ``formula`` is an AST or a formula text (parsed with ``types``).  Raises
+    ``formula`` is an AST (:func:`rimmp_fm.evaluate` also takes a text).  Raises
     :class:`TraceError` on an empty trace, a missing variable or a value of the
     wrong type, and :class:`~rimmp_fm.RimmpError` on a bad semantics name or
     position.
     """
     if semantics not in SEMANTICS:
         raise RimmpError(f"unknown semantics {semantics!r} (expected 'finite' or 'lasso')")
-    if isinstance(formula, str):
-        from ..lang.formula import parse_formula  # text formulas: see tests/test_layers.py
-        root: A.Node = parse_formula(formula, types)
-    else:
-        root = formula
+    if not isinstance(formula, A.Node):   # texts are parsed a layer up: rimmp_fm.evaluate
+        raise RimmpError(f"expected a formula AST, not {type(formula).__name__} (for a formula "
+                         "text use rimmp_fm.evaluate, or parse it with rimmp_fm.parse_formula)")
+    root = formula
     if len(trace) == 0:
         raise TraceError("the trace is empty: a trace has at least one state s0")
     last = len(trace) - 1
