@@ -5,6 +5,11 @@
 variable ``loc[o1]``, ``inside(w)`` becomes ``inside(W1)``; and every
 ``all x in S: φ`` / ``some x in S: φ`` becomes the conjunction / disjunction
 of φ over the elements of S.
+
+Not a :func:`~rimmp_fm.logic.ast.fold`: a binding flows top-down and a
+quantifier's body is rebuilt once per element, each time under another
+binding.  It recurses, which is safe because spec formulas are at most
+:data:`~rimmp_fm.lang.build_formula.MAX_NESTING` deep (``check_nesting``).
 """
 from __future__ import annotations
 
