@@ -19,8 +19,8 @@ from .errors import RimmpError, SolverNotAvailable, SpecError
 _LAZY = {
     "parse_formula": ".lang.formula",
     "load_spec": ".lang.load",
-    "evaluate": ".logic.semantics",
-    "bounded_check": ".logic.bmc", "BMCSession": ".logic.bmc", "BMCResult": ".logic.bmc",
+    "evaluate": ".lang.text_api",      # the text-accepting forms of the logic layer's API
+    "bounded_check": ".lang.text_api", "BMCSession": ".lang.text_api", "BMCResult": ".logic.bmc",
     "available_backends": ".solvers",
     "plan": ".tmp",
     "synthesize": ".mission", "SynthesisResult": ".mission",

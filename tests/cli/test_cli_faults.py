@@ -367,6 +367,9 @@ def test_every_option_has_help_and_every_command_lists_its_exit_codes():
 
 def test_a_call_lost_with_two_dask_workers_is_unknown_not_an_answer():
     from distributed.scheduler import KilledWorker
+
+    from rimmp_fm.errors import restore_pickling
+    restore_pickling()  # importing distributed registered every exception with tblib
     from rimmp_fm.mission.parallel import DaskRunner
 
     class Lost:
