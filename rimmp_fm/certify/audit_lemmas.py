@@ -57,6 +57,8 @@ def check_lemmas(a, manifest: dict, claims: list[dict]) -> None:
             if scopes.get(scope) != c.get("status"):
                 a.fail(B.MANIFEST, f"claim '{c['id']}' says {c.get('status')}, "
                                       f"results.json says {scopes.get(scope)}")
+    from .obligations import audit_certificates      # exact, no solver involved
+    audit_certificates(a, entries, rows, claims)
     if not a.do_lemmas:
         a.ok("lemma solver runs skipped (lemmas=False)")
         return

@@ -31,7 +31,7 @@ from .discharge import SOLVERS
 from .serialize import bundle_plan_types, plan_from_json, read_json, sha256
 
 PASSED, FAILED, MALFORMED = "passed", "failed", "malformed"
-CHECKABLE = {"plan", "realizable", "unrealizable"}
+CHECKABLE = {"plan", "realizable", "unrealizable", "lemmas"}   # lemmas: polynomial certificates
 
 
 @dataclass(frozen=True)

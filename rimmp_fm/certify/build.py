@@ -62,7 +62,8 @@ class CertifyResult:
         digest = sha256(self.path / B.MANIFEST)
         out = [f"certificate bundle: {self.path} (manifest sha256 {digest})"]
         for c in self.claims:
-            tag = ("certified" if c.get("certified") else
+            tag = (("certified" + (f"; confirmed by {' and '.join(c['confirmed_by'])}"
+                                   if c.get("confirmed_by") else "")) if c.get("certified") else
                    c.get("statement_by") or f"not certified ({c.get('evidence')})")
             out.append(f"  {c['id']}: {c['claim']} -- {tag}")
         return out

@@ -121,7 +121,8 @@ def lemma_claims(results: dict) -> list[dict]:
                    if r["status"] != "discharged"]
             c.update(evidence="disputed" if status == "refuted" else "none",
                      reason="not discharged: " + "; ".join(bad))
-        out.append(c)
+        from .obligations import certificate_evidence   # exact polynomial certificates
+        out.append(certificate_evidence(c, results, scope))
     for row in results.get("robots", []):
         if row["status"] != "instantiated":
             out.append({"id": f"braking invariant (robot {row['robot']})", "kind": "lemmas",

@@ -6,20 +6,39 @@ from the robot, V from ``moving_obstacles speed`` — 0 if the spec declares
 none —, D_s its radius).  ``lemmas/results.json`` records every solver's
 answers, the verdict per lemma and per scope, and the non-arithmetic proof
 steps as "recorded, not machine-checked".  No wall-clock time goes in it.
+
+Next to every ``.smt2`` lies its polynomial certificate ``.cert.json``
+(:mod:`.certs`), checked exactly by the trusted core (:mod:`rimmp_fm.check.polycert`)
+with no solver involved: a scope whose every lemma's certificate checks is
+*certified*, and the two-solver run is a second, independent confirmation.
+The seed's typo (braking with a = −A) is refuted in every bundle by an exact
+counterexample, :data:`REFUTATION`.
 """
 from __future__ import annotations
 
 from fractions import Fraction
 from pathlib import Path
 
+import json
+
+from . import certs
 from .discharge import CONFIGS, SOLVERS, discharge, verdict
-from .lemmas import RECORDED_STEPS, Lemma, braking_lemmas, robot_params, stopping_distances
+from .lemmas import (RECORDED_STEPS, Lemma, braking_lemmas, false_brake_with_A, robot_params,
+                     stopping_distances)
 
 INVARIANT = "v >= 0 & (v > 0 -> |x - xo| > s(v) | |y - yo| > s(v))"
 DEFINITIONS = {"s(v)": "v^2/(2B) + V*v/B + D_s",
                "S(v)": "s(v) + (A/B + 1)*(A*eps^2/2 + eps*(v + V))",
                "safe": "d_inf(p, O) > S(v); otherwise the supervisor brakes with a = -B"}
 EXPECT = ["sat", "unsat"]
+REFUTATION = "lemmas/universal-F3_brake_with_A.refutation.json"
+RESULTS_FILE = "lemmas/results.json"
+CHECKER = "rimmp_fm.check.polycert (exact rational arithmetic, no solver)"
+
+
+def cert_file(rel: str) -> str:
+    """The certificate file next to the lemma ``rel`` (``….smt2`` → ``….cert.json``)."""
+    return rel.removesuffix(".smt2") + ".cert.json"
 
 
 def lemma_set(spec) -> tuple[list[tuple[str, Lemma]], list[dict]]:
@@ -49,10 +68,37 @@ def lemma_set(spec) -> tuple[list[tuple[str, Lemma]], list[dict]]:
 
 
 def write_lemmas(out: Path, entries) -> None:
+    """Every lemma's ``.smt2`` and ``.cert.json``, and the refutation of the −A typo."""
     for rel, lem in entries:
         path = Path(out) / rel
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(lem.smt2(), encoding="utf-8")
+        _write(Path(out) / cert_file(rel), certs.certificate_for(lem))
+    typo = false_brake_with_A()
+    _write(Path(out) / REFUTATION, certs.refutation_doc(typo, certs.brake_with_A_counterexample()))
+
+
+def _write(path: Path, doc: dict) -> None:
+    path.write_text(json.dumps(doc, separators=(",", ":"), ensure_ascii=False) + "\n",
+                    encoding="utf-8")
+
+
+def check_certificates(out: Path, entries) -> tuple[dict[str, dict], dict]:
+    """The core checker's verdict on each lemma's certificate file in the bundle at
+    ``out`` (by lemma path), and on the −A refutation; unreadable files fail."""
+    rows = {}
+    for rel, lem in entries:
+        rows[rel] = _verdict(Path(out), cert_file(rel), lem)
+    return rows, _verdict(Path(out), REFUTATION, false_brake_with_A())
+
+
+def _verdict(out: Path, rel: str, lem) -> dict:
+    try:
+        doc = json.loads((out / rel).read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, ValueError) as e:
+        return {"file": rel, "status": "failed", "failures": [f"unreadable: {e}"]}
+    v = certs.check(lem, doc)
+    return {"file": rel, "status": v.status, "failures": [str(f) for f in v.failures]}
 
 
 def run_lemmas(out: Path, entries, solvers=SOLVERS, timeout: float | None = 60.0,
@@ -61,12 +107,13 @@ def run_lemmas(out: Path, entries, solvers=SOLVERS, timeout: float | None = 60.0
     runs = discharge([Path(out) / rel for rel, _ in entries], [EXPECT] * len(entries),
                      solvers, timeout, jobs)
     rows, versions, seconds = [], {}, {}
+    checked, _ = check_certificates(out, entries)
     for (rel, lem), by_solver in zip(entries, runs):
         status, reason = verdict(EXPECT, by_solver)
         rows.append({"id": lem.id, "scope": lem.scope, "file": rel, "title": lem.title,
                      "uses": list(lem.uses), "expect": EXPECT,
                      "answers": {s: r.answers for s, r in by_solver.items()},
-                     "status": status, "reason": reason})
+                     "status": status, "reason": reason, "certificate": checked[rel]})
         for s, r in by_solver.items():
             if r.version:
                 versions[s] = r.version
@@ -84,7 +131,68 @@ def scope_status(rows: list[dict]) -> dict[str, str]:
     return out
 
 
+def certified_scopes(rows: list[dict]) -> dict[str, str]:
+    """Per scope: certified iff every lemma's certificate checks, else failed."""
+    out: dict[str, str] = {}
+    for row in rows:
+        ok = (row.get("certificate") or {}).get("status") == "certified"
+        out[row["scope"]] = "certified" if ok and out.get(row["scope"], "certified") == \
+            "certified" else "failed"
+    return out
+
+
+def certificate_evidence(claim: dict, results: dict, scope: str) -> dict:
+    """Mark a lemma-set claim certified when every certificate of its scope checks
+    (the two-solver run stays next to it as ``confirmed_by``)."""
+    cert = results.get("certificates") or {}
+    mine = [r for r in results.get("lemmas", []) if r.get("scope") == scope]
+    if (cert.get("scopes") or {}).get(scope) == "certified" and claim.get("status") != "refuted":
+        claim.update(certified=True, evidence="checked",
+                     how="every lemma's polynomial certificate (.cert.json) is re-checked by "
+                         + CHECKER + "; the solver run is a second confirmation",
+                     statement_by="certified by exact polynomial certificates; confirmed by "
+                                  + " and ".join(claim.get("confirmed_by") or ["no solver"]))
+    claim["files"] = list(claim.get("files", [])) + [r["certificate"]["file"] for r in mine
+                                                     if r.get("certificate")]
+    return claim
+
+
+def audit_certificates(a, entries, rows: dict, claims: list[dict]) -> None:
+    """The audit's exact re-check of every certificate and of the −A refutation
+    (``a``: the running audit; ``rows``: results.json's lemma rows by file)."""
+    verdicts, typo = check_certificates(a.dir, entries)
+    good, scope_ok = 0, {}
+    for rel, lem in entries:
+        v = verdicts[rel]
+        ok = v["status"] == "certified"
+        scope_ok[lem.scope] = scope_ok.get(lem.scope, True) and ok
+        recorded = ((rows.get(rel) or {}).get("certificate") or {}).get("status")
+        if not ok:
+            a.fail(v["file"], "the polynomial certificate does not check: "
+                   + "; ".join(v["failures"][:3]))
+        elif recorded != "certified":
+            a.fail(RESULTS_FILE, f"{rel}: the certificate checks, but results.json records "
+                                 f"{recorded!r}")
+        else:
+            good += 1
+    for c in claims:
+        if c.get("kind") == "lemmas" and c.get("certified"):
+            scope = str(c.get("id", "")).removeprefix("braking invariant (").removesuffix(")")
+            if not scope_ok.get(scope, False):
+                a.fail("manifest.json", f"claim '{c.get('id')}' is certified, but not every "
+                                        "certificate of its lemmas checks")
+    if good == len(entries):
+        a.ok(f"{good} lemma certificates re-checked exactly by {CHECKER}: certified")
+    if typo["status"] == "refuted":
+        a.ok("the seed's typo (braking with a = -A) is refuted by its exact counterexample")
+    else:
+        a.fail(REFUTATION, "the counterexample does not refute braking with a = -A: "
+                           + "; ".join(typo["failures"][:3]))
+
+
 def results_json(rows, versions, robots, solvers=SOLVERS) -> dict:
+    typo = false_brake_with_A()
+    refuted = certs.check(typo, certs.refutation_doc(typo, certs.brake_with_A_counterexample()))
     return {"invariant": INVARIANT, "definitions": DEFINITIONS,
             "form": "each lemma is: for all values, hypotheses -> conclusion; the .smt2 asserts "
                     "the hypotheses, checks them at a witness (expect sat), then asserts the "
@@ -94,8 +202,16 @@ def results_json(rows, versions, robots, solvers=SOLVERS) -> dict:
             "configurations": {s: [" ".join(f"--{k}={v}" for k, v in c.items()) or "default"
                                    for c in CONFIGS.get(s, [{}])] for s in solvers},
             "robots": robots, "scopes": scope_status(rows), "lemmas": rows,
+            "certificates": {"checker": CHECKER, "scopes": certified_scopes(rows),
+                             "form": "m·p = Σ c·Π g·q² + Σ r·e over the hypotheses' atoms, "
+                                     "clause splits covering the hypotheses (see "
+                                     "rimmp_fm/check/polycert.py)"},
+            "refutations": [{"id": "F3_brake_with_A", "file": REFUTATION,
+                             "title": "FALSE: braking with -A (the seed's typo)",
+                             "status": refuted.status}],
             "recorded_steps": RECORDED_STEPS}
 
 
 __all__ = ["lemma_set", "write_lemmas", "run_lemmas", "scope_status", "results_json",
-           "INVARIANT", "DEFINITIONS", "EXPECT"]
+           "check_certificates", "certified_scopes", "certificate_evidence", "cert_file",
+           "INVARIANT", "DEFINITIONS", "EXPECT", "REFUTATION", "CHECKER"]

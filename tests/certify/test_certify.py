@@ -39,8 +39,12 @@ def test_the_zigzag_bundle_layout_and_its_claims(tmp_path):
     kinds = {c["id"]: (c["kind"], c["certified"], c.get("evidence")) for c in res.claims}
     assert kinds["problem reach"] == ("plan", True, "checked")
     assert kinds["problem reach (shortest)"] == ("no-shorter-plan", False, "two solvers")
-    assert kinds["braking invariant (universal)"] == ("lemmas", False, "two solvers")
-    assert kinds["braking invariant (robot R1)"] == ("lemmas", False, "two solvers")
+    assert kinds["braking invariant (universal)"] == ("lemmas", True, "checked")
+    assert kinds["braking invariant (robot R1)"] == ("lemmas", True, "checked")
+    lemma_claim = next(c for c in res.claims if c["id"] == "braking invariant (robot R1)")
+    assert lemma_claim["confirmed_by"] == ["z3", "cvc5"]          # the second confirmation
+    assert "lemmas/R1-L2c_accel_step.cert.json" in lemma_claim["files"]
+    assert "lemmas/universal-F3_brake_with_A.refutation.json" in files
     assert res.exit_code == 0
     readme = (out / "README.txt").read_text()
     assert "CERTIFIED" in readme and "problem reach: plan K=10" in readme

@@ -209,3 +209,39 @@ def test_every_perturbation_of_every_certificate_is_rejected():
                 counts[kind] = counts.get(kind, 0) + 1
     assert counts["dropped term"] > 100 and counts["one coefficient"] > 10
     assert counts["one sign"] > 10 and counts["strictness of the hypotheses"] >= 5
+
+
+# ------------------------------------------------------------ in the bundle, without solvers
+def test_the_audit_re_checks_the_certificates_without_solvers(tmp_path):
+    from bundle_cases import copy_bundle, edit_json
+    from rimmp_fm.certify.bundle import rehash
+    out = copy_bundle("zigzag", tmp_path)
+    res = rimmp_fm.audit(out, lemmas=False, solvers=())
+    assert res.ok, res.lines()
+    assert any("lemma certificates re-checked exactly" in c for c in res.checked)
+    assert any("refuted by its exact counterexample" in c for c in res.checked)
+    cert = out / "lemmas/R1-L2c_accel_step.cert.json"
+
+    def bump(doc):      # one coefficient of the first term, +1
+        leaf = doc["goals"][0]["proof"]
+        while "cases" in leaf:
+            leaf = leaf["cases"][0]
+        leaf["terms"][0]["c"] = str(F(leaf["terms"][0]["c"]) + 1)
+    edit_json(cert, bump)
+    rehash(out)
+    res = rimmp_fm.audit(out, lemmas=False, solvers=())
+    assert not res.ok
+    assert any(f.file == "lemmas/R1-L2c_accel_step.cert.json" and "does not check" in f.reason
+               for f in res.failures)
+    assert any("is certified, but not every certificate" in f.reason for f in res.failures)
+
+
+def test_a_counterexample_that_misses_a_hypothesis_fails_the_audit(tmp_path):
+    from bundle_cases import copy_bundle, edit_json
+    from rimmp_fm.certify.bundle import rehash
+    out = copy_bundle("relay", tmp_path)
+    edit_json(out / "lemmas/universal-F3_brake_with_A.refutation.json",
+              lambda d: d["refutation"]["values"].update(A="2"))      # A < B no longer holds
+    rehash(out)
+    res = rimmp_fm.audit(out, lemmas=False, solvers=())
+    assert any(f.file == "lemmas/universal-F3_brake_with_A.refutation.json" for f in res.failures)
