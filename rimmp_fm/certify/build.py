@@ -48,7 +48,8 @@ class CertifyResult:
         """1 if a property fails (no plan, unrealizable, a refuted lemma), else 3 if
         something is undecided (unknown, disputed, a lemma not discharged), else 0."""
         kinds = {c["kind"] for c in self.claims}
-        statuses = {c.get("status") for c in self.claims if c["kind"] == "lemmas"}
+        statuses = {c.get("status") for c in self.claims if c["kind"] == "lemmas"
+                    and not c.get("certified")}        # certified lemmas need no solver
         if kinds & {"no-plan", "unrealizable"} or "refuted" in statuses:
             return EXIT_FAILS
         if "unknown" in kinds or statuses - {"discharged"} \

@@ -132,12 +132,13 @@ def test_audit_exit_codes(tmp_path, capsys):
 
 def test_undischarged_lemmas_are_reported_as_such(tmp_path):
     """A solver that gives no answer (here: killed at once) leaves the lemmas
-    unknown: the bundle says so, exit 3, and the audit's re-run notes it."""
+    unknown for the solvers: the bundle says so and the audit's re-run notes it;
+    the lemma set is still certified by its polynomial certificates (exit 0)."""
     res = rimmp_fm.certify(SPECS / "relay.rimmp", tmp_path / "r", lemma_timeout=1e-3)
     claim = next(c for c in res.claims if c["id"] == "braking invariant (universal)")
-    assert claim["status"] == "unknown" and claim["evidence"] == "none"
-    assert "not discharged" in claim["reason"]
-    assert res.exit_code == 3
+    assert claim["status"] == "unknown" and "not discharged" in claim["reason"]
+    assert claim["certified"] is True and claim["evidence"] == "checked"
+    assert res.exit_code == 0
     readme = (res.path / "README.txt").read_text()
     assert "unknown    lemmas/universal-L1_margin.smt2" in readme
     audit = rimmp_fm.audit(res.path, jobs=2)
