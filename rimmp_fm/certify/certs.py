@@ -115,7 +115,11 @@ def instantiate(doc: dict, params: Mapping[str, Fraction], scope: str) -> dict:
 
 
 def certificate_for(lemma) -> dict:
-    """The certificate document of one braking lemma (universal or instantiated)."""
+    """The certificate document of one braking lemma (universal or instantiated; a
+    custom margin's lemma is certified or refuted at run time)."""
+    if lemma.margin is not None:
+        from .margin import margin_certificate
+        return margin_certificate(lemma)
     doc = universal_certificates()[lemma.id]
     return doc if lemma.params is None else instantiate(doc, lemma.params, lemma.scope)
 

@@ -27,7 +27,7 @@ robot (parameters are the robot's exact numbers).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from fractions import Fraction
 from typing import Mapping
 
@@ -80,6 +80,7 @@ class Lemma:
     params: Mapping[str, Fraction] | None = None
     uses: tuple[str, ...] = ()                  # lemmas whose conclusions are hypotheses here
     expect: str = "unsat"                       # the answer to H ∧ ¬C ("sat" for a false variant)
+    margin: Term | None = field(default=None, compare=False)   # M(v) of a custom margin lemma
 
     @property
     def variables(self) -> list[str]:
@@ -278,8 +279,7 @@ def _with_witness(lem: Lemma, witness: Mapping[str, Fraction]) -> Lemma:
     missing = [x for x in lem.variables if x not in witness]
     if missing or not all(evaluate(h, witness) for _, h in lem.hypotheses):
         raise AssertionError(f"internal: bad witness for {lem.id} (missing {missing})")
-    return Lemma(lem.id, lem.title, lem.statement, lem.hypotheses, lem.conclusion,
-                 dict(witness), lem.scope, lem.params, lem.uses, lem.expect)
+    return replace(lem, witness=dict(witness))
 
 
 def robot_params(spec, robot) -> tuple[dict[str, Fraction] | None, str | None]:

@@ -63,6 +63,13 @@ def lemma_set(spec) -> tuple[list[tuple[str, Lemma]], list[dict]]:
                                        "S(v)": str(dist["S"])}
             entries += [(f"lemmas/{r.name}-{lem.id}.smt2", lem)
                         for lem in braking_lemmas(params, f"robot {r.name}")]
+            if r.margin is not None:
+                from ..lang.margin import text
+                from .margin import margin_lemma, margin_term
+                lem = margin_lemma(params, margin_term(r.margin, params, r.name),
+                                   f"robot {r.name}", text(r.margin))
+                entries.append((f"lemmas/{r.name}-{lem.id}.smt2", lem))
+                row["margin"] = text(r.margin)
         robots.append(row)
     return entries, robots
 
@@ -98,7 +105,11 @@ def _verdict(out: Path, rel: str, lem) -> dict:
     except (OSError, UnicodeDecodeError, ValueError) as e:
         return {"file": rel, "status": "failed", "failures": [f"unreadable: {e}"]}
     v = certs.check(lem, doc)
-    return {"file": rel, "status": v.status, "failures": [str(f) for f in v.failures]}
+    out = {"file": rel, "status": v.status, "failures": [str(f) for f in v.failures]}
+    if v.status == "refuted":
+        out["counterexample"] = {**{k: str(x) for k, x in (lem.params or {}).items()},
+                                 **doc["refutation"]["values"]}
+    return out
 
 
 def run_lemmas(out: Path, entries, solvers=SOLVERS, timeout: float | None = 60.0,
@@ -110,6 +121,10 @@ def run_lemmas(out: Path, entries, solvers=SOLVERS, timeout: float | None = 60.0
     checked, _ = check_certificates(out, entries)
     for (rel, lem), by_solver in zip(entries, runs):
         status, reason = verdict(EXPECT, by_solver)
+        if checked[rel]["status"] == "refuted":     # an exact counterexample outranks solvers
+            from .margin import describe
+            cex = {k: Fraction(x) for k, x in checked[rel]["counterexample"].items()}
+            status, reason = "refuted", "exact counterexample: " + describe(cex)
         rows.append({"id": lem.id, "scope": lem.scope, "file": rel, "title": lem.title,
                      "uses": list(lem.uses), "expect": EXPECT,
                      "answers": {s: r.answers for s, r in by_solver.items()},
@@ -154,6 +169,10 @@ def certificate_evidence(claim: dict, results: dict, scope: str) -> dict:
                                   + " and ".join(claim.get("confirmed_by") or ["no solver"]))
     claim["files"] = list(claim.get("files", [])) + [r["certificate"]["file"] for r in mine
                                                      if r.get("certificate")]
+    refuted = [r for r in mine if (r.get("certificate") or {}).get("status") == "refuted"]
+    if refuted:
+        claim.update(claim=f"REFUTED: {refuted[0]['title']}, {refuted[0]['reason']}",
+                     counterexample=refuted[0]["certificate"]["counterexample"])
     return claim
 
 
@@ -167,7 +186,9 @@ def audit_certificates(a, entries, rows: dict, claims: list[dict]) -> None:
         ok = v["status"] == "certified"
         scope_ok[lem.scope] = scope_ok.get(lem.scope, True) and ok
         recorded = ((rows.get(rel) or {}).get("certificate") or {}).get("status")
-        if not ok:
+        if v["status"] == "refuted" and recorded == "refuted":
+            good += 1                               # a refuted margin, re-refuted exactly
+        elif not ok:
             a.fail(v["file"], "the polynomial certificate does not check: "
                    + "; ".join(v["failures"][:3]))
         elif recorded != "certified":
@@ -182,7 +203,7 @@ def audit_certificates(a, entries, rows: dict, claims: list[dict]) -> None:
                 a.fail("manifest.json", f"claim '{c.get('id')}' is certified, but not every "
                                         "certificate of its lemmas checks")
     if good == len(entries):
-        a.ok(f"{good} lemma certificates re-checked exactly by {CHECKER}: certified")
+        a.ok(f"{good} lemma certificates re-checked exactly by {CHECKER}: as recorded")
     if typo["status"] == "refuted":
         a.ok("the seed's typo (braking with a = -A) is refuted by its exact counterexample")
     else:

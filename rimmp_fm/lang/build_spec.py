@@ -4,7 +4,7 @@ from __future__ import annotations
 from lark import Token, v_args
 
 from . import syntax as S
-from .build_formula import FormulaBuilder, as_formula, at, formula_start, pos_of
+from .build_formula import FormulaBuilder, as_formula, at, formula_start, fraction, pos_of
 
 
 @v_args(meta=True, inline=True)
@@ -66,6 +66,31 @@ class SpecBuilder(FormulaBuilder):
 
     def start_pose(self, meta, *n):
         return self._attr("start", meta, n)
+
+    # the supervisor margin: a small exact expression tree (lang/margin.py checks it)
+    def supervisor_margin(self, meta, e):
+        return S.RawAttr("margin", (e,), (at(meta),), pos=at(meta))
+
+    def m_num(self, meta, tok):
+        return ("num", fraction(tok), pos_of(tok))
+
+    def m_name(self, meta, tok):
+        return ("name", str(tok), pos_of(tok))
+
+    def m_add(self, meta, a, b):
+        return ("+", a, b, at(meta))
+
+    def m_sub(self, meta, a, b):
+        return ("-", a, b, at(meta))
+
+    def m_mul(self, meta, a, op, b):
+        return ("*", a, b, pos_of(op))
+
+    def m_div(self, meta, a, b):
+        return ("/", a, b, at(meta))
+
+    def m_negate(self, meta, a):
+        return ("neg", a, at(meta))
 
     def moving(self, meta, n):
         return S.RawMoving(n[0], pos=at(meta), value_pos=n[1])

@@ -44,6 +44,7 @@ class Robot:
     delay: Fraction | None = None            # epsilon
     start: tuple[Fraction, Fraction, Fraction] | None = None  # (x, y, theta)
     pos: SourcePos | None = field(**_POS)
+    margin: tuple | None = field(default=None, compare=False)   # supervisor margin M(v)
 
     @property
     def braking(self) -> Fraction | None:

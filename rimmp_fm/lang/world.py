@@ -138,7 +138,12 @@ def build_robot(raw: S.RawRobot) -> Robot:
             if name not in seen:
                 raise spec_error_at(raw.name_pos or raw.pos, f"controllable robot '{raw.name}' "
                                                              f"needs '{name}': add '{what}'")
-    return Robot(raw.name, raw.controllable, radius, accel, speed, turn, delay, start, pos=raw.pos)
+    margin = one("margin")
+    if margin is not None:
+        from .margin import check_margin
+        check_margin(margin, raw.name)
+    return Robot(raw.name, raw.controllable, radius, accel, speed, turn, delay, start, pos=raw.pos,
+                 margin=margin)
 
 
 def start_pos(raw: S.RawRobot) -> SourcePos | None:

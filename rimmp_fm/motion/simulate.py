@@ -27,7 +27,7 @@ from .mission_run import play
 from .obstacles import MovingObstacle, random_obstacles, route_length
 from .result import SimResult, evaluate
 from .route import link, route_points, segments_of
-from .supervisor import Supervisor
+from .supervisor import Supervisor, custom_margin
 from .world import World
 
 #: speed of random obstacles when the spec declares no moving_obstacles speed
@@ -100,7 +100,8 @@ def simulate(spec, problem=None, strategy_steps: int | None = None, seed: int = 
     if V is None:
         V = (float(spec.moving_obstacle_speed) if spec.moving_obstacle_speed is not None
              else max((o.speed for o in obs), default=0.0))
-    sup = Supervisor(lim.A, lim.B, lim.eps, float(V), lim.radius, enabled=cfg.supervise)
+    sup = Supervisor(lim.A, lim.B, lim.eps, float(V), lim.radius, enabled=cfg.supervise,
+                     margin=custom_margin(robot, lim, float(V)))
     dwa = DWA(lim, lim.eps, sup, cfg.dwa)
     if segs:
         x0, y0 = segs[0].start

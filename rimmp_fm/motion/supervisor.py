@@ -22,6 +22,7 @@ obstacle while it moves ("passive safety").
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 
@@ -60,6 +61,8 @@ class Supervisor:
     V: float
     Ds: float
     enabled: bool = True
+    #: the robot's own ``supervisor margin`` M(v) (certified or refuted by the lemmas)
+    margin: Callable[[float], float] | None = None
 
     def s(self, v):
         """The braking-distance bound of the invariant: v²/(2B) + V v/B + D_s."""
@@ -67,7 +70,10 @@ class Supervisor:
         return v * v / (2 * self.B) + self.V * v / self.B + self.Ds
 
     def S(self, v):
-        """The safe-mode margin S(v) = s(v) + (A/B + 1)(A ε²/2 + ε (v + V))."""
+        """The safe-mode margin S(v) = s(v) + (A/B + 1)(A ε²/2 + ε (v + V)), or the
+        robot's own ``supervisor margin`` M(v) when it declares one."""
+        if self.margin is not None:
+            return np.vectorize(self.margin, otypes=[float])(np.asarray(v, dtype=float))
         v = np.asarray(v, dtype=float)
         A, B, e = self.A, self.B, self.eps
         return self.s(v) + (A / B + 1) * (A * e * e / 2 + e * (v + self.V))
@@ -102,3 +108,12 @@ class Supervisor:
         if safe:
             return a, w, None
         return -self.B, 0.0, Intervention(t, x, y, v, d, S, (a, w))
+
+
+def custom_margin(robot, lim, V: float) -> Callable[[float], float] | None:
+    """The robot's ``supervisor margin`` as a float function of v (None: the default S)."""
+    if getattr(robot, "margin", None) is None:
+        return None
+    from ..lang.margin import value
+    env = {"A": lim.A, "B": lim.B, "eps": lim.eps, "V": V, "D_s": lim.radius}
+    return lambda v: float(value(robot.margin, {**env, "v": float(v)}))

@@ -1,0 +1,70 @@
+"""The ``supervisor margin`` of a robot: a checked expression tree M(v).
+
+The parser builds tuples ``("num", q, pos)``, ``("name", x, pos)``,
+``(op, a, b, pos)`` for ``+ - * /`` and ``("neg", a, pos)``.  A margin may
+use the speed ``v`` and the robot's parameters ``A``, ``B``, ``eps``, ``V``
+(the moving obstacles' speed) and ``D_s`` (its radius); a divisor must not
+contain ``v``, so that M is a polynomial in v once the parameters are
+numbers (what the certificate checker needs).
+"""
+from __future__ import annotations
+
+from ..errors import spec_error_at
+
+NAMES = ("v", "A", "B", "eps", "V", "D_s")
+
+
+def nodes(tree):
+    """Every node of ``tree`` (iteratively)."""
+    stack = [tree]
+    while stack:
+        n = stack.pop()
+        yield n
+        if n[0] not in ("num", "name"):
+            stack.extend(n[1:-1])
+
+
+def check_margin(tree, robot: str) -> None:
+    """Unknown names and divisors containing v are errors at their position."""
+    for n in nodes(tree):
+        if n[0] == "name" and n[1] not in NAMES:
+            raise spec_error_at(n[2], f"robot '{robot}': the supervisor margin may use "
+                                      f"{', '.join(NAMES)}; '{n[1]}' is none of them")
+        if n[0] == "/" and any(m[0] == "name" and m[1] == "v" for m in nodes(n[2])):
+            raise spec_error_at(n[-1], f"robot '{robot}': the supervisor margin divides by an "
+                                       "expression in v; only the parameters may divide")
+
+
+def value(tree, env):
+    """M at ``env`` (name -> number; Fractions stay exact, floats stay floats)."""
+    done: dict[int, object] = {}
+    stack = [(tree, False)]
+    while stack:
+        n, ready = stack.pop()
+        kids = [] if n[0] in ("num", "name") else list(n[1:-1])
+        if kids and not ready:
+            stack.append((n, True))
+            stack.extend((k, False) for k in kids)
+            continue
+        xs = [done[id(k)] for k in kids]
+        op = n[0]
+        done[id(n)] = (n[1] if op == "num" else env[n[1]] if op == "name" else -xs[0]
+                       if op == "neg" else xs[0] + xs[1] if op == "+" else xs[0] - xs[1]
+                       if op == "-" else xs[0] * xs[1] if op == "*" else xs[0] / xs[1])
+    return done[id(tree)]
+
+
+def text(tree) -> str:
+    """The margin as written (fully parenthesised where it nests)."""
+    op = tree[0]
+    if op == "num":
+        q = tree[1]
+        return str(q.numerator) if q.denominator == 1 else f"{q.numerator}/{q.denominator}"
+    if op == "name":
+        return tree[1]
+    if op == "neg":
+        return f"-({text(tree[1])})"
+    return f"({text(tree[1])} {op} {text(tree[2])})"
+
+
+__all__ = ["check_margin", "nodes", "text", "value", "NAMES"]

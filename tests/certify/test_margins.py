@@ -1,0 +1,140 @@
+"""Custom supervisor margins: sound ones certified by a certificate found at run time,
+unsound ones refuted by an exact counterexample that, replayed numerically, really
+lets the robot's disc reach an obstacle point while it still moves."""
+from fractions import Fraction as F
+from types import SimpleNamespace
+
+import pytest
+
+import rimmp_fm
+import rimmp_fm.lang.margin
+from rimmp_fm.certify import certs
+from rimmp_fm.certify.margin import MARGIN_ID
+from rimmp_fm.certify.obligations import lemma_set
+from rimmp_fm.cli.main import main
+from rimmp_fm.errors import SpecError
+
+SPEC = """\
+spec margins
+workspace box(0, 0, 20, 4)
+robot Rb controllable {{
+  radius 0.25  accel -1 .. 0.5  speed 0 .. 1  delay 0.1
+  start (1, 1, 0)
+  supervisor margin {margin}
+}}
+moving_obstacles speed 0.8
+task go for Rb {{ action move {{ }} }}
+problem cross for Rb using go {{
+  goal px >= 15
+  horizon 1
+}}
+"""
+SEED = "v*v/(2*B) + V*v/B + D_s + (A/B + 1)*(A*eps*eps/2 + eps*(v + V))"
+SOUND = {"the seed's margin": SEED,
+         "the seed's margin plus half a metre": SEED + " + 0.5",
+         "twice the stopping distance": "2*(v*v/(2*B) + V*v/B + D_s)"
+                                        " + (A/B + 1)*(A*eps*eps/2 + eps*(v + V))"}
+UNSOUND = {"dropping eps(v + V)": "v*v/(2*B) + V*v/B + D_s + (A/B + 1)*(A*eps*eps/2)",
+           "dropping the (A/B + 1) factor": "v*v/(2*B) + V*v/B + D_s + A*eps*eps/2 + eps*(v + V)",
+           "ignoring V": "v*v/(2*B) + D_s + (A/B + 1)*(A*eps*eps/2 + eps*v)"}
+
+
+def margin_lemma(margin: str):
+    spec = rimmp_fm.load_spec(SPEC.format(margin=margin))
+    entries, robots = lemma_set(spec)
+    assert robots[0]["margin"]
+    return next(lem for _, lem in entries if lem.id == MARGIN_ID)
+
+
+@pytest.mark.parametrize("name", SOUND)
+def test_a_sound_margin_is_certified_by_a_certificate_found_at_run_time(name):
+    lem = margin_lemma(SOUND[name])
+    doc = certs.certificate_for(lem)
+    assert "refutation" not in doc
+    v = certs.check(lem, doc)
+    assert v.status == "certified", v.failures
+
+
+def replay(cex, dt=1e-5) -> float:
+    """Float replay on one axis: the robot accelerates with a for t, then brakes with
+    -B until it stops; the obstacle point comes at V the whole time.  Returns the
+    smallest gap (minus the robot's radius) while the robot moves."""
+    A, B, V, Ds = (float(cex[k]) for k in ("A", "B", "V", "Ds"))
+    v, a, t, gap = (float(cex[k]) for k in ("v", "a", "t", "d"))
+    worst, clock = gap - Ds, 0.0
+    while v > 0 or clock < t:
+        acc = a if clock < t else -B
+        step = min(dt, t - clock) if clock < t else dt
+        move = max(0.0, v * step + acc * step * step / 2)
+        v = max(0.0, v + acc * step)
+        gap -= move + V * step
+        clock += step
+        worst = min(worst, gap - Ds)
+        if clock >= t and v == 0:
+            break
+    return worst
+
+
+@pytest.mark.parametrize("name", UNSOUND)
+def test_an_unsound_margin_is_refuted_and_its_counterexample_collides(name):
+    lem = margin_lemma(UNSOUND[name])
+    doc = certs.certificate_for(lem)
+    assert certs.check(lem, doc).status == "refuted"
+    values = {k: F(x) for k, x in doc["refutation"]["values"].items()}
+    cex = {**lem.params, **values}
+    assert cex["d"] > float(rimmp_fm.lang.margin.value(lem_tree(UNSOUND[name]), env(cex)))
+    assert not lem.holds_at(cex)
+    # the margin's safe guard lets the robot accelerate, and it cannot stop in time
+    assert replay(cex) < 0, (name, cex)
+
+
+def lem_tree(margin: str):
+    return rimmp_fm.load_spec(SPEC.format(margin=margin)).robot("Rb").margin
+
+
+def env(cex):
+    return {"A": cex["A"], "B": cex["B"], "eps": cex["eps"], "V": cex["V"], "D_s": cex["Ds"],
+            "v": cex["v"]}
+
+
+def test_the_seed_margin_replayed_at_its_guard_does_not_collide():
+    """The replay is not biased towards collisions: at the worst case of the sound
+    margin (d just above S(v), full acceleration for the whole cycle) it stays clear."""
+    lem = margin_lemma(SEED)
+    p = lem.params
+    for v in (F(0), F(1, 2), F(1)):
+        S = rimmp_fm.lang.margin.value(lem_tree(SEED), env({**p, "v": v}))
+        cex = {**p, "v": v, "a": p["A"], "t": p["eps"], "d": S + F(1, 10 ** 4)}
+        assert replay(cex) > 0
+
+
+def test_rimmp_check_exits_1_and_prints_the_counterexample(tmp_path, capsys):
+    path = tmp_path / "unsound.rimmp"
+    path.write_text(SPEC.format(margin=UNSOUND["ignoring V"]))
+    assert main([str(path), "--out", str(tmp_path / "b"), "--quiet", "--jobs", "2"]) == 1
+    out = capsys.readouterr().out
+    assert "REFUTED" in out and "exact counterexample: A = 1/2, B = 1, eps = 1/10, V = 4/5" in out
+    assert all(f" {x} = " in out for x in ("D_s", "v", "a", "t", "d", "d'"))
+
+
+@pytest.mark.parametrize("margin, where, message", [
+    ("v*v/(2*B) + Dz", (6, 33), "'Dz' is none of them"),
+    ("v*v/(2*v) + D_s", (6, 21), "divides by an expression in v"),
+    ("v*v/(2*B) +", (7, 1), ""),                  # the syntax error is at the next token
+])
+def test_a_bad_margin_is_a_positioned_error(margin, where, message):
+    with pytest.raises(SpecError) as e:
+        rimmp_fm.load_spec(SPEC.format(margin=margin))
+    assert (e.value.line, e.value.column) == where and message in str(e.value)
+
+
+def test_simulate_uses_the_robots_margin():
+    from rimmp_fm.motion.supervisor import Supervisor, custom_margin
+    spec = rimmp_fm.load_spec(SPEC.format(margin=UNSOUND["ignoring V"]))
+    lim = SimpleNamespace(A=0.5, B=1.0, eps=0.1, radius=0.25)
+    m = custom_margin(spec.robot("Rb"), lim, 0.8)
+    sup = Supervisor(0.5, 1.0, 0.1, 0.8, 0.25, margin=m)
+    default = Supervisor(0.5, 1.0, 0.1, 0.8, 0.25)
+    for v in (0.0, 0.5, 1.0):
+        assert float(sup.S(v)) == pytest.approx(v * v / 2 + 0.25 + 1.5 * (0.5 * 0.01 / 2 + 0.1 * v))
+        assert float(sup.S(v)) < float(default.S(v))          # it ignores V: smaller
