@@ -33,6 +33,7 @@ DEFINITIONS = {"s(v)": "v^2/(2B) + V*v/B + D_s",
 EXPECT = ["sat", "unsat"]
 REFUTATION = "lemmas/universal-F3_brake_with_A.refutation.json"
 RESULTS_FILE = "lemmas/results.json"
+KYX = "lemmas/passive-safety.kyx"     # KeYmaera X archive: every instantiated robot
 CHECKER = "rimmp_fm.check.polycert (exact rational arithmetic, no solver)"
 
 
@@ -81,6 +82,10 @@ def write_lemmas(out: Path, entries) -> None:
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(lem.smt2(), encoding="utf-8")
         _write(Path(out) / cert_file(rel), certs.certificate_for(lem))
+    from .kyx import archive
+    text = archive(None, entries)
+    if text:
+        (Path(out) / KYX).write_text(text, encoding="utf-8")
     typo = false_brake_with_A()
     _write(Path(out) / REFUTATION, certs.refutation_doc(typo, certs.brake_with_A_counterexample()))
 

@@ -25,6 +25,8 @@ def register(sub) -> None:
     c.add_argument("--quiet", action="store_true", help="no progress bar or warnings")
     c.add_argument("--out", metavar="DIR",
                    help="write the certificate bundle to DIR (default: out/SPEC_NAME)")
+    c.add_argument("--kyx", metavar="FILE", help="also write each robot's passive-safety "
+                                                 "conjecture as a KeYmaera X archive")
     c.set_defaults(run=run_check)
 
     u = sub.add_parser("audit", help="re-verify a certificate bundle (hashes, plans, strategy, "

@@ -36,6 +36,9 @@ def check_command(args, warn=None) -> int:
     spec = load_spec(args.spec)
     if warn is not None and not args.quiet:
         warn(spec)
+    if getattr(args, "kyx", None):
+        from ..certify.kyx import write_kyx
+        write_kyx(spec, Path(args.kyx))
     out_dir = Path(args.out) if getattr(args, "out", None) else Path("out") / spec.name
     jobs = args.jobs if args.jobs and args.jobs > 0 else (os.cpu_count() or 1)
     cert = certify(spec, out_dir, backend=args.backend, game=args.game, jobs=jobs,
