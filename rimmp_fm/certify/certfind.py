@@ -35,7 +35,7 @@ def _monomials(names: Sequence[str], degree: int) -> list[Poly]:
     return out
 
 
-def lp_sum(atoms: list[tuple[tuple[int, int], object]], target: Poly, strict: bool,
+def lp_sum(atoms: list[tuple[tuple[int, int], Atom]], target: Poly, strict: bool,
            factors: int = 3, names: Sequence[str] | None = None,
            degree: int | None = None) -> Sum | None:
     """A certificate sum equal to ``target`` (with a strict term if ``strict``), or None;

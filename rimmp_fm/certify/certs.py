@@ -17,9 +17,10 @@ import json
 from fractions import Fraction
 from functools import lru_cache
 from pathlib import Path
-from typing import Mapping
+from typing import Any, Mapping
 
 from ..check.poly import Poly
+from ..status import CheckFailure
 from ..check.polycert import (FORMAT, Atom, EqTerm, Leaf, Product, Split, Statement, Sum,
                               Verdict, check_certificate, proof_from_json, proof_to_json,
                               statement_from_json)
@@ -42,10 +43,11 @@ def _hints(kind: str) -> list[Poly]:
 
 
 #: how the finder searched each lemma (multiplier hints, factors per product, splits)
-SEARCH = {"L2a_accel_margin": {"factors": 4},
-          "L2d_axis": {"max_splits": 8},
-          "L4_no_collision": {"hints": "B2", "factors": 4, "max_splits": 8},
-          "L5_passive_safety": {"hints": "B", "max_splits": 8}}
+SEARCH: dict[str, dict[str, Any]] = {
+    "L2a_accel_margin": {"factors": 4},
+    "L2d_axis": {"max_splits": 8},
+    "L4_no_collision": {"hints": "B2", "factors": 4, "max_splits": 8},
+    "L5_passive_safety": {"hints": "B", "max_splits": 8}}
 
 
 def find_certificate(lemma, factors: int = 3, max_splits: int = 4, hints=()) -> dict | None:
@@ -108,6 +110,8 @@ def instantiate(doc: dict, params: Mapping[str, Fraction], scope: str) -> dict:
     out = []
     for g in doc["goals"]:
         st, pr = statement_from_json(g["statement"]), proof_from_json(g["proof"])
+        if not isinstance(st, Statement) or isinstance(pr, CheckFailure):
+            raise ValueError(f"internal: the stored certificate of {doc['lemma']} is malformed")
         out.append({"statement": _subs_statement(st, params).to_json(),
                     "proof": proof_to_json(_subs_proof(pr, params))})
     return {"format": FORMAT, "lemma": doc["lemma"], "scope": scope, "goals": out,

@@ -69,7 +69,7 @@ def margin_lemma(params: Mapping[str, Fraction], M: Term, scope: str, text: str)
         ("d > M(v)", gt(2 * p.B * d, 2 * p.B * M)),
         ("d' >= d - (v t + a t²/2) - V t",
          ge(2 * d1, 2 * d - (2 * v * t + a * t * t) - 2 * p.V * t))]
-    M0 = evaluate(M, {"v": Fraction(0)})
+    M0 = Fraction(evaluate(M, {"v": Fraction(0)}))
     witness = {"v": Fraction(0), "a": Fraction(0), "t": Fraction(0), "d": M0 + 1, "d1": M0 + 1}
     return Lemma(MARGIN_ID, "custom supervisor margin: d > M(v) gives d' > s(v + a t)",
                  f"The robot's own margin M(v) = {text}: if d > M(v) (its safe guard on one\n"
@@ -81,14 +81,16 @@ def margin_lemma(params: Mapping[str, Fraction], M: Term, scope: str, text: str)
 
 def counterexample(lem: Lemma, vmax: Fraction | None = None) -> dict[str, Fraction] | None:
     """Exact values breaking ``lem`` (a margin lemma) found on a rational grid, or None."""
-    P = lem.params
+    if lem.margin is None or lem.params is None:
+        return None
+    P, margin = dict(lem.params), lem.margin
     A, B, eps, V = P["A"], P["B"], P["eps"], P["V"]
     top = max(Fraction(vmax or 1), Fraction(1))
     speeds = sorted({top * k / 16 for k in range(0, 33)} | {top * 4, top * 16})
     accels = sorted({-B + (A + B) * k / 8 for k in range(9)})
     times = [eps * k / 8 for k in range(8, 0, -1)]
     for vv in speeds:
-        M = evaluate(lem.margin, {"v": vv})
+        M = Fraction(evaluate(margin, {"v": vv}))
         for aa in reversed(accels):
             for tt in times:
                 if vv + aa * tt < 0:
@@ -115,6 +117,7 @@ def margin_certificate(lem: Lemma, vmax: Fraction | None = None) -> dict:
     key = lem.smt2()
     if key not in _CACHE:
         cex = counterexample(lem, vmax)
+        doc: dict | None
         if cex is not None:
             doc = certs.refutation_doc(lem, cex)
         else:

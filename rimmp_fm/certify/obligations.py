@@ -110,11 +110,11 @@ def _verdict(out: Path, rel: str, lem) -> dict:
     except (OSError, UnicodeDecodeError, ValueError) as e:
         return {"file": rel, "status": "failed", "failures": [f"unreadable: {e}"]}
     v = certs.check(lem, doc)
-    out = {"file": rel, "status": v.status, "failures": [str(f) for f in v.failures]}
+    row: dict = {"file": rel, "status": v.status, "failures": [str(f) for f in v.failures]}
     if v.status == "refuted":
-        out["counterexample"] = {**{k: str(x) for k, x in (lem.params or {}).items()},
+        row["counterexample"] = {**{k: str(x) for k, x in (lem.params or {}).items()},
                                  **doc["refutation"]["values"]}
-    return out
+    return row
 
 
 def run_lemmas(out: Path, entries, solvers=SOLVERS, timeout: float | None = 60.0,
@@ -185,7 +185,7 @@ def audit_certificates(a, entries, rows: dict, claims: list[dict]) -> None:
     """The audit's exact re-check of every certificate and of the −A refutation
     (``a``: the running audit; ``rows``: results.json's lemma rows by file)."""
     verdicts, typo = check_certificates(a.dir, entries)
-    good, scope_ok = 0, {}
+    good, scope_ok = 0, {}  # type: int, dict[str, bool]
     for rel, lem in entries:
         v = verdicts[rel]
         ok = v["status"] == "certified"

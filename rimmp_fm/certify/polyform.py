@@ -1,4 +1,4 @@
-"""A lemma's polynomial form: the goals the certificate checker (:mod:`rimmp_fm.check.polycert`) proves.
+"""A lemma's polynomial form: the goals that :mod:`rimmp_fm.check.polycert` proves.
 
 A :class:`~.lemmas.Lemma` ``∀x. H(x) → C(x)`` is rewritten, by exact
 equivalences only, into goals ``clauses(H) → clause``, one per clause of the
@@ -35,9 +35,9 @@ def poly(t: Term) -> Poly:
             continue
         xs = [done[id(a)] for a in n.args]
         if n.op == "sym":
-            done[id(n)] = Poly.var(n.name)
+            done[id(n)] = Poly.var(str(n.name))
         elif n.op == "num":
-            done[id(n)] = Poly.const(n.value)
+            done[id(n)] = Poly.const(n.value or 0)
         elif n.op == "+":
             done[id(n)] = sum(xs, Poly())
         elif n.op == "-":

@@ -126,12 +126,12 @@ def _check(stmt, node, chosen: dict[int, int], where: str, depth: int) -> list[C
                                                       "exactly two cases, g >= 0 and -g > 0")]
         g = node.sign
         stmt = Statement(stmt.hypotheses + ((Atom(">=", g), Atom(">", -g)),), stmt.conclusion)
-        i = len(stmt.hypotheses) - 1
+        k = len(stmt.hypotheses) - 1
         return [f for j, case in enumerate(node.cases)
-                for f in _check(stmt, case, {**chosen, i: j}, f"{where}/sign {j}", depth + 1)]
+                for f in _check(stmt, case, {**chosen, k: j}, f"{where}/sign {j}", depth + 1)]
     if isinstance(node, Split):
         i = node.clause
-        if not 0 <= i < len(stmt.hypotheses):
+        if i is None or not 0 <= i < len(stmt.hypotheses):
             return [CheckFailure("cert-split", where, f"hypothesis clause {i} does not exist")]
         if i in chosen:
             return [CheckFailure("cert-split", where, f"clause {i} is split twice")]
@@ -139,10 +139,8 @@ def _check(stmt, node, chosen: dict[int, int], where: str, depth: int) -> list[C
             return [CheckFailure("cert-cover", where,
                                  f"clause {i} has {len(stmt.hypotheses[i])} atoms but the split "
                                  f"has {len(node.cases)} cases: they do not cover it")]
-        out = []
-        for j, case in enumerate(node.cases):
-            out += _check(stmt, case, {**chosen, i: j}, f"{where}/case {i}.{j}", depth + 1)
-        return out
+        return [f for j, case in enumerate(node.cases)
+                for f in _check(stmt, case, {**chosen, i: j}, f"{where}/case {i}.{j}", depth + 1)]
     if not isinstance(node, Leaf):
         return [CheckFailure("cert-node", where, "not a split or a leaf")]
     if node.proves is None:
@@ -372,7 +370,7 @@ def sum_to_json(s: Sum) -> dict:
 
 
 def proof_to_json(node) -> dict:
-    if isinstance(node, Split) and node.clause is None:
+    if isinstance(node, Split) and node.clause is None and node.sign is not None:
         return {"split_sign": node.sign.to_json(), "cases": [proof_to_json(c) for c in node.cases]}
     if isinstance(node, Split):
         return {"split": node.clause, "cases": [proof_to_json(c) for c in node.cases]}

@@ -11,7 +11,7 @@ import rimmp_fm
 from rimmp_fm.certify import braking_lemmas, false_brake_with_A
 from rimmp_fm.certify import certs
 from rimmp_fm.certify.lemmas import robot_params
-from rimmp_fm.certify.polyform import goals
+
 from rimmp_fm.certify.smt import evaluate
 from rimmp_fm.check.poly import Poly, poly_from_json
 from rimmp_fm.check.polycert import (Atom, Leaf, Product, Statement, Sum, check_certificate,
@@ -99,7 +99,7 @@ def test_each_robot_is_certified_by_the_substituted_universal_certificate(spec_n
 
 
 def test_a_universal_certificate_does_not_certify_another_robots_lemma():
-    lem = {l.id: l for l in braking_lemmas(R1, "robot R1")}["L2c_accel_step"]
+    lem = {x.id: x for x in braking_lemmas(R1, "robot R1")}["L2c_accel_step"]
     other = certs.instantiate(certs.universal_certificates()["L2c_accel_step"],
                               {**R1, "V": F(1)}, "robot R1")
     v = certs.check(lem, other)
@@ -120,7 +120,7 @@ def test_the_seed_typo_is_refuted_by_an_exact_counterexample():
     v = certs.check(lem, bad)
     assert v.status == "failed" and {f.code for f in v.failures} >= {"cex-hyp"}
     # a true lemma cannot be refuted at its witness
-    l3 = {l.id: l for l in braking_lemmas()}["L3_brake_step"]
+    l3 = {x.id: x for x in braking_lemmas()}["L3_brake_step"]
     assert certs.check(l3, certs.refutation_doc(l3, l3.witness)).status == "failed"
 
 
