@@ -14,8 +14,9 @@ def add_arguments(p) -> None:
                    help="solver processes at a time (0: one per CPU)")
     p.add_argument("--timeout", type=float, default=60.0,
                    help="seconds per lemma and solver (default 60)")
-    p.add_argument("--no-lemmas", action="store_true",
-                   help="skip re-running the lemmas on the solvers")
+    p.add_argument("--no-lemmas", "--no-solvers", dest="no_lemmas", action="store_true",
+                   help="skip re-running the lemmas on the solvers (their polynomial "
+                        "certificates are still re-checked exactly)")
     p.add_argument("--json", action="store_true")
     p.add_argument("--quiet", action="store_true", help="print only failures")
 

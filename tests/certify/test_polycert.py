@@ -245,3 +245,28 @@ def test_a_counterexample_that_misses_a_hypothesis_fails_the_audit(tmp_path):
     rehash(out)
     res = rimmp_fm.audit(out, lemmas=False, solvers=())
     assert any(f.file == "lemmas/universal-F3_brake_with_A.refutation.json" for f in res.failures)
+
+
+def test_the_audit_certifies_the_lemmas_with_the_solvers_uninstalled(tmp_path):
+    """A fresh interpreter where z3 and cvc5 cannot be imported: the audit with
+    --no-solvers still re-checks every certificate and passes."""
+    import subprocess
+    import sys
+    from bundle_cases import CERTS
+    code = ("import sys; sys.modules['z3'] = None; sys.modules['cvc5'] = None\n"
+            "from rimmp_fm.cli.main import main\n"
+            f"sys.exit(main(['audit', {str(CERTS / 'warehouse')!r}, '--no-solvers']))\n")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         timeout=600)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "19 lemma certificates re-checked exactly" in run.stdout
+    assert "audit of" in run.stdout and "passed" in run.stdout
+
+
+def test_an_identity_claimed_strict_is_rejected():
+    """The strictness flag on a conclusion: p ≡ 0 proves p >= 0, never p > 0."""
+    for lem_id in ("L0_seed_margin", "L2b_accel_identity"):
+        goal = certs.universal_certificates()[lem_id]["goals"][0]
+        st = copy.deepcopy(goal["statement"])
+        st["conclusion"][0]["rel"] = ">"
+        assert _rejects(st, goal["proof"]), lem_id
