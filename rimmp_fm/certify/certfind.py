@@ -41,8 +41,13 @@ def lp_sum(atoms: list[tuple[tuple[int, int], Atom]], target: Poly, strict: bool
     """A certificate sum equal to ``target`` (with a strict term if ``strict``), or None;
     products up to ``degree`` (default: the target's)."""
     import numpy as np
-    from scipy.optimize import linprog
-    from scipy.sparse import lil_matrix
+    try:
+        from scipy.optimize import linprog
+        from scipy.sparse import lil_matrix
+    except ImportError:
+        from ..errors import RimmpError
+        raise RimmpError("finding a polynomial certificate needs scipy (HiGHS): "
+                         "pip install scipy") from None
     deg = target.degree() if degree is None else degree
     names = sorted(names or set().union(target.variables(), *(a.poly.variables()
                                                                 for _, a in atoms)))
