@@ -32,20 +32,6 @@ def _num(q: Fraction) -> str:
     return f"(-{text})" if q < 0 else text if q.denominator == 1 else f"({text})"
 
 
-def term_text(t: Term) -> str:
-    """A polynomial term (+, -, *, numbers, symbols) in KeYmaera X syntax."""
-    def go(n):
-        if n.op == "sym":
-            return n.name
-        if n.op == "num":
-            return _num(n.value)
-        xs = [go(a) for a in n.args]
-        if n.op == "-" and len(xs) == 1:
-            return f"(-{xs[0]})"
-        return "(" + f" {n.op} ".join(xs) + ")"
-    return go(t)
-
-
 def entry(spec_name: str | None, robot: str, params: Mapping[str, Fraction],
           margin: Term | None = None) -> str:
     """One ArchiveEntry: the robot's passive-safety conjecture with its numbers."""
@@ -181,4 +167,4 @@ def _value(t) -> Fraction:
     raise ValueError(f"not a constant: {op}")
 
 
-__all__ = ["entry", "archive", "write_kyx", "parse_kyx", "definitions", "term_text"]
+__all__ = ["entry", "archive", "write_kyx", "parse_kyx", "definitions"]

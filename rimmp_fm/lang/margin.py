@@ -35,8 +35,9 @@ def check_margin(tree, robot: str) -> None:
                                        "expression in v; only the parameters may divide")
 
 
-def value(tree, env):
-    """M at ``env`` (name -> number; Fractions stay exact, floats stay floats)."""
+def _fold(tree, leaf, node):
+    """Post-order fold without recursion: ``leaf(n)`` at numbers and names,
+    ``node(n, values of the children)`` elsewhere."""
     done: dict[int, object] = {}
     stack = [(tree, False)]
     while stack:
@@ -46,25 +47,29 @@ def value(tree, env):
             stack.append((n, True))
             stack.extend((k, False) for k in kids)
             continue
-        xs = [done[id(k)] for k in kids]
-        op = n[0]
-        done[id(n)] = (n[1] if op == "num" else env[n[1]] if op == "name" else -xs[0]
-                       if op == "neg" else xs[0] + xs[1] if op == "+" else xs[0] - xs[1]
-                       if op == "-" else xs[0] * xs[1] if op == "*" else xs[0] / xs[1])
+        done[id(n)] = node(n, [done[id(k)] for k in kids]) if kids else leaf(n)
     return done[id(tree)]
+
+
+def value(tree, env):
+    """M at ``env`` (name -> number; Fractions stay exact, floats stay floats)."""
+    ops = {"+": lambda x, y: x + y, "-": lambda x, y: x - y, "*": lambda x, y: x * y,
+           "/": lambda x, y: x / y}
+    return _fold(tree, lambda n: n[1] if n[0] == "num" else env[n[1]],
+                 lambda n, xs: -xs[0] if n[0] == "neg" else ops[n[0]](*xs))
+
+
+def _leaf_text(n) -> str:
+    if n[0] == "name":
+        return n[1]
+    q = n[1]
+    return str(q.numerator) if q.denominator == 1 else f"{q.numerator}/{q.denominator}"
 
 
 def text(tree) -> str:
     """The margin as written (fully parenthesised where it nests)."""
-    op = tree[0]
-    if op == "num":
-        q = tree[1]
-        return str(q.numerator) if q.denominator == 1 else f"{q.numerator}/{q.denominator}"
-    if op == "name":
-        return tree[1]
-    if op == "neg":
-        return f"-({text(tree[1])})"
-    return f"({text(tree[1])} {op} {text(tree[2])})"
+    return _fold(tree, _leaf_text, lambda n, xs: f"-({xs[0]})" if n[0] == "neg"
+                 else f"({xs[0]} {n[0]} {xs[1]})")
 
 
 __all__ = ["check_margin", "nodes", "text", "value", "NAMES"]
