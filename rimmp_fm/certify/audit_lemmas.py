@@ -66,12 +66,23 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
         if scopes.get(c.scope) != c.status:
             a.fail(B.MANIFEST, f"claim '{c.id}' says {c.status}, results.json says "
                                f"{scopes.get(c.scope)}", c.id)
-        if list(c.files) != [r.get("file") for r in mine] + [B.RESULTS]:
+        certs = [r["certificate"]["file"] for r in mine
+                 if isinstance(r.get("certificate"), dict) and "file" in r["certificate"]]
+        if list(c.files) != [r.get("file") for r in mine] + [B.RESULTS] + certs:
             a.fail(B.MANIFEST, "the claim's files are not its lemmas'", c.id)
         solvers = list(dict.fromkeys(s for r in mine for s in r.get("answers") or {}))
         if list(c.solvers) != (solvers if c.status == "discharged" else []):
             a.fail(B.MANIFEST, "the claim's solvers are not those of results.json", c.id)
+    from .obligations import audit_certificates      # exact, no solver involved
+    exact = audit_certificates(a, entries, rows, [c for c in claims
+                                                  if c.status != "not instantiated"])
     static_ok = len(a.res.failures) == n0
+    if static_ok:   # certified by the trusted core, whatever the solvers say now
+        for c in claims:
+            if c.certified and exact.get(c.scope):
+                a.verdict(c.id, _statement(c), Verdict.CERTIFIED,
+                          "every lemma's polynomial certificate re-checked exactly")
+        claims = [c for c in claims if not (c.certified and exact.get(c.scope))]
     if not a.do_lemmas:
         a.ok("lemma solver runs skipped")
         _verdicts(a, claims, Verdict.NOT_RECHECKED if static_ok else Verdict.FAILED,
@@ -105,7 +116,7 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
 
 
 def _statement(c) -> str:
-    return f"lemmas {c.status}"
+    return "the lemmas hold" if c.certified else f"lemmas {c.status}"
 
 
 def _verdicts(a, claims, verdict, detail: str) -> None:

@@ -52,9 +52,12 @@ class CertifyResult:
         """1 if a property fails (no plan, unrealizable, a refuted lemma), else 3 if
         something is undecided (unknown, disputed, a lemma not discharged), else 0."""
         kinds = {c["kind"] for c in self.claims}
-        statuses = {c.get("status") for c in self.claims if c["kind"] == "lemmas"}
+        statuses = {c.get("status") for c in self.claims if c["kind"] == "lemmas"
+                    and not c.get("certified")}        # certified lemmas need no solver
+        refuted = any(c["kind"] == "lemmas" and c.get("status") == "refuted"
+                      for c in self.claims)            # a refuted margin stays a failure
         mission = {c["status"] for c in self.claims if c["kind"] == "mission"}
-        if "no-plan" in kinds or "unrealizable" in mission or "refuted" in statuses:
+        if "no-plan" in kinds or "unrealizable" in mission or refuted:
             return EXIT_FAILS
         if "unknown" in kinds or "unknown" in mission or statuses - {"discharged"} \
                 or any("disputed" in (c.get("evidence"), c.get("shorter_evidence"))
@@ -68,7 +71,8 @@ class CertifyResult:
         digest = sha256(self.path / B.MANIFEST)
         out = [f"certificate bundle: {self.path} (manifest sha256 {digest})"]
         for c in self.claims:
-            tag = ("certified" if c.get("certified") else
+            tag = ((c.get("statement_by") if c["kind"] == "lemmas" else None) or "certified"
+                   if c.get("certified") else
                    c.get("statement_by") or f"not certified ({c.get('evidence')})")
             out.append(f"  {c['id']}: {c['claim']} -- {tag}")
         return out

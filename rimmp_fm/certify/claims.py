@@ -66,6 +66,9 @@ MOVES_CHECK = ("; every computed system move's plan is re-checked by the plan ch
 REFUTED_REASON = ("the counter-strategy is checked, but that the system has no other move "
                   "rests on the refuted pairs in refuted.json (ITMP unsat answers), which the "
                   "audit re-runs on two solvers: confirmed, never certified")
+CERTIFICATE_CHECK = ("every lemma's polynomial certificate (.cert.json) is re-checked by the "
+                     "trusted core's rimmp_fm.check.polycert with exact rational arithmetic, no "
+                     "solver involved; the two solvers' run is a second confirmation")
 LEMMA_NOTE = ("the loop-invariant, differential-cut and dW steps are recorded, not "
               "machine-checked")
 REFUTED_FILE = "refuted.json"
@@ -268,13 +271,22 @@ class MissionClaim:
 @dataclass(frozen=True)
 class LemmaClaim:
     """One lemma set (``universal`` or ``robot NAME``): its status from
-    lemmas/results.json, its files and the solvers that discharged it."""
+    lemmas/results.json, its files and the solvers that discharged it.
+
+    ``exact``: every lemma of the set has a polynomial certificate that the
+    trusted core's checker (:mod:`rimmp_fm.check.polycert`) accepts — the set
+    is then *certified*, and the solvers are a second confirmation.  A set
+    refuted by an exact counterexample (an unsound custom supervisor margin)
+    carries it in ``counterexample``."""
 
     scope: str
     status: LemmaStatus
     files: tuple[str, ...]
     solvers: tuple[str, ...] = ()
     reason: str = ""          # why a robot's set is not instantiated
+    exact: bool = False
+    refuted_by: str = ""      # the refuted lemma and the counterexample, in words
+    counterexample: tuple[tuple[str, str], ...] = ()
 
     kind = ClaimKind.LEMMAS
 
@@ -282,7 +294,9 @@ class LemmaClaim:
     def id(self) -> str:
         return f"braking invariant ({self.scope})"
 
-    certified = False
+    @property
+    def certified(self) -> bool:
+        return self.exact and self.status != LemmaStatus.REFUTED
 
     def to_json(self) -> dict:
         if self.status == LemmaStatus.NOT_INSTANTIATED:
@@ -292,19 +306,28 @@ class LemmaClaim:
                     "reason": self.reason, "files": []}
         which = (" for all A >= 0, B > 0, eps > 0, V >= 0, D_s >= 0" if self.scope == "universal"
                  else f" for the parameters of {self.scope}")
+        text = ("the arithmetic proof obligations of the passive-safety invariant hold" + which)
+        if self.refuted_by:
+            text = f"REFUTED: {self.refuted_by}"
         d: dict[str, Any] = {
-            "id": self.id, "kind": str(self.kind), "scope": self.scope,
-            "claim": "the arithmetic proof obligations of the passive-safety invariant hold"
-                     + which,
-            "certified": False, "status": str(self.status), "files": list(self.files),
+            "id": self.id, "kind": str(self.kind), "scope": self.scope, "claim": text,
+            "certified": self.certified, "status": str(self.status), "files": list(self.files),
             "note": LEMMA_NOTE, "solvers": list(self.solvers)}
-        if self.status == LemmaStatus.DISCHARGED and len(self.solvers) >= 2:
+        confirmed = self.status == LemmaStatus.DISCHARGED and len(self.solvers) >= 2
+        if self.certified:
+            d.update(evidence=str(Evidence.CHECKED), how=CERTIFICATE_CHECK,
+                     confirmed_by=list(self.solvers),
+                     statement_by="certified by exact polynomial certificates; confirmed by "
+                                  + (" and ".join(self.solvers) if confirmed else "no solver"))
+        elif confirmed:
             d.update(evidence=str(Evidence.TWO_SOLVERS),
                      statement_by=f"confirmed by {' and '.join(self.solvers)}")
         else:
             d.update(evidence=str(Evidence.DISPUTED if self.status == LemmaStatus.REFUTED
                                   else Evidence.NONE),
                      reason="not discharged: see lemmas/results.json")
+        if self.counterexample:
+            d["counterexample"] = dict(self.counterexample)
         return d
 
     @classmethod
@@ -313,10 +336,18 @@ class LemmaClaim:
         if not isinstance(files, list) or not isinstance(solvers, list):
             raise ValueError("'files' and 'solvers' must be lists")
         reason = d.get("reason", "") if d.get("status") == LemmaStatus.NOT_INSTANTIATED else ""
+        cex = d.get("counterexample", {})
+        if not isinstance(cex, dict) or not all(isinstance(v, str) for v in cex.values()):
+            raise ValueError("'counterexample' must map each variable to a rational")
+        text = d.get("claim", "")
+        refuted_by = text.removeprefix("REFUTED: ") if isinstance(text, str) \
+            and text.startswith("REFUTED: ") else ""
         return cls(_str(d.get("scope"), "scope"), LemmaStatus(d.get("status")),
                    tuple(_str(f, "file") for f in files),
                    tuple(_str(s, "solver") for s in solvers),
-                   reason if isinstance(reason, str) else "")
+                   reason if isinstance(reason, str) else "",
+                   exact=d.get("certified") is True, refuted_by=refuted_by,
+                   counterexample=tuple(sorted(cex.items())))
 
 
 Claim = ProblemClaim | MissionClaim | LemmaClaim
@@ -378,9 +409,18 @@ def lemma_claims(results: dict) -> list[LemmaClaim]:
     for scope, status in results["scopes"].items():
         mine = [r for r in rows if r["scope"] == scope]
         solvers = tuple(dict.fromkeys(s for r in mine for s in r["answers"]))
-        out.append(LemmaClaim(scope, LemmaStatus(status),
-                              tuple(r["file"] for r in mine) + ("lemmas/results.json",),
-                              solvers if status == LemmaStatus.DISCHARGED else ()))
+        certs = [r["certificate"] for r in mine if r.get("certificate")]
+        refuted = [r for r in mine if (r.get("certificate") or {}).get("status") == "refuted"]
+        exact = (results.get("certificates") or {}).get("scopes", {}).get(scope) == "certified"
+        out.append(LemmaClaim(
+            scope, LemmaStatus(status),
+            tuple(r["file"] for r in mine) + ("lemmas/results.json",)
+            + tuple(c["file"] for c in certs),
+            solvers if status == LemmaStatus.DISCHARGED else (),
+            exact=exact and status != LemmaStatus.REFUTED,
+            refuted_by=(f"{refuted[0]['title']}, {refuted[0]['reason']}" if refuted else ""),
+            counterexample=tuple(sorted((refuted[0]["certificate"].get("counterexample")
+                                         or {}).items())) if refuted else ()))
     for row in results.get("robots", []):
         if row["status"] != "instantiated":
             out.append(LemmaClaim(f"robot {row['robot']}", LemmaStatus.NOT_INSTANTIATED, (),

@@ -6,7 +6,8 @@ Spot emptiness through its own printer ``spot_text``), ``reader`` reads
 bundle files strictly (no floats, no duplicate keys, capped numbers and
 sizes, no symlinks) and ``decode`` turns plan records into exact values,
 ``lemmatext`` compares the bundle's lemma texts with the statements derived
-from its spec.
+from its spec, and ``poly`` / ``polycert`` check the exact polynomial
+certificates of the braking lemmas (stdlib ``fractions`` only).
 
 It imports only the error types, the statuses, the version, the spec loader
 and model (:mod:`rimmp_fm.lang`), the formula AST and types, the reference

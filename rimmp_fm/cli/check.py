@@ -17,8 +17,8 @@ from pathlib import Path
 
 from .. import cancel
 from .common import load, print_json, warn
-from .options import (refuse_non_deciding, add_backend, add_game, add_jobs, add_spec, epilog, nonneg_int,
-                      positive_float, resolve_jobs)
+from .options import (add_backend, add_game, add_jobs, add_spec, epilog, nonneg_int,
+                      output_file, positive_float, refuse_non_deciding, resolve_jobs)
 
 
 def register(sub) -> None:
@@ -37,6 +37,9 @@ def register(sub) -> None:
     c.add_argument("--out", metavar="DIR",
                    help="write the certificate bundle to DIR (default: out/SPEC_NAME); a "
                         "previous bundle there is replaced only when the new one is complete")
+    c.add_argument("--kyx", metavar="FILE.kyx", type=output_file(".kyx"),
+                   help="also write each robot's hybrid program and passive-safety conjecture "
+                        "as a KeYmaera X archive (the bundle holds it too)")
     c.set_defaults(run=run)
 
 
@@ -52,7 +55,7 @@ def _problem_lines(name: str, res) -> list[str]:
 
 def run(args) -> int:
     from ..certify import certify
-    from .output import USER_ERRNOS, BundleWriter, io_error
+    from .output import USER_ERRNOS, BundleWriter, atomic_path, io_error
     from .progress import pair_bar
     from .summary import summary, summary_lines
     from .synth import result_lines
@@ -76,6 +79,10 @@ def run(args) -> int:
             raise io_error(out_dir, e, "cannot write the bundle") from None
         cancel.check()  # an answer computed while interrupted is no answer
         cert.path = bundle.commit()
+    if args.kyx:
+        from ..certify.kyx import write_kyx
+        with atomic_path(args.kyx) as tmp:
+            write_kyx(spec, tmp)
     out = {"spec": spec.name, "summary": summary(spec), "problems": {}, "mission": None}
     text: list[str] = summary_lines(out["summary"])
     for p in spec.problems:

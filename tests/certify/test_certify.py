@@ -41,8 +41,12 @@ def test_the_zigzag_bundle_layout_and_its_claims(tmp_path):
     reach = next(c for c in res.claims if c["id"] == "problem reach")
     assert reach["shorter_evidence"] == "two solvers" and reach["shortest"] is True
     assert [c["id"] for c in res.claims].count("problem reach") == 1
-    assert kinds["braking invariant (universal)"] == ("lemmas", False, "two solvers")
-    assert kinds["braking invariant (robot R1)"] == ("lemmas", False, "two solvers")
+    assert kinds["braking invariant (universal)"] == ("lemmas", True, "checked")
+    assert kinds["braking invariant (robot R1)"] == ("lemmas", True, "checked")
+    lemma_claim = next(c for c in res.claims if c["id"] == "braking invariant (robot R1)")
+    assert lemma_claim["confirmed_by"] == ["z3", "cvc5"]          # the second confirmation
+    assert "lemmas/R1-L2c_accel_step.cert.json" in lemma_claim["files"]
+    assert "lemmas/universal-F3_brake_with_A.refutation.json" in files
     assert res.exit_code == 0
     readme = (out / "README.txt").read_text()
     assert "CERTIFIED" in readme and "problem reach: plan K=10" in readme
@@ -134,12 +138,13 @@ def test_audit_exit_codes(tmp_path, capsys):
 
 def test_undischarged_lemmas_are_reported_as_such(tmp_path):
     """A solver that gives no answer (here: killed at once) leaves the lemmas
-    unknown: the bundle says so, exit 3, and the audit's re-run notes it."""
+    unknown for the solvers: the bundle says so and the audit's re-run notes it;
+    the lemma set is still certified by its polynomial certificates (exit 0)."""
     res = rimmp_fm.certify(SPECS / "relay.rimmp", tmp_path / "r", lemma_timeout=1e-3)
     claim = next(c for c in res.claims if c["id"] == "braking invariant (universal)")
-    assert claim["status"] == "unknown" and claim["evidence"] == "none"
-    assert "not discharged" in claim["reason"]
-    assert res.exit_code == 3
+    assert claim["status"] == "unknown" and "not discharged" in claim["reason"]
+    assert claim["certified"] is True and claim["evidence"] == "checked"
+    assert res.exit_code == 0
     readme = (res.path / "README.txt").read_text()
     assert "unknown    lemmas/universal-L1_margin.smt2" in readme
     audit = rimmp_fm.audit(res.path, jobs=2)
