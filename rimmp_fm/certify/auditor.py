@@ -269,6 +269,10 @@ class _Audit:
         except RimmpError as e:
             self.fail(name, f"the spec copy does not load: {e}")
             return False
+        except Exception as e:     # a loader defect on hostile input is still this file's
+            self.fail(name, f"the spec copy does not load: {type(e).__name__}: "
+                            f"{str(e).strip().splitlines()[-1] if str(e).strip() else ''}")
+            return False
         if self.spec.name != manifest["spec"]:
             self.fail(name, f"spec '{self.spec.name}', but the manifest says "
                             f"'{manifest['spec']}'")

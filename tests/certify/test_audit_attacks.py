@@ -360,3 +360,14 @@ def test_an_honest_unrealizable_bundle_over_computed_moves_passes_its_own_audit(
     bad = rimmp_fm.audit(res.path, use_solvers=False)
     assert bad.exit_code == 1
     assert any("no ITMP answer" in f.reason for f in _failed_on(bad, "counter_strategy.json"))
+
+
+def test_a_spec_copy_the_loader_chokes_on_fails_on_that_file(tmp_path):
+    b = copy_bundle("zigzag", tmp_path)
+    spec = b / "spec.rimmp"
+    spec.write_text(spec.read_text().replace("horizon 20", "horizon 2" + "0" * 5000))
+    rehash(b)
+    res = _audit(b)
+    assert res.exit_code == 1
+    assert [f.file for f in res.failures] == ["spec.rimmp"]
+    assert "does not load" in res.failures[0].reason
