@@ -43,10 +43,19 @@ ALLOWED_UPWARD: dict[tuple[str, str], str] = {
     ("rimmp_fm.motion.command", "rimmp_fm.viz"): "CLI move",
 }
 
-# the trusted checking core imports only these (PLAN: "check" sits right after lang)
+# the trusted checking core imports only these (PLAN: "check" sits right after lang):
+# these packages and what is below them ...
 CHECK_MAY_IMPORT = ("rimmp_fm.errors", "rimmp_fm.status", "rimmp_fm._version", "rimmp_fm._exact",
-                    "rimmp_fm.lang", "rimmp_fm.logic.ast", "rimmp_fm.logic.types",
-                    "rimmp_fm.logic.semantics", "rimmp_fm.geometry", "rimmp_fm.check")
+                    "rimmp_fm.logic.ast", "rimmp_fm.logic.types", "rimmp_fm.logic.semantics",
+                    "rimmp_fm.geometry", "rimmp_fm.check")
+# ... and of lang the loader and the model only (not lang.text_api, which reaches logic.bmc)
+CHECK_MAY_IMPORT_EXACTLY = ("rimmp_fm.lang", "rimmp_fm.lang.load", "rimmp_fm.lang.model",
+                            "rimmp_fm.lang.source", "rimmp_fm.lang.formula")
+
+
+def check_may_import(mod: str) -> bool:
+    return mod in CHECK_MAY_IMPORT_EXACTLY or any(mod == m or mod.startswith(m + ".")
+                                                  for m in CHECK_MAY_IMPORT)
 
 
 def module_name(path: Path) -> str:
@@ -71,7 +80,8 @@ def _type_checking_only(tree: ast.AST) -> set[int]:
     for node in ast.walk(tree):
         if isinstance(node, ast.If):
             t = node.test
-            name = t.id if isinstance(t, ast.Name) else t.attr if isinstance(t, ast.Attribute) else ""
+            name = (t.id if isinstance(t, ast.Name)
+                    else t.attr if isinstance(t, ast.Attribute) else "")
             if name == "TYPE_CHECKING":
                 out.update(id(n) for b in node.body for n in ast.walk(b))
     return out
@@ -195,16 +205,25 @@ def test_the_leaf_modules_import_nothing_of_the_package():
         assert g[leaf] == set(), leaf
 
 
-@pytest.mark.skipif(not (ROOT / "check").is_dir(), reason="the trusted core rimmp_fm/check is not built yet")
+@pytest.mark.skipif(not (ROOT / "check").is_dir(),
+                    reason="the trusted core rimmp_fm/check is not built yet")
 def test_the_trusted_core_imports_only_what_it_may_trust():
     bad = sorted((a, b) for a, targets in graph().items() if a.startswith("rimmp_fm.check")
-                 for b in targets if not any(b == m or b.startswith(m + ".") for m in CHECK_MAY_IMPORT))
+                 for b in targets if not check_may_import(b))
     assert not bad, bad
+
+
+def test_the_trusted_core_rule_refuses_the_encoder_and_the_text_api():
+    assert check_may_import("rimmp_fm.lang.model") and check_may_import("rimmp_fm.geometry.ops")
+    assert not check_may_import("rimmp_fm.lang.text_api")
+    assert not check_may_import("rimmp_fm.logic.encode")
+    assert not check_may_import("rimmp_fm.tmp.itmp")
 
 
 # ---- the checker itself can fail: its parts on made-up graphs
 def test_an_upward_edge_is_found():
-    g = {"rimmp_fm.geometry.x": {"rimmp_fm.logic.ast"}, "rimmp_fm.logic.ast": {"rimmp_fm.lang.parser"}}
+    g = {"rimmp_fm.geometry.x": {"rimmp_fm.logic.ast"},
+         "rimmp_fm.logic.ast": {"rimmp_fm.lang.parser"}}
     assert upward_edges(g) == [("rimmp_fm.logic.ast", "rimmp_fm.lang.parser")]
 
 
