@@ -319,6 +319,8 @@ class LemmaClaim:
                      confirmed_by=list(self.solvers),
                      statement_by="certified by exact polynomial certificates; confirmed by "
                                   + (" and ".join(self.solvers) if confirmed else "no solver"))
+            if self.status != LemmaStatus.DISCHARGED:
+                d["reason"] = "not discharged by the solvers: see lemmas/results.json"
         elif confirmed:
             d.update(evidence=str(Evidence.TWO_SOLVERS),
                      statement_by=f"confirmed by {' and '.join(self.solvers)}")

@@ -78,11 +78,25 @@ def test_a_shorter_plan_claim_that_contradicts_the_plan_is_rejected(tmp_path):
                for r in reasons(res, "manifest.json"))
 
 
-def test_an_unsat_claim_marked_certified_is_rejected(tmp_path):
+def test_a_certified_lemma_set_whose_certificate_does_not_check_is_rejected(tmp_path):
+    # the claim stays "certified" (what its facts say); the core's re-check of the
+    # spoiled certificate is what must refuse it, with no solver run
     b = copy_bundle("zigzag", tmp_path)
-    edit_json(b / "manifest.json", lambda m: m["claims"][1].update(certified=True))
+    cert = "lemmas/universal-L1_margin.cert.json"
+    edit_json(b / cert, lambda d: d["goals"][0]["proof"]["terms"][0].update(c="2"))
+    rehash(b)
     res = rimmp_fm.audit(b, lemmas=False)
-    assert any("differs in: certified" in r for r in reasons(res, "manifest.json"))
+    assert any("polynomial certificate does not check" in r for r in reasons(res, cert))
+    assert any(f.claim == "braking invariant (universal)" for f in res.failures)
+    verdicts = {v.claim: v.verdict for v in res.verdicts}
+    assert verdicts["braking invariant (universal)"] == "failed"
+
+
+def test_a_lemma_set_flag_the_facts_do_not_give_is_rejected(tmp_path):
+    b = copy_bundle("zigzag", tmp_path)
+    edit_json(b / "manifest.json", lambda m: m["claims"][1].update(certified=False))
+    res = rimmp_fm.audit(b, lemmas=False)
+    assert not res.ok
     assert any(f.claim == "braking invariant (universal)" for f in res.failures)
 
 

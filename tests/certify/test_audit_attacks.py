@@ -7,6 +7,7 @@ import json
 import os
 import subprocess
 import sys
+from fractions import Fraction
 
 import pytest
 
@@ -57,16 +58,24 @@ def test_a_duplicate_mission_claim_is_rejected(tmp_path):
                                                                             "mission"))
 
 
-@pytest.mark.parametrize("field,value", [("certified", True), ("evidence", "checked")])
-def test_a_certified_flag_the_evidence_does_not_allow_is_rejected(tmp_path, field, value):
+@pytest.mark.parametrize("kind,field,value,claim", [
+    # the braking lemmas are certified by their polynomial certificates: a bundle may
+    # not say less or other than its facts give either
+    ("lemmas", "certified", False, "braking invariant (universal)"),
+    ("lemmas", "evidence", "two solvers", "braking invariant (universal)"),
+    # "no shorter plan" rests on unsat answers: never checked, never certified
+    ("plan", "shorter_evidence", "checked", "problem reach"),
+])
+def test_a_certified_flag_the_evidence_does_not_allow_is_rejected(tmp_path, kind, field, value,
+                                                                   claim):
     b = copy_bundle("zigzag", tmp_path)
     edit_json(b / "manifest.json", lambda m: next(
-        c for c in m["claims"] if c["kind"] == "lemmas").update({field: value}))
+        c for c in m["claims"] if c["kind"] == kind).update({field: value}))
     rehash(b)
     res = _audit(b)
     assert res.exit_code == 1
-    assert any(f"differs in: {field}" in f.reason
-               for f in _failed_on(res, "manifest.json", "braking invariant (universal)"))
+    assert any("is not what its facts give" in f.reason
+               for f in _failed_on(res, "manifest.json", claim))
 
 
 def test_an_extra_claim_for_an_unknown_problem_is_rejected(tmp_path):
@@ -102,7 +111,7 @@ def test_a_plan_beyond_the_problems_horizon_is_rejected(tmp_path):
     assert res.exit_code == 1
     assert any("K=10 exceeds the problem's horizon (9)" in f.reason
                for f in _failed_on(res, "plans/reach.json", "problem reach"))
-    assert not any(v.verdict == "certified" for v in res.verdicts)
+    assert not any(v.verdict == "certified" for v in res.verdicts if v.claim == "problem reach")
 
 
 def test_a_plan_padded_beyond_the_horizon_is_rejected(tmp_path):
@@ -218,8 +227,10 @@ def test_a_huge_exponent_in_a_waypoint_is_refused_at_once(tmp_path):
 def test_json_floats_are_refused(tmp_path):
     b = copy_bundle("zigzag", tmp_path)
     p = b / "plans/reach.json"
-    p.write_text(p.read_text().replace('["5/2", "7"]', '[2.50000000000000001, "7"]', 1))
-    assert "2.50000000000000001" in p.read_text()
+    x, y = json.loads(p.read_text())["waypoints"][1]       # an exact rational, e.g. "41/16"
+    near = repr(float(Fraction(x))) + "00000000001"         # a float that reads as about x
+    p.write_text(p.read_text().replace(f'["{x}", "{y}"]', f'[{near}, "{y}"]', 1))
+    assert near in p.read_text()
     rehash(b)
     res = _audit(b)
     assert res.exit_code == 2 and res.failures[0].file == "plans/reach.json"
@@ -318,7 +329,7 @@ def test_audit_against_the_reviewers_own_spec(tmp_path):
 
 def test_the_cli_prints_the_manifest_sha256_first(tmp_path, capsys):
     from rimmp_fm.cli.main import main
-    b = copy_bundle("relay", tmp_path)
+    b = copy_bundle("zigzag", tmp_path)   # its "no shorter plan" needs a solver re-run
     digest = __import__("hashlib").sha256((b / "manifest.json").read_bytes()).hexdigest()
     assert main(["audit", str(b), "--no-solvers"]) == 0
     text = capsys.readouterr().out
