@@ -98,8 +98,10 @@ def plan(spec: Spec | str | os.PathLike[str], problem=None, source: Mapping | No
                      prob.name if prob else None, spec.file)
     res.build_seconds = time.perf_counter() - t0
     cores: list[list[str] | None] = []   # the unsat core of every K (None: no core)
+    # the relaxed pre-pass answers K < k_min itself: not with a backend that only
+    # writes scripts, nor when the user asked for the script of every K (--smt2)
     k_min = _free_space_bound(res, cores, groups, enc, k_max, backend, timeout) \
-        if incremental else 0
+        if incremental and smt2_dir is None and _decides(backend) else 0
     bmc = BMCSession(groups, types=enc.types, semantics="finite", backend=backend,
                      incremental=incremental, timeout=timeout, smt2_dir=smt2_dir)
     try:
@@ -138,6 +140,11 @@ def plan(spec: Spec | str | os.PathLike[str], problem=None, source: Mapping | No
 
 
 SKIPPED = "below the lower bound of the discrete relaxation"
+
+
+def _decides(backend: str) -> bool:
+    from ..solvers.registry import backend_info
+    return backend_info(backend).capabilities.decides
 
 
 RELAXED = "UNSAT without the obstacles (a relaxation of the query)"

@@ -308,7 +308,7 @@ def test_a_counter_strategy_over_wrongly_pruned_moves_is_rejected(monkeypatch):
     from rimmp_fm.mission.relax import Relaxation
     spec = _shuttle()
     assert synthesize(spec, planner=DiscretePlanner(6)).realizable
-    monkeypatch.setattr(Relaxation, "reachable", lambda self, source: {source})
+    monkeypatch.setattr(Relaxation, "distances", lambda self, source: {source: 0})
     with pytest.raises(StrategyCheckError, match="no ITMP answer"):
         synthesize(spec, planner=DiscretePlanner(6))
 
