@@ -22,6 +22,9 @@ from typing import Mapping
 from ..status import CheckFailure
 
 Monomial = tuple[tuple[str, int], ...]
+Scalar = int | Fraction     # what arithmetic with a Poly lifts to a constant polynomial
+# a polynomial's JSON form: [["p/q", {"x": 2, "y": 1}], ...]
+PolyJson = list[list[str | dict[str, int]]]
 MAX_DIGITS = 200          # cap on the digits of one number in a certificate file
 MAX_EXPONENT = 64
 _NUM = re.compile(r"-?[0-9]+(/[0-9]+)?")
@@ -49,7 +52,7 @@ class Poly:
                                                 if c != 0}
 
     @staticmethod
-    def const(c) -> "Poly":
+    def const(c: Scalar) -> "Poly":
         return Poly({(): Fraction(c)})
 
     @staticmethod
@@ -57,7 +60,7 @@ class Poly:
         return Poly({((name, 1),): Fraction(1)})
 
     # arithmetic
-    def __add__(self, o) -> "Poly":
+    def __add__(self, o: Poly | Scalar) -> "Poly":
         o = lift(o)
         out = dict(self.terms)
         for m, c in o.terms.items():
@@ -69,13 +72,13 @@ class Poly:
     def __neg__(self) -> "Poly":
         return Poly({m: -c for m, c in self.terms.items()})
 
-    def __sub__(self, o) -> "Poly":
+    def __sub__(self, o: Poly | Scalar) -> "Poly":
         return self + (-lift(o))
 
-    def __rsub__(self, o) -> "Poly":
+    def __rsub__(self, o: Poly | Scalar) -> "Poly":
         return lift(o) - self
 
-    def __mul__(self, o) -> "Poly":
+    def __mul__(self, o: Poly | Scalar) -> "Poly":
         o = lift(o)
         out: dict[Monomial, Fraction] = {}
         for m, c in self.terms.items():
@@ -92,7 +95,7 @@ class Poly:
             out = out * self
         return out
 
-    def __eq__(self, o) -> bool:
+    def __eq__(self, o: object) -> bool:
         return isinstance(o, (Poly, int, Fraction)) and self.terms == lift(o).terms
 
     def __hash__(self) -> int:
@@ -128,7 +131,7 @@ class Poly:
         """Substitute numbers for some variables."""
         out: dict[Monomial, Fraction] = {}
         for m, c in self.terms.items():
-            rest = []
+            rest: list[tuple[str, int]] = []
             for x, e in m:
                 if x in values:
                     c = c * Fraction(values[x]) ** e
@@ -139,7 +142,7 @@ class Poly:
         return Poly(out)
 
     # text
-    def to_json(self) -> list:
+    def to_json(self) -> PolyJson:
         return [[num_text(c), dict(m)] for m, c in sorted(self.terms.items())]
 
     def __str__(self) -> str:
@@ -161,7 +164,7 @@ class Poly:
     __repr__ = __str__
 
 
-def lift(x) -> Poly:
+def lift(x: Poly | Scalar) -> Poly:
     return x if isinstance(x, Poly) else Poly.const(x)
 
 
@@ -170,7 +173,7 @@ def num_text(c: Fraction) -> str:
     return str(c.numerator) if c.denominator == 1 else f"{c.numerator}/{c.denominator}"
 
 
-def num_from_json(x, where: str) -> Fraction | CheckFailure:
+def num_from_json(x: object, where: str) -> Fraction | CheckFailure:
     """An integer or a ``p/q`` string (q > 0, at most MAX_DIGITS digits)."""
     if isinstance(x, bool) or not isinstance(x, (int, str)):
         return CheckFailure("number", where, f"{x!r} is not an integer or a 'p/q' string")
@@ -183,7 +186,7 @@ def num_from_json(x, where: str) -> Fraction | CheckFailure:
     return Fraction(int(num), int(den) if den else 1)
 
 
-def poly_from_json(data, where: str) -> Poly | CheckFailure:
+def poly_from_json(data: object, where: str) -> Poly | CheckFailure:
     """The polynomial of ``[["p/q", {"x": e, ...}], ...]``."""
     if not isinstance(data, list):
         return CheckFailure("polynomial", where, "a polynomial is a list of [coefficient, "
@@ -196,7 +199,7 @@ def poly_from_json(data, where: str) -> Poly | CheckFailure:
         c = num_from_json(term[0], at)
         if isinstance(c, CheckFailure):
             return c
-        mono = []
+        mono: list[tuple[str, int]] = []
         for x, e in term[1].items():
             if not _NAME.fullmatch(x) or isinstance(e, bool) or not isinstance(e, int) \
                     or not 1 <= e <= MAX_EXPONENT:
@@ -206,4 +209,5 @@ def poly_from_json(data, where: str) -> Poly | CheckFailure:
     return out
 
 
-__all__ = ["Poly", "Monomial", "lift", "num_text", "num_from_json", "poly_from_json"]
+__all__ = ["Poly", "Monomial", "Scalar", "PolyJson", "lift", "num_text", "num_from_json",
+           "poly_from_json"]

@@ -39,14 +39,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Any
+from typing import Any, Mapping
 
 from ..status import CheckFailure
-from .poly import Poly, num_from_json, poly_from_json
+from .poly import Poly, PolyJson, num_from_json, poly_from_json
 
 FORMAT = "rimmp-fm polynomial certificate"
 RELS = (">=", ">", "=")
 MAX_DEPTH = 64
+AtomJson = dict[str, str | PolyJson]         # {"rel": ">=", "poly": [...]}
 
 
 @dataclass(frozen=True)
@@ -54,11 +55,11 @@ class Atom:
     rel: str        # ">=", ">" or "=": poly rel 0
     poly: Poly
 
-    def holds(self, env) -> bool:
+    def holds(self, env: Mapping[str, Fraction]) -> bool:
         x = self.poly.evaluate(env)
         return x >= 0 if self.rel == ">=" else x > 0 if self.rel == ">" else x == 0
 
-    def to_json(self) -> dict:
+    def to_json(self) -> AtomJson:
         return {"rel": self.rel, "poly": self.poly.to_json()}
 
 
@@ -67,7 +68,7 @@ class Statement:
     hypotheses: tuple[tuple[Atom, ...], ...]
     conclusion: tuple[Atom, ...]
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, list[list[AtomJson]] | list[AtomJson]]:
         return {"hypotheses": [[a.to_json() for a in c] for c in self.hypotheses],
                 "conclusion": [a.to_json() for a in self.conclusion]}
 
@@ -107,17 +108,21 @@ class Leaf:
 @dataclass(frozen=True)
 class Split:
     clause: int | None                   # a hypothesis clause, or None: a sign split
-    cases: tuple[Any, ...]               # Leaf | Split, one per atom of the clause
+    cases: tuple[Leaf | Split, ...]      # one per atom of the clause
     sign: Poly | None = None             # sign split on g: cases g >= 0 and -g > 0
 
 
+Node = Leaf | Split                      # a proof tree
+
+
 # ------------------------------------------------------------ checking
-def check_proof(stmt: Statement, proof, where: str = "proof") -> list[CheckFailure]:
+def check_proof(stmt: Statement, proof: Node, where: str = "proof") -> list[CheckFailure]:
     """Every failure of ``proof`` (a Leaf or Split tree) for ``stmt``; [] if it proves it."""
     return _check(stmt, proof, {}, where, 0)
 
 
-def _check(stmt, node, chosen: dict[int, int], where: str, depth: int) -> list[CheckFailure]:
+def _check(stmt: Statement, node: Node, chosen: dict[int, int], where: str,
+           depth: int) -> list[CheckFailure]:
     if depth > MAX_DEPTH:
         return [CheckFailure("cert-depth", where, "the proof tree is too deep")]
     if isinstance(node, Split) and node.clause is None:
@@ -175,11 +180,13 @@ def _check(stmt, node, chosen: dict[int, int], where: str, depth: int) -> list[C
     return out
 
 
-def _value(stmt, s: Sum, chosen, where) -> tuple[Poly, bool, list[CheckFailure]]:
+def _value(stmt: Statement, s: Sum, chosen: dict[int, int],
+           where: str) -> tuple[Poly, bool, list[CheckFailure]]:
     """(Σ value, has a strictly positive term, failures) of one certificate sum."""
-    total, pos, bad = Poly(), False, []
+    total, pos = Poly(), False
+    bad: list[CheckFailure] = []
 
-    def usable(ij, k):
+    def usable(ij: tuple[int, int], k: str) -> Atom | None:
         i, j = ij
         if not (0 <= i < len(stmt.hypotheses) and 0 <= j < len(stmt.hypotheses[i])):
             bad.append(CheckFailure("cert-hyp", k, f"hypothesis {i}.{j} does not exist"))
@@ -234,7 +241,7 @@ def check_refutation(stmt: Statement, values: dict[str, Fraction],
     missing = sorted(stmt.variables() - set(values))
     if missing:
         return [CheckFailure("cex-vars", where, f"no value for {', '.join(missing)}")]
-    out = []
+    out: list[CheckFailure] = []
     for i, clause in enumerate(stmt.hypotheses):
         if not any(a.holds(values) for a in clause):
             out.append(CheckFailure("cex-hyp", where, f"hypothesis {i} does not hold"))
@@ -252,50 +259,54 @@ class _Bad(Exception):
         self.failure = failure
 
 
-def _poly(x, where) -> Poly:
+def _poly(x: object, where: str) -> Poly:
     p = poly_from_json(x, where)
     if isinstance(p, CheckFailure):
         raise _Bad(p)
     return p
 
 
-def _num(x, where) -> Fraction:
+def _num(x: object, where: str) -> Fraction:
     v = num_from_json(x, where)
     if isinstance(v, CheckFailure):
         raise _Bad(v)
     return v
 
 
-def _obj(x, keys, where, optional=()) -> dict:
+# The readers take untrusted JSON (``object``) and check its shape; the containers
+# _obj and _list hand back hold JSON values not yet checked (hence ``Any``), each
+# of which the next reader checks in turn.
+def _obj(x: object, keys: tuple[str, ...], where: str,
+         optional: tuple[str, ...] = ()) -> dict[str, Any]:
     if not isinstance(x, dict) or not set(keys) <= set(x) or set(x) - set(keys) - set(optional):
         raise _Bad(CheckFailure("cert-format", where, "expected an object with keys "
                                 + ", ".join([*keys, *(f"[{k}]" for k in optional)])))
     return x
 
 
-def _list(x, where) -> list:
+def _list(x: object, where: str) -> list[Any]:
     if not isinstance(x, list):
         raise _Bad(CheckFailure("cert-format", where, "expected a list"))
     return x
 
 
-def _index(x, where) -> tuple[int, int]:
+def _index(x: object, where: str) -> tuple[int, int]:
     if not (isinstance(x, list) and len(x) == 2
             and all(isinstance(i, int) and not isinstance(i, bool) for i in x)):
         raise _Bad(CheckFailure("cert-format", where, "a hypothesis is [clause, atom]"))
     return x[0], x[1]
 
 
-def _atom(x, where, rels=RELS) -> Atom:
-    _obj(x, ("rel", "poly"), where)
+def _atom(x: object, where: str, rels: tuple[str, ...] = RELS) -> Atom:
+    x = _obj(x, ("rel", "poly"), where)
     if x["rel"] not in rels:
         raise _Bad(CheckFailure("cert-format", where, f"relation {x['rel']!r} is not one of "
                                                       f"{', '.join(rels)}"))
     return Atom(x["rel"], _poly(x["poly"], where))
 
 
-def _statement(x, where) -> Statement:
-    _obj(x, ("hypotheses", "conclusion"), where)
+def _statement(x: object, where: str) -> Statement:
+    x = _obj(x, ("hypotheses", "conclusion"), where)
     hyps = tuple(tuple(_atom(a, f"{where}/hypothesis {i}") for a in _list(c, where))
                  for i, c in enumerate(_list(x["hypotheses"], where)))
     if any(not c for c in hyps):
@@ -305,23 +316,23 @@ def _statement(x, where) -> Statement:
     return Statement(hyps, concl)
 
 
-def _sum(x, where) -> Sum:
-    _obj(x, (), where, ("terms", "eqs"))
-    prods = []
+def _sum(x: object, where: str) -> Sum:
+    x = _obj(x, (), where, ("terms", "eqs"))
+    prods: list[Product] = []
     for n, t in enumerate(_list(x.get("terms", []), where)):
         k = f"{where}/term {n}"
-        _obj(t, ("c", "hyps"), k, ("q",))
+        t = _obj(t, ("c", "hyps"), k, ("q",))
         prods.append(Product(_num(t["c"], k), tuple(_index(i, k) for i in _list(t["hyps"], k)),
                              _poly(t["q"], k) if "q" in t else Poly.const(1)))
-    eqs = []
+    eqs: list[EqTerm] = []
     for n, e in enumerate(_list(x.get("eqs", []), where)):
         k = f"{where}/equation {n}"
-        _obj(e, ("hyp", "r"), k)
+        e = _obj(e, ("hyp", "r"), k)
         eqs.append(EqTerm(_index(e["hyp"], k), _poly(e["r"], k)))
     return Sum(tuple(prods), tuple(eqs))
 
 
-def _proof(x, where, depth=0):
+def _proof(x: object, where: str, depth: int = 0) -> Node:
     if depth > MAX_DEPTH:
         raise _Bad(CheckFailure("cert-depth", where, "the proof tree is too deep"))
     if isinstance(x, dict) and "split_sign" in x:
@@ -335,7 +346,7 @@ def _proof(x, where, depth=0):
             raise _Bad(CheckFailure("cert-format", where, "split names a clause index"))
         return Split(x["split"], tuple(_proof(c, f"{where}/case {j}", depth + 1)
                                        for j, c in enumerate(_list(x["cases"], where))))
-    _obj(x, ("proves",), where, ("terms", "eqs", "multiplier"))
+    x = _obj(x, ("proves",), where, ("terms", "eqs", "multiplier"))
     k = x["proves"]
     if k != "false" and (not isinstance(k, int) or isinstance(k, bool)):
         raise _Bad(CheckFailure("cert-format", where, "proves is a conclusion index or 'false'"))
@@ -344,22 +355,22 @@ def _proof(x, where, depth=0):
                 _sum({key: x[key] for key in ("terms", "eqs") if key in x}, where), mult)
 
 
-def statement_from_json(x, where="statement") -> Statement | CheckFailure:
+def statement_from_json(x: object, where: str = "statement") -> Statement | CheckFailure:
     try:
         return _statement(x, where)
     except _Bad as e:
         return e.failure
 
 
-def proof_from_json(x, where="proof"):
+def proof_from_json(x: object, where: str = "proof") -> Node | CheckFailure:
     try:
         return _proof(x, where)
     except _Bad as e:
         return e.failure
 
 
-def sum_to_json(s: Sum) -> dict:
-    out: dict = {}
+def sum_to_json(s: Sum) -> dict[str, object]:
+    out: dict[str, object] = {}
     if s.products:
         out["terms"] = [{"c": _ntext(t.c), "hyps": [list(i) for i in t.hyps],
                          **({} if t.q == Poly.const(1) else {"q": t.q.to_json()})}
@@ -369,12 +380,13 @@ def sum_to_json(s: Sum) -> dict:
     return out
 
 
-def proof_to_json(node) -> dict:
+def proof_to_json(node: Node) -> dict[str, object]:
     if isinstance(node, Split) and node.clause is None and node.sign is not None:
         return {"split_sign": node.sign.to_json(), "cases": [proof_to_json(c) for c in node.cases]}
     if isinstance(node, Split):
         return {"split": node.clause, "cases": [proof_to_json(c) for c in node.cases]}
-    out = {"proves": "false" if node.proves is None else node.proves, **sum_to_json(node.sum)}
+    out: dict[str, object] = {"proves": "false" if node.proves is None else node.proves,
+                              **sum_to_json(node.sum)}
     if node.multiplier is not None:
         out["multiplier"] = sum_to_json(node.multiplier)
     return out
@@ -393,7 +405,7 @@ class Verdict:
     failures: list[CheckFailure] = field(default_factory=list)
 
 
-def check_certificate(doc, expected: list[Statement] | None = None,
+def check_certificate(doc: object, expected: list[Statement] | None = None,
                       where: str = "certificate") -> Verdict:
     """Check one lemma's certificate document.
 
@@ -404,7 +416,7 @@ def check_certificate(doc, expected: list[Statement] | None = None,
     lemma must have (compared as polynomials), so no goal is swapped or left out.
     """
     try:
-        _obj(doc, ("format", "lemma", "goals"), where, ("scope", "refutation", "note"))
+        doc = _obj(doc, ("format", "lemma", "goals"), where, ("scope", "refutation", "note"))
         if doc["format"] != FORMAT:
             raise _Bad(CheckFailure("cert-format", where, f"format is not {FORMAT!r}"))
         goals = _list(doc["goals"], where)
@@ -424,7 +436,7 @@ def check_certificate(doc, expected: list[Statement] | None = None,
                                      isinstance(r["values"], dict) else ()).items()}
             bad = check_refutation(stmts[k], vals, f"{where}/refutation")
             return Verdict("failed" if bad else "refuted", bad)
-        out = []
+        out: list[CheckFailure] = []
         for i, g in enumerate(goals):
             if "proof" not in g:
                 out.append(CheckFailure("cert-missing", f"{where}/goal {i}", "no proof"))
@@ -438,6 +450,6 @@ def check_certificate(doc, expected: list[Statement] | None = None,
         return Verdict("failed", [e.failure])
 
 
-__all__ = ["Atom", "Statement", "Product", "EqTerm", "Sum", "Leaf", "Split", "Verdict",
+__all__ = ["Atom", "Statement", "Product", "EqTerm", "Sum", "Leaf", "Split", "Node", "Verdict",
            "FORMAT", "check_proof", "check_refutation", "check_certificate",
            "statement_from_json", "proof_from_json", "proof_to_json", "sum_to_json"]
