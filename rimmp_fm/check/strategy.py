@@ -195,7 +195,7 @@ def _legal_move(turn: str, name: str, s: State, s2: State, env_cmds: Any, sys_cm
 # ------------------------------------------------------------ LTL via Spot
 def _check_ltl(graph: dict[str, Any], nodes: dict[Any, Any], formula: Any, owner: str,
                res: CheckResult) -> None:
-    import spot  # type: ignore[import-untyped]
+    import spot  # untyped: pyproject.toml [tool.mypy] ignores missing imports of spot.*
     import buddy  # type: ignore[import-not-found]  # noqa: I001 (Spot's BDD library, after spot)
     text, atoms = spot_text(formula)
     bad = spot.translate(f"!({text})" if owner == "sys" else text)

@@ -43,7 +43,7 @@ class Robot:
     delay: Fraction | None = None            # epsilon
     start: tuple[Fraction, Fraction, Fraction] | None = None  # (x, y, theta)
     pos: SourcePos | None = pos_field()
-    margin: tuple | None = field(default=None, compare=False)   # supervisor margin M(v)
+    margin: tuple[object, ...] | None = field(default=None, compare=False)  # supervisor margin M(v)
 
     @property
     def braking(self) -> Fraction | None:
