@@ -185,6 +185,8 @@ class DaskRunner:
     claimed from it).
     """
 
+    no_workers_timeout = 30.0  # seconds without any worker before the rest is unknown
+
     def __init__(self, spec, planner, address, connect_timeout: float = 5.0):
         try:
             from dask.distributed import Client
@@ -232,7 +234,6 @@ class DaskRunner:
         return None
 
     def run(self, pairs: Sequence[Pair], on_done: OnDone) -> list[dict]:
-        from dask.distributed import as_completed
         from .. import cancel
         if not pairs:
             return []
@@ -245,16 +246,44 @@ class DaskRunner:
                                        [p[0] for p in pairs], [p[1] for p in pairs],
                                        pure=False)
             self._futures = futures
-            out: dict = {}
-            for f in as_completed(futures):
-                cancel.check()
-                out[f.key] = rec = self._result(f)
-                on_done(rec)
+            out = self._collect(futures, on_done)
         except (CommClosedError, OSError) as e:
             cancel.check()
             raise RimmpError(f"lost the dask scheduler at {self._address}: {e}") from None
         self._futures = []
         return [out[f.key] for f in futures]
+
+    def _collect(self, futures, on_done: OnDone) -> dict:
+        """The records by key, as they complete; if the cluster has had no worker for
+        :attr:`no_workers_timeout` seconds, the calls still waiting are unknown."""
+        import time
+
+        from dask.distributed import wait
+        from .. import cancel
+        out: dict = {}
+        pending = set(futures)
+        idle_since = None
+        while pending:
+            cancel.check()
+            try:
+                done, pending = wait(list(pending), timeout=2.0, return_when="FIRST_COMPLETED")
+                pending = set(pending)
+            except TimeoutError:
+                done = set()
+            for f in done:
+                out[f.key] = rec = self._result(f)
+                on_done(rec)
+            if done or self._client.scheduler_info().get("workers"):
+                idle_since = None
+                continue
+            idle_since = idle_since or time.monotonic()
+            if time.monotonic() - idle_since > self.no_workers_timeout:
+                self._client.cancel(list(pending))
+                for f in pending:
+                    out[f.key] = rec = unknown_record("no dask worker was left to run this call")
+                    on_done(rec)
+                pending = set()
+        return out
 
     @staticmethod
     def _result(f) -> dict:

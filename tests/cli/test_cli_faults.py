@@ -383,8 +383,21 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
+def _one_object_warehouse(tmp_path) -> Path:
+    """The warehouse with one object: 8 ITMP calls instead of 108 (seconds, not a minute)."""
+    import re
+    s = WAREHOUSE.read_text().replace("set objects = {o1, o2}", "set objects = {o1}")
+    s = s.replace("init loc[o1] = away & loc[o2] = away & !busy", "init loc[o1] = away & !busy")
+    s = re.sub(r"\n\s*& G \(loc\[o2\] in \{W1, W2\} -> F loc\[o2\] in \{W3, W4\}\)", "", s)
+    assert "o2" not in s
+    f = tmp_path / "small.rimmp"
+    f.write_text(s)
+    return f
+
+
 def test_a_killed_dask_worker_is_retried_and_the_answer_stands(tmp_path):
     import psutil
+    spec = _one_object_warehouse(tmp_path)
     # scheduler and workers run this interpreter, so they import this rimmp_fm
     scheduler_cmd = [sys.executable, "-m", "distributed.cli.dask_scheduler"]
     worker_cmd = [sys.executable, "-m", "distributed.cli.dask_worker"]
@@ -409,9 +422,12 @@ def test_a_killed_dask_worker_is_retried_and_the_answer_stands(tmp_path):
                     pass
             return out
         assert faults.wait_for(lambda: len(worker_processes()) >= 2, timeout=120)
-        proc = faults.start("synth", WAREHOUSE, "--scheduler", addr, "--quiet")
+        from dask.distributed import Client
+        with Client(addr, timeout="30s") as c:  # both workers registered, not just started
+            c.wait_for_workers(2, timeout=60)
+        proc = faults.start("synth", spec, "--scheduler", addr, "--quiet")
         _started(proc)
-        faults.wait_for(lambda: proc.poll() is not None, timeout=4.0)
+        faults.wait_for(lambda: proc.poll() is not None, timeout=1.5)
         worker_processes()[0].send_signal(signal.SIGKILL)  # its nanny starts a new one
         out, err = proc.communicate(timeout=600)
         assert "Traceback" not in err
