@@ -120,6 +120,12 @@ class BMCSession:
                 raise BackendError("backend 'smtlib' writes scripts: give smt2_dir=DIRECTORY")
         from pysmt.environment import Environment
         self.env = Environment()  # this session's own pySMT environment
+        # pySMT type-checks every new node (a DAG walk each, a third of the encoding
+        # time in a profile).  The encoder builds well-sorted terms by construction and
+        # every solver checks sorts again on its side (a mismatch is its error, hence
+        # "unknown", never an answer), so the check at creation is skipped; a type
+        # asked for later (ToReal, printers) is still computed on demand.
+        self.env.formula_manager._do_type_check = _no_type_check
         self.encoder: Encoder | None = None
         self.solver = None
         self.recorder = None
@@ -280,6 +286,10 @@ class BMCSession:
             self._add_all([m.Implies(b, m.And(self.encoder.boundary(k)))])
             self._bounds[k] = b  # only once its boundary is asserted
         return self._bounds[k]
+
+
+def _no_type_check(formula) -> None:
+    return None
 
 
 def bounded_check(formula, k: int, semantics: str = "finite", backend: str = "z3",

@@ -90,6 +90,11 @@ class Z3Session(_PysmtNative):
     def _default_options(self) -> dict:
         return {} if self.timeout is None else {"timeout": ms(self.timeout)}
 
+    def _add(self, formula) -> None:
+        # straight to z3: pySMT's add_assertion first walks the whole term for its
+        # type (z3 checks sorts itself), and records it for push/pop, which we never use
+        self.solver.z3.add(self.solver.converter.convert(formula))
+
     def _check(self, assumptions, label) -> SolverResult:
         z = self.solver.z3
         conv = [self.solver.converter.convert(a) for a in assumptions]
@@ -145,6 +150,10 @@ class CVC5Session(_PysmtNative):
         if self.timeout is not None:
             opts["tlimit-per"] = ms(self.timeout)
         return opts
+
+    def _add(self, formula) -> None:
+        # as for z3: no pySMT type walk of the whole term first (cvc5 checks sorts)
+        self.solver.cvc5.assertFormula(self.solver.converter.convert(formula))
 
     def _check(self, assumptions, label) -> SolverResult:
         c = self.solver.cvc5
