@@ -90,10 +90,19 @@ class DWA:
         stop = V * V / (2 * lim.B)
         brake = np.stack([xe + stop * np.cos(the), ye + stop * np.sin(the)], axis=1)
         # the tunnel: no predicted sample further out than margin (or than now)
-        limit = np.maximum(tunnel.values(s.pos), -cfg.margin)
+        here = tunnel.values(s.pos)
+        limit = np.maximum(here, -cfg.margin)
         pts = np.stack([X, Y], axis=-1)
-        ok = (np.all(tunnel.values(pts) <= limit, axis=(1, 2))
-              & np.all(tunnel.values(brake) <= limit, axis=1))
+        # Rows are unit-norm, so a row's value moves by at most the distance
+        # travelled: a row with here + reach <= limit holds at every predicted
+        # sample and need not be evaluated (exactly the same verdicts; with
+        # thousands of obstacles almost every facet of the tunnel is far away).
+        reach = max(float(np.sqrt(((pts - s.pos) ** 2).sum(axis=-1)).max()),
+                    float(np.sqrt(((brake - s.pos) ** 2).sum(axis=-1)).max()))
+        rows = here + reach + 1e-9 > limit
+        A, b, lim_rows = tunnel.A[rows], tunnel.b[rows], limit[rows]
+        ok = (np.all(pts @ A.T - b <= lim_rows, axis=(1, 2))
+              & np.all(brake @ A.T - b <= lim_rows, axis=1))
         end = np.stack([xe, ye], axis=1)
         clear = np.ones_like(V)
         near = self._near(s, centers, radii)
