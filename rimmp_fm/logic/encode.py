@@ -214,19 +214,23 @@ class Encoder:
             return eq if f.op == "=" else m.Not(eq)
         lin = self._linear.get(idx)
         if lin is None:
-            lin = self._linear[idx] = _scaled(linearize(A.Sub(f.left, f.right)), self.types)
-        coeffs, const, integral = lin
+            coeffs, const, integral = _scaled(linearize(A.Sub(f.left, f.right)), self.types)
+            num = m.Int if integral else m.Real
+            # the constants' terms once per atom, not once per instant (pySMT hashes
+            # every Fraction it is given: a fifth of the encoding with many obstacles)
+            lin = self._linear[idx] = (coeffs, const, integral,
+                                       [None if c == 1 else num(c) for _, c in coeffs],
+                                       num(-const) if coeffs else None)
+        coeffs, const, integral, cterms, rhs = lin
         if not coeffs:
             return m.Bool(_OPS[f.op](const, 0))
-        num = m.Int if integral else m.Real
         terms = []
-        for (name, p), c in coeffs:
+        for ((name, p), c), ct in zip(coeffs, cterms):
             x = self.var(name, k + p)
             if not integral and isinstance(self.types[name], IntType):
                 x = m.ToReal(x)
-            terms.append(x if c == 1 else m.Times(num(c), x))
+            terms.append(x if ct is None else m.Times(ct, x))
         lhs = terms[0] if len(terms) == 1 else m.Plus(terms)
-        rhs = num(-const)
         return {"<": m.LT, "<=": m.LE, "=": m.Equals, ">=": m.GE, ">": m.GT}[f.op](lhs, rhs) \
             if f.op != "!=" else m.Not(m.Equals(lhs, rhs))
 
