@@ -22,6 +22,7 @@ from fractions import Fraction
 from typing import Mapping
 
 from ..errors import spec_error_at
+from ..lang.margin import fold
 from .lemmas import Lemma, _P, a, d, d1, t, v
 from .smt import Term, and_, evaluate, ge, gt, le, num, sym
 
@@ -31,33 +32,24 @@ _PARAM = {"A": "A", "B": "B", "eps": "eps", "V": "V", "D_s": "Ds"}
 
 def margin_term(tree, params: Mapping[str, Fraction], robot: str) -> Term:
     """M(v) as a term in v with the robot's numbers (a divisor must be a non-zero number)."""
-    done: dict[int, Term] = {}
-    stack = [(tree, False)]
-    while stack:
-        n, ready = stack.pop()
-        kids = [] if n[0] in ("num", "name") else list(n[1:-1])
-        if kids and not ready:
-            stack.append((n, True))
-            stack.extend((k, False) for k in kids)
-            continue
-        xs = [done[id(k)] for k in kids]
+    def leaf(n) -> Term:
+        if n[0] == "num":
+            return num(n[1])
+        return sym("v") if n[1] == "v" else num(params[_PARAM[n[1]]])
+
+    def node(n, xs: list[Term]) -> Term:
         op = n[0]
-        if op == "num":
-            done[id(n)] = num(n[1])
-        elif op == "name":
-            done[id(n)] = sym("v") if n[1] == "v" else num(params[_PARAM[n[1]]])
-        elif op == "neg":
-            done[id(n)] = -xs[0]
-        elif op == "/":
+        if op == "neg":
+            return -xs[0]
+        if op == "/":
             den = evaluate(xs[1], {})
             if den == 0:
                 raise spec_error_at(n[-1], f"robot '{robot}': the supervisor margin divides by "
                                            "zero for this robot's parameters")
-            done[id(n)] = xs[0] * num(1 / den)
-        else:
-            x, y = xs
-            done[id(n)] = x + y if op == "+" else x - y if op == "-" else x * y
-    return done[id(tree)]
+            return xs[0] * num(1 / den)
+        x, y = xs
+        return x + y if op == "+" else x - y if op == "-" else x * y
+    return fold(tree, leaf, node)
 
 
 def margin_lemma(params: Mapping[str, Fraction], M: Term, scope: str, text: str) -> Lemma:

@@ -35,7 +35,7 @@ def check_margin(tree, robot: str) -> None:
                                        "expression in v; only the parameters may divide")
 
 
-def _fold(tree, leaf, node):
+def fold(tree, leaf, node):
     """Post-order fold without recursion: ``leaf(n)`` at numbers and names,
     ``node(n, values of the children)`` elsewhere."""
     done: dict[int, object] = {}
@@ -55,7 +55,7 @@ def value(tree, env):
     """M at ``env`` (name -> number; Fractions stay exact, floats stay floats)."""
     ops = {"+": lambda x, y: x + y, "-": lambda x, y: x - y, "*": lambda x, y: x * y,
            "/": lambda x, y: x / y}
-    return _fold(tree, lambda n: n[1] if n[0] == "num" else env[n[1]],
+    return fold(tree, lambda n: n[1] if n[0] == "num" else env[n[1]],
                  lambda n, xs: -xs[0] if n[0] == "neg" else ops[n[0]](*xs))
 
 
@@ -68,7 +68,7 @@ def _leaf_text(n) -> str:
 
 def text(tree) -> str:
     """The margin as written (fully parenthesised where it nests)."""
-    return _fold(tree, _leaf_text, lambda n, xs: f"-({xs[0]})" if n[0] == "neg"
+    return fold(tree, _leaf_text, lambda n, xs: f"-({xs[0]})" if n[0] == "neg"
                  else f"({xs[0]} {n[0]} {xs[1]})")
 
 
