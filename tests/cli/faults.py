@@ -108,10 +108,14 @@ def interrupt(proc: subprocess.Popen, sig: int, group: bool = False,
               timeout: float = 60.0) -> tuple[int, str, str, list]:
     """Send ``sig`` (to the process group if ``group``); (rc, stdout, stderr, orphans)."""
     kids = descendants(proc.pid)
-    if group:
-        os.killpg(os.getpgid(proc.pid), sig)
-    else:
-        proc.send_signal(sig)
+    try:
+        if proc.poll() is None:  # a command that has finished is not signalled
+            if group:
+                os.killpg(os.getpgid(proc.pid), sig)
+            else:
+                proc.send_signal(sig)
+    except ProcessLookupError:  # it ended in between
+        pass
     try:
         out, err = proc.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:

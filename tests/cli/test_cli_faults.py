@@ -367,7 +367,10 @@ def test_every_option_has_help_and_every_command_lists_its_exit_codes():
 
 def test_a_call_lost_with_two_dask_workers_is_unknown_not_an_answer():
     from distributed.scheduler import KilledWorker
+
+    from rimmp_fm.errors import restore_pickling
     from rimmp_fm.mission.parallel import DaskRunner
+    restore_pickling()  # importing distributed made our exceptions unpicklable (tblib)
 
     class Lost:
         def result(self):
@@ -423,6 +426,9 @@ def test_a_killed_dask_worker_is_retried_and_the_answer_stands(tmp_path):
             return out
         assert faults.wait_for(lambda: len(worker_processes()) >= 2, timeout=120)
         from dask.distributed import Client
+
+        from rimmp_fm.errors import restore_pickling
+        restore_pickling()  # importing distributed made our exceptions unpicklable (tblib)
         with Client(addr, timeout="30s") as c:  # both workers registered, not just started
             c.wait_for_workers(2, timeout=60)
         proc = faults.start("synth", spec, "--scheduler", addr, "--quiet")
