@@ -288,8 +288,12 @@ def _fill_with(bundle_dir):
 
 
 def test_a_full_disk_leaves_the_bundle_and_no_half_bundle(relay_bundle):
-    # 100 KiB holds the old bundle (~76 KiB) but not a second one next to it
-    with faults.tmpfs("100k") as root:
+    # room for the old bundle and a quarter more, not for a second one next to it
+    # (tmpfs counts whole pages: a file takes at least 4 KiB)
+    pages = sum(-(-p.stat().st_size // 4096) for p in Path(relay_bundle).rglob("*") if p.is_file())
+    dirs = sum(1 for p in Path(relay_bundle).rglob("*") if p.is_dir()) + 1
+    need = 4 * (pages + dirs)
+    with faults.tmpfs(f"{need + need // 4}k") as root:
         if root is None:
             pytest.skip("cannot mount a tmpfs here (not root?)")
         shutil.copytree(relay_bundle, root / "B")
