@@ -45,9 +45,8 @@ class ComputedMoves:
         space = self.space
         pairs: list[tuple[tuple, tuple]] = []
         layer_total = layer_pruned = 0
-        self._dist = {}
         for s in batch:
-            reach = self._dist[s] = self.relaxation.distances(s)
+            reach = self.relaxation.reachable(s)
             cands = [t for t in space.sort(reach) if t != s]
             layer_total += space.size() - 1
             layer_pruned += space.size() - 1 - len(cands)
@@ -81,9 +80,11 @@ class ComputedMoves:
         for s, t in pairs:
             by_source.setdefault(s, []).append(t)
         sources = list(by_source)
-        jobs = [(space.as_dict(s), Targets(tuple(space.as_dict(t) for t in by_source[s]),
-                                           tuple(self._dist[s][t] for t in by_source[s])))
-                for s in sources]
+        jobs = []
+        for s in sources:   # the relaxation's distance: a sound lower bound on K (0: none)
+            dist = self.relaxation.distances(s)
+            jobs.append((space.as_dict(s), Targets(tuple(space.as_dict(t) for t in by_source[s]),
+                                                   tuple(dist.get(t, 0) for t in by_source[s]))))
 
         def done(rec: dict) -> None:  # a non-batch answer is re-asked per pair (ticks then)
             for r in rec.get("records", []) if rec.get("status") == BATCH else ():
