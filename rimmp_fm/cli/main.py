@@ -47,7 +47,9 @@ def _what(args) -> str:
     what = f"{args.command} {target}".strip()
     bundle = getattr(args, "bundle", None)
     out = bundle.out if bundle is not None else getattr(args, "out", None)
-    if out:
+    if bundle is not None and bundle.committed:   # the swap had happened: say so
+        what += f" stopped after the new bundle {out} was written in full"
+    elif out:
         what += f" stopped; {out} left unchanged"
     return what
 

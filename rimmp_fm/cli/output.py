@@ -167,6 +167,7 @@ class BundleWriter:
     def __init__(self, out):
         self.out = check_bundle_dir(out)
         self.tmp: Path | None = None
+        self.committed = False      # the new bundle is in place (an interrupt now changes nothing)
         self._lock_fd: int | None = None
         self._remove_cleanup = None
 
@@ -227,6 +228,7 @@ class BundleWriter:
                     old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
                     os.rename(out, old / out.name)
                 os.rename(tmp, out)
+                self.committed = True
             except OSError as e:
                 if old is not None and not out.exists():
                     os.rename(old / out.name, out)

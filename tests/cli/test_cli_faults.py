@@ -17,6 +17,8 @@ from pathlib import Path
 
 import pytest
 
+import rimmp_fm
+
 import faults
 from faults import SPECS, digest, leftovers, message_lines
 
@@ -122,18 +124,20 @@ def test_an_interrupt_at_a_random_point_keeps_the_bundle_and_leaves_no_process(b
                         start_new_session=True)
     _started(proc)
     faults.wait_for(lambda: proc.poll() is not None, timeout=rng.uniform(0.5, 2.5))
-    finished = proc.poll() is not None
     rc, out, err, orphans = faults.interrupt(proc, sig, group=sig == signal.SIGINT)
     assert orphans == []
     assert leftovers(b.parent) == []
-    if finished and rc == 0:  # it won the race: then the new bundle is whole
+    if rc == 0:  # it won the race: then the new bundle is whole
         assert (b / "manifest.json").is_file()
         return
     assert rc == 128 + sig, err
     lines = message_lines(_no_traceback(err))
     assert len(lines) == 1 and f"interrupted by {signal.Signals(sig).name}" in lines[0]
-    assert "left unchanged" in lines[0] and out == ""
-    assert digest(b) == before
+    assert out == ""   # no answer is printed
+    if "written in full" in lines[0]:   # the signal came after the atomic swap
+        assert (b / "manifest.json").is_file() and rimmp_fm.audit(b, use_solvers=False).ok
+    else:
+        assert "left unchanged" in lines[0] and digest(b) == before
 
 
 def test_sigint_reaches_synth_through_z3_and_no_answer_is_printed():
