@@ -36,6 +36,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ..logic import ast as A
+from ..status import CheckFailure
 from .moves import Key, Moves, State, _in_domain, _key, holds, reachable, replay
 from .spot_text import mission_objective, spot_text
 
@@ -44,14 +45,16 @@ from .spot_text import mission_objective, spot_text
 @dataclass
 class CheckResult:
     ok: bool = True
-    failures: list[str] = field(default_factory=list)
+    failures: list[CheckFailure] = field(default_factory=list)
     checked: dict[str, Any] = field(default_factory=dict)
     refuted_used: set[tuple[Key, Key]] = field(default_factory=set)   # refuted pairs relied on
 
-    def fail(self, msg: str) -> None:
+    def fail(self, code: str, msg: str) -> None:
+        """Record a failure; ``code``: shape, move, initial, evidence or objective (the
+        part of the check), ``msg`` names the node or edge it concerns."""
         self.ok = False
         if len(self.failures) < 50:
-            self.failures.append(msg)
+            self.failures.append(CheckFailure(code, "", msg))
 
 
 # ------------------------------------------------------------ the check
@@ -81,27 +84,27 @@ def check_outcome(mission: Any, graph: dict[str, Any], formula: Any = None,
         formula = mission_objective(mission)
     owner = graph.get("owner")
     if owner not in ("sys", "env"):
-        res.fail(f"owner must be 'sys' or 'env', not {owner!r}")
+        res.fail("shape", f"owner must be 'sys' or 'env', not {owner!r}")
         return res
     moves = Moves(mission.variables)
     nodes = {n["id"]: n for n in graph["nodes"]}
     if len(nodes) != len(graph["nodes"]):
-        res.fail("duplicate node ids")
+        res.fail("shape", "duplicate node ids")
     succ: dict[Any, list[tuple[Any, str]]] = {i: [] for i in nodes}
     for a, b, name in graph["edges"]:
         if a not in nodes or b not in nodes:
-            res.fail(f"edge {a}->{b} refers to a missing node")
+            res.fail("shape", f"edge {a}->{b} refers to a missing node")
             return res
         succ[a].append((b, name))
     for n in nodes.values():
         st = n["state"]
         if set(st) != set(moves.names) or not all(_in_domain(st[k], moves.domains[k])
                                                   for k in st):
-            res.fail(f"node {n['id']}: {st} is not a valuation of the mission variables")
+            res.fail("shape", f"node {n['id']}: {st} is not a valuation of the mission variables")
             return res
         if n.get("turn") not in ("env", "sys"):
             # any other label would escape both the owner's and the opponent's rules
-            res.fail(f"node {n['id']}: turn {n.get('turn')!r} is neither 'env' nor 'sys'")
+            res.fail("shape", f"node {n['id']}: turn {n.get('turn')!r} is neither 'env' nor 'sys'")
             return res
     _check_initial(mission, graph, nodes, owner, moves, res)
     env_cmds, sys_cmds = tuple(mission.environment), mission.system
@@ -111,20 +114,20 @@ def check_outcome(mission: Any, graph: dict[str, Any], formula: Any = None,
         out = succ[i]
         for b, name in out:
             if nodes[b]["turn"] == turn:
-                res.fail(f"edge {i}->{b}: turns must alternate")
+                res.fail("move", f"edge {i}->{b}: turns must alternate")
             elif not _legal_move(turn, name, s, nodes[b]["state"], env_cmds, sys_cmds,
                                  moves, evidence):
-                res.fail(f"edge {i}->{b} '{name}': not a {turn} move from {s} to "
+                res.fail("move", f"edge {i}->{b} '{name}': not a {turn} move from {s} to "
                          f"{nodes[b]['state']}")
         if turn == owner:
             if len(out) != 1:
-                res.fail(f"node {i} ({owner} to move): {len(out)} successors, expected one")
+                res.fail("move", f"node {i} ({owner} to move): {len(out)} successors, expected one")
         else:
             want = (moves.successors(env_cmds, s) if turn == "env"
                     else _sys_moves(s, sys_cmds, moves, evidence))
             have = {_key(nodes[b]["state"]) for b, _ in out}
             if have != want or len(out) != len(have):
-                res.fail(f"node {i} ({turn} to move): successors {sorted(have)} but the "
+                res.fail("move", f"node {i} ({turn} to move): successors {sorted(have)} but the "
                          f"enabled moves lead to {sorted(want)}")
             if turn == "sys" and sys_cmds is None:
                 _check_unplanned(i, s, want, moves, evidence, reach, res)
@@ -140,13 +143,13 @@ def _check_initial(mission: Any, graph: dict[str, Any], nodes: dict[Any, Any], o
     want = {_key(s) for s in moves.all if holds(init, s) is True}
     got = [nodes[i] for i in graph["initial"] if i in nodes]
     if len(got) != len(graph["initial"]) or any(n["turn"] != "env" for n in got):
-        res.fail("initial nodes must exist and be environment-turn nodes")
+        res.fail("initial", "initial nodes must exist and be environment-turn nodes")
         return
     have = {_key(n["state"]) for n in got}
     if owner == "sys" and have != want:
-        res.fail(f"initial nodes {sorted(have)} are not the initial states {sorted(want)}")
+        res.fail("initial", f"initial nodes {sorted(have)} are not the initial states {sorted(want)}")
     if owner == "env" and (len(got) != 1 or not have <= want):
-        res.fail("a counter-strategy starts in exactly one initial state")
+        res.fail("initial", "a counter-strategy starts in exactly one initial state")
 
 
 def _sys_moves(s: State, sys_cmds: Any, moves: Moves, ev: Evidence) -> set[Key]:
@@ -163,7 +166,7 @@ def _check_unplanned(i: Any, s: State, want: set[Key], moves: Moves, ev: Evidenc
     missing, so every state the position-free replay reaches from ``s`` within
     K_max actions must have an ITMP answer (a plan, then it is in ``want``, or UNSAT)."""
     if ev.task is None or ev.refuted is None:
-        res.fail(f"node {i}: a counter-strategy over computed moves needs the task and "
+        res.fail("evidence", f"node {i}: a counter-strategy over computed moves needs the task and "
                  "the ITMP answers (UNSAT pairs) to show that no system move is missing")
         return
     k = _key(s)
@@ -172,7 +175,7 @@ def _check_unplanned(i: Any, s: State, want: set[Key], moves: Moves, ev: Evidenc
     missing = sorted(t for t in reach[k] - want if (k, t) not in ev.refuted)
     res.refuted_used.update((k, t) for t in reach[k] - want if (k, t) in ev.refuted)
     if missing:
-        res.fail(f"node {i} (sys to move): {len(missing)} state(s) reachable from {s} in the "
+        res.fail("evidence", f"node {i} (sys to move): {len(missing)} state(s) reachable from {s} in the "
                  f"task's discrete semantics have no ITMP answer, e.g. {missing[0]}")
 
 
@@ -220,7 +223,7 @@ def _check_ltl(graph: dict[str, Any], nodes: dict[Any, Any], formula: Any, owner
     if aut.intersects(bad):
         run = aut.intersecting_word(bad)
         what = "violates" if owner == "sys" else "satisfies"
-        res.fail(f"an outcome {what} the mission: {run}")
+        res.fail("objective", f"an outcome {what} the mission: {run}")
 
 
 __all__ = ["check_outcome", "CheckResult", "Evidence", "holds", "replay", "reachable"]

@@ -198,7 +198,8 @@ def _synthesize(spec: Spec, game, backend, jobs, scheduler, planner, progress):
     if not check.ok:
         raise StrategyCheckError("the independent check rejected the "
                                  f"{'strategy' if graph.owner == 'sys' else 'counter-strategy'}"
-                                 f" of the {game} backend: " + "; ".join(check.failures[:5]))
+                                 f" of the {game} backend: "
+                                 + "; ".join(map(str, check.failures[:5])))
     if sol.realizable:
         explanation = (f"the system wins from all {len(arena.initial)} initial state(s); "
                        f"strategy with {len(graph.nodes)} nodes")

@@ -94,7 +94,7 @@ def test_a_strategy_edge_breaking_the_frame_rule_fails_the_check():
     g["edges"][i] = [a, other, name]
     bad = S.check_outcome(spec.mission, g)
     assert not bad.ok
-    assert any(f"edge {a}->{other} 'up': not a sys move" in f for f in bad.failures)
+    assert any(f"edge {a}->{other} 'up': not a sys move" in str(f) for f in bad.failures)
 
 
 def test_relay_with_a_large_counter_checks_with_linearly_many_guard_evaluations(monkeypatch):

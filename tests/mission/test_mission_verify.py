@@ -38,6 +38,20 @@ def test_the_solver_strategies_pass(relay, tug):
     assert check(relay[0], relay[2]).ok and check(tug[0], tug[2]).ok
 
 
+def test_strategy_failures_are_check_failures_coded_by_the_part_of_the_check(relay):
+    # one failure type for the plan checker, the strategy checker and the audit
+    from rimmp_fm.status import CheckFailure
+    mission, _, g = relay
+    g = copy.deepcopy(g)
+    target = next(n["id"] for n in g["nodes"] if n["turn"] == "env" and n["state"] == {"s": 2})
+    g["edges"] = [[a, target if a == 1 else b, nm] for a, b, nm in g["edges"]]
+    g["initial"] = []
+    res = check(mission, g)
+    assert not res.ok and all(isinstance(f, CheckFailure) for f in res.failures)
+    codes = {f.code for f in res.failures}
+    assert {"move", "initial"} <= codes <= {"shape", "move", "initial", "evidence", "objective"}
+
+
 def test_an_illegal_system_move_is_rejected(relay):
     mission, _, g = relay
     g = copy.deepcopy(g)
@@ -45,7 +59,7 @@ def test_an_illegal_system_move_is_rejected(relay):
     target = next(n["id"] for n in g["nodes"] if n["turn"] == "env" and n["state"] == {"s": 2})
     g["edges"] = [[a, target if a == 1 else b, nm] for a, b, nm in g["edges"]]
     res = check(mission, g)
-    assert not res.ok and any("not a sys move" in f for f in res.failures)
+    assert not res.ok and any("not a sys move" in str(f) for f in res.failures)
 
 
 def test_a_missing_environment_move_is_rejected(relay):
@@ -53,7 +67,7 @@ def test_a_missing_environment_move_is_rejected(relay):
     g = copy.deepcopy(g)
     g["edges"] = [e for e in g["edges"] if e[2] != "reset"]
     res = check(mission, g)
-    assert not res.ok and any("enabled moves" in f for f in res.failures)
+    assert not res.ok and any("enabled moves" in str(f) for f in res.failures)
 
 
 def test_two_choices_at_a_system_node_are_rejected(relay):
@@ -61,7 +75,7 @@ def test_two_choices_at_a_system_node_are_rejected(relay):
     g = copy.deepcopy(g)
     g["edges"].append([1, 0, "rest"])
     res = check(mission, g)
-    assert not res.ok and any("expected one" in f for f in res.failures)
+    assert not res.ok and any("expected one" in str(f) for f in res.failures)
 
 
 def test_a_legal_but_losing_strategy_is_rejected(relay):
@@ -71,7 +85,7 @@ def test_a_legal_but_losing_strategy_is_rejected(relay):
                    {"id": 1, "turn": "sys", "state": {"s": 0}}],
          "edges": [[0, 1, "idle"], [1, 0, "rest"]]}
     res = check(mission, g)
-    assert not res.ok and any("violates the mission" in f for f in res.failures)
+    assert not res.ok and any("violates the mission" in str(f) for f in res.failures)
 
 
 def test_a_counter_strategy_missing_a_system_move_is_rejected(tug):
@@ -79,7 +93,7 @@ def test_a_counter_strategy_missing_a_system_move_is_rejected(tug):
     g = copy.deepcopy(g)
     g["edges"] = [e for e in g["edges"] if e[2] != "climb"]
     res = check(mission, g)
-    assert not res.ok and any("enabled moves" in f for f in res.failures)
+    assert not res.ok and any("enabled moves" in str(f) for f in res.failures)
 
 
 def test_a_counter_strategy_with_a_winning_outcome_for_the_system_is_rejected(relay):
@@ -97,7 +111,7 @@ def test_a_counter_strategy_with_a_winning_outcome_for_the_system_is_rejected(re
         if s < 3:
             g["edges"].append([ids[(s, "sys")], ids[(s + 1, "env")], "climb"])
     out = check(mission, g)
-    assert not out.ok and any("satisfies the mission" in f for f in out.failures)
+    assert not out.ok and any("satisfies the mission" in str(f) for f in out.failures)
 
 
 def test_missing_initial_states_are_rejected():
@@ -106,7 +120,7 @@ def test_missing_initial_states_are_rejected():
     g = res.strategy.to_json(res.arena)
     g["nodes"][0]["state"] = {"s": 1}   # claims to start elsewhere
     out = check(spec.mission, g)
-    assert not out.ok and any("initial" in f for f in out.failures)
+    assert not out.ok and any("initial" in str(f) for f in out.failures)
 
 
 @pytest.fixture(scope="module")
@@ -124,7 +138,7 @@ def test_a_computed_move_needs_a_plan_that_replays(warehouse_discrete):
     broken = dict(ev.plans)
     broken[key] = {**broken[key], "actions": list(reversed(broken[key]["actions"]))}
     out = check(spec.mission, g, type(ev)(broken, ev.task))
-    assert not out.ok and any("not a sys move" in f for f in out.failures)
+    assert not out.ok and any("not a sys move" in str(f) for f in out.failures)
     without = {k: p for k, p in ev.plans.items() if k != key}
     assert not check(spec.mission, g, type(ev)(without, ev.task)).ok
 
@@ -174,7 +188,7 @@ def test_a_node_whose_turn_is_neither_player_is_rejected():
                        ("sys", {"x": 1})],
                [(0, 1, "e"), (1, 2, "s"), (2, 3, "s"), (3, 2, "s")])
     out = check(mission, g)
-    assert not out.ok and any("neither" in f for f in out.failures)
+    assert not out.ok and any("neither" in str(f) for f in out.failures)
 
 
 def test_a_value_of_the_wrong_type_is_rejected(relay):
@@ -184,7 +198,7 @@ def test_a_value_of_the_wrong_type_is_rejected(relay):
         if n["state"]["s"] == 1:
             n["state"]["s"] = True
     out = check(mission, g)
-    assert not out.ok and any("not a valuation" in f for f in out.failures)
+    assert not out.ok and any("not a valuation" in str(f) for f in out.failures)
 
 
 GUARDED = ("var x : 0..2\nvar b : bool\ninit x = 0 & !b\n"
@@ -201,7 +215,7 @@ def test_a_move_whose_guard_is_false_is_rejected():
                [(0, 1, "idle"), (1, 2, "up"), (2, 3, "idle"), (3, 4, "up"),   # x = 1: guard false
                 (4, 5, "idle"), (5, 4, "rest")])
     out = check(mission, g)
-    assert not out.ok and any("edge 3->4 'up': not a sys move" in f for f in out.failures)
+    assert not out.ok and any("edge 3->4 'up': not a sys move" in str(f) for f in out.failures)
 
 
 def test_a_move_that_breaks_the_frame_rule_is_rejected():
@@ -212,7 +226,7 @@ def test_a_move_that_breaks_the_frame_rule_is_rejected():
     g = _graph("sys", [(e, x(0)), (s, x(0)), (e, x(2, True)), (s, x(2, True))],
                [(0, 1, "idle"), (1, 2, "flip"), (2, 3, "idle"), (3, 2, "rest")])
     out = check(mission, g)
-    assert not out.ok and any("edge 1->2 'flip': not a sys move" in f for f in out.failures)
+    assert not out.ok and any("edge 1->2 'flip': not a sys move" in str(f) for f in out.failures)
 
 
 def test_swapped_system_edges_are_rejected(relay):
@@ -225,7 +239,7 @@ def test_swapped_system_edges_are_rejected(relay):
     g["edges"][i][1], g["edges"][j][1] = g["edges"][j][1], g["edges"][i][1]
     assert by_id[g["edges"][i][1]]["state"] != by_id[g["edges"][j][1]]["state"]
     out = check(mission, g)
-    assert not out.ok and any("not a sys move" in f for f in out.failures)
+    assert not out.ok and any("not a sys move" in str(f) for f in out.failures)
 
 
 def test_the_initial_state_is_the_first_letter():
@@ -236,7 +250,7 @@ def test_the_initial_state_is_the_first_letter():
                        ("sys", {"x": 1})],
                [(0, 1, "idle"), (1, 2, "go"), (2, 3, "idle"), (3, 2, "go")])
     out = check(mission, g)
-    assert not out.ok and any("violates the mission" in f for f in out.failures)
+    assert not out.ok and any("violates the mission" in str(f) for f in out.failures)
 
 
 def test_next_reads_the_system_turn_state_after_the_environment_move():
@@ -262,7 +276,7 @@ def test_a_counter_strategy_must_start_in_an_initial_state(tug):
     other = next(n for n in g["nodes"] if n["turn"] == "env" and n["state"] != start["state"])
     g["initial"] = [other["id"]]
     out = check(mission, g)
-    assert not out.ok and any("initial" in f for f in out.failures)
+    assert not out.ok and any("initial" in str(f) for f in out.failures)
 
 
 def test_a_dead_end_of_the_owner_or_a_false_dead_end_of_the_opponent_is_rejected(relay, tug):
@@ -275,13 +289,13 @@ def test_a_dead_end_of_the_owner_or_a_false_dead_end_of_the_opponent_is_rejected
     g3 = copy.deepcopy(g)
     g3["edges"] = [e for e in g3["edges"] if e[0] != env_node]
     out = check(mission, g3)   # the environment is not stuck there
-    assert not out.ok and any("enabled moves" in f for f in out.failures)
+    assert not out.ok and any("enabled moves" in str(f) for f in out.failures)
     mission, _, g = tug
     sys_node = next(n["id"] for n in g["nodes"] if n["turn"] == "sys")
     g4 = copy.deepcopy(g)
     g4["edges"] = [e for e in g4["edges"] if e[0] != sys_node]
     out = check(mission, g4)   # nor is the system in tug
-    assert not out.ok and any("enabled moves" in f for f in out.failures)
+    assert not out.ok and any("enabled moves" in str(f) for f in out.failures)
 
 
 def test_a_correct_hand_made_counter_strategy_is_accepted():
@@ -326,4 +340,4 @@ def test_a_counter_strategy_over_itmp_moves_is_checked_complete():
     for broken in (type(ev)(ev.plans, ev.task, frozenset(), ev.k_max),   # an unasked pair
                    type(ev)(ev.plans, ev.task)):                          # no UNSAT answers
         out = check(spec.mission, g, broken)
-        assert not out.ok and any("ITMP answer" in f for f in out.failures)
+        assert not out.ok and any("ITMP answer" in str(f) for f in out.failures)
