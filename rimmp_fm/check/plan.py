@@ -113,7 +113,11 @@ def _inside_atoms(vertices: Sequence[Any], pos: SourcePos | None) -> A.Formula:
 
 
 def _ground(f: A.Formula, regions: Mapping[str, Sequence[Any]]) -> A.Formula:
-    """``f`` with inside(r) and stay expanded (iterative, post-order)."""
+    """``f`` with inside(r) and stay expanded (iterative, post-order, memoised by node).
+
+    Its own walk on purpose, not :func:`rimmp_fm.logic.ast.transform`: the encoder
+    expands the same atoms through that fold (``tmp.formulas``), and the checker
+    must not share the code whose result it re-checks."""
     done: dict[int, Any] = {}
     stack: list[tuple[Any, bool]] = [(f, False)]
     while stack:
