@@ -75,19 +75,13 @@ def check_output_file(path: str, suffixes: tuple[str, ...] = ()) -> Path:
 
 
 @contextlib.contextmanager
-def atomic_file(path, mode: str = "w", **kw) -> Iterator:
-    """Open a temporary sibling of ``path``; on success it is renamed to ``path``."""
-    p = Path(path)
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.tmp-", dir=p.parent)
-    except OSError as e:
-        raise io_error(path, e) from None
+def _replacing(tmp, path) -> Iterator[None]:
+    """Run the body, then rename ``tmp`` onto ``path``; on any failure ``tmp`` is
+    removed (also at an interrupt's cleanup) and an OSError names ``path``."""
     remove = add_cleanup(lambda: _unlink(tmp))
     try:
-        with os.fdopen(fd, mode, **kw) as fh:
-            yield fh
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, p)
+        yield
+        os.replace(tmp, Path(path))
     except OSError as e:
         _unlink(tmp)
         raise io_error(path, e) from None
@@ -96,6 +90,20 @@ def atomic_file(path, mode: str = "w", **kw) -> Iterator:
         raise
     finally:
         remove()
+
+
+@contextlib.contextmanager
+def atomic_file(path, mode: str = "w", **kw) -> Iterator:
+    """Open a temporary sibling of ``path``; on success it is renamed to ``path``."""
+    p = Path(path)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.tmp-", dir=p.parent)
+    except OSError as e:
+        raise io_error(path, e) from None
+    with _replacing(tmp, path):
+        with os.fdopen(fd, mode, **kw) as fh:
+            yield fh
+        os.chmod(tmp, 0o644)
 
 
 def write_text(path, text: str) -> None:
@@ -109,18 +117,8 @@ def atomic_path(path, suffix: str = "") -> Iterator[Path]:
     """A temporary sibling path for writers that take a file name (matplotlib)."""
     p = Path(path)
     tmp = p.with_name(f".{p.stem}.tmp-{os.getpid()}{suffix or p.suffix}")
-    remove = add_cleanup(lambda: _unlink(tmp))
-    try:
+    with _replacing(tmp, path):
         yield tmp
-        os.replace(tmp, p)
-    except OSError as e:
-        _unlink(tmp)
-        raise io_error(path, e) from None
-    except BaseException:
-        _unlink(tmp)
-        raise
-    finally:
-        remove()
 
 
 def _unlink(name) -> None:
