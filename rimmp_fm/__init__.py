@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import sys
 import types
-from importlib import import_module
 from typing import Any
 
+from ._lazy import lazy_names
 from ._version import __version__  # noqa: F401  (re-exported)
 from .errors import RimmpError, SolverNotAvailable, SpecError
 
@@ -35,13 +35,7 @@ __all__ = ["RimmpError", "SpecError", "SolverNotAvailable", "parse_formula", "lo
            "CertifyResult", "AuditResult"]
 
 
-def __getattr__(name: str) -> Any:
-    module = _LAZY.get(name)
-    if module is None:
-        raise AttributeError(f"module 'rimmp_fm' has no attribute {name!r}")
-    value = getattr(import_module(module, __name__), name)
-    globals()[name] = value          # later look-ups skip __getattr__
-    return value
+__getattr__ = lazy_names(__name__, _LAZY, globals())
 
 
 def __dir__() -> list[str]:

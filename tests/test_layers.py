@@ -15,7 +15,7 @@ ROOT = Path(__file__).resolve().parents[1] / "rimmp_fm"
 
 # lowest first; a module may import its own layer and any layer to its left
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("errors", "_version", "status", "_exact", "cancel"),
+    ("errors", "_version", "status", "_exact", "cancel", "_lazy"),
     ("solvers",),
     ("logic",),
     ("geometry",),

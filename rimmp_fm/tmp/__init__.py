@@ -6,8 +6,7 @@ certificate writer and the audit do) must not load ITMP and its encoder.
 """
 from __future__ import annotations
 
-from importlib import import_module
-from typing import Any
+from .._lazy import lazy_names
 
 _LAZY = {"plan": ".itmp", "PlanCheckError": ".itmp", "PlanResult": ".result",
          "HorizonResult": ".result", "check_plan": "..check.plan",
@@ -17,10 +16,4 @@ __all__ = ["plan", "PlanResult", "HorizonResult", "PlanCheckError", "check_plan"
            "CheckResult", "Failure"]
 
 
-def __getattr__(name: str) -> Any:
-    module = _LAZY.get(name)
-    if module is None:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(import_module(module, __name__), name)
-    globals()[name] = value
-    return value
+__getattr__ = lazy_names(__name__, _LAZY, globals())
