@@ -25,6 +25,11 @@ def register(sub) -> None:
                         "full, or a directory of .rimmp files; prints every limit figure")
     b.add_argument("--plot", metavar="FILE.png", type=output_file(".png", ".pdf", ".svg"),
                    help="with --suite: time against size, one line per backend and variant")
+    b.add_argument("--markdown", metavar="FILE.md", type=output_file(".md"),
+                   help="with --suite: write the tables as Markdown; in an existing file, "
+                        "replace only the text between the lines '<!-- bench --suite NAME: "
+                        "begin -->' and '<!-- bench --suite NAME: end -->' (so "
+                        "'--markdown README.md' regenerates the README's figures)")
     b.add_argument("--problem", help="benchmark this problem (default: every problem)")
     b.add_argument("--backends", help="comma-separated (default: every installed one that "
                                       "solves)")

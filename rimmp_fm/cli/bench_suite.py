@@ -2,7 +2,9 @@
 generated benchmark families (:mod:`rimmp_fm.bench.families`), run and printed."""
 from __future__ import annotations
 
+import os
 import sys
+from pathlib import Path
 
 
 def suite_command(args) -> int:
@@ -15,6 +17,8 @@ def suite_command(args) -> int:
     from ..bench.report import cells_table, fresh_rule, limits_table, plot, write_csv
     from ..bench.suite import PLAN_VARIANTS, _cells_of, run_suite
     instances = suite(args.suite)
+    document = _markdown_document(args)
+    load = os.getloadavg()
     if not instances:
         raise RimmpError(f"suite '{args.suite}' has no instance")
     backends = args.backends.split(",") if args.backends else \
@@ -43,6 +47,12 @@ def suite_command(args) -> int:
     if args.csv:
         write_csv(res, args.csv)
         con.print(f"wrote {args.csv}")
+    if getattr(args, "markdown", None):
+        from ..bench.markdown import render, splice
+        from .output import atomic_file
+        with atomic_file(args.markdown, encoding="utf-8") as fh:
+            fh.write(splice(document, args.suite, render(res, args.suite, load=load)))
+        con.print(f"wrote {args.markdown}")
     if getattr(args, "plot", None):
         plot(res, args.plot)
         con.print(f"wrote {args.plot}")
@@ -52,3 +62,22 @@ def suite_command(args) -> int:
             err.print(f"  {d}")
         return 1
     return 0
+
+
+def _markdown_document(args) -> str | None:
+    """The ``--markdown`` file's text (None: the file does not exist yet), checked for
+    the suite's markers before any cell runs, so a wrong file fails at once."""
+    path = getattr(args, "markdown", None)
+    if not path or not Path(path).exists():
+        return None
+    from ..bench.markdown import splice
+    from ..errors import RimmpError
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as e:
+        raise RimmpError(f"{path}: cannot read it: {e}") from None
+    try:
+        splice(text, args.suite, "")
+    except ValueError as e:
+        raise RimmpError(f"{path}: {e}") from None
+    return text
