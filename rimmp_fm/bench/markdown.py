@@ -59,7 +59,7 @@ def render(res: SuiteResult, suite: str, *, load: tuple[float, float, float] | N
 
     ``load``: the load averages at the start of the run (they say how busy the
     machine was; read ratios within one run, not absolute seconds)."""
-    from .. import __version__
+    from .._version import __version__
     when = when or time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     la = "" if load is None else f", load average {load[0]:.1f} at the start"
     out = [f"`rimmp-check bench --suite {suite}`: rimmp-fm {__version__}, Python "
