@@ -128,13 +128,17 @@ def _early_handler(signum, frame) -> None:
         _EARLY.append(signum)
 
 
-def install_early() -> Callable[[], None]:
+def install_early(pending: list[int] | None = None) -> Callable[[], None]:
     """Record SIGINT/SIGTERM from the start of ``main`` until :class:`SignalGuard` acts;
-    returns the function that puts the previous handlers back."""
+    returns the function that puts the previous handlers back.  ``pending``: a list
+    an earlier handler records signals in (the console script's); read after this
+    handler is installed, so a signal that came before is not lost."""
     _EARLY.clear()
     if threading.current_thread() is not threading.main_thread():
         return lambda: None
     old = {s: signal.signal(s, _early_handler) for s in (signal.SIGINT, signal.SIGTERM)}
+    if pending and not _EARLY:
+        _EARLY.append(pending[0])
 
     def restore() -> None:
         for s, h in old.items():
@@ -183,7 +187,8 @@ class SignalGuard:
             self._old[s] = signal.signal(s, self._handler)
         self._old_wakeup = signal.set_wakeup_fd(w, warn_on_full_buffer=False)
         threading.Thread(target=self._watch, name="rimmp-watchdog", daemon=True).start()
-        if _EARLY:  # a signal came while the command was starting
+        if _EARLY:  # a signal came while the command was starting: it must not start
+            cancel.cancel(_EARLY[0])
             self._handler(_EARLY[0], None)
         return self
 

@@ -54,9 +54,11 @@ def _what(args) -> str:
     return what
 
 
-def main(argv: list[str] | None = None) -> int:
+def main(argv: list[str] | None = None, *, pending: list[int] | None = None) -> int:
+    """Run ``rimmp-check ARGV``; returns the exit code.  ``pending``: the signals the
+    console script (:mod:`.entry`) recorded while this module was being imported."""
     from .interrupt import install_early
-    restore = install_early()  # a Ctrl-C from here on is handled, not a traceback
+    restore = install_early(pending)  # a Ctrl-C from here on is handled, not a traceback
     try:
         return _main(list(sys.argv[1:] if argv is None else argv))
     finally:
@@ -90,6 +92,7 @@ def _run(args) -> int:
         quiet_z3()
     with SignalGuard(lambda: _what(args)):
         try:
+            cancel.check()  # a signal while starting up: the command does not run at all
             code = args.run(args)
             cancel.check()  # whatever it computed after an interrupt is no answer
             return code

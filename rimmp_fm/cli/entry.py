@@ -1,0 +1,36 @@
+"""The ``rimmp-check`` console script: Ctrl-C is handled from the first line.
+
+Importing the command line (argument parser, output, commands) takes a tenth
+of a second or more; a SIGINT or SIGTERM in that time used to end in a
+``KeyboardInterrupt`` traceback.  This module, the script's entry point,
+imports nothing but :mod:`signal` and :mod:`sys`, and :func:`run` records the
+signals first; it then imports :mod:`.main` and hands a signal that came
+meanwhile to :func:`.main.main`, which answers with its one line and 130 or
+143.  (Only a signal during the interpreter's own start-up, before this module
+runs, is still Python's to report.)
+"""
+from __future__ import annotations
+
+import signal
+import sys
+
+_SEEN: list[int] = []
+
+
+def _record(signum, frame) -> None:
+    if not _SEEN:
+        _SEEN.append(signum)
+
+
+def run() -> int:
+    """``rimmp-check ARGS``: :func:`.main.main` with the signals seen while starting."""
+    # first, before the heavy import (installed here, not at import time, so that
+    # importing this module, say in a test, leaves the process's handlers alone)
+    for s in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(s, _record)
+    from .main import main
+    return main(pending=_SEEN)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(run())
