@@ -39,7 +39,9 @@ class Arena:
     ``unknown`` lists the (state, state) pairs an ITMP call left undecided:
     those moves are missing, so the arena under-approximates the system.
     ``refuted`` lists the pairs ITMP answered UNSAT (the other missing pairs
-    were pruned by the relaxation).
+    were pruned by the relaxation).  ``work`` says how the computed moves were
+    obtained (planner calls, pairs asked, answers reused: :meth:`.computed.
+    ComputedMoves.work`); like ``plans`` it takes no part in equality.
     """
 
     space: StateSpace
@@ -52,6 +54,7 @@ class Arena:
     unknown: tuple[tuple[tuple, tuple], ...] = ()
     stats: dict = field(default_factory=dict)
     refuted: tuple[tuple[tuple, tuple], ...] = field(default=(), compare=False)
+    work: dict = field(default_factory=dict, compare=False)
 
     def moves(self, turn: str, i: int) -> tuple[Move, ...]:
         return (self.env if turn == ENV else self.sys).get(i, ())
@@ -121,6 +124,7 @@ def build_arena(mission: Mission, space: StateSpace | None = None,
     unknown = getattr(sys_moves, "unknown", ())
     refuted = getattr(sys_moves, "refuted", ())
     stats = sys_moves.summary() if computed else {}
+    work = sys_moves.work() if hasattr(sys_moves, "work") else {}
     states = tuple(space.sort(list(env_edges) + list(sys_edges)))
     num = {s: i for i, s in enumerate(states)}
 
@@ -131,4 +135,4 @@ def build_arena(mission: Mission, space: StateSpace | None = None,
         return tuple(sorted(ps, key=lambda ab: (space.key(ab[0]), space.key(ab[1]))))
     return Arena(space, states, tuple(sorted(num[s] for s in init)), renum(env_edges),
                  renum(sys_edges), computed, plans, pairs(unknown), dict(stats),
-                 pairs(refuted))
+                 pairs(refuted), dict(work))

@@ -10,6 +10,15 @@ ITMP found); UNSAT adds nothing and is recorded in ``refuted`` (the
 independent check of a counter-strategy asks for an ITMP answer for every
 pair its own relaxation cannot rule out); ``unknown`` adds nothing and is
 recorded, so the arena is then an under-approximation of the system's moves.
+
+With a :class:`~.reuse.PlanReuse` the pairs that are the same ITMP problem
+(frozen variables, symmetric objects) are asked once per class and the
+answer carried to the others (each carried plan re-checked by the
+independent plan checker): the same moves, refuted pairs and shortest K.
+``work`` counts what was done: planner calls (``sessions`` when batched),
+pairs ``asked`` to ITMP, pairs ``reused`` (of which ``by_symmetry`` through
+a permutation of symmetric objects), problem ``classes``, ``rejected``
+carried plans (asked again; none expected).
 """
 from __future__ import annotations
 
@@ -32,9 +41,11 @@ class ComputedMoves:
     """The system-move oracle for :func:`~.arena.build_arena` over a task."""
 
     def __init__(self, space: StateSpace, relaxation: Relaxation, runner,
-                 progress: PairProgress | None = None, batches: bool = False):
+                 progress: PairProgress | None = None, batches: bool = False,
+                 reuse=None):
         self.space, self.relaxation, self.runner = space, relaxation, runner
         self.batches = batches  # one planner call per source (planner.batches)
+        self.reuse = reuse      # a .reuse.PlanReuse, or None: ask every pair
         self.progress = progress or PairProgress(False)
         self.plans: dict[tuple[tuple, tuple], dict] = {}
         self.unknown: list[tuple[tuple, tuple]] = []
@@ -55,11 +66,7 @@ class ComputedMoves:
         self.stats["pruned"] += layer_pruned
         self.stats["sent"] += len(pairs)
         self.progress.add_pairs(layer_total, layer_pruned)
-        if self.batches:
-            records = self._batched(pairs)
-        else:
-            records = self.runner.run([(space.as_dict(s), space.as_dict(t)) for s, t in pairs],
-                                      lambda rec: self.progress.done(rec["status"]))
+        records = self._reused(pairs) if self.reuse is not None else self._ask(pairs)
         out: dict[tuple, list[tuple[tuple, str]]] = {s: [(s, STAY)] for s in batch}
         for s in batch:
             self.plans[(s, s)] = dict(EMPTY_PLAN)
@@ -67,12 +74,56 @@ class ComputedMoves:
             self.stats[rec["status"]] += 1
             if rec["status"] == "sat":
                 out[s].append((t, PLAN))
-                self.plans[(s, t)] = rec["plan"]
+                self.plans[(s, t)] = rec["plan"]   # the record's states stay out of the arena
             elif rec["status"] == "unknown":
                 self.unknown.append((s, t))
             else:
                 self.refuted.append((s, t))
         return {s: sorted(ms, key=lambda m: space.key(m[0])) for s, ms in out.items()}
+
+    def _ask(self, pairs: list[tuple[tuple, tuple]]) -> list[dict]:
+        """The planner's records of ``pairs`` (in order): one call per source or per pair."""
+        space = self.space
+        self.stats["asked"] += len(pairs)
+        if self.batches:
+            return self._batched(pairs)
+        self.stats["calls"] += len(pairs)
+        return self.runner.run([(space.as_dict(s), space.as_dict(t)) for s, t in pairs],
+                               lambda rec: self.progress.done(rec["status"]))
+
+    def _reused(self, pairs: list[tuple[tuple, tuple]]) -> list[dict]:
+        """The records of ``pairs``, asking ITMP once per problem class (:mod:`.reuse`)."""
+        space, reuse = self.space, self.reuse
+        cls = [reuse.classify(space.as_dict(s), space.as_dict(t)) for s, t in pairs]
+        ask: dict = {}
+        for key, rs, rt, _auto in cls:
+            if key not in reuse.answers and key not in ask:
+                ask[key] = (space.from_dict(rs), space.from_dict(rt))
+        keys = sorted(ask, key=lambda k: (space.key(ask[k][0]), space.key(ask[k][1])))
+        asked = [ask[k] for k in keys]
+        for k, (a, b), rec in zip(keys, asked, self._ask(asked)):
+            reuse.answers[k] = (a, b, rec)
+        self.stats["classes"] = len(reuse.answers)
+        out: list = [None] * len(pairs)
+        again = []
+        for i, ((s, t), (key, rs, rt, auto)) in enumerate(zip(pairs, cls)):
+            entry = reuse.answers[key]
+            if entry[0] == s and entry[1] == t:   # the pair itself was asked
+                out[i] = entry[2]
+                continue
+            rec = reuse.carry(entry, space.as_dict(s), space.as_dict(t), rs, rt, auto)
+            if rec is None:
+                self.stats["rejected"] += entry[2]["status"] == "sat" and "states" in entry[2]
+                again.append(i)
+                continue
+            out[i] = rec
+            self.stats["reused"] += 1
+            self.stats["by_symmetry"] += auto is not None
+            self.progress.done(rec["status"])
+        if again:   # an unknown answer, or a plan that did not carry over: ask the pair
+            for i, rec in zip(again, self._ask([pairs[i] for i in again])):
+                out[i] = rec
+        return out
 
     def _batched(self, pairs: list[tuple[tuple, tuple]]) -> list[dict]:
         """The records of ``pairs``, asked one source at a time (:class:`~.planners.Targets`)."""
@@ -107,3 +158,9 @@ class ComputedMoves:
 
     def summary(self) -> dict:
         return {k: self.stats[k] for k in ("pairs", "pruned", "sent", "sat", "unsat", "unknown")}
+
+    #: the counters of :meth:`work` (how the answers were obtained, not what they are)
+    WORK = ("calls", "asked", "reused", "by_symmetry", "classes", "rejected")
+
+    def work(self) -> dict:
+        return {k: self.stats[k] for k in self.WORK}

@@ -64,7 +64,11 @@ def plan_record(result) -> dict:
         data = {"status": status, "actions": list(getattr(result, "actions", ()) or ())}
     from ..tmp.result import strip_timings   # lazy, like the tmp import below
     # without wall-clock fields, so the mission graph is reproducible
-    return {"status": status, "plan": strip_timings(data)}
+    rec = {"status": status, "plan": strip_timings(data)}
+    states = getattr(result, "states", None)
+    if status == "sat" and states:   # what carrying the plan to another pair needs (.reuse)
+        rec["states"] = [dict(s) for s in states]
+    return rec
 
 
 @dataclass(frozen=True)
@@ -74,12 +78,19 @@ class ItmpPlanner:
     With ``batches`` (the default) the mission graph sends all candidate
     targets of one source at once (:class:`Targets`), planned in one
     incremental session by ``rimmp_fm.tmp.itmp.plan_targets``: the same
-    answers as one ``plan`` per pair, for the encoding cost of one.
+    answers as one ``plan`` per pair, for the encoding cost of one.  With
+    ``reuse`` (the default) it asks once per class of pairs that are the
+    same ITMP problem (frozen variables, symmetric objects: :mod:`.reuse`)
+    and carries the answer to the other members, each carried plan
+    re-checked by the independent plan checker.  ``reuse`` is only sound for
+    a planner whose answer is a function of the ITMP problem; a planner
+    without the attribute is asked for every pair.
     """
 
     backend: str = "z3"
     k_max: int | None = None
     batches: bool = True
+    reuse: bool = True
 
     def __call__(self, spec, source: dict, target):
         try:

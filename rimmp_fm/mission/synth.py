@@ -118,10 +118,15 @@ def mission_arena(spec: Spec, backend: str = "z3", jobs: int | None = 1, schedul
     space = StateSpace.of(mission.variables)
     relax = Relaxation.of(spec.task(mission.task), space, mission.horizon)
     planner = planner or ItmpPlanner(backend, mission.horizon)
+    reuse = None
+    if getattr(planner, "reuse", False):   # only a planner that says its answers allow it
+        from .reuse import PlanReuse
+        reuse = PlanReuse(spec, spec.task(mission.task))
     with make_runner(spec, planner, jobs or 1, scheduler) as runner, \
             PairProgress(progress) as bar:
         return build_arena(mission, space, ComputedMoves(space, relax, runner, bar,
-                                                         getattr(planner, "batches", False)))
+                                                         getattr(planner, "batches", False),
+                                                         reuse))
 
 
 def evidence(arena: Arena, spec: Spec) -> Evidence:
