@@ -119,9 +119,12 @@ def mission_arena(spec: Spec, backend: str = "z3", jobs: int | None = 1, schedul
     relax = Relaxation.of(spec.task(mission.task), space, mission.horizon)
     planner = planner or ItmpPlanner(backend, mission.horizon)
     reuse = None
-    if getattr(planner, "reuse", False):   # only a planner that says its answers allow it
+    task = spec.task(mission.task)
+    # only a planner that says its answers allow it, and only when a mission state
+    # fixes every task variable (the source of an ITMP call is then the whole state)
+    if getattr(planner, "reuse", False) and set(space.names) == set(task.var_types()):
         from .reuse import PlanReuse
-        reuse = PlanReuse(spec, spec.task(mission.task))
+        reuse = PlanReuse(spec, task)
     with make_runner(spec, planner, jobs or 1, scheduler) as runner, \
             PairProgress(progress) as bar:
         return build_arena(mission, space, ComputedMoves(space, relax, runner, bar,

@@ -29,8 +29,8 @@ def _horizons(rec: dict) -> list:
 def test_batched_mission_graph_is_the_per_pair_graph():
     spec = rimmp_fm.load_spec(_one_object((SPECS / "warehouse.rimmp").read_text()))
     h = spec.mission.horizon
-    batched = mission_arena(spec, planner=ItmpPlanner("z3", h, batches=True))
-    pairwise = mission_arena(spec, planner=ItmpPlanner("z3", h, batches=False))
+    batched = mission_arena(spec, planner=ItmpPlanner("z3", h, batches=True, reuse=False))
+    pairwise = mission_arena(spec, planner=ItmpPlanner("z3", h, batches=False, reuse=False))
     assert batched == pairwise
     assert sorted(batched.refuted) == sorted(pairwise.refuted)
     assert sorted(batched.plans) == sorted(pairwise.plans)
