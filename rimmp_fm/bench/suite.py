@@ -154,7 +154,7 @@ def _mission_cell(text: str, backend: str, jobs: int):
     dt = time.perf_counter() - t0
     graph = repr(sorted((i, sorted(v)) for i, v in a.sys.items()))
     return {"seconds": dt, "status": "unknown" if a.unknown else "built",
-            "summary": a.summary(), "graph": graph}
+            "summary": dict(a.summary(), **a.work), "graph": graph}
 
 
 def _game_cell(text: str, game: str):
@@ -317,7 +317,13 @@ def _limits(inst: Instance, cells: list[Cell], backends, timeout) -> Limits:
         two = next((c for c in cells if c.variant == "jobs=2" and c.median), None)
         if one is not None:
             s = one.extra.get("summary", {})
-            f.update({k: s.get(k) for k in ("states", "pairs", "pruned", "sent", "calls")})
+            f.update({k: s.get(k) for k in ("states", "pairs", "pruned", "sent")})
+            # how the sent pairs were answered (mission.computed.ComputedMoves.work):
+            # ITMP sessions, pairs asked, pairs carried from another pair of the same
+            # problem class (through symmetric objects), classes
+            f.update({"ITMP sessions": s.get("calls"), "pairs asked": s.get("asked"),
+                      "plans reused": s.get("reused"), "reused by symmetry": s.get("by_symmetry"),
+                      "problem classes": s.get("classes")})
         if one is not None and two is not None:
             f["speed-up jobs=2"] = one.median / two.median
     else:

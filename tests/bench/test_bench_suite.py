@@ -60,6 +60,7 @@ def test_a_small_suite_gives_cells_limits_csv_and_plot(tmp_path):
     figs = {(lim.instance, k) for lim in res.limits for k in lim.figures}
     assert ("zigzag2", "fresh/incremental z3") in figs
     assert ("warehouse1", "pruned") in figs and ("warehouse1", "speed-up jobs=2") in figs
+    assert ("warehouse1", "ITMP sessions") in figs and ("warehouse1", "plans reused") in figs
     assert ("relay4", "synth/direct spot game") in figs
     write_csv(res, tmp_path / "b.csv")
     rows = list(csv.DictReader((tmp_path / "b.csv").open()))
