@@ -105,24 +105,53 @@ class ComputedMoves:
             reuse.answers[k] = (a, b, rec)
         self.stats["classes"] = len(reuse.answers)
         out: list = [None] * len(pairs)
-        again = []
+        todo = []
         for i, ((s, t), (key, rs, rt, auto)) in enumerate(zip(pairs, cls)):
             entry = reuse.answers[key]
             if entry[0] == s and entry[1] == t:   # the pair itself was asked
                 out[i] = entry[2]
-                continue
-            rec = reuse.carry(entry, space.as_dict(s), space.as_dict(t), rs, rt, auto)
+            else:
+                todo.append((i, (entry[2], space.as_dict(s), space.as_dict(t), rs, rt, auto)))
+        again = []
+        for (i, item), rec in zip(todo, self._carry([it for _, it in todo])):
             if rec is None:
-                self.stats["rejected"] += entry[2]["status"] == "sat" and "states" in entry[2]
+                self.stats["rejected"] += item[0]["status"] == "sat" and "states" in item[0]
                 again.append(i)
                 continue
             out[i] = rec
             self.stats["reused"] += 1
-            self.stats["by_symmetry"] += auto is not None
-            self.progress.done(rec["status"])
+            self.stats["by_symmetry"] += item[5] is not None
         if again:   # an unknown answer, or a plan that did not carry over: ask the pair
             for i, rec in zip(again, self._ask([pairs[i] for i in again])):
                 out[i] = rec
+        return out
+
+    def _carry(self, items: list[tuple]) -> list[dict | None]:
+        """:meth:`~.reuse.PlanReuse.carry` of every item (None: not carried), here or, with
+        ``reuse.workers`` > 1, by the planner in the runner's workers (the independent
+        checks of the carried plans are most of the work)."""
+        from .planners import NOT_CARRIED, Carry
+        reuse, workers = self.reuse, getattr(self.reuse, "workers", 1)
+        if workers <= 1 or len(items) < 2 * workers:
+            out = [reuse.carry((None, None, it[0]), *it[1:]) for it in items]
+            for rec in out:
+                if rec is not None:
+                    self.progress.done(rec["status"])
+            return out
+        n = 2 * workers
+        chunks = [tuple(items[j::n]) for j in range(n)]   # interleaved: even loads
+
+        def done(rec: dict) -> None:
+            for r in rec.get("records", []) if rec.get("status") == BATCH else ():
+                if r["plan"].get("reason") != NOT_CARRIED:
+                    self.progress.done(r["status"])
+        recs = self.runner.run([(None, Carry(c)) for c in chunks], done)
+        out: list = [None] * len(items)
+        for j, rec in enumerate(recs):
+            got = rec.get("records") if rec.get("status") == BATCH else None
+            for m, r in enumerate(got or []):
+                if r["plan"].get("reason") != NOT_CARRIED:
+                    out[j + m * n] = r
         return out
 
     def _batched(self, pairs: list[tuple[tuple, tuple]]) -> list[dict]:

@@ -46,6 +46,34 @@ class PlanBatch(list):
     """The answers of a batched planner call, one per target, in target order."""
 
 
+@dataclass(frozen=True)
+class Carry:
+    """Answers to carry to other pairs of their problem class (:mod:`.reuse`), given in
+    place of a target: ``items`` are (record, source, target, σ source, σ target, σ).
+    A planner with ``reuse`` answers with a :class:`PlanBatch`, one record per item;
+    an item that cannot be carried (or whose carried plan the independent checker
+    rejects) comes back with the status :data:`NOT_CARRIED`."""
+
+    items: tuple
+
+
+NOT_CARRIED = "not carried"
+
+
+class CarriedRecord:
+    """A record that is already plain data (a carried answer), shaped like a PlanResult
+    for :func:`plan_record`."""
+
+    def __init__(self, rec: dict | None):
+        self.rec = rec or {"status": "unknown", "plan": {"status": "unknown",
+                                                         "reason": NOT_CARRIED}}
+        self.status = self.rec["status"]
+        self.states = self.rec.get("states")
+
+    def to_json(self) -> dict:
+        return self.rec["plan"]
+
+
 BATCH = "batch"
 
 
@@ -98,6 +126,9 @@ class ItmpPlanner:
         except ImportError:
             raise SolverNotAvailable("computed system moves need ITMP (rimmp_fm.tmp.plan), "
                                      "which is not available in this installation") from None
+        if isinstance(target, Carry):   # in this process: the checks run in the workers
+            from .reuse import carry_all
+            return PlanBatch(CarriedRecord(r) for r in carry_all(spec, target.items))
         if isinstance(target, Targets):
             return PlanBatch(itmp.plan_targets(spec, source, target.targets,
                                                backend=self.backend, k_max=self.k_max,

@@ -348,6 +348,7 @@ class PlanReuse:
         self.keys = ProblemKeys(task)
         self.sym = Symmetry.of(task, getattr(spec, "sets", {}) or {})
         self.answers: dict = {}
+        self.workers = 1   # > 1: the mission graph has the planner carry in its workers
 
     def classify(self, s: Mapping, t: Mapping) -> tuple:
         """(key, σ s, σ t, σ) of the pair (s, t) (σ None: the identity)."""
@@ -377,3 +378,18 @@ class PlanReuse:
         if not chk.ok:
             return None
         return {"status": "sat", "plan": dict(rec["plan"], actions=acts), "states": moved}
+
+
+_REUSE: dict = {}   # per process: id(spec) -> (spec, PlanReuse)
+
+
+def carry_all(spec, items) -> list[dict | None]:
+    """:meth:`PlanReuse.carry` of every (record, s, t, σ s, σ t, σ) item, where the planner
+    runs (a worker: the carried plans' checks run in parallel)."""
+    got = _REUSE.get(id(spec))
+    if got is None or got[0] is not spec:
+        task = spec.task(spec.mission.task)
+        got = _REUSE[id(spec)] = (spec, PlanReuse(spec, task))
+    reuse = got[1]
+    return [reuse.carry((None, None, rec), s, t, rs, rt, auto)
+            for rec, s, t, rs, rt, auto in items]

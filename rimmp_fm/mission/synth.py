@@ -125,6 +125,8 @@ def mission_arena(spec: Spec, backend: str = "z3", jobs: int | None = 1, schedul
     if getattr(planner, "reuse", False) and set(space.names) == set(task.var_types()):
         from .reuse import PlanReuse
         reuse = PlanReuse(spec, task)
+        if isinstance(planner, ItmpPlanner) and (scheduler is not None or (jobs or 1) > 1):
+            reuse.workers = 2 if scheduler is not None else int(jobs)  # carry in the workers
     with make_runner(spec, planner, jobs or 1, scheduler) as runner, \
             PairProgress(progress) as bar:
         return build_arena(mission, space, ComputedMoves(space, relax, runner, bar,

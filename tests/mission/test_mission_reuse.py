@@ -147,3 +147,11 @@ def test_a_carried_plan_the_checker_rejects_is_not_used():
     assert reuse.carry(bad, s2, t2, rs, rt, auto) is None
     assert reuse.carry((None, None, {"status": "unknown", "plan": {}}), s2, t2, rs, rt,
                        auto) is None
+
+
+def test_answers_carried_in_two_workers_give_the_serial_graph():
+    spec = rimmp_fm.load_spec(LAMPS)
+    serial = mission_arena(spec)
+    two = mission_arena(spec, jobs=2)        # the carried plans are checked in the workers
+    _same_graph(two, serial)
+    assert two.work == serial.work and two.work["reused"] > 0
