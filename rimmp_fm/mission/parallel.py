@@ -6,7 +6,10 @@ callable, e.g. :class:`~.planners.ItmpPlanner`) and the two states as dicts.
 What comes back is a plan record ``{"status", "plan"}``
 (:func:`~.planners.plan_record`).  A runner returns the records in the order
 of the pairs it was given, whatever order they completed in, so the mission
-graph does not depend on the parallelism.
+graph does not depend on the parallelism.  A "target" may also be a batch
+(:class:`~.planners.Targets`: every candidate of one source in one ITMP
+session) or answers to carry to other pairs of their problem class
+(:class:`~.planners.Carry`: the independent checks of the carried plans).
 """
 from __future__ import annotations
 

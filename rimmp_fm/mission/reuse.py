@@ -42,9 +42,18 @@ elements by their values), and the key of ρ is looked up.  A plan found for
 one member of a class is carried to every other member (values of W
 replaced, σ undone) and re-checked by the independent plan checker
 (:func:`rimmp_fm.check.plan.check_plan`) before it is used; an UNSAT answer
-(every horizon UNSAT) is carried as it is.  Nothing here trusts the
-argument above blindly: a carried plan the checker rejects is not used (the
-pair is asked directly, and the rejection counted).
+(every horizon UNSAT) is carried as it is.  A carried plan the checker
+rejects is not used (the pair is asked directly, and the rejection counted).
+A carried UNSAT rests on the argument above, as an ITMP UNSAT rests on the
+solver: neither is re-checked at production time, and the audit re-runs,
+on two solvers, every refuted pair a counter-strategy relies on
+(``certify.auditor``), carried or not.  An "unknown" is never carried.
+
+What the reuse does not assume: that the objects are symmetric for the
+mission (only the task's grounded actions are compared), that the robot's
+start pose differs between pairs (it does not: every computed move starts
+and ends there), or anything about the planner except that its answer is
+a function of the ITMP problem (``ItmpPlanner.reuse``).
 """
 from __future__ import annotations
 
