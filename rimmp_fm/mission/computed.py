@@ -81,15 +81,17 @@ class ComputedMoves:
                 self.refuted.append((s, t))
         return {s: sorted(ms, key=lambda m: space.key(m[0])) for s, ms in out.items()}
 
-    def _ask(self, pairs: list[tuple[tuple, tuple]]) -> list[dict]:
-        """The planner's records of ``pairs`` (in order): one call per source or per pair."""
+    def _ask(self, pairs: list[tuple[tuple, tuple]], ticks: bool = True) -> list[dict]:
+        """The planner's records of ``pairs`` (in order): one call per source or per pair.
+        ``ticks``: advance the progress bar per answer (not for pairs outside the layer)."""
         space = self.space
         self.stats["asked"] += len(pairs)
+        tick = self.progress.done if ticks else (lambda status: None)
         if self.batches:
-            return self._batched(pairs)
+            return self._batched(pairs, tick)
         self.stats["calls"] += len(pairs)
         return self.runner.run([(space.as_dict(s), space.as_dict(t)) for s, t in pairs],
-                               lambda rec: self.progress.done(rec["status"]))
+                               lambda rec: tick(rec["status"]))
 
     def _reused(self, pairs: list[tuple[tuple, tuple]]) -> list[dict]:
         """The records of ``pairs``, asking ITMP once per problem class (:mod:`.reuse`)."""
@@ -101,7 +103,7 @@ class ComputedMoves:
                 ask[key] = (space.from_dict(rs), space.from_dict(rt))
         keys = sorted(ask, key=lambda k: (space.key(ask[k][0]), space.key(ask[k][1])))
         asked = [ask[k] for k in keys]
-        for k, (a, b), rec in zip(keys, asked, self._ask(asked)):
+        for k, (a, b), rec in zip(keys, asked, self._ask(asked, ticks=False)):
             reuse.answers[k] = (a, b, rec)
         self.stats["classes"] = len(reuse.answers)
         out: list = [None] * len(pairs)
@@ -110,6 +112,7 @@ class ComputedMoves:
             entry = reuse.answers[key]
             if entry[0] == s and entry[1] == t:   # the pair itself was asked
                 out[i] = entry[2]
+                self.progress.done(entry[2]["status"])
             else:
                 todo.append((i, (entry[2], space.as_dict(s), space.as_dict(t), rs, rt, auto)))
         again = []
@@ -154,7 +157,7 @@ class ComputedMoves:
                     out[j + m * n] = r
         return out
 
-    def _batched(self, pairs: list[tuple[tuple, tuple]]) -> list[dict]:
+    def _batched(self, pairs: list[tuple[tuple, tuple]], tick) -> list[dict]:
         """The records of ``pairs``, asked one source at a time (:class:`~.planners.Targets`)."""
         space, by_source = self.space, {}
         for s, t in pairs:
@@ -168,7 +171,7 @@ class ComputedMoves:
 
         def done(rec: dict) -> None:  # a non-batch answer is re-asked per pair (ticks then)
             for r in rec.get("records", []) if rec.get("status") == BATCH else ():
-                self.progress.done(r["status"])
+                tick(r["status"])
 
         answers, again = {}, []
         for s, rec in zip(sources, self.runner.run(jobs, done)):
@@ -180,7 +183,7 @@ class ComputedMoves:
         self.stats["calls"] += len(jobs)
         if again:
             recs = self.runner.run([(space.as_dict(s), space.as_dict(t)) for s, t in again],
-                                   lambda rec: self.progress.done(rec["status"]))
+                                   lambda rec: tick(rec["status"]))
             answers.update(zip(again, recs))
             self.stats["calls"] += len(again)
         return [answers[p] for p in pairs]

@@ -155,3 +155,14 @@ def test_answers_carried_in_two_workers_give_the_serial_graph():
     two = mission_arena(spec, jobs=2)        # the carried plans are checked in the workers
     _same_graph(two, serial)
     assert two.work == serial.work and two.work["reused"] > 0
+
+
+def test_progress_counts_every_sent_pair_once_when_answers_are_reused():
+    spec = rimmp_fm.load_spec(LAMPS)
+    seen = []
+    arena = mission_arena(spec, progress=lambda c: seen.append(None if c is None else dict(c)))
+    last = [c for c in seen if c is not None][-1]
+    s = arena.summary()
+    assert arena.work["reused"] > 0
+    assert {k: last.get(k, 0) for k in ("sat", "unsat", "unknown")} == \
+        {k: s[k] for k in ("sat", "unsat", "unknown")}
