@@ -47,6 +47,11 @@ def result_lines(res) -> list[str]:
         out.append(f"  ITMP: {a['pairs']} pairs, {a['pruned']} pruned by the relaxation, "
                    f"{a['sent']} planned: {a['sat']} sat, {a['unsat']} unsat, "
                    f"{a['unknown']} unknown")
+        w = res.arena.work
+        if w.get("reused"):
+            out.append(f"    {w['asked']} asked in {w['calls']} ITMP call(s); {w['reused']} "
+                       f"carried from a pair of the same problem ({w['by_symmetry']} through "
+                       "symmetric objects), each carried plan re-checked")
     g = res.graph
     if g is not None:
         kind = "strategy" if g.owner == "sys" else "counter-strategy of the environment"
