@@ -201,6 +201,12 @@ def _rename_formula(f, ren: Mapping[str, str]):
     return A.transform(f, node)
 
 
+def _root(parent: dict, e: str) -> str:
+    while parent[e] != e:
+        e = parent[e]
+    return e
+
+
 @dataclass
 class Symmetry:
     """Verified permutations of the task variables that map the grounded actions onto
@@ -224,19 +230,15 @@ class Symmetry:
         classes = []
         for _set, elems in sorted(sets.items()):
             elems = tuple(e for e in elems if sym._single_index(e))
-            parent = {e: e for e in elems}
-
-            def root(e):
-                while parent[e] != e:
-                    e = parent[e]
-                return e
+            parent = {e: e for e in elems}   # union-find over the verified swaps
             for i, a in enumerate(elems):
                 for b in elems[i + 1:]:
-                    if root(a) != root(b) and sym.automorphism({a: b, b: a}) is not None:
-                        parent[root(b)] = root(a)
+                    ra, rb = _root(parent, a), _root(parent, b)
+                    if ra != rb and sym.automorphism({a: b, b: a}) is not None:
+                        parent[rb] = ra
             comps: dict = {}
             for e in elems:
-                comps.setdefault(root(e), []).append(e)
+                comps.setdefault(_root(parent, e), []).append(e)
             classes.extend(tuple(sorted(c)) for c in comps.values() if len(c) > 1)
         sym.classes = tuple(classes)
         return sym
@@ -262,9 +264,10 @@ class Symmetry:
             return None
         return out
 
-    def automorphism(self, elem_map: Mapping[str, str]) -> dict[str, str] | None:
-        """The action renaming (action -> its image) of the element permutation, if it
-        maps the grounded actions onto themselves; None otherwise.  Cached."""
+    def automorphism(self, elem_map: Mapping[str, str]) -> dict | None:
+        """``{"vars": variable -> image, "actions": action -> image}`` of the element
+        permutation if it maps the grounded actions onto themselves (every renamed
+        pre/eff is syntactically an action's), None otherwise.  Cached."""
         key = tuple(sorted(elem_map.items()))
         if key in self._auto:
             return self._auto[key]
@@ -289,15 +292,15 @@ class Symmetry:
         symmetric elements by their (source, target) values; σ None: the identity."""
         if not self.classes:
             return dict(s), dict(t), None
+        def column(e: str) -> list:   # what the pair says about element e
+            cells = []
+            for x in self.names:
+                base, idx = _key_parts(x)
+                if e in idx:
+                    cells.append((base, idx.index(e), repr(s[x]), repr(t[x])))
+            return sorted(cells)
         elem_map = {}
         for cls_ in self.classes:
-            def column(e):
-                cells = []
-                for x in self.names:
-                    base, idx = _key_parts(x)
-                    if e in idx:
-                        cells.append((base, idx.index(e), repr(s[x]), repr(t[x])))
-                return sorted(cells)
             order = sorted(cls_, key=lambda e: (column(e), e))
             elem_map.update({e: c for e, c in zip(order, cls_) if e != c})
         if not elem_map:
