@@ -5,7 +5,7 @@ import rimmp_fm
 from rimmp_fm.mission import mission_arena, synthesize
 from rimmp_fm.mission.planners import DiscretePlanner
 
-from mission_cases import SHUTTLE, SPECS
+from mission_cases import LAMPS, SHUTTLE, SPECS
 
 
 @pytest.fixture(scope="module")
@@ -53,3 +53,11 @@ def test_itmp_moves_are_the_same_in_processes_and_on_dask(cluster):
     plans = res.to_json()["plans"]
     assert any("light" in p["actions"] for p in plans.values())
     assert all(plans.get(f"{a}->{b}") for a, b, n in res.strategy.edges if n == "plan")
+
+
+def test_answers_carried_on_dask_give_the_serial_graph(cluster):
+    spec = rimmp_fm.load_spec(LAMPS)      # symmetric lamps: most answers are carried
+    serial = mission_arena(spec)
+    remote = mission_arena(spec, scheduler=cluster.scheduler_address)
+    assert remote == serial and sorted(remote.refuted) == sorted(serial.refuted)
+    assert remote.work == serial.work and remote.work["reused"] > 0

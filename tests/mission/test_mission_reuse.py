@@ -16,37 +16,9 @@ from rimmp_fm.mission.planners import ItmpPlanner
 from rimmp_fm.mission.reuse import PlanReuse, ProblemKeys, Symmetry, kleene
 from rimmp_fm.mission.synth import mission_arena
 
-from mission_cases import SPECS
+from mission_cases import LAMPS, SPECS
 
 pytest.importorskip("rimmp_fm.tmp")
-
-#: three lamps, interchangeable in the task (light / put out any of them, one at a
-#: time), but the mission only asks for the first: the objects are symmetric for
-#: ITMP, not for the game
-LAMPS = """spec lamps
-workspace box(0, 0, 10, 4)
-region A box(0.5, 0.5, 2, 2)
-region B box(8, 0.5, 9.5, 2)
-robot Bot controllable {
-  radius 0.2  accel -1 .. 0.5  speed 0 .. 0.5  turn 1  delay 0.1  start (1, 3, 0)
-}
-robot Env environment
-set lamps = {l1, l2, l3}
-task lamp for Bot {
-  var lit[l in lamps] : bool
-  var hot : bool
-  action move { }
-  action light(l in lamps) { pre inside(B) & !lit[l] & !hot  eff lit[l]' & hot' & stay }
-  action dark(l in lamps)  { pre inside(A) & lit[l]  eff !lit[l]' & !hot' & stay }
-  action cool { pre inside(A) & hot  eff !hot' & stay }
-}
-mission for Bot using lamp {
-  init !lit[l1] & !lit[l2] & !lit[l3] & !hot
-  horizon 6
-  environment Env { idle: true -> true }
-  guarantee G F lit[l1]
-}
-"""
 
 
 def _horizons(rec: dict) -> list:
