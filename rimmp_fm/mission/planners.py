@@ -46,6 +46,34 @@ class PlanBatch(list):
     """The answers of a batched planner call, one per target, in target order."""
 
 
+@dataclass(frozen=True)
+class Carry:
+    """Answers to carry to other pairs of their problem class (:mod:`.reuse`), given in
+    place of a target: ``items`` are (record, source, target, σ source, σ target, σ).
+    A planner with ``reuse`` answers with a :class:`PlanBatch`, one record per item;
+    an item that cannot be carried (or whose carried plan the independent checker
+    rejects) comes back with the status :data:`NOT_CARRIED`."""
+
+    items: tuple
+
+
+NOT_CARRIED = "not carried"
+
+
+class CarriedRecord:
+    """A record that is already plain data (a carried answer), shaped like a PlanResult
+    for :func:`plan_record`."""
+
+    def __init__(self, rec: dict | None):
+        self.rec = rec or {"status": "unknown", "plan": {"status": "unknown",
+                                                         "reason": NOT_CARRIED}}
+        self.status = self.rec["status"]
+        self.states = self.rec.get("states")
+
+    def to_json(self) -> dict:
+        return self.rec["plan"]
+
+
 BATCH = "batch"
 
 
@@ -64,7 +92,11 @@ def plan_record(result) -> dict:
         data = {"status": status, "actions": list(getattr(result, "actions", ()) or ())}
     from ..tmp.result import strip_timings   # lazy, like the tmp import below
     # without wall-clock fields, so the mission graph is reproducible
-    return {"status": status, "plan": strip_timings(data)}
+    rec = {"status": status, "plan": strip_timings(data)}
+    states = getattr(result, "states", None)
+    if status == "sat" and states:   # what carrying the plan to another pair needs (.reuse)
+        rec["states"] = [dict(s) for s in states]
+    return rec
 
 
 @dataclass(frozen=True)
@@ -74,12 +106,19 @@ class ItmpPlanner:
     With ``batches`` (the default) the mission graph sends all candidate
     targets of one source at once (:class:`Targets`), planned in one
     incremental session by ``rimmp_fm.tmp.itmp.plan_targets``: the same
-    answers as one ``plan`` per pair, for the encoding cost of one.
+    answers as one ``plan`` per pair, for the encoding cost of one.  With
+    ``reuse`` (the default) it asks once per class of pairs that are the
+    same ITMP problem (frozen variables, symmetric objects: :mod:`.reuse`)
+    and carries the answer to the other members, each carried plan
+    re-checked by the independent plan checker.  ``reuse`` is only sound for
+    a planner whose answer is a function of the ITMP problem; a planner
+    without the attribute is asked for every pair.
     """
 
     backend: str = "z3"
     k_max: int | None = None
     batches: bool = True
+    reuse: bool = True
 
     def __call__(self, spec, source: dict, target):
         try:
@@ -87,6 +126,9 @@ class ItmpPlanner:
         except ImportError:
             raise SolverNotAvailable("computed system moves need ITMP (rimmp_fm.tmp.plan), "
                                      "which is not available in this installation") from None
+        if isinstance(target, Carry):   # in this process: the checks run in the workers
+            from .reuse import carry_all
+            return PlanBatch(CarriedRecord(r) for r in carry_all(spec, target.items))
         if isinstance(target, Targets):
             return PlanBatch(itmp.plan_targets(spec, source, target.targets,
                                                backend=self.backend, k_max=self.k_max,

@@ -118,10 +118,20 @@ def mission_arena(spec: Spec, backend: str = "z3", jobs: int | None = 1, schedul
     space = StateSpace.of(mission.variables)
     relax = Relaxation.of(spec.task(mission.task), space, mission.horizon)
     planner = planner or ItmpPlanner(backend, mission.horizon)
+    reuse = None
+    task = spec.task(mission.task)
+    # only a planner that says its answers allow it, and only when a mission state
+    # fixes every task variable (the source of an ITMP call is then the whole state)
+    if getattr(planner, "reuse", False) and set(space.names) == set(task.var_types()):
+        from .reuse import PlanReuse
+        reuse = PlanReuse(spec, task)
+        if isinstance(planner, ItmpPlanner) and (scheduler is not None or (jobs or 1) > 1):
+            reuse.workers = 2 if scheduler is not None else int(jobs)  # carry in the workers
     with make_runner(spec, planner, jobs or 1, scheduler) as runner, \
             PairProgress(progress) as bar:
         return build_arena(mission, space, ComputedMoves(space, relax, runner, bar,
-                                                         getattr(planner, "batches", False)))
+                                                         getattr(planner, "batches", False),
+                                                         reuse))
 
 
 def evidence(arena: Arena, spec: Spec) -> Evidence:
