@@ -17,6 +17,8 @@ from .options import (add_backend, add_spec, epilog, nonneg_int, output_file, po
                       refuse_non_deciding)
 
 PLOT_FORMATS = (".png", ".pdf", ".svg")
+#: static obstacles listed by name in the text summary (the closest first)
+STATIC_SHOWN = 5
 
 
 def register(sub) -> None:
@@ -92,8 +94,11 @@ def summary_lines(res) -> list[str]:
         moves = ", ".join(f"{m.env_move}/{m.sys_move}" for m in res.mission)
         out.append(f"  mission steps ({len(res.mission)}): {moves}")
     if res.static_clearance:
-        out.append("  static clearance: " + ", ".join(
-            f"{n} {d:.3f} m" for n, d in res.static_clearance.items()))
+        close = sorted(res.static_clearance.items(), key=lambda nd: nd[1])
+        shown = ", ".join(f"{n} {d:.3f} m" for n, d in close[:STATIC_SHOWN])
+        more = len(close) - STATIC_SHOWN
+        out.append("  static clearance: " + (shown if more <= 0 else
+                   f"{shown} (the {STATIC_SHOWN} closest of {len(close)}; --json has all)"))
     if res.obstacles:
         out.append("  moving obstacles (V = {:.2f} m/s): ".format(res.V) + ", ".join(
             f"{n} min gap {d:.3f} m" for n, d in res.moving_clearance.items()))
@@ -102,5 +107,11 @@ def summary_lines(res) -> list[str]:
     out.append(f"  supervisor: {len(res.interventions)} override(s); "
                f"planner fallbacks {res.fallbacks}; braking-invariant breaks "
                f"{res.invariant_violations}")
+    rtf, loop = res.real_time_factor, res.loop_factor
+    if rtf is not None:
+        stages = ", ".join(f"{k} {v:.2f}" for k, v in res.timings.items())
+        out.append(f"  speed: {res.time:.1f} simulated s in {res.wall_seconds:.2f} wall s "
+                   f"({rtf:.1f}x real time" + (f"; closed loop {loop:.0f}x" if loop else "")
+                   + f"); seconds: {stages}")
     out += [f"  violation: {v}" for v in res.violations]
     return out

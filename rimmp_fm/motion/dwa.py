@@ -90,7 +90,8 @@ class DWA:
         stop = V * V / (2 * lim.B)
         brake = np.stack([xe + stop * np.cos(the), ye + stop * np.sin(the)], axis=1)
         # the tunnel: no predicted sample further out than margin (or than now)
-        here = tunnel.values(s.pos)
+        A, b = self._rows(tunnel, s.pos)
+        here = s.pos @ A.T - b
         limit = np.maximum(here, -cfg.margin)
         pts = np.stack([X, Y], axis=-1)
         # Rows are unit-norm, so a row's value moves by at most the distance
@@ -100,7 +101,7 @@ class DWA:
         reach = max(float(np.sqrt(((pts - s.pos) ** 2).sum(axis=-1)).max()),
                     float(np.sqrt(((brake - s.pos) ** 2).sum(axis=-1)).max()))
         rows = here + reach + 1e-9 > limit
-        A, b, lim_rows = tunnel.A[rows], tunnel.b[rows], limit[rows]
+        A, b, lim_rows = A[rows], b[rows], limit[rows]
         ok = (np.all(pts @ A.T - b <= lim_rows, axis=(1, 2))
               & np.all(brake @ A.T - b <= lim_rows, axis=1))
         end = np.stack([xe, ye], axis=1)
@@ -121,6 +122,22 @@ class DWA:
         score = np.where(ok, score, -np.inf)
         i = int(np.argmax(score))
         return Proposal(float(Acc[i]), float(W[i]), int(ok.sum()), False)
+
+    def _rows(self, tunnel: Tunnel, pos: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The tunnel's rows that can decide a candidate while the robot is inside.
+
+        :meth:`Tunnel.core` (precomputed per tunnel) keeps every row within
+        margin + 10⁻⁶ of the polytope.  With the robot inside (every core row <= 0
+        here) each core row's limit is <= 0, so a sample that passes them lies in
+        the polytope, where every other row is below -margin <= its limit: the
+        verdicts are the same as with all rows.  Outside (float error, or a
+        start off the tunnel) all rows are used."""
+        core = tunnel.core(self.cfg.margin + 1e-6)
+        if core is not None:
+            A, b = tunnel.A[core], tunnel.b[core]
+            if np.all(pos @ A.T - b <= 0):
+                return A, b
+        return tunnel.A, tunnel.b
 
     def _near(self, s: State, centers, radii) -> np.ndarray:
         """The discs that can matter to some candidate this period: within the

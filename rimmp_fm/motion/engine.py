@@ -102,11 +102,11 @@ def run(segments: list[Segment], start: State, lim: Limits, sup: Supervisor, dwa
                     phase = "drive"
                 else:
                     proposal = brake
-            if proposal is None:
-                p = dwa.propose(s, seg.target, seg.tunnel, seg.v_pass, tol[i], *sense(obstacles, t))
-                tr.fallbacks += p.fallback
-                proposal = (p.a, p.omega)
         centers, radii = sense(obstacles, t)
+        if proposal is None:
+            p = dwa.propose(s, seg.target, seg.tunnel, seg.v_pass, tol[i], centers, radii)
+            tr.fallbacks += p.fallback
+            proposal = (p.a, p.omega)
         a, w, iv = sup.decide(t, s.x, s.y, s.v, proposal, centers, radii)
         if iv is not None:
             tr.interventions.append(iv)

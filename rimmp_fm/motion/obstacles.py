@@ -15,6 +15,7 @@ from typing import Sequence
 import numpy as np
 
 from .shapes import Polygon
+from .statics import Statics
 
 
 @dataclass(frozen=True)
@@ -134,28 +135,32 @@ def head_on(route, rng: np.random.Generator, speed: float, radius: float = 0.3,
     return MovingObstacle(name, radius, tuple(map(tuple, pts)), speed, t0, "vanish")
 
 
-def _free(p: np.ndarray, workspace: Polygon | None, statics: Sequence[Polygon],
-          r: float) -> bool:
+def _packed(statics) -> Statics:
+    return statics if isinstance(statics, Statics) else Statics(statics)
+
+
+def _free(p: np.ndarray, workspace: Polygon | None, statics: Statics, r: float) -> bool:
     if workspace is not None and workspace.signed_distance(p) > -r:
         return False
-    return all(o.signed_distance(p) > r for o in statics)
+    return statics.clear(p, r)
 
 
-def _segment_free(a, b, workspace, statics, r, step=0.1) -> bool:
+def _segment_free(a, b, workspace, statics: Statics, r, step=0.1) -> bool:
     n = max(2, int(np.ceil(np.linalg.norm(b - a) / step)) + 1)
     pts = a + np.linspace(0.0, 1.0, n)[:, None] * (b - a)
     if workspace is not None and np.any(workspace.signed_distance(pts) > -r):
         return False
-    return all(np.all(o.signed_distance(pts) > r) for o in statics)
+    return statics.clear(pts, r)
 
 
-def random_path(rng: np.random.Generator, workspace: Polygon, statics: Sequence[Polygon],
-                radius: float, length: float, route=None, tries: int = 200,
-                keep_away: float = 3.0) -> list:
+def random_path(rng: np.random.Generator, workspace: Polygon,
+                statics: Sequence[Polygon] | Statics, radius: float, length: float,
+                route=None, tries: int = 200, keep_away: float = 3.0) -> list:
     """A random collision-free (w.r.t. the static obstacles) polyline of about
     ``length`` metres; every other waypoint is near ``route`` (if given), and
     the first is at least ``keep_away`` from the route's start (the robot
     does not start in contact)."""
+    statics = _packed(statics)
     lo, hi = workspace.vertices.min(axis=0), workspace.vertices.max(axis=0)
     route = None if route is None or len(route) == 0 else np.asarray(route, dtype=float)
     L = route_length(route) if route is not None else 0.0
@@ -186,11 +191,13 @@ def random_path(rng: np.random.Generator, workspace: Polygon, statics: Sequence[
     return pts
 
 
-def random_obstacles(rng: np.random.Generator, workspace: Polygon, statics: Sequence[Polygon],
+def random_obstacles(rng: np.random.Generator, workspace: Polygon,
+                     statics: Sequence[Polygon] | Statics,
                      specs: Sequence[tuple[str, float, float]], duration: float,
                      route=None) -> list[MovingObstacle]:
     """One random obstacle per (name, radius, speed), moving for ``duration`` s."""
     out = []
+    statics = _packed(statics)
     for name, radius, speed in specs:
         pts = random_path(rng, workspace, statics, radius, speed * duration + 1.0, route)
         if pts:

@@ -102,11 +102,25 @@ class SimResult:
     tunnel_tol: float
     mission: list[MissionStep] = field(default_factory=list)
     wall_seconds: float = 0.0
+    #: wall seconds of simulate()'s stages: load, plan (ITMP or synthesis), geometry
+    #: (segments, world, moving obstacles), loop (the closed loop), report (measuring)
+    timings: dict[str, float] = field(default_factory=dict)
 
     # ------------------------------------------------------------ verdicts
     @property
     def time(self) -> float:
         return float(self.traj["t"][-1]) if len(self.traj["t"]) else 0.0
+
+    @property
+    def real_time_factor(self) -> float | None:
+        """Simulated seconds per wall second of the whole :func:`simulate` call."""
+        return self.time / self.wall_seconds if self.wall_seconds > 0 else None
+
+    @property
+    def loop_factor(self) -> float | None:
+        """Simulated seconds per wall second of the closed loop alone."""
+        s = self.timings.get("loop")
+        return self.time / s if s else None
 
     @property
     def active_collisions(self) -> list[Contact]:
@@ -166,7 +180,10 @@ class SimResult:
              "contacts_list": [c.to_json() for c in self.contacts],
              "obstacles": [o.to_json() for o in self.obstacles],
              "mission": [m.to_json() for m in self.mission],
-             "wall_seconds": round(self.wall_seconds, 3)}
+             "wall_seconds": round(self.wall_seconds, 3),
+             "real_time_factor": _round(self.real_time_factor, 2),
+             "loop_real_time_factor": _round(self.loop_factor, 2),
+             "timings": {k: round(v, 4) for k, v in self.timings.items()}}
         if trajectory:
             d["trajectory"] = {k: v.tolist() for k, v in self.traj.items()}
         return d
@@ -203,6 +220,10 @@ class SimResult:
         return np.array(rows).reshape(len(self.obstacles), len(P))
 
 
+def _round(x, n):
+    return None if x is None else round(x, n)
+
+
 def evaluate(base: dict, traj: dict, segments: list[Segment], obstacles: list[MovingObstacle],
              world: World, limits: Limits, sup, trace, tunnel_tol: float) -> SimResult:
     """Measure a raw run (:class:`~.engine.Trace`) and make the result."""
@@ -218,7 +239,7 @@ def evaluate(base: dict, traj: dict, segments: list[Segment], obstacles: list[Mo
                                      s.index in trace.seg_end, trace.seg_dist.get(s.index),
                                      viol, viol <= tunnel_tol))
     r = limits.radius
-    static = {o.name: float(o.signed_distance(P).min() - r) for o in world.obstacles}
+    static = dict(zip(world.statics.names, (world.statics.clearance(P) - r).tolist()))
     ws = (float((-world.workspace.signed_distance(P)).min() - r)
           if world.workspace is not None else None)
     oxy, opr = [], []

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
+from functools import cached_property
 from typing import Iterable, Sequence
 
 import numpy as np
@@ -45,33 +46,69 @@ class Tunnel:
         return p @ self.A.T - self.b
 
     def violation(self, pts) -> np.ndarray:
-        """How far (>= 0) each point (..., 2) is outside the polytope."""
-        v = self.values(pts)
-        if v.shape[-1] == 0:
-            return np.zeros(v.shape[:-1])
-        return np.maximum(v.max(axis=-1), 0.0)
+        """How far (>= 0) each point (..., 2) is outside the polytope.
+
+        Points inside by the :meth:`core` rows are inside (the core bounds the
+        polytope): only the others are measured against every row."""
+        p = np.asarray(pts, dtype=float)
+        core = self.core(_CORE_SLACK) if p.size > 2 * 64 else None
+        if core is None:
+            v = self.values(p)
+            if v.shape[-1] == 0:
+                return np.zeros(v.shape[:-1])
+            return np.maximum(v.max(axis=-1), 0.0)
+        flat = p.reshape(-1, 2)
+        out = np.zeros(len(flat))
+        vc = flat @ self.A[core].T - self.b[core]
+        out_idx = np.flatnonzero(vc.max(axis=-1, initial=-np.inf) > 0)
+        if len(out_idx):
+            out[out_idx] = np.maximum(self.values(flat[out_idx]).max(axis=-1), 0.0)
+        return out.reshape(p.shape[:-1])
 
     def contains(self, pts, tol: float = 0.0) -> np.ndarray:
         return self.violation(pts) <= tol
 
     def vertices(self) -> np.ndarray:
-        """Vertices of the (bounded) polytope, counter-clockwise (for plots)."""
-        n = len(self.b)
-        pts = []
-        for i in range(n):
-            for j in range(i + 1, n):
-                M = np.array([self.A[i], self.A[j]])
-                if abs(np.linalg.det(M)) < 1e-12:
-                    continue
-                p = np.linalg.solve(M, np.array([self.b[i], self.b[j]]))
-                if np.all(self.values(p) <= 1e-9):
-                    pts.append(p)
-        if not pts:
-            return np.zeros((0, 2))
-        P = np.unique(np.round(np.array(pts), 12), axis=0)
-        c = P.mean(axis=0)
-        order = np.argsort(np.arctan2(P[:, 1] - c[1], P[:, 0] - c[0]))
-        return P[order]
+        """Vertices of the (bounded) polytope, counter-clockwise (empty if it is
+        empty; for an unbounded one, only its finite vertices)."""
+        return self._vertices
+
+    @cached_property
+    def _clipped(self) -> np.ndarray:
+        return clip(self.A, self.b)
+
+    @cached_property
+    def _vertices(self) -> np.ndarray:
+        P = self._clipped
+        return P[np.all(np.abs(P) < _FAR / 2, axis=1)] if len(P) else P
+
+    @property
+    def bounded(self) -> bool:
+        """Bounded with an interior (the polygon has at least three vertices)."""
+        P = self._clipped
+        return len(P) >= 3 and bool(np.all(np.abs(P) < _FAR / 2))
+
+    def core(self, slack: float) -> np.ndarray | None:
+        """The rows whose line comes within ``slack`` of the polytope (values >= -slack
+        at some vertex), or None if the polytope is unbounded or empty.
+
+        Every row that bounds the polytope is among them, so the polytope is the
+        intersection of the core rows alone; a row left out is below -slack on
+        the whole polytope.  (Precomputed once per tunnel: with thousands of
+        C-obstacles only a few of their sides touch a tunnel.)
+        """
+        key = float(slack)
+        got = self._cores.get(key)
+        if got is None and key not in self._cores:
+            if self.bounded:
+                vals = self.values(self._vertices)                  # (vertices, rows)
+                got = np.flatnonzero(vals.max(axis=0) >= -key)
+            self._cores[key] = got
+        return got
+
+    @cached_property
+    def _cores(self) -> dict:
+        return {}
 
     def to_json(self) -> list[list[float]]:
         return [[float(a0), float(a1), float(c)] for (a0, a1), c in zip(self.A, self.b)]
@@ -104,6 +141,44 @@ class Polygon:
         cross = E[:, 0] * d[..., 1] - E[:, 1] * d[..., 0]
         inside = np.all(cross >= 0, axis=-1)
         return np.where(inside, -dist, dist)
+
+
+_CORE_SLACK = 1e-6   # rows further than this below the whole polytope cannot bind
+_FAR = 1e7     # the box that :func:`clip` starts from (beyond any workspace here)
+
+
+def clip(A, b, start=None) -> np.ndarray:
+    """The polygon {p : A p <= b} (rows (n, 2), (n,)) clipped from ``start`` (a convex
+    polygon, counter-clockwise; default the square of half-side 10⁷) one half-plane
+    at a time (Sutherland-Hodgman): its vertices counter-clockwise, (0, 2) if empty.
+    Linear in the rows; points closer than 10⁻⁹ are merged."""
+    A, b = np.asarray(A, dtype=float).reshape(-1, 2), np.asarray(b, dtype=float).reshape(-1)
+    P = (np.array([[-_FAR, -_FAR], [_FAR, -_FAR], [_FAR, _FAR], [-_FAR, _FAR]])
+         if start is None else np.asarray(start, dtype=float).reshape(-1, 2))
+    for h, c in zip(A, b):
+        if len(P) == 0:
+            break
+        v = P @ h - c
+        if np.all(v <= 0):
+            continue
+        if np.all(v > 0):
+            return np.zeros((0, 2))
+        Q = np.roll(P, -1, axis=0)
+        w = np.roll(v, -1)
+        out = []
+        for p, q, vp, vq in zip(P, Q, v, w):
+            if vp <= 0:
+                out.append(p)
+            if (vp <= 0) != (vq <= 0):
+                out.append(p + (vp / (vp - vq)) * (q - p))
+        P = np.array(out).reshape(-1, 2)
+        if len(P):
+            keep = np.ones(len(P), bool)
+            keep[1:] = np.hypot(*(P[1:] - P[:-1]).T) > 1e-9
+            if len(P) > 1 and np.hypot(*(P[-1] - P[0])) <= 1e-9:
+                keep[-1] = False
+            P = P[keep]
+    return P
 
 
 def linf_to_disc(p, centers, radii) -> np.ndarray:

@@ -95,8 +95,10 @@ def simulate(spec: Spec | str | os.PathLike[str], problem=None, mission_steps: i
     if dt <= 0:
         raise RimmpError(f"dt must be positive (got {dt})")
     spec = as_spec(spec, session)
+    t_plan = time.perf_counter()
     plans, robot_name, mode, pname, steps = _plans(spec, problem, mission_steps, seed,
                                                    backend, plan, synthesis, session)
+    t_geom = time.perf_counter()
     robot = spec.robot(robot_name)
     lim = Limits.of(robot, cfg.default_turn)
     segs = []
@@ -121,11 +123,16 @@ def simulate(spec: Spec | str | os.PathLike[str], problem=None, mission_steps: i
     else:
         x0, y0 = (float(c) for c in robot.start[:2])
     start = State(float(x0), float(y0), float(robot.start[2]) if robot.start else 0.0)
+    t_loop = time.perf_counter()
     trace = run(segs, start, lim, sup, dwa, obs, dt, max_time, cfg.reach_tol, cfg.tunnel_tol)
+    t_report = time.perf_counter()
     base = dict(spec=spec.name, mode=mode, problem=pname, seed=seed, dt=dt, period=lim.eps)
     res = evaluate(base, trace.arrays(), segs, obs, world, lim, sup, trace, cfg.tunnel_tol)
     res.mission = steps
-    res.wall_seconds = time.perf_counter() - t0
+    t_end = time.perf_counter()
+    res.wall_seconds = t_end - t0
+    res.timings = {"load": t_plan - t0, "plan": t_geom - t_plan, "geometry": t_loop - t_geom,
+                   "loop": t_report - t_loop, "report": t_end - t_report}
     return res
 
 
@@ -204,4 +211,4 @@ def _obstacles(spec, arg, rng, world: World, route, duration, cfg) -> list[Movin
         return list(arg)
     if world.workspace is None or not kinds:
         return []
-    return random_obstacles(rng, world.workspace, world.obstacles, kinds, duration, route)
+    return random_obstacles(rng, world.workspace, world.statics, kinds, duration, route)

@@ -1,0 +1,115 @@
+"""The static obstacles packed into arrays: one computation for all of them.
+
+:meth:`~.shapes.Polygon.signed_distance` of one polygon is a handful of numpy
+calls; a Python loop over thousands of polygons made the moving obstacles'
+random paths and the clearance report quadratic in practice (2,000 polygons:
+most of ``simulate``'s time).  :class:`Statics` stores every polygon's
+vertices padded to a common count (the last vertex repeated: a zero-length
+edge adds the distance to a vertex the polygon has anyway and never fails the
+inside test, so the value is the polygon's own) and each polygon's bounding
+box, and evaluates the *same* formula for all of them at once.  Polygons
+whose bounding box is further than the threshold from the points are skipped:
+a polygon's bounding box has centre c and half-diagonal ρ, so every point q
+has |q - c| - ρ <= sd(q) <= |q - c| + ρ (for q inside, the disc of radius
+depth around q lies in the polygon, within ρ of c), and a KD-tree over the
+centres finds the only pairs that can decide an answer.
+"""
+from __future__ import annotations
+
+from functools import cached_property
+from typing import Sequence
+
+import numpy as np
+
+from .shapes import Polygon
+
+_CHUNK = 1 << 20      # distance-matrix entries per block (memory bound)
+
+
+class Statics:
+    """Convex polygons (counter-clockwise float vertices) as padded arrays."""
+
+    def __init__(self, polygons: Sequence[Polygon]):
+        self.polygons = tuple(polygons)
+        self.names = [p.name for p in self.polygons]
+        n = len(self.polygons)
+        m = max((len(p.vertices) for p in self.polygons), default=1)
+        V = np.zeros((n, m, 2))
+        for i, p in enumerate(self.polygons):
+            k = len(p.vertices)
+            V[i, :k] = p.vertices
+            V[i, k:] = p.vertices[-1]
+        self.V = V
+        self.E = np.roll(V, -1, axis=1) - V                       # (n, m, 2)
+        self.L2 = np.maximum((self.E ** 2).sum(axis=-1), 1e-300)  # (n, m)
+        self.lo = V.min(axis=1) if n else np.zeros((0, 2))
+        self.hi = V.max(axis=1) if n else np.zeros((0, 2))
+        self.center = (self.lo + self.hi) / 2
+        self.rho = np.sqrt((((self.hi - self.lo) / 2) ** 2).sum(axis=1))   # bbox half-diagonal
+
+    def __len__(self) -> int:
+        return len(self.polygons)
+
+    @cached_property
+    def _tree(self):
+        from scipy.spatial import cKDTree
+        return cKDTree(self.center)
+
+    def clear(self, pts, r: float) -> bool:
+        """Whether every point is further than r from every polygon (signed distance > r).
+
+        Only the pairs with |q - c| <= r + ρ are evaluated (c the centre, ρ the
+        half-diagonal of a polygon's bounding box): any other pair has
+        sd(q) >= |q - c| - ρ > r."""
+        P = np.asarray(pts, dtype=float).reshape(-1, 2)
+        if not len(P) or not len(self):
+            return True
+        cand = self._tree.query_ball_point(P, r + float(self.rho.max()) + 1e-9)
+        counts = np.fromiter((len(c) for c in cand), int, len(P))
+        if not counts.any():
+            return True
+        pt = np.repeat(np.arange(len(P)), counts)
+        poly = np.fromiter((j for c in cand for j in c), int, int(counts.sum()))
+        gap = np.hypot(*(P[pt] - self.center[poly]).T) - self.rho[poly]
+        keep = gap <= r + 1e-9
+        return bool(np.all(self._pairs(poly[keep], P[pt[keep]]) > r))
+
+    def clearance(self, pts) -> np.ndarray:
+        """Per polygon (len(self),): the least signed distance to any of the points.
+
+        Only the points that can be the closest are evaluated: with c the centre
+        and ρ the half-diagonal of a polygon's bounding box, every point q has
+        |q - c| - ρ <= sd(q) <= |q - c| + ρ (for q inside, the disc of radius
+        depth around q lies in the polygon, within ρ of c), so with d₀ the distance
+        from c to the nearest point the least value is at a point within d₀ + 2ρ.
+        """
+        P = np.asarray(pts, dtype=float).reshape(-1, 2)
+        n = len(self)
+        out = np.full(n, np.inf)
+        if not n or not len(P):
+            return out
+        from scipy.spatial import cKDTree
+        tree = cKDTree(P)
+        d0, _ = tree.query(self.center)
+        cand = tree.query_ball_point(self.center, d0 + 2 * self.rho + 1e-9)
+        counts = np.fromiter((len(c) for c in cand), int, n)
+        poly = np.repeat(np.arange(n), counts)
+        pt = np.fromiter((j for c in cand for j in c), int, int(counts.sum()))
+        step = max(1, _CHUNK // self.V.shape[1])
+        for s in range(0, len(poly), step):
+            i, j = poly[s:s + step], pt[s:s + step]
+            sd = self._pairs(i, P[j])
+            starts = np.flatnonzero(np.r_[True, i[1:] != i[:-1]])   # i is sorted
+            np.minimum.at(out, i[starts], np.minimum.reduceat(sd, starts))
+        return out
+
+    def _pairs(self, idx: np.ndarray, pts: np.ndarray) -> np.ndarray:
+        """Signed distance of point k to polygon idx[k], pairwise (k,)."""
+        V, E, L2 = self.V[idx], self.E[idx], self.L2[idx]         # (k, m, 2)
+        d = pts[:, None, :] - V
+        t = np.clip((d * E).sum(axis=-1) / L2, 0.0, 1.0)
+        closest = V + t[..., None] * E
+        dist = np.sqrt(((pts[:, None, :] - closest) ** 2).sum(axis=-1)).min(axis=-1)
+        cross = E[..., 0] * d[..., 1] - E[..., 1] * d[..., 0]
+        inside = np.all(cross >= 0, axis=-1)
+        return np.where(inside, -dist, dist)
