@@ -14,7 +14,7 @@ matplotlib.use("Agg")   # no display: files only
 
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.collections import LineCollection  # noqa: E402
+from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
 from matplotlib.patches import Circle, Polygon as MplPolygon  # noqa: E402
 
 
@@ -36,10 +36,14 @@ def plot_map(ax, res) -> None:
         _poly(ax, r.vertices, fc="#9ecae1", ec="#3182bd", alpha=0.5, lw=0.8)
         c = r.vertices.mean(axis=0)
         ax.text(c[0], c[1], r.name, ha="center", va="center", fontsize=7, color="#08306b")
-    for o in w.obstacles:
-        _poly(ax, o.vertices, fc="0.55", ec="0.3", lw=0.8)
-    for g in w.grown:
-        _poly(ax, g.vertices, fill=False, ec="0.3", ls="--", lw=0.8)
+    # one collection per layer: thousands of patches one by one take seconds
+    if w.obstacles:
+        ax.add_collection(PolyCollection([o.vertices for o in w.obstacles], closed=True,
+                                         facecolors="0.55", edgecolors="0.3", linewidths=0.8))
+    grown = [g.vertices for g in w.grown if len(g.vertices) >= 3]
+    if grown:
+        ax.add_collection(PolyCollection(grown, closed=True, facecolors="none",
+                                         edgecolors="0.3", linestyles="--", linewidths=0.8))
     pts = [s.start for s in res.segments] + [s.target for s in res.segments[-1:]]
     if pts:
         P = np.array(pts)
