@@ -219,7 +219,8 @@ def _run(cell: Cell, inst: Instance, timeout: float | None) -> dict:
 # ------------------------------------------------------------ the suite
 def run_suite(instances: Sequence[Instance], backends: Sequence[str], repeat: int = 1,
               timeout: float | None = 60.0, fresh_backends: dict | None = None,
-              limits: bool = True, on_cell: Callable[[Cell], None] | None = None) -> SuiteResult:
+              limits: bool = True, on_cell: Callable[[Cell], None] | None = None,
+              simulations: Sequence[Instance] = ()) -> SuiteResult:
     """Every cell of every instance, ``repeat`` interleaved rounds, then the limit figures.
 
     ``fresh_backends``: instance name -> (the backends that run there, the backends
@@ -258,6 +259,9 @@ def run_suite(instances: Sequence[Instance], backends: Sequence[str], repeat: in
         for inst in instances:
             res.limits.append(_limits(inst, [c for c in cells if c.instance == inst.name],
                                       backends, timeout))
+    if simulations:   # the simulation figure (:mod:`.sim_figure`), after everything else
+        from .sim_figure import figures
+        res.limits += figures(simulations)
     res.seconds = time.perf_counter() - t0
     return res
 

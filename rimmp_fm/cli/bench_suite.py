@@ -32,8 +32,9 @@ def suite_command(args) -> int:
             if not err.is_terminal and not getattr(args, "quiet", False):
                 print(f"bench: {cell.instance} {cell.backend}/{cell.variant}: {cell.status} "
                       f"{cell.seconds[-1] if cell.seconds else ''}", file=sys.stderr, flush=True)
+        from ..bench.sim_figure import sim_suite
         res = run_suite(instances, backends, repeat=repeat, timeout=args.timeout or 60.0,
-                        fresh_backends=fresh, on_cell=on_cell)
+                        fresh_backends=fresh, on_cell=on_cell, simulations=sim_suite(args.suite))
     con.print(cells_table(res, f"bench --suite {args.suite}: {len(instances)} instances, "
                                f"{repeat} interleaved round(s), {res.seconds:.0f} s in all "
                                f"(variants {', '.join(PLAN_VARIANTS)})"))

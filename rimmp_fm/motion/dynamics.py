@@ -106,8 +106,17 @@ def _arc1(x, y, th, v, a, w, t):
         dx = (v1 * s1 - v * s0) / w + a * (c1 - c0) / (w * w)
         dy = -(v1 * c1 - v * c0) / w + a * (s1 - s0) / (w * w)
         return x + dx, y + dy, th1, v1
-    X, Y, T, V = arc(x, y, th, v, a, w, t)
-    return float(X), float(Y), float(T), float(V)
+    # the series of :func:`arc`, term for term, in floats (numpy on scalars is slow)
+    s0, c0 = math.sin(th), math.cos(th)
+    t2, t3, t4 = t * t, t ** 3, t ** 4
+    ix0 = v * t + a * t2 / 2
+    ix1 = v * t2 / 2 + a * t3 / 3
+    ix2 = v * t3 / 3 + a * t4 / 4
+    ix3 = v * t4 / 4 + a * t4 * t / 5
+    w2, w3 = w * w, w ** 3
+    sx = ix0 * c0 - w * ix1 * s0 - w2 * ix2 * c0 / 2 + w3 * ix3 * s0 / 6
+    sy = ix0 * s0 + w * ix1 * c0 - w2 * ix2 * s0 / 2 - w3 * ix3 * c0 / 6
+    return x + sx, y + sy, th1, v1
 
 
 def step(s: State, a: float, w: float, h: float) -> State:

@@ -24,6 +24,8 @@ import numpy as np
 from .shapes import Polygon
 
 _CHUNK = 1 << 20      # distance-matrix entries per block (memory bound)
+_DIRECT = 4096        # up to this many (point, polygon) pairs: no KD-tree
+_DIRECT_POLYGONS = 16
 
 
 class Statics:
@@ -64,6 +66,9 @@ class Statics:
         P = np.asarray(pts, dtype=float).reshape(-1, 2)
         if not len(P) or not len(self):
             return True
+        if len(P) * len(self) <= _DIRECT:      # few pairs: all of them, no tree
+            poly = np.tile(np.arange(len(self)), len(P))
+            return bool(np.all(self._pairs(poly, np.repeat(P, len(self), axis=0)) > r))
         cand = self._tree.query_ball_point(P, r + float(self.rho.max()) + 1e-9)
         counts = np.fromiter((len(c) for c in cand), int, len(P))
         if not counts.any():
@@ -87,6 +92,10 @@ class Statics:
         n = len(self)
         out = np.full(n, np.inf)
         if not n or not len(P):
+            return out
+        if n <= _DIRECT_POLYGONS:               # few polygons: every pair, no tree
+            for k in range(n):
+                out[k] = self._pairs(np.full(len(P), k), P).min()
             return out
         from scipy.spatial import cKDTree
         tree = cKDTree(P)

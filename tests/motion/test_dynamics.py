@@ -65,3 +65,15 @@ def test_limits_from_the_spec_robot():
 def test_wrap():
     assert wrap(3 * np.pi / 2) == pytest.approx(-np.pi / 2)
     assert wrap(np.pi) == pytest.approx(np.pi)
+
+
+def test_the_scalar_step_matches_the_broadcast_arc_on_both_branches():
+    from rimmp_fm.motion.dynamics import _arc1
+    rng = np.random.default_rng(7)
+    for _ in range(2000):
+        x, y, th = rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(-np.pi, np.pi)
+        v, a, t = rng.uniform(0, 1), rng.uniform(-1, 0.5), rng.uniform(0, 0.1)
+        w = rng.choice([0.0, rng.uniform(-0.1, 0.1), rng.uniform(-1.5, 1.5)])
+        got = _arc1(x, y, th, v, a, w, t)
+        want = tuple(float(q) for q in arc(x, y, th, v, a, w, t))
+        assert np.allclose(got, want, rtol=0, atol=1e-12), (x, y, th, v, a, w, t)

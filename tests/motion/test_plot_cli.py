@@ -94,3 +94,18 @@ def test_cli_exit_1_without_a_plan_and_2_on_bad_input(tmp_path, capsys):
 
 def test_api_is_exported():
     assert rimmp_fm.simulate is simulate and "simulate" in rimmp_fm.__all__
+
+
+def test_cli_reports_the_real_time_factor_and_only_the_closest_static_obstacles(tmp_path,
+                                                                              capsys):
+    from rimmp_fm.bench.families import lane_world
+    f = tmp_path / "lane.rimmp"
+    f.write_text(lane_world(30).text)
+    assert main(["simulate", str(f), "--no-obstacles"]) == 0
+    out = capsys.readouterr().out
+    assert "x real time" in out and "(the 5 closest of 30; --json has all)" in out
+    assert main(["simulate", str(f), "--no-obstacles", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert len(d["static_clearance"]) == 30
+    assert d["real_time_factor"] > 0 and d["loop_real_time_factor"] > d["real_time_factor"]
+    assert set(d["timings"]) == {"load", "plan", "geometry", "loop", "report"}
