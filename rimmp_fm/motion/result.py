@@ -105,6 +105,8 @@ class SimResult:
     #: wall seconds of simulate()'s stages: load, plan (ITMP or synthesis), geometry
     #: (segments, world, moving obstacles), loop (the closed loop), report (measuring)
     timings: dict[str, float] = field(default_factory=dict)
+    #: the same stages in CPU seconds of this process (worker processes not counted)
+    cpu_timings: dict[str, float] = field(default_factory=dict)
 
     # ------------------------------------------------------------ verdicts
     @property
@@ -183,7 +185,8 @@ class SimResult:
              "wall_seconds": round(self.wall_seconds, 3),
              "real_time_factor": _round(self.real_time_factor, 2),
              "loop_real_time_factor": _round(self.loop_factor, 2),
-             "timings": {k: round(v, 4) for k, v in self.timings.items()}}
+             "timings": {k: round(v, 4) for k, v in self.timings.items()},
+             "cpu_timings": {k: round(v, 4) for k, v in self.cpu_timings.items()}}
         if trajectory:
             d["trajectory"] = {k: v.tolist() for k, v in self.traj.items()}
         return d

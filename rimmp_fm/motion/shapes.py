@@ -30,15 +30,11 @@ class Tunnel:
     @classmethod
     def from_rows(cls, rows: Iterable[Sequence[object]]) -> "Tunnel":
         """From (h0, h1, c[, op]) rows: HalfPlanes' numbers or the plan JSON strings."""
-        A, b = [], []
-        for row in rows:
-            h0, h1, c = (float(Fraction(str(x))) for x in row[:3])
-            n = float(np.hypot(h0, h1))
-            if n == 0.0:      # 0·p <= c: the whole plane (or empty: not in a plan)
-                continue
-            A.append((h0 / n, h1 / n))
-            b.append(c / n)
-        return cls(np.array(A, dtype=float).reshape(-1, 2), np.array(b, dtype=float))
+        R = np.array([[_float(x) for x in row[:3]] for row in rows], dtype=float).reshape(-1, 3)
+        n = np.hypot(R[:, 0], R[:, 1])
+        keep = n != 0.0       # 0·p <= c: the whole plane (or empty: not in a plan)
+        R, n = R[keep], n[keep]
+        return cls(R[:, :2] / n[:, None], R[:, 2] / n)
 
     def values(self, pts) -> np.ndarray:
         """Signed distances (..., n) of points (..., 2) to each line (<= 0 inside)."""
@@ -141,6 +137,13 @@ class Polygon:
         cross = E[:, 0] * d[..., 1] - E[:, 1] * d[..., 0]
         inside = np.all(cross >= 0, axis=-1)
         return np.where(inside, -dist, dist)
+
+
+def _float(x) -> float:
+    """The nearest float to an exact number or its string ("-87/4", "21.75", "3")."""
+    if isinstance(x, str) and "/" not in x:
+        return float(x)       # a decimal string: correctly rounded, like float(Fraction(x))
+    return float(Fraction(str(x)))
 
 
 _CORE_SLACK = 1e-6   # rows further than this below the whole polytope cannot bind

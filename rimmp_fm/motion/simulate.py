@@ -81,7 +81,7 @@ def simulate(spec: Spec | str | os.PathLike[str], problem=None, mission_steps: i
     PlanResult or record) or ``synthesis`` (a SynthesisResult) skip ITMP or
     synthesis.  ``supervise=False`` turns the supervisor off — for tests only.
     """
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     if strategy_steps is not None:
         warnings.warn("simulate(strategy_steps=) is deprecated: use mission_steps=",
                       DeprecationWarning, stacklevel=2)
@@ -95,10 +95,10 @@ def simulate(spec: Spec | str | os.PathLike[str], problem=None, mission_steps: i
     if dt <= 0:
         raise RimmpError(f"dt must be positive (got {dt})")
     spec = as_spec(spec, session)
-    t_plan = time.perf_counter()
+    t_plan, c_plan = time.perf_counter(), time.process_time()
     plans, robot_name, mode, pname, steps = _plans(spec, problem, mission_steps, seed,
                                                    backend, plan, synthesis, session)
-    t_geom = time.perf_counter()
+    t_geom, c_geom = time.perf_counter(), time.process_time()
     robot = spec.robot(robot_name)
     lim = Limits.of(robot, cfg.default_turn)
     segs = []
@@ -123,16 +123,18 @@ def simulate(spec: Spec | str | os.PathLike[str], problem=None, mission_steps: i
     else:
         x0, y0 = (float(c) for c in robot.start[:2])
     start = State(float(x0), float(y0), float(robot.start[2]) if robot.start else 0.0)
-    t_loop = time.perf_counter()
+    t_loop, c_loop = time.perf_counter(), time.process_time()
     trace = run(segs, start, lim, sup, dwa, obs, dt, max_time, cfg.reach_tol, cfg.tunnel_tol)
-    t_report = time.perf_counter()
+    t_report, c_report = time.perf_counter(), time.process_time()
     base = dict(spec=spec.name, mode=mode, problem=pname, seed=seed, dt=dt, period=lim.eps)
     res = evaluate(base, trace.arrays(), segs, obs, world, lim, sup, trace, cfg.tunnel_tol)
     res.mission = steps
-    t_end = time.perf_counter()
+    t_end, c_end = time.perf_counter(), time.process_time()
     res.wall_seconds = t_end - t0
     res.timings = {"load": t_plan - t0, "plan": t_geom - t_plan, "geometry": t_loop - t_geom,
                    "loop": t_report - t_loop, "report": t_end - t_report}
+    res.cpu_timings = {"load": c_plan - c0, "plan": c_geom - c_plan, "geometry": c_loop - c_geom,
+                       "loop": c_report - c_loop, "report": c_end - c_report}
     return res
 
 

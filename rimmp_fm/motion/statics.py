@@ -26,6 +26,8 @@ from .shapes import Polygon
 _CHUNK = 1 << 20      # distance-matrix entries per block (memory bound)
 _DIRECT = 4096        # up to this many (point, polygon) pairs: no KD-tree
 _DIRECT_POLYGONS = 16
+_K = 16               # neighbours asked of the KD-tree at once in :meth:`Statics.clear`
+_BLOCK = 64           # consecutive points per block in :meth:`Statics.clearance`
 
 
 class Statics:
@@ -69,12 +71,21 @@ class Statics:
         if len(P) * len(self) <= _DIRECT:      # few pairs: all of them, no tree
             poly = np.tile(np.arange(len(self)), len(P))
             return bool(np.all(self._pairs(poly, np.repeat(P, len(self), axis=0)) > r))
-        cand = self._tree.query_ball_point(P, r + float(self.rho.max()) + 1e-9)
-        counts = np.fromiter((len(c) for c in cand), int, len(P))
-        if not counts.any():
+        rad = r + float(self.rho.max()) + 1e-9
+        k = min(_K, len(self))
+        _, nb = self._tree.query(P, k=k, distance_upper_bound=rad)
+        nb = nb.reshape(len(P), k)
+        full = nb[:, -1] < len(self)          # k found: there may be more
+        pt, poly = np.nonzero(nb < len(self))
+        poly = nb[pt, poly]
+        if full.any():
+            more = self._tree.query_ball_point(P[full], rad)
+            rows = np.flatnonzero(full)
+            extra_pt = np.repeat(rows, [len(c) for c in more])
+            extra = np.fromiter((j for c in more for j in c), int, len(extra_pt))
+            pt, poly = np.concatenate([pt, extra_pt]), np.concatenate([poly, extra])
+        if not len(pt):
             return True
-        pt = np.repeat(np.arange(len(P)), counts)
-        poly = np.fromiter((j for c in cand for j in c), int, int(counts.sum()))
         gap = np.hypot(*(P[pt] - self.center[poly]).T) - self.rho[poly]
         keep = gap <= r + 1e-9
         return bool(np.all(self._pairs(poly[keep], P[pt[keep]]) > r))
@@ -82,11 +93,11 @@ class Statics:
     def clearance(self, pts) -> np.ndarray:
         """Per polygon (len(self),): the least signed distance to any of the points.
 
-        Only the points that can be the closest are evaluated: with c the centre
-        and ρ the half-diagonal of a polygon's bounding box, every point q has
-        |q - c| - ρ <= sd(q) <= |q - c| + ρ (for q inside, the disc of radius
-        depth around q lies in the polygon, within ρ of c), so with d₀ the distance
-        from c to the nearest point the least value is at a point within d₀ + 2ρ.
+        Only the points that can be the closest are evaluated: the points are cut
+        into blocks of consecutive points (a trajectory's samples are close to
+        each other), every polygon is measured at every block's centre, and only
+        the blocks that can hold a smaller value (by the 1-Lipschitz bound) are
+        measured point by point.  The result is the minimum over all the points.
         """
         P = np.asarray(pts, dtype=float).reshape(-1, 2)
         n = len(self)
@@ -97,19 +108,35 @@ class Statics:
             for k in range(n):
                 out[k] = self._pairs(np.full(len(P), k), P).min()
             return out
-        from scipy.spatial import cKDTree
-        tree = cKDTree(P)
-        d0, _ = tree.query(self.center)
-        cand = tree.query_ball_point(self.center, d0 + 2 * self.rho + 1e-9)
-        counts = np.fromiter((len(c) for c in cand), int, n)
-        poly = np.repeat(np.arange(n), counts)
-        pt = np.fromiter((j for c in cand for j in c), int, int(counts.sum()))
+        # blocks of consecutive points: centre b (a point of the block), radius s;
+        # signed distance is 1-Lipschitz, so every point q of a block has
+        # sd(q) >= sd(b) - s, and U = min sd(b) over the centres bounds the least value
+        nb = (len(P) + _BLOCK - 1) // _BLOCK
+        starts = np.arange(nb) * _BLOCK
+        mid = np.minimum(starts + _BLOCK // 2, len(P) - 1)
+        B = P[mid]
+        owner = np.repeat(np.arange(nb), _BLOCK)[:len(P)]
+        s_blk = np.zeros(nb)
+        np.maximum.at(s_blk, owner, np.hypot(*(P - B[owner]).T))
+        sd_b = np.empty((n, nb))
+        step = max(1, _CHUNK // (nb * self.V.shape[1]))
+        for k in range(0, n, step):
+            idx = np.arange(k, min(n, k + step))
+            sd_b[idx] = self._pairs(np.repeat(idx, nb), np.tile(B, (len(idx), 1))).reshape(-1, nb)
+        U = sd_b.min(axis=1)
+        poly, blk = np.nonzero(sd_b - s_blk[None, :] <= U[:, None] + 1e-9)
+        np.minimum.at(out, np.arange(n), U)
+        # the points of the candidate blocks, pair by pair (poly is sorted)
+        lens = np.minimum(starts[blk] + _BLOCK, len(P)) - starts[blk]
+        pi = np.repeat(poly, lens)
+        first = np.repeat(starts[blk] - np.cumsum(lens) + lens, lens)
+        pj = first + np.arange(len(pi))
         step = max(1, _CHUNK // self.V.shape[1])
-        for s in range(0, len(poly), step):
-            i, j = poly[s:s + step], pt[s:s + step]
+        for k in range(0, len(pi), step):
+            i, j = pi[k:k + step], pj[k:k + step]
             sd = self._pairs(i, P[j])
-            starts = np.flatnonzero(np.r_[True, i[1:] != i[:-1]])   # i is sorted
-            np.minimum.at(out, i[starts], np.minimum.reduceat(sd, starts))
+            cut = np.flatnonzero(np.r_[True, i[1:] != i[:-1]])
+            np.minimum.at(out, i[cut], np.minimum.reduceat(sd, cut))
         return out
 
     def _pairs(self, idx: np.ndarray, pts: np.ndarray) -> np.ndarray:

@@ -176,3 +176,19 @@ def test_grown_vertices_are_the_exact_c_obstacles_in_floats(lane):
 def test_clip_of_an_empty_or_unbounded_set():
     assert len(shapes.clip([[1, 0], [-1, 0]], [0, -1])) == 0               # x <= 0 and x >= 1
     assert Tunnel(np.array([[1.0, 0.0]]), np.array([1.0])).core(1e-6) is None  # a half-plane
+
+
+def test_tunnel_rows_parse_as_they_did_through_fractions(lane):
+    from fractions import Fraction
+    _, plan, _ = lane
+    rows = [r for t in plan.to_json()["tunnels"] for r in t]
+    rows += [["-87/4", "3", "0.1"], [Fraction(1, 3), 2, "1e-3"], ["0", "0", "5"]]
+    old_A, old_b = [], []
+    for row in rows:
+        h0, h1, c = (float(Fraction(str(x))) for x in row[:3])
+        n = float(np.hypot(h0, h1))
+        if n:
+            old_A.append((h0 / n, h1 / n))
+            old_b.append(c / n)
+    t = Tunnel.from_rows(rows)
+    assert np.array_equal(t.A, np.array(old_A)) and np.array_equal(t.b, np.array(old_b))
