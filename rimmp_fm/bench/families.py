@@ -70,6 +70,54 @@ def random_world(m: int, seed: int = 1) -> Instance:
     return Instance("random", m, f"random{m}s{seed}", "\n".join(lines) + "\n", "plan")
 
 
+def lane_world(m: int, seed: int = 1) -> Instance:
+    """``m`` random boxes and triangles (seeded) around a staircase lane that keeps a
+    plan with K = 4 possible: start → right → up → right → up into the target.
+
+    An obstacle is kept only if, for every leg of the lane, one of its sides has
+    both ends of the leg well outside (the robot's radius plus 0.35 m): the
+    tunnel of that leg can then use that side, so a plan exists whatever the
+    density (a plain :func:`random_world` of this size has none within K <= 12).
+    The spec declares one environment robot, which ``simulate`` turns into a
+    moving obstacle on a random path (in a dense world it finds little room).
+    """
+    rng = random.Random(seed * 7919 + m)
+    S = max(30, round((5 * m) ** 0.5))
+    x1, y1 = rng.randint(S // 4, S // 2), rng.randint(S // 4, 3 * S // 4)
+    x2 = rng.randint(S // 2 + 2, S - 8)
+    lane = [(1, 1), (x1, 1), (x1, y1), (x2, y1), (x2, S - 2)]
+    lines = [f"spec lane{m}s{seed}", f"workspace box(0, 0, {S}, {S})"]
+
+    def separated(poly) -> bool:
+        n = len(poly)
+        sides = [(poly[i], poly[(i + 1) % n]) for i in range(n)]
+        for p, q in zip(lane, lane[1:]):
+            if not any(all(((b[0] - a[0]) * (e[1] - a[1]) - (b[1] - a[1]) * (e[0] - a[0]))
+                           <= -0.6 * ((b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2) ** 0.5
+                           for e in (p, q)) for a, b in sides):   # right of a ccw side
+                return False
+        return True
+    k = 0
+    while k < m:
+        x, y = rng.randint(1, S - 4), rng.randint(1, S - 4)
+        a, b = rng.randint(1, 3), rng.randint(1, 3)
+        box = rng.random() < 0.5
+        poly = ([(x, y), (x + a, y), (x + a, y + b), (x, y + b)] if box
+                else [(x, y), (x + a, y), (x, y + b)])
+        if not separated(poly):
+            continue
+        k += 1
+        lines.append(f"obstacle o{k} box({x}, {y}, {x + a}, {y + b})" if box else
+                     f"obstacle o{k} polygon[({x}, {y}), ({x + a}, {y}), ({x}, {y + b})]")
+    lines += [f"region target box({x2 - 1}, {S - 3}, {x2 + 1}, {S - 1})",
+              ROBOT.replace("controllable {", "controllable {\n  turn 1.5"),
+              "robot B1 environment { radius 0.3  speed 0 .. 0.5 }",
+              "moving_obstacles speed 0.5",
+              "task go for R1 {\n  action move { }\n}",
+              "problem reach for R1 using go {\n  goal inside(target)\n  horizon 12\n}"]
+    return Instance("lane", m, f"lane{m}s{seed}", "\n".join(lines) + "\n", "plan")
+
+
 _WAREHOUSE = """spec {name}
 workspace box(0, 0, 24, 12)
 obstacle rack_a  box(6, 2, 7.5, 10)
@@ -172,7 +220,7 @@ def directory(path) -> list[Instance]:
 
 
 FAMILIES = {"zigzag": zigzag, "random": random_world, "carry": carry,
-            "warehouse": warehouse, "game": game}
+            "warehouse": warehouse, "game": game, "lane": lane_world}
 
 #: (family, sizes) of each suite; ``quick`` runs in about two minutes on two busy cores
 SUITES = {
@@ -192,50 +240,3 @@ def suite(name: str) -> list[Instance]:
     from ..errors import RimmpError
     raise RimmpError(f"unknown suite '{name}' (expected {', '.join(SUITES)} or a directory "
                      "of .rimmp files)")
-
-
-def lane_world(m: int, seed: int = 1) -> Instance:
-    """``m`` random boxes and triangles (seeded) around a staircase lane that keeps a
-    plan with K = 4 possible: start → right → up → right → up into the target.
-
-    An obstacle is kept only if, for every leg of the lane, one of its sides has
-    both ends of the leg well outside (the robot's radius plus 0.35 m): the
-    tunnel of that leg can then use that side, so a plan exists whatever the
-    density (a plain :func:`random_world` of this size has none within K <= 12).
-    One environment robot crosses the route in ``simulate`` (the supervisor's case).
-    """
-    rng = random.Random(seed * 7919 + m)
-    S = max(30, round((5 * m) ** 0.5))
-    x1, y1 = rng.randint(S // 4, S // 2), rng.randint(S // 4, 3 * S // 4)
-    x2 = rng.randint(S // 2 + 2, S - 8)
-    lane = [(1, 1), (x1, 1), (x1, y1), (x2, y1), (x2, S - 2)]
-    lines = [f"spec lane{m}s{seed}", f"workspace box(0, 0, {S}, {S})"]
-
-    def separated(poly) -> bool:
-        n = len(poly)
-        sides = [(poly[i], poly[(i + 1) % n]) for i in range(n)]
-        for p, q in zip(lane, lane[1:]):
-            if not any(all(((b[0] - a[0]) * (e[1] - a[1]) - (b[1] - a[1]) * (e[0] - a[0]))
-                           <= -0.6 * ((b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2) ** 0.5
-                           for e in (p, q)) for a, b in sides):   # right of a ccw side
-                return False
-        return True
-    k = 0
-    while k < m:
-        x, y = rng.randint(1, S - 4), rng.randint(1, S - 4)
-        a, b = rng.randint(1, 3), rng.randint(1, 3)
-        box = rng.random() < 0.5
-        poly = ([(x, y), (x + a, y), (x + a, y + b), (x, y + b)] if box
-                else [(x, y), (x + a, y), (x, y + b)])
-        if not separated(poly):
-            continue
-        k += 1
-        lines.append(f"obstacle o{k} box({x}, {y}, {x + a}, {y + b})" if box else
-                     f"obstacle o{k} polygon[({x}, {y}), ({x + a}, {y}), ({x}, {y + b})]")
-    lines += [f"region target box({x2 - 1}, {S - 3}, {x2 + 1}, {S - 1})",
-              ROBOT.replace("controllable {", "controllable {\n  turn 1.5"),
-              "robot B1 environment { radius 0.3  speed 0 .. 0.5 }",
-              "moving_obstacles speed 0.5",
-              "task go for R1 {\n  action move { }\n}",
-              "problem reach for R1 using go {\n  goal inside(target)\n  horizon 12\n}"]
-    return Instance("lane", m, f"lane{m}s{seed}", "\n".join(lines) + "\n", "plan")
