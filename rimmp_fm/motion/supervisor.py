@@ -73,7 +73,10 @@ class Supervisor:
         """The safe-mode margin S(v) = s(v) + (A/B + 1)(A ε²/2 + ε (v + V)), or the
         robot's own ``supervisor margin`` M(v) when it declares one."""
         if self.margin is not None:
-            return np.vectorize(self.margin, otypes=[float])(np.asarray(v, dtype=float))
+            v = np.asarray(v, dtype=float)
+            if getattr(self.margin, "broadcasts", False):   # :class:`Margin`: all at once
+                return np.asarray(self.margin(v), dtype=float) + np.zeros(v.shape)
+            return np.vectorize(self.margin, otypes=[float])(v)
         v = np.asarray(v, dtype=float)
         A, B, e = self.A, self.B, self.eps
         return self.s(v) + (A / B + 1) * (A * e * e / 2 + e * (v + self.V))
@@ -114,6 +117,40 @@ def custom_margin(robot, lim, V: float) -> Callable[[float], float] | None:
     """The robot's ``supervisor margin`` as a float function of v (None: the default S)."""
     if getattr(robot, "margin", None) is None:
         return None
-    from ..lang.margin import value
     env = {"A": lim.A, "B": lim.B, "eps": lim.eps, "V": V, "D_s": lim.radius}
-    return lambda v: float(value(robot.margin, {**env, "v": float(v)}))
+    return Margin(robot.margin, env)
+
+
+class Margin:
+    """A ``supervisor margin`` M(v) evaluated in floats, for one v or an array of them.
+
+    The same arithmetic as :func:`rimmp_fm.lang.margin.value` with v a float:
+    numbers of the spec stay exact Fractions among themselves, and a Fraction
+    meeting a float (or an array of them) becomes its nearest float first, as
+    ``Fraction + float`` does; numpy's elementwise float operations are the
+    IEEE ones of Python floats, so every element is the scalar value bit for bit
+    (the DWA asks for about 170 speeds per control period).
+    """
+
+    broadcasts = True
+
+    def __init__(self, tree, env: dict):
+        self.tree, self.env = tree, env
+
+    def __call__(self, v):
+        from fractions import Fraction
+
+        from ..lang.margin import fold
+        scalar = np.ndim(v) == 0
+        env = {**self.env, "v": float(v) if scalar else np.asarray(v, dtype=float)}
+
+        def op(sym, x, y):
+            if isinstance(x, Fraction) and not isinstance(y, Fraction):
+                x = float(x)
+            if isinstance(y, Fraction) and not isinstance(x, Fraction):
+                y = float(y)
+            return x + y if sym == "+" else x - y if sym == "-" else x * y if sym == "*" \
+                else x / y
+        out = fold(self.tree, lambda n: n[1] if n[0] == "num" else env[n[1]],
+                   lambda n, xs: -xs[0] if n[0] == "neg" else op(n[0], *xs))
+        return float(out) if scalar else np.asarray(out, dtype=float) + np.zeros(np.shape(v))

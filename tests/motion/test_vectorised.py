@@ -192,3 +192,24 @@ def test_tunnel_rows_parse_as_they_did_through_fractions(lane):
             old_b.append(c / n)
     t = Tunnel.from_rows(rows)
     assert np.array_equal(t.A, np.array(old_A)) and np.array_equal(t.b, np.array(old_b))
+
+
+@pytest.mark.parametrize("margin", [
+    "v*v/(2*B) + V*v/B + D_s + (A/B + 1)*(A*eps*eps/2 + eps*(v + V))",
+    "D_s + eps*v", "1/3 + 1/7 + v/3", "2*D_s", "-(v - 1/10)*(v + 1/3) + B/A"])
+def test_a_custom_margin_over_many_speeds_is_the_scalar_value_bit_for_bit(margin):
+    from rimmp_fm.lang.margin import value
+    from rimmp_fm.motion.supervisor import custom_margin
+    from motion_cases import CORRIDOR
+    spec = rimmp_fm.load_spec(CORRIDOR.replace("delay 0.1",
+                                               f"delay 0.1\n  supervisor margin {margin}"))
+    robot = spec.robot("R1")
+    lim = Limits.of(robot)
+    M = custom_margin(robot, lim, 0.8)
+    env = {"A": lim.A, "B": lim.B, "eps": lim.eps, "V": 0.8, "D_s": lim.radius}
+    vs = np.concatenate([np.linspace(0, lim.vmax, 997), [0.0, lim.vmax, 1e-300]])
+    want = np.array([float(value(robot.margin, {**env, "v": float(v)})) for v in vs])
+    sup = Supervisor(lim.A, lim.B, lim.eps, 0.8, lim.radius, margin=M)
+    assert np.array_equal(sup.S(vs), want)
+    assert np.array_equal(sup.S(vs.reshape(-1, 1))[:, 0], want)
+    assert float(sup.S(0.3)) == M(0.3) == float(value(robot.margin, {**env, "v": 0.3}))
