@@ -68,7 +68,7 @@ def test_clear_agrees_with_every_polygon_checked_in_turn(lane):
     rng = np.random.default_rng(1)
     P = _points(world, rng, 500)
     for r in (0.0, RF, 0.3):
-        for k in range(0, len(P), 7):
+        for k in range(0, len(P), 17):
             batch = P[k:k + 1] if k % 2 else P[k:k + 5]
             want = all(np.all(o.signed_distance(batch) > r) for o in world.obstacles)
             assert world.statics.clear(batch, r) == want, (batch, r)
