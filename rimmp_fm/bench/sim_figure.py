@@ -72,8 +72,10 @@ def simulate_command(inst: Instance, timeout: float = 600.0) -> dict:
            "simulated s": sim, "ok": bool(out.get("ok")),
            "real-time factor (command wall)": sim / wall if wall > 0 else None,
            "real-time factor (closed loop)": out.get("loop_real_time_factor")}
-    fig.update({f"stage {k} s": v for k, v in (out.get("timings") or {}).items()})
-    fig.update({f"stage {k} CPU s": v for k, v in (out.get("cpu_timings") or {}).items()})
+    # the command loads the spec before simulate() starts: its "load" stage is ~0
+    fig.update({f"stage {k} s": v for k, v in (out.get("timings") or {}).items() if k != "load"})
+    fig.update({f"stage {k} CPU s": v for k, v in (out.get("cpu_timings") or {}).items()
+                if k != "load"})
     if sim and cpu > 0:
         fig["real-time factor (command CPU)"] = sim / cpu
     return fig
