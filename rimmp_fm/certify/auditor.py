@@ -33,6 +33,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..check import reader as R
+from ..check.limits import LIMITS, AuditLimits
 from ..check.decode import plan_from_json
 from ..status import CheckFailure, CheckStatus, ExitCode, GameStatus, SolverStatus
 from . import bundle as B
@@ -87,6 +88,7 @@ class AuditResult:
     claims: list[dict] = field(default_factory=list)
     verdicts: list[ClaimVerdict] = field(default_factory=list)
     manifest_sha256: str | None = None
+    usage: dict[str, int] = field(default_factory=dict)   # counts against the AuditLimits
 
     @property
     def ok(self) -> bool:
@@ -131,17 +133,19 @@ class AuditResult:
 
 def audit(bundle_dir, *, solvers=SOLVERS, lemma_timeout: float | None = 60.0, jobs: int = 1,
           lemmas: bool = True, use_solvers: bool = True, spec_file=None,
-          rerun_timeout: float | None = 120.0) -> AuditResult:
+          rerun_timeout: float | None = 120.0, limits: AuditLimits = LIMITS) -> AuditResult:
     """Audit the bundle at ``bundle_dir``.
 
     ``lemmas=False`` skips the lemma solver runs; ``use_solvers=False`` runs no
     solver at all (no lemma re-runs, no re-run of unsat claims, which are then
     *not re-checked*).  ``spec_file``: the reviewer's own copy of the spec; the
-    audit fails unless the bundle's copy is byte-identical."""
+    audit fails unless the bundle's copy is byte-identical.  ``limits``: the most
+    work a bundle may ask for (:class:`rimmp_fm.check.limits.AuditLimits`;
+    beyond it the bundle is malformed), and the solver budget."""
     res = AuditResult(Path(bundle_dir))
     try:
         _Audit(res, solvers, lemma_timeout, jobs, lemmas and use_solvers, use_solvers,
-               spec_file, rerun_timeout).run()
+               spec_file, rerun_timeout, limits).run()
     except Exception as e:  # a checker returns: an unforeseen defect is a failure too
         res.fail("(bundle)", f"could not be audited: {type(e).__name__}: {e}")
     return res
@@ -149,13 +153,16 @@ def audit(bundle_dir, *, solvers=SOLVERS, lemma_timeout: float | None = 60.0, jo
 
 class _Audit:
     def __init__(self, res: AuditResult, solvers, timeout, jobs, lemmas: bool,
-                 use_solvers: bool = True, spec_file=None, rerun_timeout=120.0):
+                 use_solvers: bool = True, spec_file=None, rerun_timeout=120.0,
+                 limits: AuditLimits = LIMITS):
         self.res, self.dir = res, res.path
         self.solvers, self.timeout, self.jobs, self.do_lemmas = solvers, timeout, jobs, lemmas
         self.use_solvers, self.spec_file, self.rerun_timeout = use_solvers, spec_file, \
             rerun_timeout
+        self.limits = limits
         self.spec = None
         self.manifest_data: dict = {}
+        self.docs: dict[str, object] = {}   # parsed JSON files, each read once
         self.bad_files: set[str] = set()
         self.refuted_rows: list[dict] = []
         self.refuted_used: set = set()      # the refuted pairs the strategy check relied on
@@ -191,10 +198,12 @@ class _Audit:
     def read(self, name: str):
         if name in self.bad_files:
             return None
-        if not (self.dir / name).is_file():
-            self.fail(name, "missing")
-            return None
-        return R.read_json(self.dir, name)     # BundleFormatError: the bundle is malformed
+        if name not in self.docs:
+            if not (self.dir / name).is_file():
+                self.fail(name, "missing")
+                return None
+            self.docs[name] = R.read_json(self.dir, name)   # BundleFormatError: malformed
+        return self.docs[name]
 
     # ---------------------------------------------------------- the run
     def run(self) -> None:
@@ -213,6 +222,7 @@ class _Audit:
         self.hashes(manifest["files"])
         if not self.load_spec(manifest):
             return
+        self.work_bounds(manifest)
         claims = self.claim_table(manifest["claims"])
         for c in claims:
             if isinstance(c, ProblemClaim):
@@ -243,6 +253,18 @@ class _Audit:
         if good == len(files):
             self.ok(f"sha256 of all {good} files matches the manifest")
 
+    # ---------------------------------------------------------- 1b. work bounds
+    def work_bounds(self, manifest) -> None:
+        """Every count the audit's work grows with, against ``self.limits``, before any
+        plan, strategy or solver is run (BundleFormatError: the bundle is malformed)."""
+        from ..check.limits import check_bundle, check_spec
+        check_spec(self.spec, manifest.get("options") or {}, self.limits, self.res.usage)
+        names = [f"plans/{p.name}.json" for p in self.spec.problems]
+        names += ["strategy.json", "counter_strategy.json", REFUTED_FILE]
+        docs = {n: self.read(n) for n in names if n in manifest["files"]
+                and n not in self.bad_files and (self.dir / n).is_file()}
+        check_bundle(self.spec, docs, self.limits, self.res.usage)
+
     # ---------------------------------------------------------- 2. spec
     def load_spec(self, manifest) -> bool:
         from ..errors import RimmpError
@@ -253,6 +275,10 @@ class _Audit:
             self.fail(str(name), "the spec copy is missing or not signed")
             return False
         data = R.read_bytes(self.dir, name)
+        self.res.usage["spec_bytes"] = len(data)
+        if len(data) > self.limits.spec_bytes:
+            raise R.BundleFormatError(name, f"{len(data):,} bytes exceeds the audit's limit of "
+                                            f"{self.limits.spec_bytes:,} for the spec copy")
         if self.spec_file is not None:
             try:
                 mine = Path(self.spec_file).read_bytes()
@@ -467,6 +493,8 @@ class _Audit:
         if not ok:
             self.verdict(c.id, text, Verdict.FAILED, "see the failures")
             return
+        from ..check.limits import check_reruns
+        check_reruns(len(used), self.limits, self.res.usage)      # before any pair is re-run
         if not self.use_solvers:
             self.verdict(c.id, text, Verdict.NOT_RECHECKED, "no solvers were run")
             return

@@ -1,0 +1,249 @@
+"""The audit's work bounds, as data: what a bundle may ask the audit to do.
+
+The reader (:mod:`.reader`) caps bytes; this module caps *work*.  Before any
+plan, strategy or solver is run, :func:`check_limits` counts what the bundle
+would make the audit do — strategy nodes, edges and successors per node,
+computed moves, recorded refuted pairs, plan steps and the geometry each step
+is checked against, the mission's state space and the moves enumerated per
+state — and refuses a bundle beyond any :class:`AuditLimits` field as
+malformed (:class:`~.reader.BundleFormatError`: exit 2, with the file and
+the count against its limit).  Every count is computed in one pass over the
+parsed JSON and the re-loaded spec, linear in their size.
+
+The limits are far above what honest bundles of realistic specs need (the
+bundles of ``specs/`` and of the bench families: at most a few hundred
+strategy nodes, K <= 106, a 84 KB spec with 2,000 obstacles), and low enough
+that a bundle just under all of them is checked in seconds.  Solver work
+cannot be bounded by counting (one honest query may take as long as it
+likes): ``solver_seconds`` is a wall-clock budget shared by every solver run
+of the audit, and a claim whose re-run did not fit is reported *not
+re-checked*, never confirmed.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Iterable, Mapping
+
+from ..logic import ast as A
+from ..logic.types import BoolType, EnumType, IntType
+from .moves import _primed
+from .reader import BundleFormatError
+
+
+@dataclass(frozen=True)
+class AuditLimits:
+    """The most a bundle may ask of the audit (each a count of the thing it names)."""
+
+    spec_bytes: int = 256 * 1024        # the spec copy (checked before it is parsed)
+    problems: int = 64
+    robots: int = 32                    # each robot adds a set of lemmas and certificates
+    horizon: int = 256                  # any K: a plan's, a problem's horizon/K_max, the
+    #                                     mission's horizon (the K range of a refuted pair)
+    tunnel_halfplanes: int = 64         # half-planes of one tunnel
+    plan_work: int = 5_000_000          # Σ over plan steps of (half-planes + 1) x (vertices
+    #                                     + 1) + formula nodes: the plan checker's loop
+    mission_states: int = 100_000       # product of the mission variables' domain sizes
+    state_moves: int = 10_000           # per state, Σ over commands (actions) of the product
+    #                                     of the domains their effect primes
+    move_work: int = 5_000_000          # opponent states x state_moves (strategy checker)
+    strategy_nodes: int = 100_000
+    strategy_edges: int = 500_000
+    successors: int = 2_000             # edges out of one node
+    computed_moves: int = 10_000        # plan records in a strategy over computed moves
+    refuted_pairs: int = 10_000         # pairs recorded in refuted.json
+    rerun_pairs: int = 256              # refuted pairs a counter-strategy relies on (re-run)
+    solver_seconds: float = 20.0        # wall-clock budget of all solver runs together
+
+
+LIMITS = AuditLimits()
+
+
+class _Meter:
+    """Compares each count with its limit (by field name) and keeps the largest
+    count seen per limit (``usage``: what an honest bundle needs, for the docs)."""
+
+    def __init__(self, limits: AuditLimits, usage: dict[str, int] | None):
+        self.limits, self.usage = limits, usage if usage is not None else {}
+
+    def __call__(self, key: str, file: str, what: str, n: int) -> None:
+        self.usage[key] = max(self.usage.get(key, 0), n)
+        limit = getattr(self.limits, key)
+        if n > limit:
+            raise BundleFormatError(file, f"{n:,} {what} exceeds the audit's limit of {limit:,}")
+
+
+def _len(x: Any) -> int:
+    return len(x) if isinstance(x, (list, dict)) else 0
+
+
+def domain_size(t: Any) -> int:
+    """The number of values of a finite type (1 for a type the checker will refuse)."""
+    if isinstance(t, BoolType):
+        return 2
+    if isinstance(t, EnumType):
+        return max(1, len(t.values))
+    if isinstance(t, IntType) and t.lo is not None and t.hi is not None:
+        return max(1, t.hi - t.lo + 1)
+    return 1
+
+
+def _product(sizes: Iterable[int], cap: int) -> int:
+    """The product, stopping once it passes ``cap`` (domains may be 0..10^200)."""
+    out = 1
+    for s in sizes:
+        out *= s
+        if out > cap:
+            return cap + 1
+    return out
+
+
+def moves_per_state(effects: Iterable[Any], variables: Iterable[Any], cap: int) -> int:
+    """Σ over ``effects`` of the product of the domains of the variables each primes."""
+    dom = {v.name: domain_size(v.type) for v in variables}
+    total = 0
+    for eff in effects:
+        total += _product((dom[n] for n in sorted(_primed(eff)) if n in dom), cap)
+        if total > cap:
+            return cap + 1
+    return total
+
+
+def _nodes(f: Any) -> int:
+    return sum(1 for _ in A.walk(f)) if f is not None else 0
+
+
+def _geometry(spec: Any) -> int:
+    areas = list(spec.obstacles) + list(spec.regions) + (
+        [spec.workspace] if spec.workspace is not None else [])
+    return sum(len(a.polygon.vertices) for a in areas)
+
+
+def check_spec(spec: Any, options: Mapping[str, Any], limits: AuditLimits = LIMITS,
+               usage: dict[str, int] | None = None) -> None:
+    """The spec's own counts (BundleFormatError naming spec.rimmp)."""
+    at, f = _Meter(limits, usage), "spec.rimmp"
+    at("problems", f, "problems", len(spec.problems))
+    at("robots", f, "robots", len(spec.robots))
+    kmax = options.get("kmax")
+    if isinstance(kmax, int) and not isinstance(kmax, bool):
+        at("horizon", "manifest.json", "as the option kmax", kmax)
+    for p in spec.problems:
+        if p.horizon is not None:
+            at("horizon", f, f"as the horizon of problem {p.name}", p.horizon)
+    m = spec.mission
+    if m is None:
+        return
+    if m.horizon is not None:
+        at("horizon", f, "as the mission's horizon (the K range of every refuted pair)",
+           m.horizon)
+    at("mission_states", f, "mission states (the product of its variables' domains)",
+       _product((domain_size(v.type) for v in m.variables), limits.mission_states))
+    for who, cmds in (("environment", m.environment), ("system", m.system or ())):
+        at("state_moves", f, f"moves enumerated per state for the {who}",
+           moves_per_state((c.effect for c in cmds), m.variables, limits.state_moves))
+    if m.system is None and m.task is not None:
+        task = next((t for t in spec.tasks if t.name == m.task), None)
+        if task is not None:
+            at("state_moves", f, f"moves enumerated per state of task {task.name}",
+               moves_per_state((a.eff for a in task.actions), task.variables,
+                               limits.state_moves))
+
+
+def _plan_record(at: _Meter, file: str, d: Any, vertices: int, formula_nodes: int) -> int:
+    """The plan checker's work on record ``d`` (BundleFormatError beyond a limit)."""
+    if not isinstance(d, dict):
+        return 0
+    for key in ("actions", "waypoints", "tunnels", "states"):
+        at("horizon", file, f"{key} in a plan (the limit is on K)",
+           max(0, _len(d.get(key)) - (key in ("waypoints", "states"))))
+    work = 0
+    for t in d.get("tunnels") or []:
+        at("tunnel_halfplanes", file, "half-planes in a tunnel", _len(t))
+        work += (_len(t) + 1) * (vertices + 1) + formula_nodes
+    return work + formula_nodes
+
+
+def _formula_nodes(spec: Any, problem: Any = None, task_name: str | None = None) -> int:
+    task = next((t for t in spec.tasks if t.name == (task_name or getattr(problem, "task",
+                                                                           None))), None)
+    n = sum(_nodes(a.pre) + _nodes(a.eff) for a in (task.actions if task else ()))
+    if problem is not None:
+        clauses = [problem.init, problem.goal, *problem.require]
+        n += sum(_nodes(c.formula) for c in clauses if c is not None)
+    return n
+
+
+PLAN_WORK = "plan checks (steps x (tunnel half-planes x obstacle vertices + formula size))"
+
+
+def check_bundle(spec: Any, docs: Mapping[str, Any], limits: AuditLimits = LIMITS,
+                 usage: dict[str, int] | None = None) -> None:
+    """Every count of the parsed bundle files ``docs`` (name -> JSON; files with a
+    wrong hash left out) against ``limits``, before any of them is checked."""
+    at = _Meter(limits, usage)
+    vertices = _geometry(spec)
+    plan_work = 0
+    for p in spec.problems:
+        name = f"plans/{p.name}.json"
+        if name in docs:
+            plan_work += _plan_record(at, name, docs[name], vertices, _formula_nodes(spec, p))
+            at("plan_work", name, PLAN_WORK, plan_work)
+    m = spec.mission
+    for name in ("strategy.json", "counter_strategy.json"):
+        doc = docs.get(name)
+        if m is None or not isinstance(doc, dict):
+            continue
+        nodes, edges = doc.get("nodes"), doc.get("edges")
+        n = _len(nodes)
+        at("strategy_nodes", name, "nodes", n)
+        at("strategy_edges", name, "edges", _len(edges))
+        out: dict[Any, int] = {}
+        for edge in edges if isinstance(edges, list) else ():
+            if isinstance(edge, list) and edge and isinstance(edge[0], (int, str)):
+                out[edge[0]] = out.get(edge[0], 0) + 1
+        src, most = max(out.items(), key=lambda kv: kv[1]) if out else (None, 0)
+        at("successors", name, f"successors of node {src!r}", most)
+        # the checker enumerates moves at the opponent's nodes only (once per state)
+        owner = doc.get("owner")
+        opponent = sum(1 for x in nodes if isinstance(x, dict) and x.get("turn") != owner) \
+            if isinstance(nodes, list) else 0
+        states = _product((domain_size(v.type) for v in m.variables), limits.mission_states)
+        cmds = m.environment if owner == "sys" else (m.system or ())
+        per_state = moves_per_state((c.effect for c in cmds), m.variables, limits.state_moves)
+        at("move_work", name, "move evaluations (opponent states x moves per state)",
+           min(opponent, states) * max(1, per_state))
+        moves = doc.get("moves")
+        at("computed_moves", name, "computed moves", _len(moves))
+        if m.system is not None or not isinstance(moves, list):
+            continue
+        task = next((t for t in spec.tasks if t.name == m.task), None)
+        tvars = task.variables if task else ()
+        fn = _formula_nodes(spec, task_name=m.task)
+        t_states = _product((domain_size(v.type) for v in tvars), limits.mission_states)
+        t_moves = max(1, moves_per_state((a.eff for a in (task.actions if task else ())), tvars,
+                                         limits.state_moves))
+        replay = 0
+        for i, mv in enumerate(moves):
+            rec = mv.get("plan") if isinstance(mv, dict) else None
+            plan_work += _plan_record(at, name, rec, vertices, fn)
+            at("plan_work", name, PLAN_WORK, plan_work)
+            replay += _len(rec.get("actions") if isinstance(rec, dict) else None) * t_states \
+                * t_moves
+        if owner == "env":   # the position-free reachability from each sys node
+            replay += min(opponent, states) * t_states * t_moves
+        at("move_work", name, "replay evaluations (task states x moves, per move and node)",
+           replay)
+    refuted = docs.get("refuted.json")
+    if isinstance(refuted, dict):
+        at("refuted_pairs", "refuted.json", "refuted pairs", _len(refuted.get("pairs")))
+
+
+def check_reruns(used: int, limits: AuditLimits = LIMITS,
+                 usage: dict[str, int] | None = None) -> None:
+    """The refuted pairs a counter-strategy relies on, before any is re-run."""
+    _Meter(limits, usage)("rerun_pairs", "refuted.json",
+                          "refuted pairs relied on (each re-run on two solvers)", used)
+
+
+__all__ = ["AuditLimits", "LIMITS", "check_spec", "check_bundle", "check_reruns",
+           "domain_size", "moves_per_state"]
