@@ -1,14 +1,20 @@
-"""Run one SMT-LIB2 script on one solver's own parser: ``python _solve.py SOLVER FILE [OPT=VAL…]``.
+"""Run SMT-LIB2 scripts on one solver's own parser: ``python _solve.py SOLVER FILE… [OPT=VAL…]``.
 
 A standalone script (it imports nothing from rimmp-fm, so a reviewer can run
 it, or the solvers directly, on a bundle's ``lemmas/*.smt2``): z3 through
 ``Z3_eval_smtlib2_string`` command by command, cvc5 through its
-``InputParser``.  Every ``check-sat`` answer is printed at once as
-``answer: sat|unsat|unknown``, so a caller that kills a hung solver keeps the
-answers it already has; ``version: …`` first, ``error: …`` on failure.
+``InputParser``.  The files are run one after the other in this one process,
+each in a fresh solver context (a new ``z3.Context``, a new cvc5
+``TermManager`` and ``Solver``: nothing carries over from one script to the
+next), between the lines ``file: I`` and ``done: I`` (I: the file's index).
+Every ``check-sat`` answer is printed at once as ``answer: sat|unsat|unknown``,
+so a caller that kills a hung solver keeps the answers it already has and
+knows which file hung; ``version: …`` first, ``error: …`` on failure (before
+any ``file:`` line: for every file).
 """
 from __future__ import annotations
 
+import re
 import sys
 
 
@@ -85,22 +91,32 @@ def run_cvc5(text: str, options: dict) -> None:
 RUNNERS = {"z3": run_z3, "cvc5": run_cvc5}
 
 
+_OPTION = re.compile(r"[a-z][a-z0-9-]*=")
+
+
 def main(argv: list[str]) -> int:
-    if len(argv) < 2 or argv[0] not in RUNNERS:
-        _say(f"error: usage: _solve.py {{{','.join(RUNNERS)}}} FILE [OPTION=VALUE ...]")
+    files = [a for a in argv[1:] if not _OPTION.match(a)]
+    if len(argv) < 2 or argv[0] not in RUNNERS or not files:
+        _say(f"error: usage: _solve.py {{{','.join(RUNNERS)}}} FILE... [OPTION=VALUE ...]")
         return 2
+    options = dict(o.split("=", 1) for o in argv[1:] if _OPTION.match(o))
     try:
-        with open(argv[1], encoding="utf-8") as f:
-            text = f.read()
-        options = dict(o.split("=", 1) for o in argv[2:])
-        RUNNERS[argv[0]](text, options)
+        __import__(argv[0])
     except ImportError as e:
         _say(f"error: solver {argv[0]} is not installed ({e})")
         return 2
-    except Exception as e:  # a malformed script, a solver exception: reported, not raised
-        _say(f"error: {type(e).__name__}: {e}")
-        return 1
-    return 0
+    code = 0
+    for i, name in enumerate(files):
+        _say(f"file: {i}")
+        try:
+            with open(name, encoding="utf-8") as f:
+                text = f.read()
+            RUNNERS[argv[0]](text, options)
+        except Exception as e:  # a malformed script, a solver exception: reported, not raised
+            _say(f"error: {type(e).__name__}: {e}")
+            code = 1
+        _say(f"done: {i}")
+    return code
 
 
 if __name__ == "__main__":

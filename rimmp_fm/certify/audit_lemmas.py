@@ -91,12 +91,14 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
     from .discharge import discharge, verdict
     files = [rel for rel in sorted(set(want) & set(rows)) if (a.dir / rel).is_file()]
     runs = discharge([a.dir / rel for rel in files], [EXPECT] * len(files),
-                     a.solvers, a.timeout, a.jobs)
-    good, bad_scopes = 0, set()
+                     a.solvers, a.timeout, a.jobs, deadline=a.deadline())
+    good, bad_scopes, late_scopes = 0, set(), set()
     for rel, by_solver in zip(files, runs):
         status, reason = verdict(EXPECT, by_solver)
         claimed = rows[rel].get("status")
-        if claimed == "discharged" and status != "discharged":
+        if status == "unknown" and any(r.budget for r in by_solver.values()):
+            late_scopes.add(want[rel].scope)      # not re-run in time: neither way
+        elif claimed == "discharged" and status != "discharged":
             a.fail(rel, f"recorded as discharged, but on re-run: {status} ({reason})")
             bad_scopes.add(want[rel].scope)
         elif claimed != "discharged" and status == "discharged":
@@ -108,6 +110,8 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
     for c in claims:
         if c.scope in bad_scopes or not static_ok:
             a.verdict(c.id, _statement(c), Verdict.FAILED, "see the failures")
+        elif c.scope in late_scopes:
+            a.verdict(c.id, _statement(c), Verdict.NOT_RECHECKED, a.budget_note())
         elif c.status == "discharged":
             a.verdict(c.id, _statement(c), Verdict.CONFIRMED,
                       f"re-run now: discharged on {' and '.join(a.solvers)}")

@@ -133,7 +133,8 @@ class AuditResult:
 
 def audit(bundle_dir, *, solvers=SOLVERS, lemma_timeout: float | None = 60.0, jobs: int = 1,
           lemmas: bool = True, use_solvers: bool = True, spec_file=None,
-          rerun_timeout: float | None = 120.0, limits: AuditLimits = LIMITS) -> AuditResult:
+          rerun_timeout: float | None = 120.0, limits: AuditLimits = LIMITS,
+          solver_budget: float | None = None) -> AuditResult:
     """Audit the bundle at ``bundle_dir``.
 
     ``lemmas=False`` skips the lemma solver runs; ``use_solvers=False`` runs no
@@ -141,11 +142,14 @@ def audit(bundle_dir, *, solvers=SOLVERS, lemma_timeout: float | None = 60.0, jo
     *not re-checked*).  ``spec_file``: the reviewer's own copy of the spec; the
     audit fails unless the bundle's copy is byte-identical.  ``limits``: the most
     work a bundle may ask for (:class:`rimmp_fm.check.limits.AuditLimits`;
-    beyond it the bundle is malformed), and the solver budget."""
+    beyond it the bundle is malformed).  ``solver_budget``: seconds (wall clock)
+    that all solver runs together may take, from the first one (the command line
+    gives ``limits.solver_seconds``; None: no budget); a claim whose re-run did
+    not fit is *not re-checked*, never confirmed."""
     res = AuditResult(Path(bundle_dir))
     try:
         _Audit(res, solvers, lemma_timeout, jobs, lemmas and use_solvers, use_solvers,
-               spec_file, rerun_timeout, limits).run()
+               spec_file, rerun_timeout, limits, solver_budget).run()
     except Exception as e:  # a checker returns: an unforeseen defect is a failure too
         res.fail("(bundle)", f"could not be audited: {type(e).__name__}: {e}")
     return res
@@ -154,12 +158,12 @@ def audit(bundle_dir, *, solvers=SOLVERS, lemma_timeout: float | None = 60.0, jo
 class _Audit:
     def __init__(self, res: AuditResult, solvers, timeout, jobs, lemmas: bool,
                  use_solvers: bool = True, spec_file=None, rerun_timeout=120.0,
-                 limits: AuditLimits = LIMITS):
+                 limits: AuditLimits = LIMITS, solver_budget: float | None = None):
         self.res, self.dir = res, res.path
         self.solvers, self.timeout, self.jobs, self.do_lemmas = solvers, timeout, jobs, lemmas
         self.use_solvers, self.spec_file, self.rerun_timeout = use_solvers, spec_file, \
             rerun_timeout
-        self.limits = limits
+        self.limits, self.budget, self._deadline = limits, solver_budget, None
         self.spec = None
         self.manifest_data: dict = {}
         self.docs: dict[str, object] = {}   # parsed JSON files, each read once
@@ -176,6 +180,19 @@ class _Audit:
 
     def verdict(self, claim: str, statement: str, verdict: Verdict, detail: str = "") -> None:
         self.res.verdicts.append(ClaimVerdict(claim, statement, verdict, detail))
+
+    def deadline(self) -> float | None:
+        """When the solver budget ends (it starts with the first solver run)."""
+        if self.budget is None:
+            return None
+        if self._deadline is None:
+            import time
+            self._deadline = time.monotonic() + self.budget
+        return self._deadline
+
+    def budget_note(self) -> str:
+        return (f"the audit's solver budget of {self.budget:g} s ran out before this re-run "
+                "finished (--solver-budget S gives more)")
 
     def failures(self) -> int:
         return len(self.res.failures)
@@ -424,7 +441,10 @@ class _Audit:
             self.verdict(cid, text, Verdict.NOT_RECHECKED, "no solvers were run")
             return
         from .rerun import rerun
-        r = rerun(self.spec, upto, timeout=self.rerun_timeout, **query)
+        r = rerun(self.spec, upto, timeout=self.rerun_timeout, deadline=self.deadline(), **query)
+        if r.budget and not r.refuted_by:
+            self.verdict(cid, text, Verdict.NOT_RECHECKED, self.budget_note())
+            return
         if r.confirmed:
             self.verdict(cid, text, Verdict.CONFIRMED,
                          f"re-run now: unsat on {' and '.join(b for b, _ in r.answers)}")
@@ -500,13 +520,15 @@ class _Audit:
             return
         from .rerun import rerun
         upto = self.spec.mission.horizon + 1
-        bad = []
+        bad, late = [], 0
         for i, r in enumerate(self.refuted_rows):
             if r not in used:
                 continue
             rr = rerun(self.spec, upto, source=r["source"], target=r["target"],
-                       timeout=self.rerun_timeout)
-            if not rr.confirmed:
+                       timeout=self.rerun_timeout, deadline=self.deadline())
+            if rr.budget and not rr.refuted_by:
+                late += 1
+            elif not rr.confirmed:
                 found = rr.refuted_by
                 why = (f"{found[0][0]} finds a plan at K = {found[0][1]}" if found else
                        f"not unsat on two solvers: {rr.summary()}")
@@ -515,6 +537,10 @@ class _Audit:
                 bad.append(i)
         if bad:
             self.verdict(c.id, text, Verdict.FAILED, f"{len(bad)} pair(s) not confirmed")
+        elif late:
+            self.verdict(c.id, text, Verdict.NOT_RECHECKED,
+                         f"{len(used) - late} of {len(used)} pair(s) re-run now and unsat on two "
+                         f"solvers; {self.budget_note().replace('this re-run', 'the rest')}")
         else:
             self.verdict(c.id, text, Verdict.CONFIRMED, "every pair re-run now: unsat on two "
                                                         "solvers")

@@ -7,6 +7,10 @@ each query from the bundle's spec with the installed encoder
 unsat at every K makes the claim *confirmed* (never *certified*: both runs
 read the same encoding).  This module is outside the trusted core on purpose
 and loads the encoder only when called.
+
+With a ``deadline`` (the audit's solver budget) each backend's run is a forked
+child process, killed when the deadline passes: the run is then ``budget``
+(not re-checked), never an answer.
 """
 from __future__ import annotations
 
@@ -24,6 +28,7 @@ class Rerun:
     upto: int                                  # the claim: no plan with K < upto
     answers: tuple[tuple[str, tuple[SolverStatus, ...]], ...]
     errors: tuple[tuple[str, str], ...] = ()   # backend -> why it could not run
+    budget: bool = False                       # a run was stopped by the deadline
 
     @property
     def confirmed(self) -> bool:
@@ -44,22 +49,79 @@ class Rerun:
 
 
 def rerun(spec, upto: int, *, problem=None, source=None, target=None,
-          backends=RERUN_SOLVERS, timeout: float | None = 60.0) -> Rerun:
-    """Re-ask "is there a plan with K < ``upto``?" on every backend (ITMP from K = 0)."""
+          backends=RERUN_SOLVERS, timeout: float | None = 60.0,
+          deadline: float | None = None) -> Rerun:
+    """Re-ask "is there a plan with K < ``upto``?" on every backend (ITMP from K = 0);
+    ``deadline`` (``time.monotonic()``): no run goes beyond it."""
     from ..tmp import plan
-    answers, errors = [], []
+    answers, errors, budget = [], [], False
     for b in backends:
         if upto <= 0:
             answers.append((b, ()))
             continue
+        query = dict(problem=problem, source=source, target=target, backend=b,
+                     k_max=upto - 1, timeout=timeout)
+        if deadline is not None:
+            got = _before(deadline, plan, spec, query)
+            if got is None:
+                errors.append((b, BUDGET_SPENT))
+                budget = True
+                continue
+            kind, value = got
+            if kind == "error":
+                errors.append((b, value))
+            else:
+                answers.append((b, tuple(SolverStatus(x) for x in value)))
+            continue
         try:
-            res = plan(spec, problem=problem, source=source, target=target, backend=b,
-                       k_max=upto - 1, timeout=timeout)
+            res = plan(spec, **query)
         except Exception as e:     # a missing solver, a rejected model: not confirmed
             errors.append((b, f"{type(e).__name__}: {e}"))
             continue
         answers.append((b, tuple(SolverStatus(h.status) for h in res.horizons)))
-    return Rerun(upto, tuple(answers), tuple(errors))
+    return Rerun(upto, tuple(answers), tuple(errors), budget)
 
 
-__all__ = ["Rerun", "rerun", "RERUN_SOLVERS"]
+BUDGET_SPENT = "the audit's solver budget ran out"
+
+
+def _child(conn, plan, spec, query) -> None:
+    try:
+        res = plan(spec, **query)
+        conn.send(("answers", [str(h.status) for h in res.horizons]))
+    except BaseException as e:    # reported to the parent, which decides
+        conn.send(("error", f"{type(e).__name__}: {e}"))
+    finally:
+        conn.close()
+
+
+def _before(deadline: float, plan, spec, query) -> tuple[str, object] | None:
+    """``plan(spec, **query)`` in a forked child: ("answers", statuses) or ("error",
+    why), or None if the deadline passed first (the child is killed)."""
+    import multiprocessing as mp
+    import time
+    left = deadline - time.monotonic()
+    if left <= 0:
+        return None
+    if query.get("timeout") is None or query["timeout"] > left:
+        query = {**query, "timeout": left}
+    ctx = mp.get_context("fork")
+    parent, child = ctx.Pipe(duplex=False)
+    proc = ctx.Process(target=_child, args=(child, plan, spec, query), daemon=True)
+    proc.start()
+    child.close()
+    try:
+        if parent.poll(max(0.0, deadline - time.monotonic())):
+            try:
+                return parent.recv()
+            except EOFError:
+                return "error", f"the re-run process ended (exit {proc.exitcode})"
+        return None
+    finally:
+        if proc.is_alive():
+            proc.kill()
+        proc.join()
+        parent.close()
+
+
+__all__ = ["Rerun", "rerun", "RERUN_SOLVERS", "BUDGET_SPENT"]

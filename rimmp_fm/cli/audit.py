@@ -22,6 +22,10 @@ def register(sub) -> None:
     p.add_argument("--no-solvers", action="store_true",
                    help="run no solver: no lemma re-runs, and unsat claims are reported as "
                         "not re-checked")
+    p.add_argument("--solver-budget", type=positive_float, default=None, metavar="S",
+                   help="seconds (wall clock) all solver runs of the audit may take together "
+                        "(default: the audit's limit, 20); claims not re-run in time are "
+                        "reported as not re-checked")
     p.add_argument("--spec", metavar="FILE", default=None,
                    help="your own copy of the spec: the audit fails unless the bundle's "
                         "copy is byte-identical")
@@ -32,9 +36,11 @@ def register(sub) -> None:
 
 def run(args) -> int:
     from ..certify.auditor import audit
+    from ..check.limits import LIMITS
+    budget = LIMITS.solver_seconds if args.solver_budget is None else args.solver_budget
     res = audit(args.dir, lemma_timeout=args.timeout, jobs=resolve_jobs(args.jobs),
                 lemmas=not args.no_lemmas, use_solvers=not args.no_solvers,
-                spec_file=args.spec)
+                spec_file=args.spec, solver_budget=budget)
     if args.json:
         print_json(res.to_json())
     elif args.quiet:

@@ -261,3 +261,76 @@ def test_the_limits_are_one_frozen_record():
     with pytest.raises(dataclasses.FrozenInstanceError):
         LIMITS.strategy_nodes = 10 ** 9
     assert isinstance(LIMITS, AuditLimits)
+
+
+# ------------------------------------------------------------ the solver budget
+def test_an_unsat_claim_not_re_run_within_the_budget_is_not_re_checked_never_confirmed():
+    from bundle_cases import CERTS
+    res = rimmp_fm.audit(CERTS / "zigzag", solver_budget=1e-6)
+    assert res.ok, res.lines()
+    by = {(v.claim, v.statement): v for v in res.verdicts}
+    v = by[("problem reach", "no plan with K < 10")]
+    assert v.verdict == "not re-checked" and "solver budget of 1e-06 s ran out" in v.detail
+    assert not any(v.verdict == "confirmed" for v in res.verdicts)
+    # the lemmas stay certified by their exact certificates, whatever the solvers did
+    assert {str(v.verdict) for v in res.verdicts if v.claim.startswith("braking")} == \
+        {"certified"}
+
+
+def test_refuted_pairs_not_re_run_within_the_budget_are_not_re_checked(h2_bundle):
+    res = rimmp_fm.audit(h2_bundle, lemmas=False, solver_budget=1e-6)
+    assert res.ok, res.lines()
+    part = next(v for v in res.verdicts if v.statement.startswith("no other system move"))
+    assert part.verdict == "not re-checked" and "0 of 3 pair(s)" in part.detail \
+        and "budget" in part.detail
+
+
+def test_a_generous_budget_confirms_the_refuted_pairs(h2_bundle):
+    res = rimmp_fm.audit(h2_bundle, lemmas=False, solver_budget=600.0, rerun_timeout=300.0)
+    assert res.ok, res.lines()
+    part = next(v for v in res.verdicts if v.statement.startswith("no other system move"))
+    assert part.verdict == "confirmed"
+
+
+def test_the_budget_does_not_hide_a_plan_the_rerun_finds(tmp_path):
+    """A forged "no plan within K_max" with a plan at K = 10: a budget big enough to
+    reach K = 10 refutes it (failed), and a budget that runs out first says not
+    re-checked — it never says confirmed."""
+    from rimmp_fm.certify.claims import ProblemClaim
+    from rimmp_fm.status import SolverStatus
+    b = copy_bundle("zigzag", tmp_path)
+    claim = ProblemClaim("reach", SolverStatus.UNSAT, None, 20, False,
+                         (("z3", (SolverStatus.UNSAT,) * 21), ("cvc5", (SolverStatus.UNSAT,) * 21)))
+    edit_json(b / "manifest.json", lambda m: m["claims"].__setitem__(0, claim.to_json()))
+    (b / "plans/reach.json").write_text(json_dump({
+        "problem": "reach", "status": "unsat", "k_max": 20, "backend": "z3",
+        "horizons": [{"k": k, "status": "unsat"} for k in range(21)]}))
+    from test_audit_attacks import _rewrite_readme
+    _rewrite_readme(b)
+    rehash(b)
+    short = rimmp_fm.audit(b, lemmas=False, solver_budget=1e-6)
+    assert not any(v.verdict == "confirmed" for v in short.verdicts)
+    full = rimmp_fm.audit(b, lemmas=False, solver_budget=600.0, rerun_timeout=300.0)
+    assert full.exit_code == 1
+    assert any("finds a plan at K = 10" in f.reason for f in full.failures)
+
+
+def test_the_command_line_gives_the_default_budget_and_takes_another(monkeypatch):
+    from bundle_cases import CERTS
+    from rimmp_fm.certify import auditor
+    from rimmp_fm.cli.main import main
+    seen = []
+    real = auditor.audit
+
+    def spy(*a, **k):
+        seen.append(k.get("solver_budget"))
+        return real(*a, **{**k, "use_solvers": False})
+    monkeypatch.setattr(auditor, "audit", spy)
+    assert main(["audit", str(CERTS / "relay"), "--quiet"]) == 0
+    assert main(["audit", str(CERTS / "relay"), "--quiet", "--solver-budget", "90"]) == 0
+    assert seen == [LIMITS.solver_seconds, 90.0]
+
+
+def json_dump(d):
+    import json
+    return json.dumps(d, indent=1) + "\n"
