@@ -26,8 +26,9 @@ from typing import Any, Iterable, Mapping
 
 from ..logic import ast as A
 from ..logic.types import BoolType, EnumType, IntType
-from .moves import _primed
+from .moves import _key, _primed, holds
 from .reader import BundleFormatError
+from .spot_text import mission_objective
 
 
 @dataclass(frozen=True)
@@ -45,9 +46,12 @@ class AuditLimits:
     mission_states: int = 100_000       # product of the mission variables' domain sizes
     state_moves: int = 10_000           # per state, Σ over commands (actions) of the product
     #                                     of the domains their effect primes
-    move_work: int = 5_000_000          # opponent states x state_moves (strategy checker)
+    move_work: int = 1_000_000          # effect evaluations of the moves the strategy checker
+    #                                     enumerates (opponent states whose guard holds x the
+    #                                     moves of that command), and nodes x objective atoms
     strategy_nodes: int = 100_000
-    strategy_edges: int = 500_000
+    strategy_edges: int = 200_000
+    objective_nodes: int = 1_000        # AST nodes of assume -> guarantee (Spot translates it)
     successors: int = 2_000             # edges out of one node
     computed_moves: int = 10_000        # plan records in a strategy over computed moves
     refuted_pairs: int = 10_000         # pairs recorded in refuted.json
@@ -108,6 +112,23 @@ def moves_per_state(effects: Iterable[Any], variables: Iterable[Any], cap: int) 
     return total
 
 
+def _enumerations(cmds: Any, variables: Any, states: Iterable[Any], cap: int) -> int:
+    """Effect evaluations :class:`.moves.Moves` makes for ``states``: for each state and
+    each command whose guard holds there, the product of the domains it primes."""
+    per = [(c, moves_per_state([c.effect], variables, cap)) for c in cmds]
+    total = 0
+    for st in states:
+        for c, n in per:
+            try:
+                enabled = holds(c.guard, st) is True
+            except Exception:       # a state the shape check will refuse: count it
+                enabled = True
+            total += n if enabled else 0
+        if total > cap:
+            return cap + 1
+    return total
+
+
 def _nodes(f: Any) -> int:
     return sum(1 for _ in A.walk(f)) if f is not None else 0
 
@@ -136,6 +157,8 @@ def check_spec(spec: Any, options: Mapping[str, Any], limits: AuditLimits = LIMI
     if m.horizon is not None:
         at("horizon", f, "as the mission's horizon (the K range of every refuted pair)",
            m.horizon)
+    at("objective_nodes", f, "formula nodes in the mission's objective",
+       _nodes(mission_objective(m)))
     at("mission_states", f, "mission states (the product of its variables' domains)",
        _product((domain_size(v.type) for v in m.variables), limits.mission_states))
     for who, cmds in (("environment", m.environment), ("system", m.system or ())):
@@ -203,15 +226,24 @@ def check_bundle(spec: Any, docs: Mapping[str, Any], limits: AuditLimits = LIMIT
                 out[edge[0]] = out.get(edge[0], 0) + 1
         src, most = max(out.items(), key=lambda kv: kv[1]) if out else (None, 0)
         at("successors", name, f"successors of node {src!r}", most)
-        # the checker enumerates moves at the opponent's nodes only (once per state)
+        # the checker enumerates moves at the opponent's nodes only, once per state and
+        # command whose guard holds there; it labels every node with the objective's atoms
         owner = doc.get("owner")
-        opponent = sum(1 for x in nodes if isinstance(x, dict) and x.get("turn") != owner) \
-            if isinstance(nodes, list) else 0
-        states = _product((domain_size(v.type) for v in m.variables), limits.mission_states)
         cmds = m.environment if owner == "sys" else (m.system or ())
-        per_state = moves_per_state((c.effect for c in cmds), m.variables, limits.state_moves)
-        at("move_work", name, "move evaluations (opponent states x moves per state)",
-           min(opponent, states) * max(1, per_state))
+        seen = {}
+        for x in nodes if isinstance(nodes, list) else ():
+            if isinstance(x, dict) and x.get("turn") != owner and isinstance(x.get("state"), dict):
+                try:
+                    seen.setdefault(_key(x["state"]), x["state"])
+                except TypeError:     # an unhashable value: the shape check refuses it
+                    continue
+        opponent = len(seen)
+        evaluations = _enumerations(cmds, m.variables, seen.values(), limits.move_work)
+        at("move_work", name, "move evaluations (opponent states x the moves of each command "
+           "enabled there)", evaluations)
+        atoms = sum(1 for a in A.walk(mission_objective(m))
+                    if isinstance(a, (A.Cmp, A.Prop, A.In)))
+        at("move_work", name, "atom evaluations (nodes x the objective's atoms)", n * atoms)
         moves = doc.get("moves")
         at("computed_moves", name, "computed moves", _len(moves))
         if m.system is not None or not isinstance(moves, list):
@@ -222,15 +254,20 @@ def check_bundle(spec: Any, docs: Mapping[str, Any], limits: AuditLimits = LIMIT
         t_states = _product((domain_size(v.type) for v in tvars), limits.mission_states)
         t_moves = max(1, moves_per_state((a.eff for a in (task.actions if task else ())), tvars,
                                          limits.state_moves))
+        per_action = {a.name: max(1, moves_per_state([a.eff], tvars, limits.move_work))
+                      for a in (task.actions if task else ())}
         replay = 0
         for i, mv in enumerate(moves):
             rec = mv.get("plan") if isinstance(mv, dict) else None
             plan_work += _plan_record(at, name, rec, vertices, fn)
             at("plan_work", name, PLAN_WORK, plan_work)
-            replay += _len(rec.get("actions") if isinstance(rec, dict) else None) * t_states \
-                * t_moves
+            acts = rec.get("actions") if isinstance(rec, dict) else None
+            for act in acts if isinstance(acts, list) else ():   # a layer of <= t_states
+                replay += t_states * (per_action.get(act, 1) if isinstance(act, str) else 1)
+            if replay > limits.move_work:
+                break
         if owner == "env":   # the position-free reachability from each sys node
-            replay += min(opponent, states) * t_states * t_moves
+            replay += min(opponent, t_states) * t_states * t_moves
         at("move_work", name, "replay evaluations (task states x moves, per move and node)",
            replay)
     refuted = docs.get("refuted.json")

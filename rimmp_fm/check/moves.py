@@ -60,7 +60,8 @@ def holds(f: Any, s: State, s2: State | None = None) -> bool | None:
             return None
         if isinstance(a, str) or isinstance(b, str):
             return (a == b) if f.op == "=" else (a != b) if f.op == "!=" else None
-        a, b = Fraction(a), Fraction(b)
+        if type(a) is not int or type(b) is not int:   # ints compare exactly as they are
+            a, b = Fraction(a), Fraction(b)
         return {"<": a < b, "<=": a <= b, "=": a == b, "!=": a != b, ">=": a >= b,
                 ">": a > b}[f.op]
     if isinstance(f, A.Not):
@@ -94,6 +95,8 @@ def _domain(t: Any) -> list[Any]:
 
 def _in_domain(v: Any, dom: list[Any]) -> bool:
     """``v`` is one of ``dom``'s values *with its type* (``True in [0, 1]`` is no proof)."""
+    if type(v) is int and dom and type(dom[0]) is int and type(dom[-1]) is int:
+        return dom[0] <= v <= dom[-1]      # an integer domain is the whole range lo..hi
     return any(type(v) is type(d) and v == d for d in dom)
 
 

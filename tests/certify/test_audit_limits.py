@@ -100,15 +100,45 @@ def test_too_many_computed_moves_are_refused(tmp_path, no_work):
 
 
 def test_too_many_opponent_moves_to_enumerate_are_refused(tmp_path, no_work):
-    """5,000 states, an environment command that primes s (5,001 moves per state)
-    and 1,000 environment nodes: 5,001,000 effect evaluations > the limit."""
+    """5,000 states, an environment command enabled everywhere that primes s (5,000
+    moves, + 1 for idle) and 200 environment nodes: 1,000,200 effect evaluations."""
+    b = copy_bundle("relay", tmp_path)
+    _spec_edit(b, lambda t: t.replace("0..3", "0..4999").replace("s < 3", "s < 4999")
+               .replace("reset: s = 3", "reset: true"))
+    edit_json(b / "strategy.json", lambda d: d["nodes"].extend(
+        {"id": 10 ** 6 + i, "state": {"s": i}, "turn": "env"} for i in range(200)))
+    rehash(b)
+    _rejected(b, "strategy.json", "move evaluations")
+
+
+def test_a_guard_that_never_holds_enumerates_nothing(tmp_path):
+    """The same bundle with the command's guard false at those nodes is not refused."""
     b = copy_bundle("relay", tmp_path)
     _spec_edit(b, lambda t: t.replace("0..3", "0..4999").replace("s < 3", "s < 4999")
                .replace("s = 3", "s = 4999"))
     edit_json(b / "strategy.json", lambda d: d["nodes"].extend(
-        {"id": 10 ** 6 + i, "state": {"s": 0}, "turn": "env"} for i in range(1000)))
+        {"id": 10 ** 6 + i, "state": {"s": i}, "turn": "env"} for i in range(200)))
     rehash(b)
-    _rejected(b, "strategy.json", "move evaluations")
+    res = rimmp_fm.audit(b, use_solvers=False)
+    assert res.exit_code == 1 and res.usage["move_work"] < 10_000, res.lines()
+
+
+def test_too_many_atom_evaluations_are_refused(tmp_path, no_work):
+    """95,000 nodes, each labelled with the 11 atoms of the objective."""
+    b = copy_bundle("relay", tmp_path)
+    atoms = " | ".join(["s = 3"] * 11)
+    _spec_edit(b, lambda t: t.replace("guarantee G F s = 3", f"guarantee G F ({atoms})"))
+    edit_json(b / "strategy.json", lambda d: d["nodes"].extend(
+        {"id": 10 ** 6 + i, "state": {"s": 0}, "turn": "sys"} for i in range(95_000)))
+    rehash(b)
+    _rejected(b, "strategy.json", "atom evaluations")
+
+
+def test_an_objective_beyond_the_size_limit_is_refused(tmp_path, no_work):
+    b = copy_bundle("relay", tmp_path)
+    big = " & ".join(["G F s = 3"] * 300)
+    _spec_edit(b, lambda t: t.replace("guarantee G F s = 3", f"guarantee {big}"))
+    _rejected(b, "spec.rimmp", "formula nodes in the mission's objective")
 
 
 def test_a_mission_state_space_beyond_the_limit_is_refused(tmp_path, no_work):
