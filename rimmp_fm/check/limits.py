@@ -41,7 +41,7 @@ class AuditLimits:
     horizon: int = 256                  # any K: a plan's, a problem's horizon/K_max, the
     #                                     mission's horizon (the K range of a refuted pair)
     tunnel_halfplanes: int = 64         # half-planes of one tunnel
-    plan_work: int = 5_000_000          # Σ over plan steps of (half-planes + 1) x (vertices
+    plan_work: int = 1_000_000          # Σ over plan steps of (half-planes + 1) x (vertices
     #                                     + 1) + formula nodes: the plan checker's loop
     mission_states: int = 100_000       # product of the mission variables' domain sizes
     state_moves: int = 10_000           # per state, Σ over commands (actions) of the product
@@ -56,7 +56,7 @@ class AuditLimits:
     computed_moves: int = 10_000        # plan records in a strategy over computed moves
     refuted_pairs: int = 10_000         # pairs recorded in refuted.json
     rerun_pairs: int = 256              # refuted pairs a counter-strategy relies on (re-run)
-    solver_seconds: float = 20.0        # wall-clock budget of all solver runs together
+    solver_seconds: float = 15.0        # wall-clock budget of all solver runs together
 
 
 LIMITS = AuditLimits()

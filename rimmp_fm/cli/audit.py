@@ -24,7 +24,7 @@ def register(sub) -> None:
                         "not re-checked")
     p.add_argument("--solver-budget", type=positive_float, default=None, metavar="S",
                    help="seconds (wall clock) all solver runs of the audit may take together "
-                        "(default: the audit's limit, 20); claims not re-run in time are "
+                        "(default: the audit's limit, 15); claims not re-run in time are "
                         "reported as not re-checked")
     p.add_argument("--spec", metavar="FILE", default=None,
                    help="your own copy of the spec: the audit fails unless the bundle's "
