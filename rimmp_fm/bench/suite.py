@@ -18,7 +18,9 @@ After the cells, the *limit figures* of every instance (issue "Performance"):
     a Spot automaton, its product with the mission's parity automaton built
     and solved by Spot);
 (f) the mission graph: pairs, pruned, ITMP calls, and the speed-up of two
-    workers.
+    workers;
+(g) the audit against the production run that wrote the bundle
+    (:mod:`.audit_figure`).
 
 A disagreement between backends (or variants) on the status or the shortest
 K of an instance is collected in :attr:`SuiteResult.disagreements`; the
@@ -258,6 +260,8 @@ def run_suite(instances: Sequence[Instance], backends: Sequence[str], repeat: in
         for inst in instances:
             res.limits.append(_limits(inst, [c for c in cells if c.instance == inst.name],
                                       backends, timeout))
+        from .audit_figure import limits as audit_limits     # figure (g)
+        res.limits.extend(audit_limits(instances))
     res.seconds = time.perf_counter() - t0
     return res
 

@@ -1,0 +1,112 @@
+"""Limit figure (g): the audit's time against the production run that wrote the bundle.
+
+For an instance, *production* is the whole pipeline that writes a certificate
+bundle (``rimmp-check SPEC --out DIR --jobs 1``: plans, mission, independent
+re-checks, lemma certificates and their discharge on two solvers), and the
+*audit* is ``rimmp-check audit DIR`` on that bundle: with its solvers (lemma
+re-runs, unsat claims re-run on two solvers, no budget) and with
+``--no-solvers``.  Each run is a forked child, timed in CPU seconds (its own
+and its solver subprocesses', ``RUSAGE_CHILDREN``) and wall seconds; the ratios
+are within one run, so a loaded machine slows both alike.
+
+The quick and full suites measure the smallest instance of each family that
+writes a cheap bundle (zigzag, carry, game); ``python -m
+rimmp_fm.bench.audit_figure [SPEC…]`` measures the committed specs (default:
+``specs/*.rimmp``) for the README.  Target (issue "Performance"): audit <= 0.1 x
+production, with lemmas.
+"""
+from __future__ import annotations
+
+import resource
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Sequence
+
+FAMILIES = ("zigzag", "carry", "game")   # the bench's bundles that are cheap to write
+
+
+def _cpu() -> float:
+    me, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(
+        resource.RUSAGE_CHILDREN)
+    return me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime
+
+
+def _produce(text: str, out: str) -> dict:
+    from ..certify import certify
+    t0, c0 = time.perf_counter(), _cpu()
+    res = certify(text, out, jobs=1)
+    return {"seconds": time.perf_counter() - t0, "cpu": _cpu() - c0, "ok": res is not None}
+
+
+def _audit(out: str, use_solvers: bool) -> dict:
+    from ..certify.auditor import audit
+    t0, c0 = time.perf_counter(), _cpu()
+    res = audit(out, jobs=1, use_solvers=use_solvers)
+    return {"seconds": time.perf_counter() - t0, "cpu": _cpu() - c0, "status": str(res.status)}
+
+
+def measure(text: str) -> dict[str, float | str]:
+    """Figure (g) of one spec text: production, audit and audit --no-solvers, CPU and
+    wall seconds, and the audit/production ratios."""
+    from .suite import _forked
+    with tempfile.TemporaryDirectory(prefix="rimmp-audit-fig-") as tmp:
+        out = str(Path(tmp) / "bundle")
+        prod, prod_wall, _ = _forked(_produce, text, out)
+        full, full_wall, _ = _forked(_audit, out, True)
+        bare, bare_wall, _ = _forked(_audit, out, False)
+    f: dict[str, float | str] = {
+        "production cpu s": prod["cpu"], "production wall s": prod_wall,
+        "audit cpu s": full["cpu"], "audit wall s": full_wall,
+        "audit --no-solvers cpu s": bare["cpu"], "audit status": full["status"]}
+    if prod["cpu"] > 0:
+        f["audit/production cpu"] = full["cpu"] / prod["cpu"]
+        f["audit --no-solvers/production cpu"] = bare["cpu"] / prod["cpu"]
+    if prod_wall > 0:
+        f["audit/production wall"] = full_wall / prod_wall
+    return f
+
+
+def chosen(instances: Sequence) -> list:
+    """The smallest instance of each family in :data:`FAMILIES` (one bundle each)."""
+    best: dict[str, object] = {}
+    for inst in instances:
+        if inst.family in FAMILIES and (inst.family not in best
+                                        or inst.size < best[inst.family].size):
+            best[inst.family] = inst
+    return [best[f] for f in FAMILIES if f in best]
+
+
+def limits(instances: Sequence) -> list:
+    """Figure (g) as :class:`~.suite.Limits` rows for the suite's report and CSV."""
+    from .suite import Limits
+    rows = []
+    for inst in chosen(instances):
+        lim = Limits(inst.name, "audit")
+        try:
+            lim.figures.update({f"(g) {k}": v for k, v in measure(inst.text).items()})
+        except RuntimeError as e:      # reported in the table, never lost
+            lim.figures["(g) error"] = str(e)[:200]
+        rows.append(lim)
+    return rows
+
+
+def main(argv: list[str]) -> int:
+    root = Path(__file__).resolve().parents[2]
+    specs = [Path(a) for a in argv] or sorted((root / "specs").glob("*.rimmp"))
+    print("spec,production_cpu_s,production_wall_s,audit_cpu_s,audit_wall_s,"
+          "audit_no_solvers_cpu_s,audit_over_production_cpu,audit_over_production_wall,"
+          "audit_status")
+    for p in specs:
+        f = measure(p.read_text(encoding="utf-8"))
+        print(",".join([p.stem] + [f"{f[k]:.3f}" if isinstance(f.get(k), float) else str(
+            f.get(k, "")) for k in ("production cpu s", "production wall s", "audit cpu s",
+                                    "audit wall s", "audit --no-solvers cpu s",
+                                    "audit/production cpu", "audit/production wall",
+                                    "audit status")]), flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))

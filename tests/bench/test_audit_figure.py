@@ -1,0 +1,30 @@
+"""Figure (g): audit time against the production run that wrote the bundle."""
+from __future__ import annotations
+
+from rimmp_fm.bench import families
+from rimmp_fm.bench.audit_figure import chosen, measure
+from rimmp_fm.bench.suite import run_suite
+
+
+def test_the_figure_times_production_and_both_audits_in_cpu_and_wall_seconds():
+    f = measure(families.game(2).text)
+    assert f["audit status"] == "passed"
+    for key in ("production cpu s", "production wall s", "audit cpu s", "audit wall s",
+                "audit --no-solvers cpu s"):
+        assert f[key] > 0, key
+    # the lemma solvers run in subprocesses: their CPU time is counted
+    assert f["audit cpu s"] > f["audit --no-solvers cpu s"]
+    assert f["audit/production cpu"] == f["audit cpu s"] / f["production cpu s"]
+
+
+def test_the_suite_picks_the_smallest_cheap_bundle_of_each_family():
+    insts = [families.zigzag(12), families.zigzag(4), families.game(100), families.game(10),
+             families.random_world(5), families.warehouse(1), families.carry(2)]
+    assert [i.name for i in chosen(insts)] == ["zigzag4", "carry2", "relay10"]
+
+
+def test_the_suite_prints_figure_g_among_the_limit_figures():
+    res = run_suite([families.game(2)], ["z3"], repeat=1, timeout=120)
+    figs = {(lim.instance, k): v for lim in res.limits for k, v in lim.figures.items()}
+    assert figs[("relay2", "(g) audit status")] == "passed"
+    assert figs[("relay2", "(g) audit/production cpu")] > 0
