@@ -12,7 +12,10 @@ reason (a checker returns, it does not raise — STYLE item 11):
    is *malformed*, exit 2); its sha256 is printed first, for comparison with a
    published one; the sha256 of every listed file, and no unlisted file;
 2. the spec, re-loaded from the bundle's copy (byte-identical to the
-   reviewer's ``spec_file`` if one is given);
+   reviewer's ``spec_file`` if one is given), and the work the bundle asks
+   for, counted against :class:`rimmp_fm.check.limits.AuditLimits` before any
+   check or solver runs (beyond a limit: malformed); solver runs share the
+   ``solver_budget`` (what does not fit is *not re-checked*);
 3. the claims as typed records (:mod:`.claims`): exactly one per problem, one
    for the mission and one per lemma set — no duplicate, missing, unknown or
    extra claim, and each exactly what its facts give (``certified`` included);

@@ -6,8 +6,9 @@ Spot emptiness through its own printer ``spot_text``), ``reader`` reads
 bundle files strictly (no floats, no duplicate keys, capped numbers and
 sizes, no symlinks) and ``decode`` turns plan records into exact values,
 ``lemmatext`` compares the bundle's lemma texts with the statements derived
-from its spec, and ``poly`` / ``polycert`` check the exact polynomial
-certificates of the braking lemmas (stdlib ``fractions`` only).
+from its spec, ``poly`` / ``polycert`` check the exact polynomial
+certificates of the braking lemmas (stdlib ``fractions`` only), and
+``limits`` bounds the work a bundle may ask of the audit (counted first).
 
 It imports only the error types, the statuses, the version, the spec loader
 and model (:mod:`rimmp_fm.lang`), the formula AST and types, the reference
