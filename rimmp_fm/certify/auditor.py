@@ -281,8 +281,10 @@ class _Audit:
         check_spec(self.spec, manifest.get("options") or {}, self.limits, self.res.usage)
         names = [f"plans/{p.name}.json" for p in self.spec.problems]
         names += ["strategy.json", "counter_strategy.json", REFUTED_FILE]
-        docs = {n: self.read(n) for n in names if n in manifest["files"]
-                and n not in self.bad_files and (self.dir / n).is_file()}
+        # every such file present is counted, listed or not (an unlisted one fails
+        # the hashes, but is still read by the checks below)
+        docs = {n: self.read(n) for n in names
+                if n not in self.bad_files and (self.dir / n).is_file()}
         check_bundle(self.spec, docs, self.limits, self.res.usage)
 
     # ---------------------------------------------------------- 2. spec

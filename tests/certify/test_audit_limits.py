@@ -364,3 +364,18 @@ def test_the_command_line_gives_the_default_budget_and_takes_another(monkeypatch
 def json_dump(d):
     import json
     return json.dumps(d, indent=1) + "\n"
+
+
+def test_an_unlisted_strategy_file_is_counted_too(tmp_path, no_work):
+    """A file left out of the manifest fails the hashes, and is still counted
+    before the checks that would read it."""
+    b = copy_bundle("warehouse", tmp_path)
+    extra = LIMITS.strategy_nodes + 1
+    edit_json(b / "strategy.json", lambda d: d["nodes"].extend(
+        {"id": 10 ** 6 + i, "state": d["nodes"][0]["state"], "turn": "env"} for i in range(
+            extra - len(d["nodes"]))))
+    edit_json(b / "manifest.json", lambda m: m["files"].pop("strategy.json"))
+    res = rimmp_fm.audit(b)
+    assert res.exit_code == 2
+    assert any(f.file == "strategy.json" and f"{extra:,} nodes exceeds" in f.reason
+               for f in res.failures), res.lines()
