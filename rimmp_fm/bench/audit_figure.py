@@ -10,7 +10,7 @@ and its solver subprocesses', ``RUSAGE_CHILDREN``) and wall seconds; the ratios
 are within one run, so a loaded machine slows both alike.
 
 The quick and full suites measure the smallest instance of each family that
-writes a cheap bundle (zigzag, carry, game); ``python -m
+writes a cheap bundle (zigzag, game: about 8 s each); ``python -m
 rimmp_fm.bench.audit_figure [SPEC…]`` measures the committed specs (default:
 ``specs/*.rimmp``) for the README.  Target (issue "Performance"): audit <= 0.1 x
 production, with lemmas.
@@ -24,7 +24,7 @@ import time
 from pathlib import Path
 from typing import Sequence
 
-FAMILIES = ("zigzag", "carry", "game")   # the bench's bundles that are cheap to write
+FAMILIES = ("zigzag", "game")   # the bench's bundles that are cheapest to write
 
 
 def _cpu() -> float:

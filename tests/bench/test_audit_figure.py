@@ -20,7 +20,7 @@ def test_the_figure_times_production_and_both_audits_in_cpu_and_wall_seconds():
 def test_the_suite_picks_the_smallest_cheap_bundle_of_each_family():
     insts = [families.zigzag(12), families.zigzag(4), families.game(100), families.game(10),
              families.random_world(5), families.warehouse(1), families.carry(2)]
-    assert [i.name for i in chosen(insts)] == ["zigzag4", "carry2", "relay10"]
+    assert [i.name for i in chosen(insts)] == ["zigzag4", "relay10"]
 
 
 def test_the_suite_prints_figure_g_among_the_limit_figures():
