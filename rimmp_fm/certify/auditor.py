@@ -12,7 +12,10 @@ reason (a checker returns, it does not raise — STYLE item 11):
    is *malformed*, exit 2); its sha256 is printed first, for comparison with a
    published one; the sha256 of every listed file, and no unlisted file;
 2. the spec, re-loaded from the bundle's copy (byte-identical to the
-   reviewer's ``spec_file`` if one is given);
+   reviewer's ``spec_file`` if one is given), and the work the bundle asks
+   for, counted against :class:`rimmp_fm.check.limits.AuditLimits` before any
+   check or solver runs (beyond a limit: malformed); solver runs share the
+   ``solver_budget`` (what does not fit is *not re-checked*);
 3. the claims as typed records (:mod:`.claims`): exactly one per problem, one
    for the mission and one per lemma set — no duplicate, missing, unknown or
    extra claim, and each exactly what its facts give (``certified`` included);
@@ -33,6 +36,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..check import reader as R
+from ..check.limits import LIMITS, AuditLimits
 from ..check.decode import plan_from_json
 from ..status import CheckFailure, CheckStatus, ExitCode, GameStatus, SolverStatus
 from . import bundle as B
@@ -87,6 +91,7 @@ class AuditResult:
     claims: list[dict] = field(default_factory=list)
     verdicts: list[ClaimVerdict] = field(default_factory=list)
     manifest_sha256: str | None = None
+    usage: dict[str, int] = field(default_factory=dict)   # counts against the AuditLimits
 
     @property
     def ok(self) -> bool:
@@ -131,17 +136,23 @@ class AuditResult:
 
 def audit(bundle_dir, *, solvers=SOLVERS, lemma_timeout: float | None = 60.0, jobs: int = 1,
           lemmas: bool = True, use_solvers: bool = True, spec_file=None,
-          rerun_timeout: float | None = 120.0) -> AuditResult:
+          rerun_timeout: float | None = 120.0, limits: AuditLimits = LIMITS,
+          solver_budget: float | None = None) -> AuditResult:
     """Audit the bundle at ``bundle_dir``.
 
     ``lemmas=False`` skips the lemma solver runs; ``use_solvers=False`` runs no
     solver at all (no lemma re-runs, no re-run of unsat claims, which are then
     *not re-checked*).  ``spec_file``: the reviewer's own copy of the spec; the
-    audit fails unless the bundle's copy is byte-identical."""
+    audit fails unless the bundle's copy is byte-identical.  ``limits``: the most
+    work a bundle may ask for (:class:`rimmp_fm.check.limits.AuditLimits`;
+    beyond it the bundle is malformed).  ``solver_budget``: seconds (wall clock)
+    that all solver runs together may take, from the first one (the command line
+    gives ``limits.solver_seconds``; None: no budget); a claim whose re-run did
+    not fit is *not re-checked*, never confirmed."""
     res = AuditResult(Path(bundle_dir))
     try:
         _Audit(res, solvers, lemma_timeout, jobs, lemmas and use_solvers, use_solvers,
-               spec_file, rerun_timeout).run()
+               spec_file, rerun_timeout, limits, solver_budget).run()
     except Exception as e:  # a checker returns: an unforeseen defect is a failure too
         res.fail("(bundle)", f"could not be audited: {type(e).__name__}: {e}")
     return res
@@ -149,13 +160,16 @@ def audit(bundle_dir, *, solvers=SOLVERS, lemma_timeout: float | None = 60.0, jo
 
 class _Audit:
     def __init__(self, res: AuditResult, solvers, timeout, jobs, lemmas: bool,
-                 use_solvers: bool = True, spec_file=None, rerun_timeout=120.0):
+                 use_solvers: bool = True, spec_file=None, rerun_timeout=120.0,
+                 limits: AuditLimits = LIMITS, solver_budget: float | None = None):
         self.res, self.dir = res, res.path
         self.solvers, self.timeout, self.jobs, self.do_lemmas = solvers, timeout, jobs, lemmas
         self.use_solvers, self.spec_file, self.rerun_timeout = use_solvers, spec_file, \
             rerun_timeout
+        self.limits, self.budget, self._deadline = limits, solver_budget, None
         self.spec = None
         self.manifest_data: dict = {}
+        self.docs: dict[str, object] = {}   # parsed JSON files, each read once
         self.bad_files: set[str] = set()
         self.refuted_rows: list[dict] = []
         self.refuted_used: set = set()      # the refuted pairs the strategy check relied on
@@ -169,6 +183,19 @@ class _Audit:
 
     def verdict(self, claim: str, statement: str, verdict: Verdict, detail: str = "") -> None:
         self.res.verdicts.append(ClaimVerdict(claim, statement, verdict, detail))
+
+    def deadline(self) -> float | None:
+        """When the solver budget ends (it starts with the first solver run)."""
+        if self.budget is None:
+            return None
+        if self._deadline is None:
+            import time
+            self._deadline = time.monotonic() + self.budget
+        return self._deadline
+
+    def budget_note(self) -> str:
+        return (f"the audit's solver budget of {self.budget:g} s ran out before this re-run "
+                "finished (--solver-budget S gives more)")
 
     def failures(self) -> int:
         return len(self.res.failures)
@@ -191,10 +218,12 @@ class _Audit:
     def read(self, name: str):
         if name in self.bad_files:
             return None
-        if not (self.dir / name).is_file():
-            self.fail(name, "missing")
-            return None
-        return R.read_json(self.dir, name)     # BundleFormatError: the bundle is malformed
+        if name not in self.docs:
+            if not (self.dir / name).is_file():
+                self.fail(name, "missing")
+                return None
+            self.docs[name] = R.read_json(self.dir, name)   # BundleFormatError: malformed
+        return self.docs[name]
 
     # ---------------------------------------------------------- the run
     def run(self) -> None:
@@ -213,6 +242,7 @@ class _Audit:
         self.hashes(manifest["files"])
         if not self.load_spec(manifest):
             return
+        self.work_bounds(manifest)
         claims = self.claim_table(manifest["claims"])
         for c in claims:
             if isinstance(c, ProblemClaim):
@@ -243,6 +273,20 @@ class _Audit:
         if good == len(files):
             self.ok(f"sha256 of all {good} files matches the manifest")
 
+    # ---------------------------------------------------------- 1b. work bounds
+    def work_bounds(self, manifest) -> None:
+        """Every count the audit's work grows with, against ``self.limits``, before any
+        plan, strategy or solver is run (BundleFormatError: the bundle is malformed)."""
+        from ..check.limits import check_bundle, check_spec
+        check_spec(self.spec, manifest.get("options") or {}, self.limits, self.res.usage)
+        names = [f"plans/{p.name}.json" for p in self.spec.problems]
+        names += ["strategy.json", "counter_strategy.json", REFUTED_FILE]
+        # every such file present is counted, listed or not (an unlisted one fails
+        # the hashes, but is still read by the checks below)
+        docs = {n: self.read(n) for n in names
+                if n not in self.bad_files and (self.dir / n).is_file()}
+        check_bundle(self.spec, docs, self.limits, self.res.usage)
+
     # ---------------------------------------------------------- 2. spec
     def load_spec(self, manifest) -> bool:
         from ..errors import RimmpError
@@ -253,6 +297,10 @@ class _Audit:
             self.fail(str(name), "the spec copy is missing or not signed")
             return False
         data = R.read_bytes(self.dir, name)
+        self.res.usage["spec_bytes"] = len(data)
+        if len(data) > self.limits.spec_bytes:
+            raise R.BundleFormatError(name, f"{len(data):,} bytes exceeds the audit's limit of "
+                                            f"{self.limits.spec_bytes:,} for the spec copy")
         if self.spec_file is not None:
             try:
                 mine = Path(self.spec_file).read_bytes()
@@ -398,7 +446,10 @@ class _Audit:
             self.verdict(cid, text, Verdict.NOT_RECHECKED, "no solvers were run")
             return
         from .rerun import rerun
-        r = rerun(self.spec, upto, timeout=self.rerun_timeout, **query)
+        r = rerun(self.spec, upto, timeout=self.rerun_timeout, deadline=self.deadline(), **query)
+        if r.budget and not r.refuted_by:
+            self.verdict(cid, text, Verdict.NOT_RECHECKED, self.budget_note())
+            return
         if r.confirmed:
             self.verdict(cid, text, Verdict.CONFIRMED,
                          f"re-run now: unsat on {' and '.join(b for b, _ in r.answers)}")
@@ -467,18 +518,22 @@ class _Audit:
         if not ok:
             self.verdict(c.id, text, Verdict.FAILED, "see the failures")
             return
+        from ..check.limits import check_reruns
+        check_reruns(len(used), self.limits, self.res.usage)      # before any pair is re-run
         if not self.use_solvers:
             self.verdict(c.id, text, Verdict.NOT_RECHECKED, "no solvers were run")
             return
         from .rerun import rerun
         upto = self.spec.mission.horizon + 1
-        bad = []
+        bad, late = [], 0
         for i, r in enumerate(self.refuted_rows):
             if r not in used:
                 continue
             rr = rerun(self.spec, upto, source=r["source"], target=r["target"],
-                       timeout=self.rerun_timeout)
-            if not rr.confirmed:
+                       timeout=self.rerun_timeout, deadline=self.deadline())
+            if rr.budget and not rr.refuted_by:
+                late += 1
+            elif not rr.confirmed:
                 found = rr.refuted_by
                 why = (f"{found[0][0]} finds a plan at K = {found[0][1]}" if found else
                        f"not unsat on two solvers: {rr.summary()}")
@@ -487,6 +542,10 @@ class _Audit:
                 bad.append(i)
         if bad:
             self.verdict(c.id, text, Verdict.FAILED, f"{len(bad)} pair(s) not confirmed")
+        elif late:
+            self.verdict(c.id, text, Verdict.NOT_RECHECKED,
+                         f"{len(used) - late} of {len(used)} pair(s) re-run now and unsat on two "
+                         f"solvers; {self.budget_note().replace('this re-run', 'the rest')}")
         else:
             self.verdict(c.id, text, Verdict.CONFIRMED, "every pair re-run now: unsat on two "
                                                         "solvers")
