@@ -18,6 +18,8 @@
 """
 from __future__ import annotations
 
+import time
+
 from ...errors import RimmpError, SolverNotAvailable
 from ...logic import ast as A
 from ..arena import ENV, SYS, Arena
@@ -105,108 +107,133 @@ class SpotGame:
         self.spot, self.buddy = _spot()
 
     def solve(self, arena: Arena, formula: A.Formula) -> GameSolution:
-        spot, buddy = self.spot, self.buddy
+        spot = self.spot
+        times: dict[str, float] = {}
+        t0 = time.process_time()
         aut, table = parity_automaton(formula)
-        delta = self._transitions(aut, table, arena)
-        nsets = max(aut.num_sets(), 2)
-        if nsets > MAX_SETS:
-            raise GameUnknown(f"the parity automaton of the mission has {nsets} colours; "
-                              f"Spot's games allow at most {MAX_SETS}")
-        game = spot.make_twa_graph(spot.make_bdd_dict())
-        game.set_acceptance(nsets, spot.acc_code.parity_max_odd(nsets))
-        vid: dict[tuple, int] = {}
-        owners: list[bool] = []
-        keys: list[tuple] = []
-
-        def vertex(key, owner: bool) -> int:
-            if key not in vid:
-                vid[key] = game.new_state()
-                owners.append(owner)
-                keys.append(key)
-            return vid[key]
-        root = vertex(("init",), False)
-        sys_wins, env_wins = vertex(("sink", SYS), False), vertex(("sink", ENV), False)
-        game.set_init_state(root)
-        game.new_edge(sys_wins, sys_wins, buddy.bddtrue, [1])
-        game.new_edge(env_wins, env_wins, buddy.bddtrue, [0])
-        q0 = aut.get_init_state_number()
-        edge_move: dict[int, tuple[tuple, str]] = {}
-        todo = []
-        for i in arena.initial:
-            k = (ENV, i, q0)
-            new = k not in vid
-            v = vertex(k, False)
-            if new:
-                todo.append(k)
-            edge_move[game.new_edge(root, v, buddy.bddtrue, [0])] = (k, "init")
-        while todo:
-            k = todo.pop()
-            turn, i, q = k
-            q2, colour = delta(q, i)
-            src = vid[k]
-            ms = arena.moves(turn, i)
-            if not ms:
-                game.new_edge(src, env_wins if turn == SYS else sys_wins, buddy.bddtrue, [colour])
-            other = SYS if turn == ENV else ENV
-            for j, name in ms:
-                k2 = (other, j, q2)
-                if k2 not in vid:
-                    todo.append(k2)
-                v2 = vertex(k2, other == SYS)
-                edge_move[game.new_edge(src, v2, buddy.bddtrue, [colour])] = (k2, name)
-        spot.set_state_players(game, owners)
-        spot.solve_parity_game(game, True)
-        winners = list(spot.get_state_winners(game))
-        strat = list(spot.get_strategy(game))
-        out_edges: dict[int, list[int]] = {}
-        for e in game.edges():
-            out_edges.setdefault(e.src, []).append(game.edge_number(e))
-        info = {"automaton_states": aut.num_states(), "colours": nsets,
-                "game_vertices": game.num_states()}
-        realizable = bool(winners[root])
-        follower = SYS if realizable else ENV
-
-        def successors(k):
-            v = vid[k]
-            if k[0] == follower:
-                e = strat[v]
-                return [edge_move[e]] if e in edge_move else []
-            return [edge_move[e] for e in out_edges.get(v, []) if e in edge_move]
+        times["automaton"] = time.process_time() - t0
+        t0 = time.process_time()
+        game, nodes, names, pairs = self._product(aut, table, arena)
+        times["product"] = time.process_time() - t0
+        t0 = time.process_time()
+        spot.solve_parity_game(game)
+        winners = spot.get_state_winners(game)
+        strat = spot.get_strategy(game)
+        times["solve"] = time.process_time() - t0
+        t0 = time.process_time()
+        realizable = bool(winners[game.get_init_state_number()])
+        graph = self._outcome(game, nodes, names, pairs, strat, realizable)
+        times["strategy"] = time.process_time() - t0
+        info = {"automaton_states": aut.num_states(), "colours": game.num_sets(),
+                "game_vertices": game.num_states(), "seconds": times}
         if realizable:
-            graph = unfold(SYS, [(ENV, i, q0) for i in arena.initial], successors)
             return GameSolution(True, strategy=graph, info=info)
-        start = edge_move[strat[root]][0]   # the environment picks a losing initial state
-        graph = unfold(ENV, [start], successors)
         return GameSolution(False, counter_strategy=graph, info=info)
 
-    def _transitions(self, aut, table: AtomTable, arena: Arena):
-        """delta(q, state index) -> (q', colour) of D reading that state's letter."""
+    def _product(self, aut, table: AtomTable, arena: Arena):
+        """The parity game: Spot's product of the arena automaton with D, plus sinks.
+
+        The arena automaton has a root (environment) with an edge to every
+        initial node and an edge per move; each edge reads the letter of the
+        state it enters (a BDD minterm over D's propositions), so D reads the
+        sequence of all visited states.  ``spot.product`` keeps the reachable
+        pairs (node, q), q being D's state after the node's letter; the colours
+        are D's.  A dead end (node without a move) gets an edge to a sink won by
+        the other player.  Returns (game, nodes, names): nodes[v] = (turn, state,
+        q) of product state v (None for the root and the sinks); names[(a, b)] =
+        the move name of the arena edge between arena-automaton states a and b;
+        pairs[v] = (arena-automaton state, q) of product state v.
+        """
         spot, buddy = self.spot, self.buddy
         d = aut.get_dict()
-        used = {str(ap) for ap in aut.ap()}
-        minterms = []
+        arena_aut = spot.make_twa_graph(d)
+        arena_aut.copy_ap_of(aut)
+        used = [(k, d.varnum(spot.formula.ap(f"p{k}"))) for k in range(len(table.atoms))
+                if spot.formula.ap(f"p{k}") in set(aut.ap())]
+        letters = []
         for letter in table.letters(arena):
             m = buddy.bddtrue
-            for k, val in enumerate(letter):
-                name = f"p{k}"
-                if name in used:
-                    var = d.varnum(spot.formula.ap(name))
-                    m &= buddy.bdd_ithvar(var) if val else buddy.bdd_nithvar(var)
-            minterms.append(m)
-        cache: dict[tuple[int, int], tuple[int, int]] = {}
+            for k, var in used:
+                m &= buddy.bdd_ithvar(var) if letter[k] else buddy.bdd_nithvar(var)
+            letters.append(m)
+        turn_of = [None]                     # arena-automaton state -> (turn, state index)
+        num: dict[tuple[str, int], int] = {}
+        root = arena_aut.new_state()
+        for turn, moves in ((ENV, arena.env), (SYS, arena.sys)):
+            for i in moves:
+                num[(turn, i)] = arena_aut.new_state()
+                turn_of.append((turn, i))
+        arena_aut.set_init_state(root)
+        names: dict[tuple[int, int], str] = {}
+        for i in arena.initial:
+            arena_aut.new_edge(root, num[(ENV, i)], letters[i])
+            names[(root, num[(ENV, i)])] = "init"
+        for (turn, i), a in num.items():
+            other = SYS if turn == ENV else ENV
+            for j, name in arena.moves(turn, i):
+                b = num[(other, j)]
+                if (a, b) not in names:
+                    names[(a, b)] = name
+                    arena_aut.new_edge(a, b, letters[j])
+        game = spot.product(arena_aut, aut)
+        pairs = game.get_product_states()
+        # spot.product may drop D's colours where it sees they do not matter (a weak
+        # product keeps marks only in accepting components): colour every edge again
+        # (the language is the same), and make room for the sinks' colours 0 and 1
+        if list(game.acc().is_parity(True)) != [True, True, True]:
+            game = spot.change_parity(game, spot.parity_kind_max, spot.parity_style_odd)
+        game = spot.colorize_parity(game, True)
+        if game.num_sets() < 2:
+            game.set_acceptance(2, spot.acc_code.parity_max_odd(2))
+        if game.num_sets() > MAX_SETS:
+            raise GameUnknown(f"the product game needs {game.num_sets()} colours; "
+                              f"Spot's games allow at most {MAX_SETS}")
+        nodes: list = []
+        owners: list[bool] = []
+        dead: list[tuple[int, bool]] = []
+        for v, (a, q) in enumerate(pairs):
+            t = turn_of[a]
+            if t is None:
+                nodes.append(None)
+                owners.append(False)
+                continue
+            nodes.append((t[0], t[1], q))
+            owners.append(t[0] == SYS)
+            if not arena.moves(t[0], t[1]):
+                dead.append((v, t[0] == SYS))
+        sys_wins, env_wins = game.new_state(), game.new_state()
+        nodes += [None, None]
+        owners += [False, False]
+        game.new_edge(sys_wins, sys_wins, buddy.bddtrue, [1])
+        game.new_edge(env_wins, env_wins, buddy.bddtrue, [0])
+        for v, sys_turn in dead:   # the player without a move loses
+            game.new_edge(v, env_wins if sys_turn else sys_wins, buddy.bddtrue, [0])
+        spot.set_state_players(game, owners)
+        return game, nodes, names, pairs
 
-        def delta(q: int, i: int) -> tuple[int, int]:
-            key = (q, i)
-            if key not in cache:
-                for e in aut.out(q):
-                    if (e.cond & minterms[i]) != buddy.bddfalse:
-                        cols = list(e.acc.sets())
-                        if len(cols) != 1:
-                            raise RimmpError("internal error: the parity automaton is not "
-                                             "coloured")
-                        cache[key] = (e.dst, cols[0])
-                        break
-                else:
-                    raise RimmpError("internal error: the parity automaton is not complete")
-            return cache[key]
-        return delta
+    @staticmethod
+    def _outcome(game, nodes, names, pairs, strat, realizable: bool):
+        """The outcome graph of the winner's positional strategy on the product
+        (only the part reachable under the strategy: per-state work for the
+        certificate, not per edge of the product)."""
+        follower = SYS if realizable else ENV
+        root = game.get_init_state_number()
+
+        def edge_key(e):
+            if nodes[e.dst] is None:          # into a sink: a dead end, no outcome edge
+                return None
+            return nodes[e.dst], names[(pairs[e.src][0], pairs[e.dst][0])]
+        keyv = {n: v for v, n in enumerate(nodes) if n is not None}
+
+        def successors(k):
+            v = keyv[k]
+            if k[0] == follower:
+                out = [edge_key(game.edge_storage(strat[v]))]
+            else:
+                out = [edge_key(e) for e in game.out(v)]
+            return [x for x in out if x is not None]
+        if realizable:
+            init = [nodes[e.dst] for e in game.out(root)]
+            return unfold(SYS, sorted(init, key=lambda k: k[1]), successors)
+        start = nodes[game.edge_storage(strat[root]).dst]  # a losing initial state
+        return unfold(ENV, [start], successors)
