@@ -22,7 +22,13 @@ formula τ(φ) read at position 2t+2, with (by induction on φ)::
     τ(G f) = G (mv | τ(f))                τ(f U g) = (mv | τ(f)) U (!mv & τ(g))
     τ(f W g) = (mv | τ(f)) W (!mv & τ(g)) τ(f R g) = (!mv & τ(f)) R (mv | τ(g))
 
-and Boolean connectives unchanged; the mission is ``X X τ(Φ)`` with Φ the
+and Boolean connectives unchanged, and two shortcuts, exact because every play
+of these arenas is infinite and alternates (``!mv`` holds infinitely often)::
+
+    τ(G F f) = G F (!mv & τ(f))           τ(F G f) = F G (mv | τ(f))
+
+(without them Spot cannot determinise ``G (mv | F (!mv & (p -> X X X X X X q))))``
+within its 32 acceptance sets: SYNTCOMP's ltl2dba15 and ltl2dba21).  The mission is ``X X τ(Φ)`` with Φ the
 specification's formula under TLSF's standard semantics,
 ``ASSUMPTIONS -> (G INVARIANTS & GUARANTEES)`` (the sections used here).
 A Mealy strategy of the TLSF game is a strategy of the mission game and
@@ -169,6 +175,12 @@ def mission_text(f: tuple, rename=lambda n: n) -> str:
             continue
         a = [done[id(k)] for k in kids]
         op = n[0]
+        if op in ("G", "F") and n[1][0] == ("F" if op == "G" else "G"):
+            # G F f and F G f: read at the even positions only (exact on every play)
+            inner = done[id(n[1][1])]
+            s = (f"G F (!{MARK} & ({inner}))" if op == "G" else f"F G ({MARK} | ({inner}))")
+            done[id(n)] = s
+            continue
         if op == "ap":
             s = rename(n[1])
         elif op == "const":

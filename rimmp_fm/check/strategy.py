@@ -109,22 +109,27 @@ def check_outcome(mission: Any, graph: dict[str, Any], formula: Any = None,
     _check_initial(mission, graph, nodes, owner, moves, res)
     env_cmds, sys_cmds = tuple(mission.environment), mission.system
     reach: dict[Key, set[Key]] = {}   # cache of the position-free reachable sets
+    named: dict[tuple[str, Key], dict[str, set[Key]]] = {}   # the moves of a state, by name
+    legal: dict[tuple[str, str, Key, Key], bool] = {}   # one verdict per arena edge
     for i, n in nodes.items():
         turn, s = n["turn"], n["state"]
         out = succ[i]
+        cmds = env_cmds if turn == "env" else sys_cmds
+        if turn != owner and cmds is not None:   # enumerated anyway for the opponent's moves
+            _named_moves(turn, s, cmds, moves, named)
         for b, name in out:
             if nodes[b]["turn"] == turn:
                 res.fail("move", f"edge {i}->{b}: turns must alternate")
             elif not _legal_move(turn, name, s, nodes[b]["state"], env_cmds, sys_cmds,
-                                 moves, evidence):
+                                 moves, evidence, named, legal):
                 res.fail("move", f"edge {i}->{b} '{name}': not a {turn} move from {s} to "
                          f"{nodes[b]['state']}")
         if turn == owner:
             if len(out) != 1:
                 res.fail("move", f"node {i} ({owner} to move): {len(out)} successors, expected one")
         else:
-            want = (moves.successors(env_cmds, s) if turn == "env"
-                    else _sys_moves(s, sys_cmds, moves, evidence))
+            want = (set().union(*_named_moves(turn, s, cmds, moves, named).values())
+                    if cmds is not None else _sys_moves(s, sys_cmds, moves, evidence))
             have = {_key(nodes[b]["state"]) for b, _ in out}
             if have != want or len(out) != len(have):
                 res.fail("move", f"node {i} ({turn} to move): successors {sorted(have)} but the "
@@ -179,11 +184,36 @@ def _check_unplanned(i: Any, s: State, want: set[Key], moves: Moves, ev: Evidenc
                  f"task's discrete semantics have no ITMP answer, e.g. {missing[0]}")
 
 
+def _named_moves(turn: str, s: State, cmds: Any, moves: Moves,
+                 named: dict[tuple[str, Key], dict[str, set[Key]]]) -> dict[str, set[Key]]:
+    """Command name -> the keys of its successors from ``s``, enumerated once per (turn,
+    state) instead of evaluated once per edge: ``command_successors`` yields exactly the
+    s2 with ``legal(c, s, s2)`` (an edge's s2 is a valuation in the domains: the shape
+    check came first), so ``s2`` is a move of command ``name`` iff its key is in here."""
+    k = (turn, _key(s))
+    if k not in named:
+        by: dict[str, set[Key]] = {}
+        for c in cmds:
+            by.setdefault(c.name, set()).update(_key(t) for t in moves.command_successors(c, s))
+        named[k] = by
+    return named[k]
+
+
 def _legal_move(turn: str, name: str, s: State, s2: State, env_cmds: Any, sys_cmds: Any,
-                moves: Moves, ev: Evidence) -> bool:
+                moves: Moves, ev: Evidence,
+                named: dict[tuple[str, Key], dict[str, set[Key]]] | None = None,
+                legal: dict[tuple[str, str, Key, Key], bool] | None = None) -> bool:
     cmds = env_cmds if turn == "env" else sys_cmds
     if cmds is not None:
-        return any(c.name == name and moves.legal(c, s, s2) for c in cmds)
+        k, k2 = _key(s), _key(s2)
+        if named is not None and (turn, k) in named:   # the opponent's enumerated moves
+            return k2 in named[(turn, k)].get(name, ())
+        if legal is None:
+            return any(c.name == name and moves.legal(c, s, s2) for c in cmds)
+        if (turn, name, k, k2) not in legal:   # the owner's choice: one edge, no enumeration
+            legal[(turn, name, k, k2)] = any(c.name == name and moves.legal(c, s, s2)
+                                             for c in cmds)
+        return legal[(turn, name, k, k2)]
     if name == "stay":
         return s == s2
     plan = (ev.plans or {}).get((_key(s), _key(s2)))
@@ -201,7 +231,9 @@ def _check_ltl(graph: dict[str, Any], nodes: dict[Any, Any], formula: Any, owner
     import spot  # untyped: pyproject.toml [tool.mypy] ignores missing imports of spot.*
     import buddy  # type: ignore[import-not-found]  # noqa: I001 (Spot's BDD library, after spot)
     text, atoms = spot_text(formula)
-    bad = spot.translate(f"!({text})" if owner == "sys" else text)
+    # any automaton of the language will do for an emptiness check: skip Spot's
+    # post-processing ("low"), which costs more than the product it would shrink
+    bad = spot.translate(f"!({text})" if owner == "sys" else text, "any", "low")
     d = bad.get_dict()
     aut = spot.make_twa_graph(d)
     vars_ = {t: aut.register_ap(t) for t in sorted(atoms)}
@@ -215,7 +247,13 @@ def _check_ltl(graph: dict[str, Any], nodes: dict[Any, Any], formula: Any, owner
         for t, v in vars_.items():
             m &= buddy.bdd_ithvar(v) if holds(atoms[t], nodes[i]["state"]) else buddy.bdd_nithvar(v)
         return m
-    labels = {i: letter(i) for i in nodes}
+    by_state: dict[Key, Any] = {}     # one letter per mission state, not per node
+    labels = {}
+    for i in nodes:
+        k = _key(nodes[i]["state"])
+        if k not in by_state:
+            by_state[k] = letter(i)
+        labels[i] = by_state[k]
     for i in graph["initial"]:
         aut.new_edge(start, state[i], labels[i])
     for a, b, _ in graph["edges"]:
