@@ -82,6 +82,103 @@ def holds(f: Any, s: State, s2: State | None = None) -> bool | None:
     raise ValueError(f"not a state formula: {type(f).__name__}")
 
 
+_CMP = {"<": lambda a, b: a < b, "<=": lambda a, b: a <= b, "=": lambda a, b: a == b,
+        "!=": lambda a, b: a != b, ">=": lambda a, b: a >= b, ">": lambda a, b: a > b}
+
+
+def _term_fn(t: Any) -> Any:
+    """:func:`_val` of ``t`` as a closure over (s, s2), built once."""
+    if isinstance(t, (A.Num, A.Sym)):
+        c = t.value if isinstance(t, A.Num) else t.name
+        return lambda s, s2: c
+    if isinstance(t, A.Var):
+        key, primed = t.key, bool(t.primes)
+
+        def var(s: State, s2: State | None) -> Any:
+            src = s2 if primed else s
+            return None if src is None or key not in src else src[key]
+        return var
+    if isinstance(t, A.Neg):
+        arg = _term_fn(t.arg)
+
+        def neg(s: State, s2: State | None) -> Any:
+            v = arg(s, s2)
+            return None if v is None else -v
+        return neg
+    left, right = _term_fn(t.left), _term_fn(t.right)
+    op = (lambda a, b: a + b) if isinstance(t, A.Add) else \
+        (lambda a, b: a - b) if isinstance(t, A.Sub) else (lambda a, b: a * b)
+
+    def arith(s: State, s2: State | None) -> Any:
+        a, b = left(s, s2), right(s, s2)
+        return None if a is None or b is None else op(a, b)
+    return arith
+
+
+def compile_holds(f: Any) -> Any:
+    """:func:`holds` of ``f`` as a closure ``(s, s2) -> True | False | None``, built
+    once: the same Kleene semantics, node for node (a conjunction stops at its first
+    False and a disjunction at its first True, which :func:`holds` returns too;
+    ``tests/mission/games`` compares both on random formulas).  Unlike
+    :func:`holds`, a node it cannot evaluate raises when compiled."""
+    if isinstance(f, A.BoolConst):
+        c = f.value
+        return lambda s, s2=None: c
+    if isinstance(f, (A.Inside, A.Stay)):
+        return lambda s, s2=None: None
+    if isinstance(f, A.Prop):
+        key, primed = f.key, bool(f.primes)
+
+        def prop(s: State, s2: State | None = None) -> bool | None:
+            src = s2 if primed else s
+            return None if src is None or key not in src else bool(src[key])
+        return prop
+    if isinstance(f, A.Cmp):
+        left, right, name, cmp = _term_fn(f.left), _term_fn(f.right), f.op, _CMP[f.op]
+
+        def compare(s: State, s2: State | None = None) -> bool | None:
+            a, b = left(s, s2), right(s, s2)
+            if a is None or b is None:
+                return None
+            if isinstance(a, str) or isinstance(b, str):
+                return (a == b) if name == "=" else (a != b) if name == "!=" else None
+            return cmp(Fraction(a), Fraction(b))
+        return compare
+    if isinstance(f, A.Not):
+        arg = compile_holds(f.arg)
+
+        def not_(s: State, s2: State | None = None) -> bool | None:
+            v = arg(s, s2)
+            return None if v is None else not v
+        return not_
+    if isinstance(f, (A.And, A.Or, A.Implies, A.In)):
+        if isinstance(f, A.Implies):
+            parts, dominant = [compile_holds(A.Not(f.left)), compile_holds(f.right)], True
+        elif isinstance(f, A.In):
+            parts, dominant = [compile_holds(A.Cmp("=", f.term, v)) for v in f.values], True
+        else:
+            parts, dominant = [compile_holds(a) for a in f.args], isinstance(f, A.Or)
+
+        def junction(s: State, s2: State | None = None) -> bool | None:
+            unknown = False
+            for p in parts:
+                v = p(s, s2)
+                if v is dominant:
+                    return dominant
+                if v is None:
+                    unknown = True
+            return None if unknown else not dominant
+        return junction
+    if isinstance(f, A.Iff):
+        left, right = compile_holds(f.left), compile_holds(f.right)
+
+        def iff(s: State, s2: State | None = None) -> bool | None:
+            a, b = left(s, s2), right(s, s2)
+            return None if a is None or b is None else a == b
+        return iff
+    raise ValueError(f"not a state formula: {type(f).__name__}")
+
+
 def _domain(t: Any) -> list[Any]:
     if isinstance(t, BoolType):
         return [False, True]
@@ -112,6 +209,13 @@ class Moves:
         self.domains = {v.name: _domain(v.type) for v in variables}
         self._primed: dict[int, tuple[Any, list[str]]] = {}
         self._cache: dict[tuple[int, Key], set[Key]] = {}
+        self._fns: dict[int, tuple[Any, Any]] = {}
+
+    def _holds(self, f: Any) -> Any:
+        """:func:`compile_holds` of ``f``, once per formula object."""
+        if id(f) not in self._fns:
+            self._fns[id(f)] = (f, compile_holds(f))   # keeps f alive: ids stay unique
+        return self._fns[id(f)][1]
 
     @property
     def all(self) -> list[State]:
@@ -126,17 +230,18 @@ class Moves:
 
     def legal(self, cmd: Any, s: State, s2: State) -> bool:
         primed = set(self.primed(cmd))
-        return (holds(cmd.guard, s) is True and holds(cmd.effect, s, s2) is True
+        return (self._holds(cmd.guard)(s) is True and self._holds(cmd.effect)(s, s2) is True
                 and all(s[n] == s2[n] for n in self.names if n not in primed))
 
     def command_successors(self, cmd: Any, s: State) -> Iterator[State]:
         """Every s2 with ``legal(cmd, s, s2)``, enumerating only the primed variables."""
-        if holds(cmd.guard, s) is not True:
+        if self._holds(cmd.guard)(s) is not True:
             return
         primed = self.primed(cmd)
+        effect = self._holds(cmd.effect)
         for vals in itertools.product(*(self.domains[n] for n in primed)):
             s2 = {**s, **dict(zip(primed, vals))}
-            if holds(cmd.effect, s, s2) is True:
+            if effect(s, s2) is True:
                 yield s2
 
     def successors(self, cmds: Sequence[Any], s: State) -> set[Key]:
@@ -195,4 +300,4 @@ def reachable(task: Any, s: State, k_max: int | None, names: Sequence[str]) -> s
     return seen
 
 
-__all__ = ["State", "Key", "holds", "Moves", "replay", "reachable"]
+__all__ = ["State", "Key", "holds", "compile_holds", "Moves", "replay", "reachable"]

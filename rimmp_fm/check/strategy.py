@@ -111,26 +111,41 @@ def check_outcome(mission: Any, graph: dict[str, Any], formula: Any = None,
     reach: dict[Key, set[Key]] = {}   # cache of the position-free reachable sets
     named: dict[tuple[str, Key], dict[str, set[Key]]] = {}   # the moves of a state, by name
     legal: dict[tuple[str, str, Key, Key], bool] = {}   # one verdict per arena edge
+    keys = {i: _key(n["state"]) for i, n in nodes.items()}
     for i, n in nodes.items():
         turn, s = n["turn"], n["state"]
         out = succ[i]
         cmds = env_cmds if turn == "env" else sys_cmds
-        if turn != owner and cmds is not None:   # enumerated anyway for the opponent's moves
-            _named_moves(turn, s, cmds, moves, named)
+        # the opponent's moves are enumerated (once per state): an edge there is legal iff
+        # its target is among its command's successors (command_successors yields exactly
+        # the s2 with legal(c, s, s2), and the shape check put s2 in the domains)
+        by_name = (_named_moves(turn, s, cmds, moves, named)
+                   if turn != owner and cmds is not None else None)
         for b, name in out:
             if nodes[b]["turn"] == turn:
                 res.fail("move", f"edge {i}->{b}: turns must alternate")
-            elif not _legal_move(turn, name, s, nodes[b]["state"], env_cmds, sys_cmds,
-                                 moves, evidence, named, legal):
+                continue
+            if by_name is not None:
+                ok = keys[b] in by_name.get(name, ())
+            elif cmds is not None:   # the owner's choice: one edge, evaluated once
+                lk = (turn, name, keys[i], keys[b])
+                if lk not in legal:
+                    legal[lk] = _legal_move(turn, name, s, nodes[b]["state"], env_cmds,
+                                            sys_cmds, moves, evidence)
+                ok = legal[lk]
+            else:
+                ok = _legal_move(turn, name, s, nodes[b]["state"], env_cmds, sys_cmds, moves,
+                                 evidence)
+            if not ok:
                 res.fail("move", f"edge {i}->{b} '{name}': not a {turn} move from {s} to "
                          f"{nodes[b]['state']}")
         if turn == owner:
             if len(out) != 1:
                 res.fail("move", f"node {i} ({owner} to move): {len(out)} successors, expected one")
         else:
-            want = (set().union(*_named_moves(turn, s, cmds, moves, named).values())
-                    if cmds is not None else _sys_moves(s, sys_cmds, moves, evidence))
-            have = {_key(nodes[b]["state"]) for b, _ in out}
+            want = (set().union(*by_name.values()) if by_name is not None
+                    else _sys_moves(s, sys_cmds, moves, evidence))
+            have = {keys[b] for b, _ in out}
             if have != want or len(out) != len(have):
                 res.fail("move", f"node {i} ({turn} to move): successors {sorted(have)} but the "
                          f"enabled moves lead to {sorted(want)}")
@@ -186,10 +201,7 @@ def _check_unplanned(i: Any, s: State, want: set[Key], moves: Moves, ev: Evidenc
 
 def _named_moves(turn: str, s: State, cmds: Any, moves: Moves,
                  named: dict[tuple[str, Key], dict[str, set[Key]]]) -> dict[str, set[Key]]:
-    """Command name -> the keys of its successors from ``s``, enumerated once per (turn,
-    state) instead of evaluated once per edge: ``command_successors`` yields exactly the
-    s2 with ``legal(c, s, s2)`` (an edge's s2 is a valuation in the domains: the shape
-    check came first), so ``s2`` is a move of command ``name`` iff its key is in here."""
+    """Command name -> the keys of its successors from ``s`` (once per (turn, state))."""
     k = (turn, _key(s))
     if k not in named:
         by: dict[str, set[Key]] = {}
@@ -200,20 +212,10 @@ def _named_moves(turn: str, s: State, cmds: Any, moves: Moves,
 
 
 def _legal_move(turn: str, name: str, s: State, s2: State, env_cmds: Any, sys_cmds: Any,
-                moves: Moves, ev: Evidence,
-                named: dict[tuple[str, Key], dict[str, set[Key]]] | None = None,
-                legal: dict[tuple[str, str, Key, Key], bool] | None = None) -> bool:
+                moves: Moves, ev: Evidence) -> bool:
     cmds = env_cmds if turn == "env" else sys_cmds
     if cmds is not None:
-        k, k2 = _key(s), _key(s2)
-        if named is not None and (turn, k) in named:   # the opponent's enumerated moves
-            return k2 in named[(turn, k)].get(name, ())
-        if legal is None:
-            return any(c.name == name and moves.legal(c, s, s2) for c in cmds)
-        if (turn, name, k, k2) not in legal:   # the owner's choice: one edge, no enumeration
-            legal[(turn, name, k, k2)] = any(c.name == name and moves.legal(c, s, s2)
-                                             for c in cmds)
-        return legal[(turn, name, k, k2)]
+        return any(c.name == name and moves.legal(c, s, s2) for c in cmds)
     if name == "stay":
         return s == s2
     plan = (ev.plans or {}).get((_key(s), _key(s2)))
@@ -231,9 +233,11 @@ def _check_ltl(graph: dict[str, Any], nodes: dict[Any, Any], formula: Any, owner
     import spot  # untyped: pyproject.toml [tool.mypy] ignores missing imports of spot.*
     import buddy  # type: ignore[import-not-found]  # noqa: I001 (Spot's BDD library, after spot)
     text, atoms = spot_text(formula)
-    # any automaton of the language will do for an emptiness check: skip Spot's
-    # post-processing ("low"), which costs more than the product it would shrink
-    bad = spot.translate(f"!({text})" if owner == "sys" else text, "any", "low")
+    # any automaton of the language will do for an emptiness check: Spot's cheapest
+    # translation, unless the outcome graph is large enough for a smaller automaton to
+    # pay (the product is about |edges| x |automaton|)
+    cheap = ("any", "low") if len(graph["edges"]) < 20_000 else ("low",)
+    bad = spot.translate(f"!({text})" if owner == "sys" else text, *cheap)
     d = bad.get_dict()
     aut = spot.make_twa_graph(d)
     vars_ = {t: aut.register_ap(t) for t in sorted(atoms)}

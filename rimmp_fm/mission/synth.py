@@ -25,6 +25,7 @@ explanation of a realizable answer says in how many initial states.
 from __future__ import annotations
 
 import os
+import time
 from dataclasses import dataclass, field
 
 from ..errors import RimmpError, SpecError
@@ -162,7 +163,9 @@ def _synthesize(spec: Spec, game, backend, jobs, scheduler, planner, progress):
     if solver.capabilities.get("gr1_only"):
         from .games.gr1 import gr1_objective
         gr1_objective(formula)  # refuse before any ITMP call
+    t0 = time.process_time()
     arena = mission_arena(spec, backend, jobs, scheduler, planner, progress)
+    seconds = {"arena": time.process_time() - t0}   # CPU seconds of this process, per phase
     try:
         sol = solver.solve(arena, formula)
     except GameUnknown as e:   # a limit of the game solver: no answer, and say why
@@ -187,6 +190,7 @@ def _synthesize(spec: Spec, game, backend, jobs, scheduler, planner, progress):
                                          "spot says realizable")
             counter, counter_game = dual.counter_strategy, "spot"
     graph = strategy or counter
+    t0 = time.process_time()
     try:
         check = check_outcome(spec.mission, graph.to_json(arena), formula, evidence(arena, spec))
     except RuntimeError as e:   # Spot's limit of 32 acceptance sets, in the checker's automaton
@@ -195,6 +199,7 @@ def _synthesize(spec: Spec, game, backend, jobs, scheduler, planner, progress):
         return SynthesisResult(GameStatus.UNKNOWN, game, arena, info={"game": sol.info},
                                explanation=("the independent check cannot run (Spot: "
                                             f"{e}), so no answer"))
+    seconds["check"] = time.process_time() - t0
     if not check.ok:
         raise StrategyCheckError("the independent check rejected the "
                                  f"{'strategy' if graph.owner == 'sys' else 'counter-strategy'}"
@@ -215,4 +220,4 @@ def _synthesize(spec: Spec, game, backend, jobs, scheduler, planner, progress):
     return SynthesisResult(GameStatus.REALIZABLE if sol.realizable else GameStatus.UNREALIZABLE,
                            game, arena, strategy=strategy, counter_strategy=counter,
                            counter_strategy_game=counter_game, check=check,
-                           explanation=explanation, info={"game": sol.info})
+                           explanation=explanation, info={"game": sol.info, "seconds": seconds})

@@ -1,0 +1,194 @@
+"""Figure (e) over the game set: ``synthesize`` against a direct Spot game, spec by spec.
+
+``python -m rimmp_fm.bench.game_figure [DIR] [--repeat N] [--timeout S] [--csv FILE]``
+runs every ``.rimmp`` mission game of ``DIR`` (default: the shipped set
+``rimmp_fm/bench/games/``, SYNTCOMP TLSF specs translated by
+:mod:`.tlsf`).  Each spec runs in its own forked process (a spec that
+exceeds ``--timeout`` CPU-bound seconds is reported, not waited for); in
+that process, after one warm-up round, ``repeat`` interleaved rounds of
+
+* ``synth``: :func:`rimmp_fm.mission.synthesize` — the arena from the
+  guarded commands, the game (parity automaton, product, Zielonka, the
+  strategy's outcome graph) and the independent strategy check;
+* ``direct``: :func:`.suite.direct_spot` on the same arena (built before the
+  clock starts) — the parity automaton, ``spot.product``,
+  ``solve_parity_game``, no strategy read back, no check;
+
+are timed in CPU seconds (``time.process_time``) and the medians compared.
+The phases of ``synth`` (arena, automaton, product, solve, strategy, check)
+come from its ``info["seconds"]``.  The two answers must agree (a
+disagreement is listed and fails the run, exit 1), and so must SYNTCOMP's
+status where the file's header gives one.
+"""
+from __future__ import annotations
+
+import re
+import statistics
+import sys
+import time
+from pathlib import Path
+
+GAMES_DIR = Path(__file__).parent / "games"
+PHASES = ("arena", "automaton", "product", "solve", "strategy", "check")
+
+
+def family(name: str) -> str:
+    """``ltl2dba07`` -> ``ltl2dba``, ``simple_arbiter3`` -> ``simple_arbiter``."""
+    return re.sub(r"(_modified)?\d*$", "", name.removesuffix("_modified"))
+
+
+def expected_status(text: str) -> str | None:
+    m = re.search(r"^# status \(SYNTCOMP\): (realizable|unrealizable)", text, flags=re.M)
+    return m.group(1) if m else None
+
+
+def measure(text: str, repeat: int = 3) -> dict:
+    """One spec, in this process: the medians of ``repeat`` interleaved rounds (CPU s)."""
+    from ..lang.load import load_spec
+    from ..mission.games import mission_formula
+    from ..mission.synth import mission_arena, synthesize
+    from .suite import direct_spot
+    spec = load_spec(text)
+    arena = mission_arena(spec)
+    formula = mission_formula(spec.mission)
+    synth_s, direct_s, phases = [], [], {p: [] for p in PHASES}
+    status = direct = None
+    for r in range(repeat + 1):          # round 0 warms up (first calls into Spot)
+        t0 = time.process_time()
+        res = synthesize(spec)
+        dt = time.process_time() - t0
+        t0 = time.process_time()
+        won = direct_spot(arena, formula)
+        dd = time.process_time() - t0
+        status, direct = res.status, ("realizable" if won else "unrealizable")
+        if r == 0:
+            continue
+        synth_s.append(dt)
+        direct_s.append(dd)
+        secs = {**res.info.get("seconds", {}), **res.info.get("game", {}).get("seconds", {})}
+        for p in PHASES:
+            phases[p].append(secs.get(p, 0.0))
+    s, d = statistics.median(synth_s), statistics.median(direct_s)
+    return {"synth": status, "direct": direct, "synth_s": s, "direct_s": d,
+            "ratio": s / d if d > 0 else float("inf"),
+            "states": len(arena.states),
+            **{f"{p}_s": statistics.median(v) for p, v in phases.items()}}
+
+
+def _child(conn, text: str, repeat: int) -> None:
+    try:
+        conn.send(("ok", measure(text, repeat)))
+    except BaseException as e:  # reported to the parent
+        conn.send(("error", f"{type(e).__name__}: {e}"))
+    finally:
+        conn.close()
+
+
+def run_set(paths, repeat: int = 3, timeout: float = 120.0, on_row=None) -> list[dict]:
+    """``measure`` of every path, each in a forked process stopped after ``timeout`` s."""
+    import multiprocessing as mp
+    from ..mission import synth  # noqa: F401  (imported once, before forking)
+    import spot  # noqa: F401
+    ctx = mp.get_context("fork")
+    rows = []
+    for p in paths:
+        p = Path(p)
+        text = p.read_text()
+        row = {"spec": p.stem, "family": family(p.stem), "expected": expected_status(text)}
+        r, w = ctx.Pipe(duplex=False)
+        proc = ctx.Process(target=_child, args=(w, text, repeat))
+        proc.start()
+        w.close()
+        if r.poll(timeout):
+            kind, out = r.recv()
+            if kind == "ok":
+                row.update(out)
+            else:
+                row["error"] = out
+        else:
+            row["error"] = f"over {timeout:g} s"
+            proc.kill()
+        proc.join()
+        rows.append(row)
+        if on_row:
+            on_row(row)
+    return rows
+
+
+def disagreements(rows) -> list[str]:
+    out = []
+    for r in rows:
+        if "error" in r:
+            continue
+        answers = {r["synth"], r["direct"]} | ({r["expected"]} if r["expected"] else set())
+        if len(answers) > 1:
+            out.append(f"{r['spec']}: synth {r['synth']}, direct {r['direct']}, "
+                       f"SYNTCOMP {r['expected']}")
+    return out
+
+
+def families_table(rows, limit: float = 2.0) -> list[dict]:
+    """Per family (and "all"): specs, solved, median and max synth/direct, how many <= limit."""
+    out = []
+    groups: dict[str, list] = {}
+    for r in rows:
+        groups.setdefault(r["family"], []).append(r)
+    groups["all"] = list(rows)
+    for name, rs in groups.items():
+        ok = [r for r in rs if "ratio" in r]
+        ratios = [r["ratio"] for r in ok]
+        out.append({"family": name, "specs": len(rs), "solved": len(ok),
+                    "median": statistics.median(ratios) if ratios else None,
+                    "max": max(ratios) if ratios else None,
+                    "within": sum(1 for x in ratios if x <= limit)})
+    return out
+
+
+def shares(rows) -> dict[str, float]:
+    """Each phase's share of the summed synth time over the solved specs."""
+    ok = [r for r in rows if "ratio" in r]
+    total = sum(r["synth_s"] for r in ok) or 1.0
+    return {p: sum(r[f"{p}_s"] for r in ok) / total for p in PHASES}
+
+
+def main(argv=None) -> int:
+    import argparse
+    import csv
+    ap = argparse.ArgumentParser(prog="python -m rimmp_fm.bench.game_figure")
+    ap.add_argument("dir", nargs="?", default=str(GAMES_DIR))
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--timeout", type=float, default=120.0)
+    ap.add_argument("--csv")
+    a = ap.parse_args(argv)
+    paths = sorted(Path(a.dir).glob("*.rimmp"))
+
+    def show(r):
+        if "error" in r:
+            print(f"{r['spec']:22} {r['error']}", flush=True)
+        else:
+            ph = " ".join(f"{p} {r[f'{p}_s']:.3f}" for p in PHASES)
+            print(f"{r['spec']:22} {r['synth']:12} synth {r['synth_s']:.3f} direct "
+                  f"{r['direct_s']:.3f} ratio {r['ratio']:.2f}  [{ph}]", flush=True)
+    rows = run_set(paths, a.repeat, a.timeout, show)
+    print()
+    for f in families_table(rows):
+        med = "-" if f["median"] is None else f"{f['median']:.2f}"
+        mx = "-" if f["max"] is None else f"{f['max']:.2f}"
+        print(f"{f['family']:16} specs {f['specs']:3} solved {f['solved']:3} median {med:>6} "
+              f"max {mx:>6} <= 2x {f['within']}")
+    print("synth phases:", ", ".join(f"{p} {v:.0%}" for p, v in shares(rows).items()))
+    if a.csv:
+        keys = ["spec", "family", "expected", "synth", "direct", "synth_s", "direct_s", "ratio",
+                "states"] + [f"{p}_s" for p in PHASES] + ["error"]
+        with open(a.csv, "w", newline="") as fh:
+            wr = csv.DictWriter(fh, keys, extrasaction="ignore")
+            wr.writeheader()
+            wr.writerows(rows)
+    bad = disagreements(rows)
+    for b in bad:
+        print("DISAGREEMENT", b, file=sys.stderr)
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
