@@ -17,8 +17,10 @@ that process, after one warm-up round, ``repeat`` interleaved rounds of
 are timed in CPU seconds (``time.process_time``) and the medians compared.
 The phases of ``synth`` (arena, automaton, product, solve, strategy, check)
 come from its ``info["seconds"]``.  The two answers must agree (a
-disagreement is listed and fails the run, exit 1), and so must SYNTCOMP's
-status where the file's header gives one.
+disagreement is listed and fails the run, exit 1), and so must Spot's own
+synthesis (``ltl_to_game``, ``solve_game``) on the untranslated TLSF formula of
+the file's header; SYNTCOMP's status comment is compared and a difference is
+printed as a note (three known ones, see :func:`status_notes`).
 """
 from __future__ import annotations
 
@@ -42,6 +44,20 @@ def expected_status(text: str) -> str | None:
     return m.group(1) if m else None
 
 
+def tlsf_reference(text: str) -> tuple[str, list[str]] | None:
+    """(formula, outputs) of the untranslated TLSF spec from the file's header, if any."""
+    f = re.search(r"^# tlsf \(Spot syntax\): (.*)$", text, flags=re.M)
+    o = re.search(r"^# outputs: (.*)$", text, flags=re.M)
+    return (f.group(1), o.group(1).split()) if f and o else None
+
+
+def spot_synthesis(formula: str, outputs: list[str]) -> bool:
+    """Spot's own LTL synthesis (ltlsynt's pipeline: ``ltl_to_game``, ``solve_game``)
+    on the untranslated TLSF formula: a reference for the translation as well."""
+    import spot
+    return bool(spot.solve_game(spot.ltl_to_game(spot.formula(formula), outputs)))
+
+
 def measure(text: str, repeat: int = 3) -> dict:
     """One spec, in this process: the medians of ``repeat`` interleaved rounds (CPU s)."""
     from ..lang.load import load_spec
@@ -60,7 +76,8 @@ def measure(text: str, repeat: int = 3) -> dict:
         t0 = time.process_time()
         won = direct_spot(arena, formula)
         dd = time.process_time() - t0
-        status, direct = res.status, ("realizable" if won else "unrealizable")
+        status = getattr(res.status, "value", res.status)
+        direct = "realizable" if won else "unrealizable"
         if r == 0:
             continue
         synth_s.append(dt)
@@ -69,7 +86,13 @@ def measure(text: str, repeat: int = 3) -> dict:
         for p in PHASES:
             phases[p].append(secs.get(p, 0.0))
     s, d = statistics.median(synth_s), statistics.median(direct_s)
-    return {"synth": status, "direct": direct, "synth_s": s, "direct_s": d,
+    ref = tlsf_reference(text)
+    extra = {}
+    if ref is not None:
+        t0 = time.process_time()
+        extra["ltlsynt"] = "realizable" if spot_synthesis(*ref) else "unrealizable"
+        extra["ltlsynt_s"] = time.process_time() - t0
+    return {"synth": status, "direct": direct, "synth_s": s, "direct_s": d, **extra,
             "ratio": s / d if d > 0 else float("inf"),
             "states": len(arena.states),
             **{f"{p}_s": statistics.median(v) for p, v in phases.items()}}
@@ -116,15 +139,24 @@ def run_set(paths, repeat: int = 3, timeout: float = 120.0, on_row=None) -> list
 
 
 def disagreements(rows) -> list[str]:
+    """Specs where synth, the direct game and Spot's own synthesis do not all agree."""
     out = []
     for r in rows:
         if "error" in r:
             continue
-        answers = {r["synth"], r["direct"]} | ({r["expected"]} if r["expected"] else set())
+        answers = {r["synth"], r["direct"]} | ({r["ltlsynt"]} if "ltlsynt" in r else set())
         if len(answers) > 1:
             out.append(f"{r['spec']}: synth {r['synth']}, direct {r['direct']}, "
-                       f"SYNTCOMP {r['expected']}")
+                       f"Spot's synthesis {r.get('ltlsynt')}")
     return out
+
+
+def status_notes(rows) -> list[str]:
+    """Specs whose SYNTCOMP status comment differs from the (agreeing) answers.  Known:
+    lilydemo15 and lilydemo16 (realizable for Mealy machines, also by Spot's own
+    synthesis) and lilydemo04_modified (made unrealizable, its comment not updated)."""
+    return [f"{r['spec']}: answered {r['synth']}, the SYNTCOMP comment says {r['expected']}"
+            for r in rows if "error" not in r and r["expected"] and r["synth"] != r["expected"]]
 
 
 def families_table(rows, limit: float = 2.0) -> list[dict]:
@@ -178,12 +210,15 @@ def main(argv=None) -> int:
               f"max {mx:>6} <= 2x {f['within']}")
     print("synth phases:", ", ".join(f"{p} {v:.0%}" for p, v in shares(rows).items()))
     if a.csv:
-        keys = ["spec", "family", "expected", "synth", "direct", "synth_s", "direct_s", "ratio",
+        keys = ["spec", "family", "expected", "synth", "direct", "ltlsynt", "synth_s", "direct_s",
+                "ratio", "ltlsynt_s",
                 "states"] + [f"{p}_s" for p in PHASES] + ["error"]
         with open(a.csv, "w", newline="") as fh:
             wr = csv.DictWriter(fh, keys, extrasaction="ignore")
             wr.writeheader()
             wr.writerows(rows)
+    for n in status_notes(rows):
+        print("note:", n)
     bad = disagreements(rows)
     for b in bad:
         print("DISAGREEMENT", b, file=sys.stderr)

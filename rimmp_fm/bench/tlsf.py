@@ -203,6 +203,31 @@ def mission_text(f: tuple, rename=lambda n: n) -> str:
     return done[id(f)]
 
 
+def spot_text(f: tuple) -> str:
+    """``f`` itself (untranslated) in Spot's LTL syntax, for Spot's own synthesis
+    (``spot.ltl_to_game``) as a reference on the TLSF game."""
+    done: dict[int, str] = {}
+    stack = [(f, False)]
+    while stack:
+        n, ready = stack.pop()
+        kids = n[1:] if n[0] not in ("ap", "const") else ()
+        if not ready and kids:
+            stack.append((n, True))
+            stack.extend((k, False) for k in kids)
+            continue
+        a = [done[id(k)] for k in kids]
+        if n[0] == "ap":
+            done[id(n)] = n[1]
+        elif n[0] == "const":
+            done[id(n)] = "1" if n[1] else "0"
+        elif len(a) == 1:
+            done[id(n)] = f"{n[0]}({a[0]})"
+        else:
+            op = {"&&": "&", "||": "|"}.get(n[0], n[0])
+            done[id(n)] = f"(({a[0]}) {op} ({a[1]}))"
+    return done[id(f)]
+
+
 _RESERVED = {MARK, "X", "F", "G", "U", "W", "R", "true", "false", "init", "stay", "last",
              "inside", "spec", "mission", "var", "bool", "system", "environment", "guarantee",
              "assume", "horizon", "all", "some", "in"}
@@ -215,6 +240,8 @@ def to_rimmp(spec: Tlsf) -> str:
     lines = [f"# {spec.source}" if spec.source else "# generated",
              f"# TLSF (Mealy) as an alternating mission game: rimmp_fm/bench/tlsf.py",
              f"# status (SYNTCOMP): {spec.status or 'unknown'}",
+             f"# outputs: {' '.join(spec.outputs)}",
+             f"# tlsf (Spot syntax): {spot_text(objective(spec))}",
              f"spec {spec.name}", "", "mission {"]
     lines += [f"  var {names[v]} : bool" for v in spec.inputs + spec.outputs]
     lines += [f"  var {MARK} : bool",
