@@ -187,8 +187,10 @@ def suite(name: str) -> list[Instance]:
     """The instances of a named suite, or of a directory of ``.rimmp`` files."""
     if name in SUITES:
         return [FAMILIES[f](n) for f, sizes in SUITES[name] for n in sizes]
+    if name == "games":   # the SYNTCOMP-derived game set (rimmp_fm/bench/tlsf.py)
+        return directory(Path(__file__).parent / "games")
     if Path(name).is_dir():
         return directory(name)
     from ..errors import RimmpError
-    raise RimmpError(f"unknown suite '{name}' (expected {', '.join(SUITES)} or a directory "
+    raise RimmpError(f"unknown suite '{name}' (expected {', '.join(SUITES)}, games or a directory "
                      "of .rimmp files)")

@@ -37,7 +37,7 @@ from typing import Any
 
 from ..logic import ast as A
 from ..status import CheckFailure
-from .moves import Key, Moves, State, _in_domain, _key, holds, reachable, replay
+from .moves import Key, Moves, State, _in_domain, _key, compile_holds, holds, reachable, replay
 from .spot_text import mission_objective, spot_text
 
 
@@ -160,7 +160,8 @@ def check_outcome(mission: Any, graph: dict[str, Any], formula: Any = None,
 def _check_initial(mission: Any, graph: dict[str, Any], nodes: dict[Any, Any], owner: str,
                    moves: Moves, res: CheckResult) -> None:
     init = mission.init.formula if mission.init else A.TRUE
-    want = {_key(s) for s in moves.all if holds(init, s) is True}
+    init_fn = compile_holds(init)
+    want = {_key(s) for s in moves.all if init_fn(s) is True}
     got = [nodes[i] for i in graph["initial"] if i in nodes]
     if len(got) != len(graph["initial"]) or any(n["turn"] != "env" for n in got):
         res.fail("initial", "initial nodes must exist and be environment-turn nodes")
@@ -236,7 +237,7 @@ def _check_ltl(graph: dict[str, Any], nodes: dict[Any, Any], formula: Any, owner
     # any automaton of the language will do for an emptiness check: Spot's cheapest
     # translation, unless the outcome graph is large enough for a smaller automaton to
     # pay (the product is about |edges| x |automaton|)
-    cheap = ("any", "low") if len(graph["edges"]) < 20_000 else ("low",)
+    cheap = ("any", "low") if len(graph["edges"]) < 2_000 else ("low",)
     bad = spot.translate(f"!({text})" if owner == "sys" else text, *cheap)
     d = bad.get_dict()
     aut = spot.make_twa_graph(d)
@@ -246,10 +247,12 @@ def _check_ltl(graph: dict[str, Any], nodes: dict[Any, Any], formula: Any, owner
     aut.set_init_state(start)
     aut.set_acceptance(0, spot.acc_code("t"))
 
+    atom_fns = {t: compile_holds(atoms[t]) for t in vars_}
+
     def letter(i: Any) -> Any:
         m = buddy.bddtrue
         for t, v in vars_.items():
-            m &= buddy.bdd_ithvar(v) if holds(atoms[t], nodes[i]["state"]) else buddy.bdd_nithvar(v)
+            m &= buddy.bdd_ithvar(v) if atom_fns[t](nodes[i]["state"]) else buddy.bdd_nithvar(v)
         return m
     by_state: dict[Key, Any] = {}     # one letter per mission state, not per node
     labels = {}

@@ -22,7 +22,8 @@ def register(sub) -> None:
                    help="the spec file (.rimmp); or use --suite")
     b.add_argument("--suite", metavar="NAME",
                    help="generated, seeded families instead of one spec: quick (about 2 min), "
-                        "full, or a directory of .rimmp files; prints every limit figure")
+                        "full, games (SYNTCOMP-derived LTL games), or a directory of .rimmp "
+                        "files; prints every limit figure")
     b.add_argument("--plot", metavar="FILE.png", type=output_file(".png", ".pdf", ".svg"),
                    help="with --suite: time against size, one line per backend and variant")
     b.add_argument("--problem", help="benchmark this problem (default: every problem)")
