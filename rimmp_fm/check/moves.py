@@ -82,6 +82,7 @@ def holds(f: Any, s: State, s2: State | None = None) -> bool | None:
     raise ValueError(f"not a state formula: {type(f).__name__}")
 
 
+_EXACT = (int, Fraction)
 _CMP = {"<": lambda a, b: a < b, "<=": lambda a, b: a <= b, "=": lambda a, b: a == b,
         "!=": lambda a, b: a != b, ">=": lambda a, b: a >= b, ">": lambda a, b: a > b}
 
@@ -90,6 +91,8 @@ def _term_fn(t: Any) -> Any:
     """:func:`_val` of ``t`` as a closure over (s, s2), built once."""
     if isinstance(t, (A.Num, A.Sym)):
         c = t.value if isinstance(t, A.Num) else t.name
+        if isinstance(c, Fraction) and c.denominator == 1:
+            c = int(c)   # the same number (compared exactly below), cheaper to compare
         return lambda s, s2: c
     if isinstance(t, A.Var):
         key, primed = t.key, bool(t.primes)
@@ -142,6 +145,8 @@ def compile_holds(f: Any) -> Any:
                 return None
             if isinstance(a, str) or isinstance(b, str):
                 return (a == b) if name == "=" else (a != b) if name == "!=" else None
+            if type(a) in _EXACT and type(b) in _EXACT:   # Python compares these exactly
+                return cmp(a, b)
             return cmp(Fraction(a), Fraction(b))
         return compare
     if isinstance(f, A.Not):

@@ -37,7 +37,7 @@ from typing import Any
 
 from ..logic import ast as A
 from ..status import CheckFailure
-from .moves import Key, Moves, State, _in_domain, _key, compile_holds, holds, reachable, replay
+from .moves import Key, Moves, State, _key, compile_holds, holds, reachable, replay
 from .spot_text import mission_objective, spot_text
 
 
@@ -96,10 +96,18 @@ def check_outcome(mission: Any, graph: dict[str, Any], formula: Any = None,
             res.fail("shape", f"edge {a}->{b} refers to a missing node")
             return res
         succ[a].append((b, name))
+    # _in_domain (value and type) as set membership: linear in the nodes, not nodes x domain
+    typed = {k: {(type(d), d) for d in dom} for k, dom in moves.domains.items()}
+
+    def in_domain(k: str, v: Any) -> bool:
+        try:
+            return (type(v), v) in typed[k]
+        except TypeError:   # unhashable (a list, a dict): no domain value
+            return False
+    names = set(moves.names)
     for n in nodes.values():
         st = n["state"]
-        if set(st) != set(moves.names) or not all(_in_domain(st[k], moves.domains[k])
-                                                  for k in st):
+        if set(st) != names or not all(in_domain(k, st[k]) for k in st):
             res.fail("shape", f"node {n['id']}: {st} is not a valuation of the mission variables")
             return res
         if n.get("turn") not in ("env", "sys"):

@@ -121,13 +121,17 @@ class CompiledCommand:
     effect: StatePred
     primed: tuple[int, ...]          # state positions the effect constrains
     domains: tuple[tuple, ...]       # their domains
+    #: per primed position, s -> the values the effect may give it (None: any), or None
+    pins: tuple | None = None
 
     @classmethod
-    def of(cls, cmd: Command, space: StateSpace) -> "CompiledCommand":
+    def of(cls, cmd: Command, space: StateSpace, pins: bool = True) -> "CompiledCommand":
         primed = tuple(space.index[n] for n in primed_variables(cmd.effect)
                        if n in space.index)
+        cands = _candidates(cmd.effect, space) if pins else {}
         return cls(cmd.name, space.compile(cmd.guard), space.compile(cmd.effect, True), primed,
-                   tuple(space.domains[i] for i in primed))
+                   tuple(space.domains[i] for i in primed),
+                   tuple(cands.get(i) for i in primed) if cands else None)
 
     def enabled(self, s: tuple) -> bool:
         return self.guard(s, None)
@@ -138,13 +142,68 @@ class CompiledCommand:
             return []
         out = []
         base = list(s)
-        for combo in itertools.product(*self.domains):
+        domains = self.domains
+        if self.pins is not None:   # only the values the effect's equalities allow
+            domains = tuple(d if pin is None or (vals := pin(s)) is None
+                            else tuple(v for v in d if v in vals)
+                            for d, pin in zip(domains, self.pins))
+        for combo in itertools.product(*domains):
             for i, v in zip(self.primed, combo):
                 base[i] = v
             s2 = tuple(base)
             if self.effect(s, s2):
                 out.append(s2)
         return out
+
+
+def _candidates(effect, space: StateSpace) -> dict:
+    """Position -> (s -> a set holding every value the effect lets that primed variable
+    take from s, or None for any): from the equalities ``x' = t`` (t unprimed), ``b'``
+    and ``!b'``, intersected over conjunctions, united over disjunctions.  An over-
+    approximation (if the effect holds, s'[x] is in the set), so the successors, which
+    are still filtered by the whole effect, are exactly those of the full domains;
+    it turns ``s' = s + 1`` over ``0..n`` from n + 1 evaluations into one."""
+    def unprimed(t) -> bool:
+        return not any(isinstance(n, (A.Var, A.Prop)) and n.primes for n in A.walk(t))
+
+    def const(v):
+        vals = frozenset((v,))
+        return lambda s: vals
+
+    def of(f) -> dict:
+        if isinstance(f, A.Prop) and f.primes == 1 and f.key in space.index:
+            return {space.index[f.key]: const(True)}
+        if isinstance(f, A.Not) and isinstance(f.arg, A.Prop) and f.arg.primes == 1 \
+                and f.arg.key in space.index:
+            return {space.index[f.arg.key]: const(False)}
+        if isinstance(f, A.Cmp) and f.op == "=":
+            for x, t in ((f.left, f.right), (f.right, f.left)):
+                if isinstance(x, A.Var) and x.primes == 1 and x.key in space.index \
+                        and unprimed(t):
+                    term = _compile_term(t, space)
+                    return {space.index[x.key]: lambda s, term=term: frozenset((term(s),))}
+            return {}
+        if isinstance(f, A.And):
+            out: dict = {}
+            for part in map(of, f.args):
+                for i, c in part.items():
+                    out[i] = c if i not in out else \
+                        (lambda s, a=out[i], b=c: a(s) & b(s))
+            return out
+        if isinstance(f, A.Or):
+            parts = [of(a) for a in f.args]
+            common = set.intersection(*(set(p) for p in parts)) if parts else set()
+            return {i: (lambda s, cs=tuple(p[i] for p in parts): frozenset().union(
+                        *(c(s) for c in cs))) for i in common}
+        return {}
+    return of(effect)
+
+
+def _compile_term(t, space: StateSpace):
+    """An unprimed term as a function of the state."""
+    from .stateeval import _Compiler
+    fn = _Compiler(space.index, True).term(t)
+    return lambda s: fn(s, None)
 
 
 def compile_commands(cmds: Sequence[Command], space: StateSpace) -> tuple[CompiledCommand, ...]:
