@@ -245,7 +245,7 @@ def _check_ltl(graph: dict[str, Any], nodes: dict[Any, Any], formula: Any, owner
     # any automaton of the language will do for an emptiness check: Spot's cheapest
     # translation, unless the outcome graph is large enough for a smaller automaton to
     # pay (the product is about |edges| x |automaton|)
-    cheap = ("any", "low") if len(graph["edges"]) < 2_000 else ("low",)
+    cheap = ("any", "low") if len(graph["edges"]) < 20_000 else ("low",)
     bad = spot.translate(f"!({text})" if owner == "sys" else text, *cheap)
     d = bad.get_dict()
     aut = spot.make_twa_graph(d)
