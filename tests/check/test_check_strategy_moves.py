@@ -116,15 +116,24 @@ mission {
     res = rimmp_fm.synthesize(spec)
     g = res.strategy.to_json(res.arena)
     calls = itertools.count()
-    real = M.holds
+    real, compiled = M.holds, M.compile_holds
 
     def counting(f, s, s2=None):
         next(calls)
         return real(f, s, s2)
+
+    def counting_compiled(f):   # the checker evaluates guards and effects compiled
+        fn = compiled(f)
+
+        def run(s, s2=None):
+            next(calls)
+            return fn(s, s2)
+        return run
     monkeypatch.setattr(M, "holds", counting)
+    monkeypatch.setattr(M, "compile_holds", counting_compiled)
     out = S.check_outcome(spec.mission, g)
     assert out.ok, out.failures
     n = next(calls)
     states = 301
     # quadratic enumeration would need > states**2 = 90,601 effect evaluations alone
-    assert n < 40 * states, n
+    assert 0 < n < 40 * states, n
