@@ -37,7 +37,7 @@ from typing import Any
 
 from ..logic import ast as A
 from ..status import CheckFailure
-from .moves import Key, Moves, State, _in_domain, _key, holds, reachable, replay
+from .moves import Key, Moves, State, _key, compile_holds, holds, reachable, replay
 from .spot_text import mission_objective, spot_text
 
 
@@ -96,10 +96,18 @@ def check_outcome(mission: Any, graph: dict[str, Any], formula: Any = None,
             res.fail("shape", f"edge {a}->{b} refers to a missing node")
             return res
         succ[a].append((b, name))
+    # _in_domain (value and type) as set membership: linear in the nodes, not nodes x domain
+    typed = {k: {(type(d), d) for d in dom} for k, dom in moves.domains.items()}
+
+    def in_domain(k: str, v: Any) -> bool:
+        try:
+            return (type(v), v) in typed[k]
+        except TypeError:   # unhashable (a list, a dict): no domain value
+            return False
+    names = set(moves.names)
     for n in nodes.values():
         st = n["state"]
-        if set(st) != set(moves.names) or not all(_in_domain(st[k], moves.domains[k])
-                                                  for k in st):
+        if set(st) != names or not all(in_domain(k, st[k]) for k in st):
             res.fail("shape", f"node {n['id']}: {st} is not a valuation of the mission variables")
             return res
         if n.get("turn") not in ("env", "sys"):
@@ -109,23 +117,43 @@ def check_outcome(mission: Any, graph: dict[str, Any], formula: Any = None,
     _check_initial(mission, graph, nodes, owner, moves, res)
     env_cmds, sys_cmds = tuple(mission.environment), mission.system
     reach: dict[Key, set[Key]] = {}   # cache of the position-free reachable sets
+    named: dict[tuple[str, Key], dict[str, set[Key]]] = {}   # the moves of a state, by name
+    legal: dict[tuple[str, str, Key, Key], bool] = {}   # one verdict per arena edge
+    keys = {i: _key(n["state"]) for i, n in nodes.items()}
     for i, n in nodes.items():
         turn, s = n["turn"], n["state"]
         out = succ[i]
+        cmds = env_cmds if turn == "env" else sys_cmds
+        # the opponent's moves are enumerated (once per state): an edge there is legal iff
+        # its target is among its command's successors (command_successors yields exactly
+        # the s2 with legal(c, s, s2), and the shape check put s2 in the domains)
+        by_name = (_named_moves(turn, s, cmds, moves, named)
+                   if turn != owner and cmds is not None else None)
         for b, name in out:
             if nodes[b]["turn"] == turn:
                 res.fail("move", f"edge {i}->{b}: turns must alternate")
-            elif not _legal_move(turn, name, s, nodes[b]["state"], env_cmds, sys_cmds,
-                                 moves, evidence):
+                continue
+            if by_name is not None:
+                ok = keys[b] in by_name.get(name, ())
+            elif cmds is not None:   # the owner's choice: one edge, evaluated once
+                lk = (turn, name, keys[i], keys[b])
+                if lk not in legal:
+                    legal[lk] = _legal_move(turn, name, s, nodes[b]["state"], env_cmds,
+                                            sys_cmds, moves, evidence)
+                ok = legal[lk]
+            else:
+                ok = _legal_move(turn, name, s, nodes[b]["state"], env_cmds, sys_cmds, moves,
+                                 evidence)
+            if not ok:
                 res.fail("move", f"edge {i}->{b} '{name}': not a {turn} move from {s} to "
                          f"{nodes[b]['state']}")
         if turn == owner:
             if len(out) != 1:
                 res.fail("move", f"node {i} ({owner} to move): {len(out)} successors, expected one")
         else:
-            want = (moves.successors(env_cmds, s) if turn == "env"
+            want = (set().union(*by_name.values()) if by_name is not None
                     else _sys_moves(s, sys_cmds, moves, evidence))
-            have = {_key(nodes[b]["state"]) for b, _ in out}
+            have = {keys[b] for b, _ in out}
             if have != want or len(out) != len(have):
                 res.fail("move", f"node {i} ({turn} to move): successors {sorted(have)} but the "
                          f"enabled moves lead to {sorted(want)}")
@@ -140,7 +168,8 @@ def check_outcome(mission: Any, graph: dict[str, Any], formula: Any = None,
 def _check_initial(mission: Any, graph: dict[str, Any], nodes: dict[Any, Any], owner: str,
                    moves: Moves, res: CheckResult) -> None:
     init = mission.init.formula if mission.init else A.TRUE
-    want = {_key(s) for s in moves.all if holds(init, s) is True}
+    init_fn = compile_holds(init)
+    want = {_key(s) for s in moves.all if init_fn(s) is True}
     got = [nodes[i] for i in graph["initial"] if i in nodes]
     if len(got) != len(graph["initial"]) or any(n["turn"] != "env" for n in got):
         res.fail("initial", "initial nodes must exist and be environment-turn nodes")
@@ -179,6 +208,18 @@ def _check_unplanned(i: Any, s: State, want: set[Key], moves: Moves, ev: Evidenc
                  f"task's discrete semantics have no ITMP answer, e.g. {missing[0]}")
 
 
+def _named_moves(turn: str, s: State, cmds: Any, moves: Moves,
+                 named: dict[tuple[str, Key], dict[str, set[Key]]]) -> dict[str, set[Key]]:
+    """Command name -> the keys of its successors from ``s`` (once per (turn, state))."""
+    k = (turn, _key(s))
+    if k not in named:
+        by: dict[str, set[Key]] = {}
+        for c in cmds:
+            by.setdefault(c.name, set()).update(_key(t) for t in moves.command_successors(c, s))
+        named[k] = by
+    return named[k]
+
+
 def _legal_move(turn: str, name: str, s: State, s2: State, env_cmds: Any, sys_cmds: Any,
                 moves: Moves, ev: Evidence) -> bool:
     cmds = env_cmds if turn == "env" else sys_cmds
@@ -201,7 +242,11 @@ def _check_ltl(graph: dict[str, Any], nodes: dict[Any, Any], formula: Any, owner
     import spot  # untyped: pyproject.toml [tool.mypy] ignores missing imports of spot.*
     import buddy  # type: ignore[import-not-found]  # noqa: I001 (Spot's BDD library, after spot)
     text, atoms = spot_text(formula)
-    bad = spot.translate(f"!({text})" if owner == "sys" else text)
+    # any automaton of the language will do for an emptiness check: Spot's cheapest
+    # translation, unless the outcome graph is large enough for a smaller automaton to
+    # pay (the product is about |edges| x |automaton|)
+    cheap = ("any", "low") if len(graph["edges"]) < 20_000 else ("low",)
+    bad = spot.translate(f"!({text})" if owner == "sys" else text, *cheap)
     d = bad.get_dict()
     aut = spot.make_twa_graph(d)
     vars_ = {t: aut.register_ap(t) for t in sorted(atoms)}
@@ -210,12 +255,20 @@ def _check_ltl(graph: dict[str, Any], nodes: dict[Any, Any], formula: Any, owner
     aut.set_init_state(start)
     aut.set_acceptance(0, spot.acc_code("t"))
 
+    atom_fns = {t: compile_holds(atoms[t]) for t in vars_}
+
     def letter(i: Any) -> Any:
         m = buddy.bddtrue
         for t, v in vars_.items():
-            m &= buddy.bdd_ithvar(v) if holds(atoms[t], nodes[i]["state"]) else buddy.bdd_nithvar(v)
+            m &= buddy.bdd_ithvar(v) if atom_fns[t](nodes[i]["state"]) else buddy.bdd_nithvar(v)
         return m
-    labels = {i: letter(i) for i in nodes}
+    by_state: dict[Key, Any] = {}     # one letter per mission state, not per node
+    labels = {}
+    for i in nodes:
+        k = _key(nodes[i]["state"])
+        if k not in by_state:
+            by_state[k] = letter(i)
+        labels[i] = by_state[k]
     for i in graph["initial"]:
         aut.new_edge(start, state[i], labels[i])
     for a, b, _ in graph["edges"]:
