@@ -16,6 +16,13 @@ semantics (DESIGN.md "Semantics"), using the linear encoding of
 * *non-incremental*: a fresh solver and a complete encoding per k (the
   benchmark baseline; also what backends without incremental solving get).
 
+Where the backend has templates (z3, cvc5: ``Capabilities.templates``) and
+no script is recorded, the step and boundary constraints are not built per
+instant: one generic instant over placeholders (:class:`~rimmp_fm.logic.encode.Templates`)
+is converted once and instantiated per k by the solver's own substitution,
+which gives the same terms (``tests/logic/test_templates.py``) at a fraction
+of the cost of building and converting pySMT terms instant by instant.
+
 Each group is asserted as ``grp$i → [[φ_i]]_0`` with ``grp$i`` assumed, so a
 backend with unsat cores reports which groups are in the core
 (:attr:`BMCResult.core`, with their origins in :attr:`BMCResult.core_origins`).
@@ -99,12 +106,14 @@ class BMCSession:
     ``timeout``: seconds per check.  ``smt2_dir``: also write each query as an
     SMT-LIB2 script ``<semantics>_kNNN.smt2`` there (the directory of the
     ``smtlib`` backend).  ``backend_options``: passed to the backend session.
+    ``templates=False``: build every instant's terms even where the backend
+    could instantiate templates (the reference path the tests compare with).
     """
 
     def __init__(self, groups, types=None, semantics: str = "finite", backend: str = "z3",
                  incremental: bool = True, timeout: float | None = None,
                  smt2_dir: str | os.PathLike | None = None,
-                 backend_options: Mapping[str, Any] | None = None):
+                 backend_options: Mapping[str, Any] | None = None, templates: bool = True):
         if semantics not in SEMANTICS:
             raise RimmpError(f"unknown semantics {semantics!r} (expected 'finite' or 'lasso')")
         self.groups, self.types = resolve_groups(as_groups(groups), types)
@@ -118,6 +127,9 @@ class BMCSession:
         self.timeout = timeout
         self.smt2_dir = None if smt2_dir is None else os.fspath(smt2_dir)
         self.backend_options = dict(backend_options or {})
+        self.templates = bool(templates)
+        self._native = False
+        self._handles: dict[str, Any] = {}
         if backend == "smtlib":
             self.backend_options.setdefault("directory", self.smt2_dir)
             if self.backend_options["directory"] is None:
@@ -180,7 +192,12 @@ class BMCSession:
                 return out
         enc, m = self.encoder, self.env.formula_manager
         first = enc.K < 0
-        self._add_all(enc.extend(k))
+        if self._native:
+            domains, steps = enc.extend_instances(k)
+            self._add_all(domains)
+            self._add_instances("step", steps)
+        else:
+            self._add_all(enc.extend(k))
         if first:
             self._tracking = [m.Symbol(f"grp${i}") for i in range(len(self.groups))]
             self._add_all(m.Implies(t, enc.group_literal(i)) for i, t in enumerate(self._tracking))
@@ -191,6 +208,8 @@ class BMCSession:
             assumptions.append(self._selector(either))
         if self.incremental:
             assumptions.append(self._bound(k))
+        elif self._native:
+            self._add_instances("boundary", [enc.boundary_instance(k)])
         else:
             self._add_all(enc.boundary(k))
         encode_seconds = time.perf_counter() - t0
@@ -257,7 +276,30 @@ class BMCSession:
             self.recorder = registry.open_session("smtlib", self.env, logic,
                                                   directory=self.smt2_dir)
         self._bounds = {}
+        self._handles = {}
         self.constraints = 0
+        # templates instantiated natively where the backend can (scripts need the terms)
+        self._native = (self.templates and self.recorder is None
+                        and self.solver.capabilities.templates)
+
+    def _add_instances(self, kind: str, instances: list, guard=None) -> None:
+        """The step or boundary template at each instance (see :class:`Templates`)."""
+        if not instances:
+            return
+        t = self.encoder.templates()
+        n = t.n_step if kind == "step" else t.n_boundary
+        self.constraints += n * len(instances)
+        if not n:
+            if guard is not None:  # an empty boundary: the guard still has to exist
+                self._add_all([self.env.formula_manager.Implies(guard,
+                                                                self.env.formula_manager.TRUE())])
+            return
+        h = self._handles.get(kind)
+        if h is None:
+            h = self._handles[kind] = self.solver.template(
+                t.step if kind == "step" else t.boundary,
+                t.step_placeholders if kind == "step" else t.boundary_placeholders)
+        self.solver.add_instances(h, instances, guard)
 
     def _add_all(self, formulas: Iterable) -> None:
         formulas = list(formulas)
@@ -288,7 +330,10 @@ class BMCSession:
             self._add_all([m.Not(self._bounds.pop(old))])
         if k not in self._bounds:
             b = m.Symbol(f"bound${k}")
-            self._add_all([m.Implies(b, m.And(self.encoder.boundary(k)))])
+            if self._native:
+                self._add_instances("boundary", [self.encoder.boundary_instance(k)], guard=b)
+            else:
+                self._add_all([m.Implies(b, m.And(self.encoder.boundary(k)))])
             self._bounds[k] = b  # only once its boundary is asserted
         return self._bounds[k]
 

@@ -79,18 +79,15 @@ class Encoder:
         self._var: dict[tuple[str, int], Any] = {}
         self._pending: list = []
         self._linear: dict[int, Any] = {}
+        self._templates: Templates | None = None
 
     # ------------------------------------------------------------ variables
     def var(self, name: str, i: int):
         """The state variable ``name@i`` (created with its domain constraint)."""
         s = self._var.get((name, i))
         if s is None:
-            from pysmt.typing import BOOL, INT, REAL
-            t = self.types.get(name)
-            if t is None:
-                raise RimmpError(f"variable '{name}' has no type")
-            st = BOOL if isinstance(t, BoolType) else REAL if isinstance(t, RealType) else INT
-            s = self._var[(name, i)] = self.mgr.Symbol(f"{name}@{i}", st)
+            s = self._var[(name, i)] = self.mgr.Symbol(f"{name}@{i}", _sort(self.types, name))
+            t = self.types[name]
             lo, hi = ((0, len(t.values) - 1) if isinstance(t, EnumType) else
                       (t.lo, t.hi) if isinstance(t, IntType) else (None, None))
             if lo is not None:
@@ -110,6 +107,14 @@ class Encoder:
         """``[[φ_g]]_0`` (its meaning depends on the boundary asserted with it)."""
         return self.lit(self.roots[g], 0)
 
+    def _lit_symbol(self, idx: int, k: int):
+        """The boolean ``[[ψ]]_k`` of the temporal node ``idx`` (kept in ``_lit``)."""
+        val = self._lit.get((idx, k))
+        if val is None:
+            val = self._lit[(idx, k)] = self.mgr.Symbol(
+                _literal_name(_TEMPORAL[type(self.nodes[idx])], idx, k))
+        return val
+
     def _instant(self, k: int) -> None:
         m = self.mgr
         for v in self.types:
@@ -118,7 +123,7 @@ class Encoder:
         for idx, n in enumerate(self.nodes):
             ch = [self._lit[(c, k)] for c in self.kids[idx]]
             if type(n) in _TEMPORAL:
-                val = m.Symbol(_literal_name(_TEMPORAL[type(n)], idx, k))
+                val = self._lit_symbol(idx, k)
             elif isinstance(n, A.BoolConst):
                 val = m.Bool(n.value)
             elif isinstance(n, A.Prop):
@@ -200,6 +205,39 @@ class Encoder:
         out, self._pending = self._pending + steps, []
         return out
 
+    # ------------------------------------------------------------ templates
+    def templates(self) -> "Templates":
+        """The step and boundary constraints of a generic instant, over placeholders."""
+        if self._templates is None:
+            self._templates = Templates(self)
+        return self._templates
+
+    def extend_instances(self, K: int) -> tuple[list, list[tuple]]:
+        """:meth:`extend` for a solver with templates: (the variables' domain
+        constraints, one tuple of actual symbols per new step k, in the order of
+        ``templates().step_placeholders``).  Instantiating the step template with
+        each tuple gives exactly the steps :meth:`extend` returns; instants after
+        0 get no pySMT terms, only their symbols."""
+        if K < self.K:
+            raise RimmpError(f"the encoding is already at {self.K} > {K}; start a new one")
+        t = self.templates()
+        if self.K < 0:
+            self._instant(0)  # the groups' literals at 0 (and what a core names)
+        for v in self.types:   # every variable at every instant, its primes past K too
+            for i in range(K + self.primes.get(v, 0) + 1):
+                self.var(v, i)
+        steps = [t.actuals(self, t.step_keys, k) for k in range(max(self.K, 0), K)]
+        self.K = K
+        out, self._pending = self._pending, []
+        return out, steps
+
+    def boundary_instance(self, K: int) -> tuple:
+        """The actual symbols that make ``templates().boundary`` :meth:`boundary` (K)."""
+        if K > self.K:
+            raise RimmpError(f"extend the encoding to {K} before asking for its boundary")
+        t = self.templates()
+        return t.actuals(self, t.boundary_keys, K)
+
     # ------------------------------------------------------------ comparisons
     def _cmp(self, idx: int, f: A.Cmp, k: int):
         m = self.mgr
@@ -264,6 +302,90 @@ class Encoder:
                 state[v] = _python_value(values.get(self.var(v, i)), self.types[v])
             out.append(state)
         return out
+
+
+class Templates:
+    """The K-independent step and the boundary of a generic instant, over placeholders.
+
+    Built by a :class:`_Shadow` encoder (the same code as the real one) whose
+    state variables and temporal literals are placeholder symbols ``x@@j``-like
+    (``tpl$v$<name>$<j>``, ``tpl$l$<idx>$<j>``: offsets from the instant, never
+    the name of a state variable or literal).  ``step`` (a conjunction) is
+    :meth:`Encoder._step` (0) and ``boundary`` :meth:`Encoder.boundary` (0); the
+    instance at k replaces each placeholder by the real symbol at k + offset.  A
+    backend converts a template once and instantiates it by native substitution
+    (``z3.substitute``, ``cvc5.Term.substitute``), which is what makes a long
+    deepening cheap to encode: no pySMT terms and no conversion per instant.
+    """
+
+    def __init__(self, enc: "Encoder"):
+        sh = _Shadow(enc)
+        sh._instant(0)
+        sh._instant(1)
+        sh.K = 1
+        step, bound = sh._step(0), sh.boundary(0)
+        m = enc.mgr
+        self.step, self.n_step = m.And(step), len(step)
+        self.boundary, self.n_boundary = m.And(bound), len(bound)
+        self.step_keys = _keys(sh, self.step)
+        self.boundary_keys = _keys(sh, self.boundary)
+        self.step_placeholders = [sh.placeholder[k] for k in self.step_keys]
+        self.boundary_placeholders = [sh.placeholder[k] for k in self.boundary_keys]
+
+    @staticmethod
+    def actuals(enc: "Encoder", keys, k: int) -> tuple:
+        """The real symbols for ``keys`` at instant k."""
+        return tuple(enc.var(key, k + off) if kind == "v" else enc._lit_symbol(key, k + off)
+                     for kind, key, off in keys)
+
+
+class _Shadow(Encoder):
+    """An encoder over placeholders (for :class:`Templates`); it adds no constraints."""
+
+    def __init__(self, enc: Encoder):  # noqa: super().__init__ would re-intern the formulas
+        self.env, self.mgr, self.semantics = enc.env, enc.mgr, enc.semantics
+        self.groups, self.types = enc.groups, enc.types
+        self.nodes, self.kids, self.roots = enc.nodes, enc.kids, enc.roots
+        self.primes, self.logic = enc.primes, enc.logic
+        self.K = -1
+        self._lit, self._var, self._pending, self._linear = {}, {}, [], enc._linear
+        self._templates = None
+        self.placeholder: dict[tuple[str, Any, int], Any] = {}
+        self.key_of: dict[Any, tuple[str, Any, int]] = {}
+
+    def var(self, name: str, i: int):
+        s = self._var.get((name, i))
+        if s is None:
+            s = self.mgr.Symbol(f"tpl$v${name}${i}", _sort(self.types, name))
+            self._var[(name, i)] = s
+            self._remember(s, ("v", name, i))
+        return s
+
+    def _lit_symbol(self, idx: int, k: int):
+        val = self._lit.get((idx, k))
+        if val is None:
+            val = self._lit[(idx, k)] = self.mgr.Symbol(f"tpl$l${idx}${k}")
+            self._remember(val, ("l", idx, k))
+        return val
+
+    def _remember(self, s, key) -> None:
+        self.placeholder[key] = s
+        self.key_of[s] = key
+
+
+def _keys(sh: _Shadow, formula) -> list[tuple[str, Any, int]]:
+    """The placeholders ``formula`` mentions, as (kind, variable or node, offset), sorted."""
+    free = sh.env.fvo.get_free_variables(formula)
+    return sorted((sh.key_of[s] for s in free), key=lambda t: (t[0], str(t[1]), t[2]))
+
+
+def _sort(types: Mapping[str, Type], name: str):
+    """The pySMT type of variable ``name``: BOOL, REAL, or INT (ints and enumerations)."""
+    from pysmt.typing import BOOL, INT, REAL
+    t = types.get(name)
+    if t is None:
+        raise RimmpError(f"variable '{name}' has no type")
+    return BOOL if isinstance(t, BoolType) else REAL if isinstance(t, RealType) else INT
 
 
 def _check_primes(v) -> None:

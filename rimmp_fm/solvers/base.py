@@ -47,6 +47,7 @@ class Capabilities:
     proofs: bool = False
     native: bool = True        # in-process API (False: external process or file)
     decides: bool = True       # answers sat/unsat at all (False: writes a script)
+    templates: bool = False    # native instances of a converted template (substitution)
 
     def lacks(self, req: "Requirements") -> list[str]:
         """What this backend lacks to serve ``req`` (empty: it fits)."""
@@ -61,8 +62,8 @@ class Capabilities:
 
 #: What each backend offers, declared once as data (the session classes use these).
 CAPABILITIES: dict[str, Capabilities] = {
-    "z3": Capabilities(native=True),
-    "cvc5": Capabilities(native=True),
+    "z3": Capabilities(native=True, templates=True),
+    "cvc5": Capabilities(native=True, templates=True),
     "yices": Capabilities(native=False),
     "smtlib": Capabilities(incremental=False, models=False, unsat_cores=False,
                            native=False, decides=False),
@@ -174,6 +175,35 @@ class BaseSession:
         self.last_status = res.status
         return res
 
+    def template(self, formula, placeholders: Sequence):
+        """``formula`` (over the placeholder symbols) converted once, for :meth:`add_instances`.
+
+        Only for backends with ``capabilities.templates``.  An error breaks the
+        session (the next check answers "unknown") and returns None."""
+        if self.broken:
+            return None
+        try:
+            with self.env:
+                return self._template(formula, list(placeholders))
+        except Exception as e:
+            self.broken = f"{self.name} rejected a template: {type(e).__name__}: {e}"
+            return None
+
+    def add_instances(self, template, instances: Iterable[Sequence], guard=None) -> None:
+        """Assert the conjunction of ``template`` with its placeholders replaced by each
+        tuple of ``instances`` (pySMT symbols of ``env``, in placeholder order), all under
+        ``guard`` (a pySMT literal) when one is given.  The same assertion as adding the
+        substituted pySMT terms, without building or converting them term by term."""
+        if self.broken or template is None:
+            return
+        try:
+            with self.env:
+                self._add_instances(template, [list(i) for i in instances], guard)
+        except Exception as e:  # recorded; the next check answers "unknown"
+            self.broken = f"{self.name} rejected an assertion: {type(e).__name__}: {e}"
+        self.n_assertions += 1
+        self._new += 1
+
     def values(self, symbols: Iterable) -> dict:
         symbols = list(symbols)
         if self.last_status != "sat" or not self.capabilities.models:
@@ -206,6 +236,12 @@ class BaseSession:
 
     def _values(self, symbols: list) -> dict:
         raise NotImplementedError
+
+    def _template(self, formula, placeholders: list):
+        raise NotImplementedError(f"backend {self.name} has no templates")
+
+    def _add_instances(self, template, instances: list, guard) -> None:
+        raise NotImplementedError(f"backend {self.name} has no templates")
 
     def _close(self) -> None:
         pass

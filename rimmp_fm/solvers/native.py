@@ -113,6 +113,38 @@ class Z3Session(_PysmtNative):
             return SolverResult("unsat", core=core_from(assumptions, failed), stats=stats)
         return SolverResult("unknown", f"z3: {z.reason_unknown()}", stats=stats)
 
+    def _template(self, formula, placeholders: list):
+        import z3
+        conv = self.solver.converter
+        body, ph = conv.convert(formula), [conv.convert(p) for p in placeholders]
+        src = (z3.Ast * len(ph))()
+        for i, p in enumerate(ph):
+            src[i] = p.as_ast()
+        return body, src, len(ph)
+
+    def _add_instances(self, template, instances: list, guard) -> None:
+        # Z3_substitute directly: z3.substitute re-checks every pair's sorts in Python,
+        # which the placeholders (symbols of the same sorts, by construction) do not need
+        import z3
+        from z3 import z3core
+        body, src, n = template
+        conv, ctx = self.solver.converter, self.context or z3.main_ctx()
+        memo, walk = conv.memoization, conv.walk  # raw ASTs, referenced by the converter
+        parts = []
+        for inst in instances:
+            dst = (z3.Ast * n)()
+            for i, a in enumerate(inst):
+                d = memo.get(a)
+                dst[i] = walk(a) if d is None else d
+            parts.append(z3.BoolRef(z3core.Z3_substitute(ctx.ref(), body.as_ast(), n, src, dst),
+                                    ctx))
+        if not parts:
+            return
+        term = parts[0] if len(parts) == 1 else z3.And(parts)
+        if guard is not None:
+            term = z3.Implies(conv.convert(guard), term)
+        self.solver.z3.add(term)
+
     def _stats(self) -> dict:
         try:
             st = self.solver.z3.statistics()
@@ -151,7 +183,13 @@ class CVC5Session(_PysmtNative):
     def _default_options(self) -> dict:
         # pySMT turns ite-simp on, which cvc5 refuses together with unsat cores
         opts = {"produce-unsat-assumptions": "true", "ite-simp": "false",
-                "simp-ite-compress": "false"}
+                "simp-ite-compress": "false",
+                # cvc5's non-clausal simplification ("batch") runs again over the
+                # growing assertions at every check of an incremental session: off,
+                # a deepening over zigzag 12 takes 1.2 s CPU instead of 2.5 s (fresh
+                # solvers are unaffected, 3.7 s against 3.8 s).  A preprocessing
+                # option: it changes no answer.
+                "simplification": "none"}
         if self.timeout is not None:
             opts["tlimit-per"] = ms(self.timeout)
         return opts
@@ -174,6 +212,22 @@ class CVC5Session(_PysmtNative):
             failed = {by_term[str(t)] for t in c.getUnsatAssumptions() if str(t) in by_term}
             return SolverResult("unsat", core=core_from(assumptions, failed))
         return SolverResult("unknown", f"cvc5: {res.getUnknownExplanation()}")
+
+    def _template(self, formula, placeholders: list):
+        conv = self.solver.converter
+        return conv.convert(formula), [conv.convert(p) for p in placeholders]
+
+    def _add_instances(self, template, instances: list, guard) -> None:
+        from cvc5 import Kind
+        body, ph = template
+        conv, c = self.solver.converter.convert, self.solver.cvc5
+        parts = [body.substitute(ph, [conv(a) for a in inst]) for inst in instances]
+        if not parts:
+            return
+        term = parts[0] if len(parts) == 1 else c.mkTerm(Kind.AND, *parts)
+        if guard is not None:
+            term = c.mkTerm(Kind.IMPLIES, conv(guard), term)
+        c.assertFormula(term)
 
     def _recoverable(self, e: Exception) -> bool:
         return False
