@@ -64,7 +64,7 @@ class Capabilities:
 CAPABILITIES: dict[str, Capabilities] = {
     "z3": Capabilities(native=True, templates=True),
     "cvc5": Capabilities(native=True, templates=True),
-    "yices": Capabilities(native=False),
+    "yices": Capabilities(native=False, templates=True),
     "smtlib": Capabilities(incremental=False, models=False, unsat_cores=False,
                            native=False, decides=False),
 }

@@ -90,7 +90,16 @@ class Z3Session(_PysmtNative):
         cancel.track(self.context)  # an interrupt stops a running check (Context.interrupt)
 
     def _default_options(self) -> dict:
-        return {} if self.timeout is None else {"timeout": ms(self.timeout)}
+        # z3's legacy simplex (arith.solver=2) instead of its newer lp core: in a
+        # session that checks under assumptions again and again it is faster on every
+        # family measured (zigzag 24 deepening from K = 25: 0.63 -> 0.41 s CPU; carry 3
+        # 1.0 -> 0.7-0.9 s; random 100, zigzag 12, the warehouse graph equal or
+        # better), while the z3 binary on one fresh script gains nothing from it.
+        # Both are complete decision procedures for linear arithmetic: no answer changes.
+        opts: dict = {"smt.arith.solver": 2}
+        if self.timeout is not None:
+            opts["timeout"] = ms(self.timeout)
+        return opts
 
     def _add(self, formula) -> None:
         # straight to z3: pySMT's add_assertion first walks the whole term for its

@@ -51,7 +51,7 @@ def find_yices() -> str:
 def _solver_class():
     from pysmt.smtlib.solver import SmtLibSolver
     import pysmt.smtlib.commands as smtcmd
-    from pysmt.smtlib.printers import SmtPrinter
+    from pysmt.smtlib.printers import SmtDagPrinter, SmtPrinter
     from pysmt.smtlib.script import SmtLibCommand
     from pysmt.exceptions import UnknownSolverAnswerError
 
@@ -65,10 +65,18 @@ def _solver_class():
         BATCH = 512
         _pending = 0
 
+        _printer = None
+
         def _send_command(self, cmd):
             if self.options.debug_interaction:
                 self._debug("Sending: %s", cmd.serialize_to_string())
-            cmd.serialize(self.solver_stdin, daggify=True)
+            # one printer for the session: a new one per command (what serialize does
+            # when given a stream) rebuilds pySMT's walker tables every time, which
+            # was most of a long deepening's declarations (it forgets each term's
+            # names after printing it, so reusing it prints the same text)
+            if self._printer is None:
+                self._printer = SmtDagPrinter(self.solver_stdin)
+            cmd.serialize(printer=self._printer)
             self.solver_stdin.write("\n")
 
         def _send_silent_command(self, cmd):
@@ -101,6 +109,39 @@ def _solver_class():
                 if all(d not in dv for dv in self.declared_vars):
                     self._declare_variable(d)
             self._send_silent_command(SmtLibCommand(smtcmd.ASSERT, [formula]))
+
+        def define_template(self, name: str, formula, placeholders) -> None:
+            """``(define-fun name (placeholders) Bool formula)``: a macro yices expands."""
+            from pysmt.smtlib.printers import quote
+            params = " ".join(f"({quote(p.symbol_name())} {p.symbol_type()})"
+                              for p in placeholders)
+            self.solver_stdin.write(f"(define-fun {name} ({params}) Bool ")
+            SmtDagPrinter(self.solver_stdin).printer(formula)
+            self.solver_stdin.write(")\n")
+            self._count_silent()
+
+        def assert_instances(self, name: str, instances, guard=None) -> None:
+            """``(assert [(=> guard] (and (name a1 …) …)))``, declaring new symbols first."""
+            from pysmt.smtlib.printers import quote
+            for inst in instances:
+                for a in inst:
+                    if not self.is_declared(a):
+                        self._declare_variable(a)
+            body = " ".join(f"({name} {' '.join(quote(a.symbol_name()) for a in inst)})"
+                            for inst in instances)
+            if len(instances) > 1:
+                body = f"(and {body})"
+            if guard is not None:
+                if not self.is_declared(guard):
+                    self._declare_variable(guard)
+                body = f"(=> {quote(guard.symbol_name())} {body})"
+            self.solver_stdin.write(f"(assert {body})\n")
+            self._count_silent()
+
+        def _count_silent(self):
+            self._pending += 1
+            if self._pending >= self.BATCH:
+                self._sync()
 
         def is_declared(self, symbol) -> bool:
             return any(symbol in dv for dv in self.declared_vars)
@@ -148,6 +189,7 @@ class YicesSession(BaseSession):
 
     def __init__(self, env, logic: str, timeout: float | None = None, binary: str | None = None):
         super().__init__(env, logic, timeout)
+        self._templates = 0
         args = [binary or find_yices(), "--incremental"]
         if self.timeout is not None:  # normalised by BaseSession (None: no limit)
             args.append(f"--timeout={max(1, math.ceil(self.timeout))}")
@@ -185,6 +227,16 @@ class YicesSession(BaseSession):
             raise RuntimeError("yices-smt2 stopped answering (killed after the timeout "
                                "or crashed)")
         raise RuntimeError(f"yices-smt2 answered {ans!r}")
+
+    def _template(self, formula, placeholders: list):
+        name = f"tpl${self._templates}"
+        self._templates += 1
+        self.solver.define_template(name, formula, placeholders)
+        return name
+
+    def _add_instances(self, template, instances: list, guard) -> None:
+        if instances:
+            self.solver.assert_instances(template, instances, guard)
 
     def _values(self, symbols: list) -> dict:
         known = [s for s in symbols if self.solver.is_declared(s)]

@@ -22,7 +22,7 @@ from rimmp_fm.logic.types import IntType
 from rimmp_fm.logic.encode import Encoder, Group, resolve_groups
 from logic_cases import COLOR, EXAMPLES, random_formula
 
-SOLVERS = [b for b in ("z3", "cvc5") if b in available_backends()]
+SOLVERS = [b for b in ("z3", "cvc5", "yices") if b in available_backends()]
 _ARITH = ["x' > x", "x' = x + 1", "x <= 2", "n' = n + 1", "n = 3", "x'' <= x", "x + n > 1/2",
           "e = red", "e' != e", "m' = m - 1"]
 

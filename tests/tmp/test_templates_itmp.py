@@ -19,7 +19,7 @@ from rimmp_fm.tmp import plan
 from rimmp_fm.tmp.formulas import condition_groups, task_encoding
 from rimmp_fm.tmp.itmp import resolve
 
-SOLVERS = [b for b in ("z3", "cvc5") if b in available_backends()]
+SOLVERS = [b for b in ("z3", "cvc5", "yices") if b in available_backends()]
 INSTANCES = [families.zigzag(3), families.random_world(6), families.carry(1)]
 
 
