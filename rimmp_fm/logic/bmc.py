@@ -206,7 +206,13 @@ class BMCSession:
                        else [self._tracking[i] for i in chosen])
         if either is not None:
             assumptions.append(self._selector(either))
-        if self.incremental:
+        # cvc5: the boundary in a push/pop scope (see CVC5Session.scoped_boundary); the
+        # permanent constraints (steps, tracking, selectors) are all asserted above
+        scoped = self.incremental and self._native and self.solver.scoped_boundary
+        if scoped:
+            self.solver.push()
+            self._add_instances("boundary", [enc.boundary_instance(k)])
+        elif self.incremental:
             assumptions.append(self._bound(k))
         elif self._native:
             self._add_instances("boundary", [enc.boundary_instance(k)])
@@ -231,6 +237,8 @@ class BMCSession:
             failed = set(res.core)
             chosen = [g for g, t in zip(self.groups, self._tracking) if t in failed]
             core, origins = [g.name for g in chosen], [g.origin for g in chosen]
+        if scoped:
+            self.solver.pop()  # after the model and the core are read
         out = BMCResult(SolverStatus(res.status), k, self.semantics, self.backend, trace=trace,
                         reason=reason,
                         core=core, core_origins=origins, stats=stats)

@@ -118,6 +118,9 @@ class BaseSession:
 
     name = "base"
     capabilities = Capabilities()
+    #: A deepening puts its boundary in a :meth:`push` / :meth:`pop` scope rather
+    #: than under an assumption literal (where the backend is faster that way).
+    scoped_boundary = False
 
     def __init__(self, env, logic: str, timeout: float | None = None):
         if logic not in self.capabilities.logics:
@@ -204,6 +207,24 @@ class BaseSession:
         self.n_assertions += 1
         self._new += 1
 
+    def push(self) -> None:
+        """Open an assertion scope (backends with ``scoped_boundary``)."""
+        self._scope(self._push, "push")
+
+    def pop(self) -> None:
+        """Drop the assertions of the innermost scope.  A failure breaks the session:
+        the scope's assertions might still be there, so no later answer is trusted."""
+        self._scope(self._pop, "pop")
+
+    def _scope(self, hook, what: str) -> None:
+        if self.broken:
+            return
+        try:
+            with self.env:
+                hook()
+        except Exception as e:
+            self.broken = f"{self.name} failed to {what}: {type(e).__name__}: {e}"
+
     def values(self, symbols: Iterable) -> dict:
         symbols = list(symbols)
         if self.last_status != "sat" or not self.capabilities.models:
@@ -236,6 +257,12 @@ class BaseSession:
 
     def _values(self, symbols: list) -> dict:
         raise NotImplementedError
+
+    def _push(self) -> None:
+        raise NotImplementedError(f"backend {self.name} has no scopes")
+
+    def _pop(self) -> None:
+        raise NotImplementedError(f"backend {self.name} has no scopes")
 
     def _template(self, formula, placeholders: list):
         raise NotImplementedError(f"backend {self.name} has no templates")

@@ -188,6 +188,17 @@ class Z3Session(_PysmtNative):
 class CVC5Session(_PysmtNative):
     name = solver_name = "cvc5"
     capabilities = CAPABILITIES["cvc5"]
+    # The deepening's boundary in a push/pop scope instead of under bound$K (retired
+    # by asserting its negation): about a fifth less CPU on zigzag 12 from K = 13
+    # (alternating runs, 1.07 -> 0.89 s mean) and zigzag 24 from K = 25 (9.0 ->
+    # 7.4 s); carry 2 equal.  z3 showed no difference: it keeps the assumption.
+    scoped_boundary = True
+
+    def _push(self) -> None:
+        self.solver.cvc5.push()
+
+    def _pop(self) -> None:
+        self.solver.cvc5.pop()
 
     def _default_options(self) -> dict:
         # pySMT turns ite-simp on, which cvc5 refuses together with unsat cores

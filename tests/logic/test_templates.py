@@ -102,3 +102,18 @@ def test_sessions_with_and_without_templates_agree(name, formula, types, backend
             if a.status == "sat":
                 assert all(evaluate(g.formula, a.trace, "finite", types=types) for g in groups)
         assert new._native and not old._native
+
+
+@pytest.mark.parametrize("backend", SOLVERS)
+def test_any_of_selectors_outlive_the_boundary_scope(backend):
+    """A selector made during a check stays defined at later K (cvc5 puts the boundary
+    in a push/pop scope: a definition inside it would be popped, leaving the selector
+    free and the query spuriously sat)."""
+    from rimmp_fm.lang.text_api import BMCSession as TextSession
+    groups = [("init", "x = 0"), ("step", "G (last | x' = x + 1)"), ("far", "F x >= 100"),
+              ("three", "F x = 3")]
+    with TextSession(groups, backend=backend, timeout=60) as s:
+        far = [s.check(k, only=[0, 1], any_of=[2]).status for k in range(6)]
+        either = [s.check(k, only=[0, 1], any_of=[2, 3]).status for k in range(6)]
+    assert far == ["unsat"] * 6
+    assert either == ["unsat"] * 3 + ["sat"] * 3
