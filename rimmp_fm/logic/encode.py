@@ -308,9 +308,10 @@ class Templates:
     """The K-independent step and the boundary of a generic instant, over placeholders.
 
     Built by a :class:`_Shadow` encoder (the same code as the real one) whose
-    state variables and temporal literals are placeholder symbols ``x@@j``-like
-    (``tpl$v$<name>$<j>``, ``tpl$l$<idx>$<j>``: offsets from the instant, never
-    the name of a state variable or literal).  ``step`` (a conjunction) is
+    state variables and temporal literals are placeholder symbols
+    ``tpl$v$<name>$<j>`` and ``tpl$l$<idx>$<j>``, j the offset from the instant
+    (never the name of a state variable, which ends in ``@`` and digits, nor of
+    a literal, which starts with its one-letter tag).  ``step`` (a conjunction) is
     :meth:`Encoder._step` (0) and ``boundary`` :meth:`Encoder.boundary` (0); the
     instance at k replaces each placeholder by the real symbol at k + offset.  A
     backend converts a template once and instantiates it by native substitution
