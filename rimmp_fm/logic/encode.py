@@ -206,7 +206,7 @@ class Encoder:
         return out
 
     # ------------------------------------------------------------ templates
-    def templates(self) -> "Templates":
+    def templates(self) -> Templates:
         """The step and boundary constraints of a generic instant, over placeholders."""
         if self._templates is None:
             self._templates = Templates(self)
@@ -319,7 +319,7 @@ class Templates:
     deepening cheap to encode: no pySMT terms and no conversion per instant.
     """
 
-    def __init__(self, enc: "Encoder"):
+    def __init__(self, enc: Encoder):
         sh = _Shadow(enc)
         sh._instant(0)
         sh._instant(1)
@@ -334,7 +334,7 @@ class Templates:
         self.boundary_placeholders = [sh.placeholder[k] for k in self.boundary_keys]
 
     @staticmethod
-    def actuals(enc: "Encoder", keys, k: int) -> tuple:
+    def actuals(enc: Encoder, keys, k: int) -> tuple:
         """The real symbols for ``keys`` at instant k."""
         return tuple(enc.var(key, k + off) if kind == "v" else enc._lit_symbol(key, k + off)
                      for kind, key, off in keys)

@@ -13,14 +13,14 @@ from __future__ import annotations
 import random
 
 import pytest
+from logic_cases import COLOR, EXAMPLES, random_formula
 from pysmt.environment import Environment
 
 from rimmp_fm import available_backends, evaluate
-from rimmp_fm.logic.bmc import BMCSession
 from rimmp_fm.lang.text_api import parse_groups
-from rimmp_fm.logic.types import IntType
+from rimmp_fm.logic.bmc import BMCSession
 from rimmp_fm.logic.encode import Encoder, Group, resolve_groups
-from logic_cases import COLOR, EXAMPLES, random_formula
+from rimmp_fm.logic.types import IntType
 
 SOLVERS = [b for b in ("z3", "cvc5", "yices") if b in available_backends()]
 _ARITH = ["x' > x", "x' = x + 1", "x <= 2", "n' = n + 1", "n = 3", "x'' <= x", "x + n > 1/2",
