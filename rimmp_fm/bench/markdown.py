@@ -86,9 +86,12 @@ def render(res: SuiteResult, suite: str, *, load: tuple[float, float, float] | N
         out += _table(["instance", "backend", *(label for label, _ in PLAN_COLUMNS)],
                       [[inst, b, *(vals.get(k, "—") for _, k in PLAN_COLUMNS)]
                        for (inst, b), vals in per_backend.items()])
-    if other:
-        out += ["", "Limit figures of the missions and games:", ""]
-        out += _table(["instance", "figure", "value"], other)
+    if other:   # one row per instance: its figures side by side
+        grouped: dict[str, list[str]] = {}
+        for inst, fig, val in other:
+            grouped.setdefault(inst, []).append(f"{fig} {val}")
+        out += ["", "The other figures (missions, games, audit, simulation), per instance:", ""]
+        out += _table(["instance", "figures"], [[i, " · ".join(fs)] for i, fs in grouped.items()])
     return "\n".join(out) + "\n"
 
 

@@ -26,7 +26,7 @@ def test_the_tables_carry_every_cell_and_figure():
     # per-backend plan figures pivot into one row; the raw binary times stay in the CSV
     assert "| zz | z3 | 2.500 | 0.100 | — | 1.250 | — | — |" in md
     assert "binary_final_s" not in md
-    assert "| g | synth/direct spot game | 1.500 |" in md
+    assert "| g | synth/direct spot game 1.500 |" in md
 
 
 def test_splicing_replaces_only_the_text_between_the_markers():
