@@ -162,8 +162,10 @@ def objective(spec: Tlsf) -> tuple:
     return ("->", _conj(spec.assumptions), f) if spec.assumptions else f
 
 
-def mission_text(f: tuple, rename=lambda n: n) -> str:
-    """``τ(f)`` in the spec language, fully parenthesised (iterative: deep formulas print)."""
+def _postorder(f: tuple, render) -> str:
+    """Print ``f`` bottom-up without recursion (deep formulas print): ``render(n, a,
+    done)`` gives node ``n``'s text from its children's texts ``a``; ``done`` maps
+    ``id`` of every node below ``n`` to its text."""
     done: dict[int, str] = {}
     stack = [(f, False)]
     while stack:
@@ -173,59 +175,51 @@ def mission_text(f: tuple, rename=lambda n: n) -> str:
             stack.append((n, True))
             stack.extend((k, False) for k in kids)
             continue
-        a = [done[id(k)] for k in kids]
+        done[id(n)] = render(n, [done[id(k)] for k in kids], done)
+    return done[id(f)]
+
+
+def mission_text(f: tuple, rename=lambda n: n) -> str:
+    """``τ(f)`` in the spec language, fully parenthesised."""
+    def render(n: tuple, a: list[str], done: dict[int, str]) -> str:
         op = n[0]
         if op in ("G", "F") and n[1][0] == ("F" if op == "G" else "G"):
             # G F f and F G f: read at the even positions only (exact on every play)
             inner = done[id(n[1][1])]
-            s = (f"G F (!{MARK} & ({inner}))" if op == "G" else f"F G ({MARK} | ({inner}))")
-            done[id(n)] = s
-            continue
+            return f"G F (!{MARK} & ({inner}))" if op == "G" else f"F G ({MARK} | ({inner}))"
         if op == "ap":
-            s = rename(n[1])
-        elif op == "const":
-            s = "true" if n[1] else "false"
-        elif op == "!":
-            s = f"!({a[0]})"
-        elif op == "X":
-            s = f"X X ({a[0]})"
-        elif op == "F":
-            s = f"F (!{MARK} & ({a[0]}))"
-        elif op == "G":
-            s = f"G ({MARK} | ({a[0]}))"
-        elif op in ("U", "W"):
-            s = f"(({MARK} | ({a[0]})) {op} (!{MARK} & ({a[1]})))"
-        elif op == "R":
-            s = f"((!{MARK} & ({a[0]})) R ({MARK} | ({a[1]})))"
-        else:
-            s = f"(({a[0]}) {dict([('&&', '&'), ('||', '|')]).get(op, op)} ({a[1]}))"
-        done[id(n)] = s
-    return done[id(f)]
+            return rename(n[1])
+        if op == "const":
+            return "true" if n[1] else "false"
+        if op == "!":
+            return f"!({a[0]})"
+        if op == "X":
+            return f"X X ({a[0]})"
+        if op == "F":
+            return f"F (!{MARK} & ({a[0]}))"
+        if op == "G":
+            return f"G ({MARK} | ({a[0]}))"
+        if op in ("U", "W"):
+            return f"(({MARK} | ({a[0]})) {op} (!{MARK} & ({a[1]})))"
+        if op == "R":
+            return f"((!{MARK} & ({a[0]})) R ({MARK} | ({a[1]})))"
+        return f"(({a[0]}) {dict([('&&', '&'), ('||', '|')]).get(op, op)} ({a[1]}))"
+    return _postorder(f, render)
 
 
 def spot_text(f: tuple) -> str:
     """``f`` itself (untranslated) in Spot's LTL syntax, for Spot's own synthesis
     (``spot.ltl_to_game``) as a reference on the TLSF game."""
-    done: dict[int, str] = {}
-    stack = [(f, False)]
-    while stack:
-        n, ready = stack.pop()
-        kids = n[1:] if n[0] not in ("ap", "const") else ()
-        if not ready and kids:
-            stack.append((n, True))
-            stack.extend((k, False) for k in kids)
-            continue
-        a = [done[id(k)] for k in kids]
+    def render(n: tuple, a: list[str], done: dict[int, str]) -> str:
         if n[0] == "ap":
-            done[id(n)] = n[1]
-        elif n[0] == "const":
-            done[id(n)] = "1" if n[1] else "0"
-        elif len(a) == 1:
-            done[id(n)] = f"{n[0]}({a[0]})"
-        else:
-            op = {"&&": "&", "||": "|"}.get(n[0], n[0])
-            done[id(n)] = f"(({a[0]}) {op} ({a[1]}))"
-    return done[id(f)]
+            return n[1]
+        if n[0] == "const":
+            return "1" if n[1] else "0"
+        if len(a) == 1:
+            return f"{n[0]}({a[0]})"
+        op = {"&&": "&", "||": "|"}.get(n[0], n[0])
+        return f"(({a[0]}) {op} ({a[1]}))"
+    return _postorder(f, render)
 
 
 _RESERVED = {MARK, "X", "F", "G", "U", "W", "R", "true", "false", "init", "stay", "last",
