@@ -230,7 +230,7 @@ def check_bundle(spec: Any, docs: Mapping[str, Any], limits: AuditLimits = LIMIT
         # command whose guard holds there; it labels every node with the objective's atoms
         owner = doc.get("owner")
         cmds = m.environment if owner == "sys" else (m.system or ())
-        seen = {}
+        seen: dict[Any, Any] = {}
         for x in nodes if isinstance(nodes, list) else ():
             if isinstance(x, dict) and x.get("turn") != owner and isinstance(x.get("state"), dict):
                 try:

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import itertools
 from fractions import Fraction
-from typing import Any, Iterator, Sequence
+from typing import Any, Callable, Iterator, Sequence
 
 from ..logic import ast as A
 from ..logic.types import BoolType, EnumType, IntType
@@ -62,8 +62,8 @@ def holds(f: Any, s: State, s2: State | None = None) -> bool | None:
             return (a == b) if f.op == "=" else (a != b) if f.op == "!=" else None
         if type(a) is not int or type(b) is not int:   # ints compare exactly as they are
             a, b = Fraction(a), Fraction(b)
-        return {"<": a < b, "<=": a <= b, "=": a == b, "!=": a != b, ">=": a >= b,
-                ">": a > b}[f.op]
+        return bool({"<": a < b, "<=": a <= b, "=": a == b, "!=": a != b, ">=": a >= b,
+                     ">": a > b}[f.op])
     if isinstance(f, A.Not):
         v = holds(f.arg, s, s2)
         return None if v is None else not v
@@ -84,14 +84,14 @@ def holds(f: Any, s: State, s2: State | None = None) -> bool | None:
 
 
 _EXACT = (int, Fraction)
-_CMP = {"<": lambda a, b: a < b, "<=": lambda a, b: a <= b, "=": lambda a, b: a == b,
+_CMP: dict[str, Callable[[Any, Any], bool]] = {"<": lambda a, b: a < b, "<=": lambda a, b: a <= b, "=": lambda a, b: a == b,
         "!=": lambda a, b: a != b, ">=": lambda a, b: a >= b, ">": lambda a, b: a > b}
 
 
 def _term_fn(t: Any) -> Any:
     """:func:`_val` of ``t`` as a closure over (s, s2), built once."""
     if isinstance(t, (A.Num, A.Sym)):
-        c = t.value if isinstance(t, A.Num) else t.name
+        c: Any = t.value if isinstance(t, A.Num) else t.name
         if isinstance(c, Fraction) and c.denominator == 1:
             c = int(c)   # the same number (compared exactly below), cheaper to compare
         return lambda s, s2: c
@@ -110,7 +110,7 @@ def _term_fn(t: Any) -> Any:
             return None if v is None else -v
         return neg
     left, right = _term_fn(t.left), _term_fn(t.right)
-    op = (lambda a, b: a + b) if isinstance(t, A.Add) else \
+    op: Callable[[Any, Any], Any] = (lambda a, b: a + b) if isinstance(t, A.Add) else \
         (lambda a, b: a - b) if isinstance(t, A.Sub) else (lambda a, b: a * b)
 
     def arith(s: State, s2: State | None) -> Any:
@@ -119,7 +119,7 @@ def _term_fn(t: Any) -> Any:
     return arith
 
 
-def compile_holds(f: Any) -> Any:
+def compile_holds(f: Any) -> Callable[..., bool | None]:
     """:func:`holds` of ``f`` as a closure ``(s, s2) -> True | False | None``, built
     once: the same Kleene semantics, node for node (a conjunction stops at its first
     False and a disjunction at its first True, which :func:`holds` returns too;
