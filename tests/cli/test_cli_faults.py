@@ -24,7 +24,7 @@ from faults import SPECS, digest, leftovers, message_lines
 
 RELAY = SPECS / "relay.rimmp"          # the quickest spec with a full bundle (a few s)
 ZIGZAG = SPECS / "zigzag.rimmp"
-WAREHOUSE = SPECS / "warehouse.rimmp"  # 108 ITMP calls: long enough to be interrupted
+WAREHOUSE = SPECS / "warehouse.rimmp"  # the whole pipeline runs for seconds (lemmas included)
 
 
 @pytest.fixture(scope="module")
@@ -140,10 +140,21 @@ def test_an_interrupt_at_a_random_point_keeps_the_bundle_and_leaves_no_process(b
         assert "left unchanged" in lines[0] and digest(b) == before
 
 
-def test_sigint_reaches_synth_through_z3_and_no_answer_is_printed():
+@pytest.fixture(scope="module")
+def slow_mission(tmp_path_factory):
+    """A mission whose synthesis takes tens of seconds (the warehouse with 4 objects:
+    801 states, 6,264 pairs sent), so that an interrupt after a few seconds lands
+    while it runs: specs/warehouse.rimmp's `synth` is done in about a second now."""
+    from rimmp_fm.bench.families import warehouse
+    p = tmp_path_factory.mktemp("slow") / "warehouse4.rimmp"
+    p.write_text(warehouse(4).text)
+    return p
+
+
+def test_sigint_reaches_synth_through_z3_and_no_answer_is_printed(slow_mission):
     # z3 used to catch SIGINT itself and answer "unknown", so synth went on to "realizable"
     rng = random.Random(7)
-    proc = faults.start("synth", WAREHOUSE, "--jobs", "1", "--quiet")
+    proc = faults.start("synth", slow_mission, "--jobs", "1", "--quiet")
     _started(proc)
     faults.wait_for(lambda: proc.poll() is not None, timeout=rng.uniform(1.0, 3.0))
     rc, out, err, orphans = faults.interrupt(proc, signal.SIGINT)
@@ -152,8 +163,9 @@ def test_sigint_reaches_synth_through_z3_and_no_answer_is_printed():
 
 
 @pytest.mark.parametrize("sig,group", [(signal.SIGINT, True), (signal.SIGTERM, False)])
-def test_synth_with_workers_stops_them_without_tracebacks_or_orphans(sig, group):
-    proc = faults.start("synth", WAREHOUSE, "--jobs", "2", "--quiet", start_new_session=True)
+def test_synth_with_workers_stops_them_without_tracebacks_or_orphans(sig, group, slow_mission):
+    proc = faults.start("synth", slow_mission, "--jobs", "2", "--quiet",
+                        start_new_session=True)
     _started(proc, kids=2)
     assert proc.poll() is None, "synth ended before its workers started"
     rc, out, err, orphans = faults.interrupt(proc, sig, group=group)
