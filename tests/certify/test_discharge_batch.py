@@ -80,11 +80,12 @@ def fake_solver(tmp_path, monkeypatch):
     return files
 
 
+# 10 s, not less: the fake solver is a Python process, which a busy CI machine starts slowly
 def test_a_script_that_hangs_times_out_alone_and_the_rest_still_run(fake_solver,
                                                                      count_processes):
-    runs = D.run_batch("fake", fake_solver, [2] * 4, timeout=3.0)
+    runs = D.run_batch("fake", fake_solver, [2] * 4, timeout=10.0)
     assert [r.answers for r in runs] == [EXPECT, ["sat", "unknown"], EXPECT, EXPECT]
-    assert runs[1].error.startswith("timeout after 3.0 s") and not runs[1].budget
+    assert runs[1].error.startswith("timeout after 10.0 s") and not runs[1].budget
     assert not any(r.error for r in (runs[0], runs[2], runs[3]))
     assert D.verdict(EXPECT, {"fake": runs[1]})[0] == "unknown"
     assert len(count_processes) == 2           # killed with its process, then the rest
@@ -92,7 +93,7 @@ def test_a_script_that_hangs_times_out_alone_and_the_rest_still_run(fake_solver,
 
 def test_a_deadline_cuts_the_batch_and_says_so(fake_solver):
     runs = D.run_batch("fake", fake_solver, [2] * 4, timeout=600.0,
-                       deadline=time.monotonic() + 3.0)
+                       deadline=time.monotonic() + 10.0)
     assert runs[0].answers == EXPECT and not runs[0].budget
     for r in runs[1:]:
         assert r.budget and r.error == D.BUDGET_SPENT and "unsat" not in r.answers
