@@ -70,20 +70,21 @@ def _solver_class():
         def _send_command(self, cmd):
             if self.options.debug_interaction:
                 self._debug("Sending: %s", cmd.serialize_to_string())
+            cmd.serialize(printer=self._dag_printer())
+            self.solver_stdin.write("\n")
+
+        def _dag_printer(self):
             # one printer for the session: a new one per command (what serialize does
             # when given a stream) rebuilds pySMT's walker tables every time, which
             # was most of a long deepening's declarations (it forgets each term's
             # names after printing it, so reusing it prints the same text)
             if self._printer is None:
                 self._printer = SmtDagPrinter(self.solver_stdin)
-            cmd.serialize(printer=self._printer)
-            self.solver_stdin.write("\n")
+            return self._printer
 
         def _send_silent_command(self, cmd):
             self._send_command(cmd)
-            self._pending += 1
-            if self._pending >= self.BATCH:
-                self._sync()
+            self._count_silent()
 
         def _sync(self):
             """Flush the pipe and read the "success" of every pending command."""
@@ -116,7 +117,7 @@ def _solver_class():
             params = " ".join(f"({quote(p.symbol_name())} {p.symbol_type()})"
                               for p in placeholders)
             self.solver_stdin.write(f"(define-fun {name} ({params}) Bool ")
-            SmtDagPrinter(self.solver_stdin).printer(formula)
+            self._dag_printer().printer(formula)
             self.solver_stdin.write(")\n")
             self._count_silent()
 
