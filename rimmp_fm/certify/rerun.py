@@ -17,6 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..status import SolverStatus
+from .discharge import BUDGET_SPENT
 
 RERUN_SOLVERS = ("z3", "cvc5")
 
@@ -55,6 +56,8 @@ def rerun(spec, upto: int, *, problem=None, source=None, target=None,
     ``deadline`` (``time.monotonic()``): no run goes beyond it."""
     from ..tmp import plan
     answers, errors, budget = [], [], False
+    if deadline is not None and upto > 0:
+        spec = _warm(spec, problem, source, target)
     for b in backends:
         if upto <= 0:
             answers.append((b, ()))
@@ -82,7 +85,17 @@ def rerun(spec, upto: int, *, problem=None, source=None, target=None,
     return Rerun(upto, tuple(answers), tuple(errors), budget)
 
 
-BUDGET_SPENT = "the audit's solver budget ran out"
+def _warm(spec, problem, source, target):
+    """The loaded spec with its task encoding cached, built here once: every forked
+    re-run inherits it instead of building it again for each backend."""
+    from ..tmp.formulas import task_encoding
+    from ..tmp.itmp import as_spec, resolve
+    try:
+        spec = as_spec(spec)
+        task_encoding(spec, resolve(spec, problem, source, target)[1])
+    except Exception:   # the re-run itself reports what is wrong, as before
+        pass
+    return spec
 
 
 def _child(conn, plan, spec, query) -> None:

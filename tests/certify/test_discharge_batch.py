@@ -32,9 +32,12 @@ def count_processes(monkeypatch):
 
 @pytest.mark.parametrize("solver", ["z3", "cvc5"])
 def test_one_process_per_solver_gives_every_script_the_answers_of_its_own_process(
-        solver, count_processes):
+        solver, count_processes, monkeypatch):
     """The batch against the reference (each script alone in its own process), on
     the 19 lemmas of the warehouse bundle."""
+    # cvc5's first configuration gets FIRST_TRY seconds a lemma; on a busy machine one
+    # may need more, and its retry would start a second process: give it all the time
+    monkeypatch.setattr(D, "FIRST_TRY", 300.0)
     batch = D.run_batch(solver, LEMMAS, [2] * len(LEMMAS), timeout=300.0)
     in_batch = len(count_processes)
     alone = [D.run_batch(solver, [p], [2], timeout=300.0)[0] for p in LEMMAS]
@@ -44,7 +47,8 @@ def test_one_process_per_solver_gives_every_script_the_answers_of_its_own_proces
     assert all(r.seconds > 0 and not r.error and not r.budget for r in batch)
 
 
-def test_discharge_starts_one_process_per_solver(count_processes):
+def test_discharge_starts_one_process_per_solver(count_processes, monkeypatch):
+    monkeypatch.setattr(D, "FIRST_TRY", 300.0)   # no retry process under load
     runs = D.discharge(LEMMAS, [EXPECT] * len(LEMMAS), timeout=300.0, jobs=2)
     assert all(D.verdict(EXPECT, by)[0] == "discharged" for by in runs)
     assert sorted(cmd[2] for cmd in count_processes) == ["cvc5", "z3"]
