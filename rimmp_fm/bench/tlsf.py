@@ -41,6 +41,8 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..logic.ast import fold
+
 MARK = "mv"
 _BINARY_PREC = [("<->", 1, "right"), ("->", 2, "right"), ("||", 3, "left"), ("&&", 4, "left"),
                 ("U", 5, "right"), ("W", 5, "right"), ("R", 5, "right")]
@@ -162,31 +164,23 @@ def objective(spec: Tlsf) -> tuple:
     return ("->", _conj(spec.assumptions), f) if spec.assumptions else f
 
 
-def _postorder(f: tuple, render) -> str:
-    """Print ``f`` bottom-up without recursion (deep formulas print): ``render(n, a,
-    done)`` gives node ``n``'s text from its children's texts ``a``; ``done`` maps
-    ``id`` of every node below ``n`` to its text."""
-    done: dict[int, str] = {}
-    stack = [(f, False)]
-    while stack:
-        n, ready = stack.pop()
-        kids = n[1:] if n[0] not in ("ap", "const") else ()
-        if not ready and kids:
-            stack.append((n, True))
-            stack.extend((k, False) for k in kids)
-            continue
-        done[id(n)] = render(n, [done[id(k)] for k in kids], done)
-    return done[id(f)]
+def _kids(n: tuple) -> tuple:
+    """The children of a TLSF formula node (tuples: operator, then operands)."""
+    return () if n[0] in ("ap", "const") else n[1:]
+
+
+def _shortcut(n: tuple) -> bool:
+    """``G F f`` or ``F G f``, which the mission translation reads as one operator."""
+    return n[0] in ("G", "F") and n[1][0] == ("F" if n[0] == "G" else "G")
 
 
 def mission_text(f: tuple, rename=lambda n: n) -> str:
     """``τ(f)`` in the spec language, fully parenthesised."""
-    def render(n: tuple, a: list[str], done: dict[int, str]) -> str:
+    def render(n: tuple, a: tuple[str, ...]) -> str:
         op = n[0]
-        if op in ("G", "F") and n[1][0] == ("F" if op == "G" else "G"):
+        if _shortcut(n):
             # G F f and F G f: read at the even positions only (exact on every play)
-            inner = done[id(n[1][1])]
-            return f"G F (!{MARK} & ({inner}))" if op == "G" else f"F G ({MARK} | ({inner}))"
+            return f"G F (!{MARK} & ({a[0]}))" if op == "G" else f"F G ({MARK} | ({a[0]}))"
         if op == "ap":
             return rename(n[1])
         if op == "const":
@@ -204,13 +198,13 @@ def mission_text(f: tuple, rename=lambda n: n) -> str:
         if op == "R":
             return f"((!{MARK} & ({a[0]})) R ({MARK} | ({a[1]})))"
         return f"(({a[0]}) {dict([('&&', '&'), ('||', '|')]).get(op, op)} ({a[1]}))"
-    return _postorder(f, render)
+    return fold(f, render, kids=lambda n: (n[1][1],) if _shortcut(n) else _kids(n))
 
 
 def spot_text(f: tuple) -> str:
     """``f`` itself (untranslated) in Spot's LTL syntax, for Spot's own synthesis
     (``spot.ltl_to_game``) as a reference on the TLSF game."""
-    def render(n: tuple, a: list[str], done: dict[int, str]) -> str:
+    def render(n: tuple, a: tuple[str, ...]) -> str:
         if n[0] == "ap":
             return n[1]
         if n[0] == "const":
@@ -219,7 +213,7 @@ def spot_text(f: tuple) -> str:
             return f"{n[0]}({a[0]})"
         op = {"&&": "&", "||": "|"}.get(n[0], n[0])
         return f"(({a[0]}) {op} ({a[1]}))"
-    return _postorder(f, render)
+    return fold(f, render, kids=_kids)
 
 
 _RESERVED = {MARK, "X", "F", "G", "U", "W", "R", "true", "false", "init", "stay", "last",
