@@ -36,8 +36,8 @@ def _cpu() -> float:
 def _produce(text: str, out: str) -> dict:
     from ..certify import certify
     t0, c0 = time.perf_counter(), _cpu()
-    res = certify(text, out, jobs=1)
-    return {"seconds": time.perf_counter() - t0, "cpu": _cpu() - c0, "ok": res is not None}
+    certify(text, out, jobs=1)
+    return {"seconds": time.perf_counter() - t0, "cpu": _cpu() - c0}
 
 
 def _audit(out: str, use_solvers: bool) -> dict:
