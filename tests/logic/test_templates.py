@@ -56,7 +56,7 @@ def test_templates_instantiate_to_the_direct_encoding(name, formula, types, sema
     sub = env.substituter.substitute
     m = env.formula_manager
     K = 5
-    direct.extend(K)
+    direct_out = direct.extend(K)
     for k in range(K):
         real = t.actuals(direct, t.step_keys, k)
         assert sub(t.step, dict(zip(t.step_placeholders, real))) is m.And(direct._step(k)), k
@@ -66,24 +66,12 @@ def test_templates_instantiate_to_the_direct_encoding(name, formula, types, sema
             is m.And(direct.boundary(k)), k
     # the templated encoder asks for the same symbols and domain constraints
     domains, steps = templated.extend_instances(K)
-    assert set(domains) <= set(direct._pending) | _all_domains(direct)
+    # exactly: what extend() returns is the domain constraints plus the steps
+    direct_steps = {c for k in range(K) for c in direct._step(k)}
+    assert set(domains) == set(direct_out) - direct_steps
     assert [tuple(s) for s in steps] == [t.actuals(direct, t.step_keys, k) for k in range(K)]
     for g in range(len(groups)):
         assert templated.group_literal(g) is direct.group_literal(g)
-
-
-def _all_domains(enc):
-    """Every domain constraint of the variables ``enc`` has created (they were flushed)."""
-    m, out = enc.mgr, set()
-    for (name, _), s in enc._var.items():
-        t = enc.types[name]
-        lo, hi = ((0, len(t.values) - 1) if hasattr(t, "values") else
-                  (getattr(t, "lo", None), getattr(t, "hi", None)))
-        if lo is not None:
-            out.add(m.LE(m.Int(lo), s))
-        if hi is not None:
-            out.add(m.LE(s, m.Int(hi)))
-    return out
 
 
 @pytest.mark.parametrize("backend", SOLVERS)
