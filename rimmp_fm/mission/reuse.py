@@ -62,6 +62,7 @@ from fractions import Fraction
 from types import SimpleNamespace
 from typing import Any, Mapping
 
+from ..check.moves import holds
 from ..logic import ast as A
 from .states import primed_variables
 
@@ -81,63 +82,16 @@ def _mentioned(f) -> set[str]:
 
 
 # ------------------------------------------------------------ Kleene evaluation
-def _term(t, w: Mapping[str, Any]):
-    """The value of a term under the partial valuation ``w`` (UNKNOWN if it needs more)."""
-    if isinstance(t, A.Num):
-        return t.value
-    if isinstance(t, A.Sym):
-        return ("sym", t.name)
-    if isinstance(t, A.Var):
-        if t.primes or t.key not in w:
-            return UNKNOWN
-        v = w[t.key]
-        return ("sym", v) if isinstance(v, str) else v
-    if isinstance(t, (A.Add, A.Sub, A.Mul)):
-        a, b = _term(t.left, w), _term(t.right, w)
-        if a is UNKNOWN or b is UNKNOWN or isinstance(a, tuple) or isinstance(b, tuple):
-            return UNKNOWN
-        return a + b if isinstance(t, A.Add) else a - b if isinstance(t, A.Sub) else a * b
-    if isinstance(t, A.Neg):
-        a = _term(t.arg, w)
-        return UNKNOWN if a is UNKNOWN or isinstance(a, tuple) else -a
-    return UNKNOWN
-
-
 def kleene(f, w: Mapping[str, Any]) -> bool | None:
     """``f`` under the partial valuation ``w`` of unprimed variables: True, False, or
     UNKNOWN when the value depends on anything else (other variables, primed ones,
-    the robot position).  False means false under every completion."""
-    if isinstance(f, A.BoolConst):
-        return f.value
-    if isinstance(f, A.Prop):
-        return UNKNOWN if f.primes or f.key not in w else bool(w[f.key])
-    if isinstance(f, A.Cmp):
-        a, b = _term(f.left, w), _term(f.right, w)
-        if a is UNKNOWN or b is UNKNOWN:
-            return UNKNOWN
-        if isinstance(a, tuple) or isinstance(b, tuple):   # enumeration values: = and != only
-            if f.op == "=":
-                return a == b
-            if f.op == "!=":
-                return a != b
-            return UNKNOWN
-        return {"<": a < b, "<=": a <= b, "=": a == b, "!=": a != b,
-                ">=": a >= b, ">": a > b}[f.op]
-    if isinstance(f, A.Not):
-        v = kleene(f.arg, w)
-        return UNKNOWN if v is UNKNOWN else not v
-    if isinstance(f, A.And):
-        vals = [kleene(a, w) for a in f.args]
-        return False if False in vals else UNKNOWN if UNKNOWN in vals else True
-    if isinstance(f, A.Or):
-        vals = [kleene(a, w) for a in f.args]
-        return True if True in vals else UNKNOWN if UNKNOWN in vals else False
-    if isinstance(f, A.Implies):
-        return kleene(A.Or((A.Not(f.left), f.right)), w)
-    if isinstance(f, A.Iff):
-        a, b = kleene(f.left, w), kleene(f.right, w)
-        return UNKNOWN if a is UNKNOWN or b is UNKNOWN else a == b
-    return UNKNOWN   # inside, stay, temporal operators, anything else: not decided here
+    the robot position).  False means false under every completion.  It is the
+    trusted core's evaluator (:func:`rimmp_fm.check.moves.holds`, with no successor
+    state: primed atoms, ``inside`` and ``stay`` are unknown)."""
+    try:
+        return holds(f, w)
+    except ValueError:   # a temporal operator: not a state formula, not decided here
+        return UNKNOWN
 
 
 # ------------------------------------------------------------ frozen variables
