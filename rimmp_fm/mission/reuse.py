@@ -57,6 +57,7 @@ a function of the ITMP problem (``ItmpPlanner.reuse``).
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from fractions import Fraction
 from types import SimpleNamespace
@@ -312,9 +313,14 @@ class PlanReuse:
     def __init__(self, spec, task):
         self.spec, self.task = spec, task
         self.keys = ProblemKeys(task)
-        self.sym = Symmetry.of(task, getattr(spec, "sets", {}) or {})
         self.answers: dict = {}
         self.workers = 1   # > 1: the mission graph has the planner carry in its workers
+
+    @functools.cached_property
+    def sym(self) -> Symmetry:
+        """The verified symmetries, found on first use: only :meth:`classify` needs
+        them, not the workers that only :meth:`carry`."""
+        return Symmetry.of(self.task, getattr(self.spec, "sets", {}) or {})
 
     def classify(self, s: Mapping, t: Mapping) -> tuple:
         """(key, σ s, σ t, σ) of the pair (s, t) (σ None: the identity)."""

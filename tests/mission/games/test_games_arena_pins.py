@@ -3,6 +3,7 @@ effect's equalities allow (``x' = t``, ``b'``, ``!b'``; intersected over ``&``,
 united over ``|``): the successors are exactly those of the full domains."""
 from __future__ import annotations
 
+import functools
 import sys
 from pathlib import Path
 
@@ -38,6 +39,12 @@ mission {
 """
 
 
+@functools.cache
+def _mission_list() -> tuple:
+    """The 64 missions, built once (each case takes one of them)."""
+    return tuple(_missions())
+
+
 def _missions():
     yield rimmp_fm.load_spec(WIDE).mission
     for f in ("relay.rimmp", "tug.rimmp"):
@@ -49,7 +56,7 @@ def _missions():
 
 @pytest.mark.parametrize("k", range(64))
 def test_pinned_enumeration_gives_the_successors_of_the_full_domains(k):
-    mission = list(_missions())[k]
+    mission = _mission_list()[k]
     space = StateSpace.of(mission.variables)
     cmds = [c for c in list(mission.environment) + list(mission.system or ())]
     for cmd in cmds:
