@@ -90,8 +90,12 @@ class Tunnel:
 
         Every row that bounds the polytope is among them, so the polytope is the
         intersection of the core rows alone; a row left out is below -slack on
-        the whole polytope.  (Precomputed once per tunnel: with thousands of
-        C-obstacles only a few of their sides touch a tunnel.)
+        the whole polytope.  That is checked, not assumed (the controller and the
+        report's verdict both rest on it): the core rows are clipped on their own,
+        and unless every row left out is <= 0 at each of that polygon's vertices
+        (so on all of it), there is no core (None: use every row).
+        (Precomputed once per tunnel: with thousands of C-obstacles only a few of
+        their sides touch a tunnel.)
         """
         key = float(slack)
         got = self._cores.get(key)
@@ -99,8 +103,17 @@ class Tunnel:
             if self.bounded:
                 vals = self.values(self._vertices)                  # (vertices, rows)
                 got = np.flatnonzero(vals.max(axis=0) >= -key)
+                if not self._core_is_the_polytope(got):
+                    got = None
             self._cores[key] = got
         return got
+
+    def _core_is_the_polytope(self, core: np.ndarray) -> bool:
+        P = clip(self.A[core], self.b[core])
+        if len(P) < 3 or not np.all(np.abs(P) < _FAR / 2):
+            return False
+        rest = np.setdiff1d(np.arange(len(self.b)), core)
+        return not len(rest) or bool((P @ self.A[rest].T - self.b[rest]).max() <= 0.0)
 
     @cached_property
     def _cores(self) -> dict:
