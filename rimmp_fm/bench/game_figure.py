@@ -98,40 +98,20 @@ def measure(text: str, repeat: int = 3) -> dict:
             **{f"{p}_s": statistics.median(v) for p, v in phases.items()}}
 
 
-def _child(conn, text: str, repeat: int) -> None:
-    try:
-        conn.send(("ok", measure(text, repeat)))
-    except BaseException as e:  # reported to the parent
-        conn.send(("error", f"{type(e).__name__}: {e}"))
-    finally:
-        conn.close()
-
-
 def run_set(paths, repeat: int = 3, timeout: float = 120.0, on_row=None) -> list[dict]:
     """``measure`` of every path, each in a forked process stopped after ``timeout`` s."""
-    import multiprocessing as mp
     from ..mission import synth  # noqa: F401  (imported once, before forking)
     import spot  # noqa: F401
-    ctx = mp.get_context("fork")
+    from .suite import _forked
     rows = []
     for p in paths:
         p = Path(p)
         text = p.read_text()
         row = {"spec": p.stem, "family": family(p.stem), "expected": expected_status(text)}
-        r, w = ctx.Pipe(duplex=False)
-        proc = ctx.Process(target=_child, args=(w, text, repeat))
-        proc.start()
-        w.close()
-        if r.poll(timeout):
-            kind, out = r.recv()
-            if kind == "ok":
-                row.update(out)
-            else:
-                row["error"] = out
-        else:
-            row["error"] = f"over {timeout:g} s"
-            proc.kill()
-        proc.join()
+        try:
+            row.update(_forked(measure, text, repeat, timeout=timeout)[0])
+        except RuntimeError as e:   # the child's error, or over the time limit
+            row["error"] = str(e)
         rows.append(row)
         if on_row:
             on_row(row)

@@ -99,8 +99,10 @@ class SuiteResult:
 
 
 # ------------------------------------------------------------ running one cell
-def _forked(fn: Callable, *args):
-    """``fn(*args)`` in a forked child: (value, seconds, peak MB) or raises its error."""
+def _forked(fn: Callable, *args, timeout: float | None = None):
+    """``fn(*args)`` in a forked child: (value, seconds, peak MB) or raises its error
+    (RuntimeError; also when ``timeout`` seconds pass first: the child is killed).
+    ``fn`` returns a dict; its ``"seconds"``, if any, is the time reported."""
     import multiprocessing as mp
     import pickle
     ctx = mp.get_context("fork")
@@ -110,7 +112,7 @@ def _forked(fn: Callable, *args):
         import resource
         try:
             out = fn(*args)
-            dt = out.pop("seconds")
+            dt = out.pop("seconds", 0.0)
             peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
             w.send(("ok", out, dt, peak))
         except BaseException as e:  # reported to the parent, never lost
@@ -125,7 +127,11 @@ def _forked(fn: Callable, *args):
     p.start()
     w.close()
     try:
-        kind, out, dt, peak = r.recv()
+        if r.poll(timeout):
+            kind, out, dt, peak = r.recv()
+        else:
+            kind, out, dt, peak = "error", f"over {timeout:g} s", 0.0, None
+            p.kill()
     except EOFError:
         kind, out, dt, peak = "error", f"the cell's process died (exit {p.exitcode})", 0.0, None
     p.join()
