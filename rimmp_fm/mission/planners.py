@@ -112,13 +112,16 @@ class ItmpPlanner:
     and carries the answer to the other members, each carried plan
     re-checked by the independent plan checker.  ``reuse`` is only sound for
     a planner whose answer is a function of the ITMP problem; a planner
-    without the attribute is asked for every pair.
+    without the attribute is asked for every pair.  ``carries``: it also
+    re-checks carried plans itself when given a :class:`Carry` (so the checks
+    run in the workers with ``--jobs N`` or dask).
     """
 
     backend: str = "z3"
     k_max: int | None = None
     batches: bool = True
     reuse: bool = True
+    carries: bool = True
 
     def __call__(self, spec, source: dict, target):
         try:

@@ -117,16 +117,16 @@ def mission_arena(spec: Spec, backend: str = "z3", jobs: int | None = 1, schedul
     from .relax import Relaxation
     from .states import StateSpace
     space = StateSpace.of(mission.variables)
-    relax = Relaxation.of(spec.task(mission.task), space, mission.horizon)
+    task = spec.task(mission.task)
+    relax = Relaxation.of(task, space, mission.horizon)
     planner = planner or ItmpPlanner(backend, mission.horizon)
     reuse = None
-    task = spec.task(mission.task)
     # only a planner that says its answers allow it, and only when a mission state
     # fixes every task variable (the source of an ITMP call is then the whole state)
     if getattr(planner, "reuse", False) and set(space.names) == set(task.var_types()):
         from .reuse import PlanReuse
         reuse = PlanReuse(spec, task)
-        if isinstance(planner, ItmpPlanner) and (scheduler is not None or (jobs or 1) > 1):
+        if getattr(planner, "carries", False) and (scheduler is not None or (jobs or 1) > 1):
             reuse.workers = 2 if scheduler is not None else int(jobs)  # carry in the workers
     with make_runner(spec, planner, jobs or 1, scheduler) as runner, \
             PairProgress(progress) as bar:
