@@ -40,7 +40,7 @@ from ..check.limits import LIMITS, AuditLimits
 from ..check.decode import plan_from_json
 from ..status import CheckFailure, CheckStatus, ExitCode, GameStatus, SolverStatus
 from . import bundle as B
-from .claims import (REFUTED_FILE, LemmaClaim, MissionClaim, ProblemClaim, claim_from_json)
+from ..check.claims import (REFUTED_FILE, LemmaClaim, MissionClaim, ProblemClaim, claim_from_json)
 
 SOLVERS = ("z3", "cvc5")
 

@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING, Any
 
 from .._version import __version__
 from . import bundle as B
-from .claims import REFUTED_FILE, lemma_claims, mission_claim, problem_claim
+from ..check.claims import REFUTED_FILE, lemma_claims, mission_claim, problem_claim
 from .discharge import SOLVERS
 from .obligations import lemma_set, results_json, run_lemmas, write_lemmas
 from .readme import readme_text

@@ -13,7 +13,7 @@ import pytest
 
 import rimmp_fm
 from rimmp_fm.certify.bundle import rehash
-from rimmp_fm.certify.claims import ProblemClaim
+from rimmp_fm.check.claims import ProblemClaim
 from rimmp_fm.certify.readme import readme_text
 from rimmp_fm.status import SolverStatus
 

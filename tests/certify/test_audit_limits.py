@@ -326,7 +326,7 @@ def test_the_budget_does_not_hide_a_plan_the_rerun_finds(tmp_path):
     """A forged "no plan within K_max" with a plan at K = 10: a budget big enough to
     reach K = 10 refutes it (failed), and a budget that runs out first says not
     re-checked — it never says confirmed."""
-    from rimmp_fm.certify.claims import ProblemClaim
+    from rimmp_fm.check.claims import ProblemClaim
     from rimmp_fm.status import SolverStatus
     b = copy_bundle("zigzag", tmp_path)
     claim = ProblemClaim("reach", SolverStatus.UNSAT, None, 20, False,
