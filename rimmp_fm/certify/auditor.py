@@ -1,94 +1,66 @@
 """``audit``: re-verify a certificate bundle without trusting the tool's encoder.
 
-The checking itself is done by the trusted core :mod:`rimmp_fm.check`; this
-module runs it over a bundle and gives every claim a verdict:
-*certified* (a witness in the bundle re-checked by the core), *confirmed*
-(an unsat claim regenerated and answered unsat by two solvers now, see
-:mod:`.rerun`), *not re-checked* (``use_solvers=False``, or a claim that
-claims nothing) or *failed*.  Checked, every failure with its file, claim and
-reason (a checker returns, it does not raise — STYLE item 11):
+Everything that decides a verdict lives in the trusted core :mod:`rimmp_fm.check`:
+the strict reader (:mod:`~rimmp_fm.check.reader`), the work bounds
+(:mod:`~rimmp_fm.check.limits`), the claim records and table, the bounds and the
+records against their claims (:mod:`~rimmp_fm.check.claims`,
+:mod:`~rimmp_fm.check.records`), the plan and strategy checkers, and the verdict
+rules (:mod:`~rimmp_fm.check.verdict`).  This module only orchestrates: it reads
+the bundle through the reader, calls the core in order, and re-runs the unsat
+questions on two solvers (:mod:`.rerun`) under the audit's own schedule.  Every
+claim part gets a verdict: *certified*, *confirmed*, *not re-checked* or
+*failed*; a checker returns, it does not raise.
 
-1. the manifest, read strictly (:mod:`rimmp_fm.check.reader`; else the bundle
-   is *malformed*, exit 2); its sha256 is printed first, for comparison with a
-   published one; the sha256 of every listed file, and no unlisted file;
-2. the spec, re-loaded from the bundle's copy (byte-identical to the
-   reviewer's ``spec_file`` if one is given), and the work the bundle asks
-   for, counted against :class:`rimmp_fm.check.limits.AuditLimits` before any
-   check or solver runs (beyond a limit: malformed); solver runs share the
-   ``solver_budget`` (what does not fit is *not re-checked*);
-3. the claims as typed records (:mod:`.claims`): exactly one per problem, one
-   for the mission and one per lemma set — no duplicate, missing, unknown or
-   extra claim, and each exactly what its facts give (``certified`` included);
-4. every plan: K = the number of actions <= the problem's horizon (and the
-   recorded ``kmax``), re-checked by :func:`rimmp_fm.check.plan.check_plan`;
-5. the strategy or counter-strategy by
-   :func:`rimmp_fm.check.strategy.check_outcome`, every computed move's plan
-   (K <= the mission's horizon) by ``check_plan``, and the refuted pairs a
-   counter-strategy over computed moves rests on;
-6. the lemmas (texts always regenerated from the spec and compared, then
-   re-run on two solvers) and README.txt (regenerated from the claims);
-7. the unsat claims, re-run on two solvers (skipped without solvers).
+1. the manifest, read strictly (else the bundle is *malformed*, exit 2); its
+   sha256 is printed first, for comparison with a published one; the sha256 of
+   every listed file, and no unlisted file;
+2. the spec, re-loaded from the bundle's copy as text (equal, up to line endings
+   and a byte-order mark, to the reviewer's ``spec_file`` if one is given), and
+   the work the bundle asks for, counted against the limits before any check or
+   solver runs;
+3. the claim table (one claim per problem, the mission, each lemma set, each
+   exactly what its facts give), and every listed file one that a claim needs;
+4. every plan, the strategy or counter-strategy and its computed moves, the
+   refuted pairs' records; the lemmas (texts regenerated, certificates checked
+   exactly) and README.txt (regenerated from the claims);
+5. the solver re-runs ("no plan within K", "no shorter plan", the refuted pairs
+   a counter-strategy relies on, the lemmas): ordered by the audit, cheapest
+   first, each with a fair share of what is left of the solver budget, so no
+   claim's order in the manifest decides which claims are re-checked.
 """
 from __future__ import annotations
 
-import enum
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any, Callable
 
 from ..check import reader as R
+from ..check import records as REC
+from ..check.claims import LemmaClaim, MissionClaim, ProblemClaim
 from ..check.limits import LIMITS, AuditLimits
-from ..check.decode import plan_from_json
-from ..status import CheckFailure, CheckStatus, ExitCode, GameStatus, SolverStatus
+from ..check.verdict import (NO_SOLVERS, NOTHING_CLAIMED, SEE_FAILURES, AuditFailure,
+                             ClaimVerdict, Verdict, budget_note, exit_code, fully_checked,
+                             missing, pairs_verdict, rerun_verdict, resting_on, shown, witness)
+from ..status import CheckStatus, GameStatus, SolverStatus
 from . import bundle as B
-from ..check.claims import (REFUTED_FILE, LemmaClaim, MissionClaim, ProblemClaim, claim_from_json)
 
 SOLVERS = ("z3", "cvc5")
 
 
-class Verdict(enum.StrEnum):
-    CERTIFIED = "certified"            # a witness re-checked by the trusted core
-    CONFIRMED = "confirmed"            # re-run now by two solvers, both unsat
-    NOT_RECHECKED = "not re-checked"   # no solver run (or nothing claimed)
-    FAILED = "failed"
-
-
-@dataclass(frozen=True)
-class AuditFailure(CheckFailure):
-    """A failure of the audit: ``where`` is the file, ``claim`` the claim it concerns."""
-
-    claim: str | None = None
-
-    @property
-    def file(self) -> str:
-        return self.where
-
-    @property
-    def reason(self) -> str:
-        return self.detail
-
-    def __str__(self) -> str:
-        about = f" [{self.claim}]" if self.claim else ""
-        return f"{self.where}{about}: {self.detail}"
-
-
-@dataclass(frozen=True)
-class ClaimVerdict:
-    claim: str          # the claim's id
-    statement: str      # what is claimed (one part of the claim)
-    verdict: Verdict
-    detail: str = ""
-
-
 @dataclass
 class AuditResult:
-    """``status``: passed / failed / malformed; ``failures``: every (file, claim,
-    reason); ``verdicts``: one per claim part; ``checked``: what was verified."""
+    """``status``: passed / failed / malformed (no check failed / some did / the
+    bundle is unreadable); ``failures``: every (file, claim, reason); ``verdicts``:
+    one per claim part; ``checked``: what was verified.  ``ok`` means no check
+    failed; ``fully_checked`` that, besides, every claim part is certified or
+    confirmed: only then is ``exit_code`` 0 (3 when a part was not re-checked)."""
 
     path: Path
     status: CheckStatus = CheckStatus.PASSED
     failures: list[AuditFailure] = field(default_factory=list)
     checked: list[str] = field(default_factory=list)
-    claims: list[dict] = field(default_factory=list)
+    claims: list[dict[str, Any]] = field(default_factory=list)
     verdicts: list[ClaimVerdict] = field(default_factory=list)
     manifest_sha256: str | None = None
     usage: dict[str, int] = field(default_factory=dict)   # counts against the AuditLimits
@@ -98,9 +70,16 @@ class AuditResult:
         return self.status == CheckStatus.PASSED
 
     @property
+    def fully_checked(self) -> bool:
+        return self.ok and fully_checked(self.verdicts)
+
+    @property
+    def not_rechecked(self) -> list[ClaimVerdict]:
+        return [v for v in self.verdicts if v.verdict == Verdict.NOT_RECHECKED]
+
+    @property
     def exit_code(self) -> int:
-        return {CheckStatus.PASSED: ExitCode.OK, CheckStatus.FAILED: ExitCode.FAILS}.get(
-            self.status, ExitCode.USAGE)
+        return exit_code(self.status, self.verdicts)
 
     def fail(self, file: str, reason: str, claim: str | None = None, code: str = "audit"
              ) -> None:
@@ -113,17 +92,32 @@ class AuditResult:
         self.status = CheckStatus.MALFORMED
         return self
 
+    def summary(self) -> str:
+        """The verdict line: passed (fully checked), not fully checked, failed, malformed."""
+        if self.status != CheckStatus.PASSED:
+            return f"audit of {shown(self.path)}: {self.status}"
+        if self.fully_checked:
+            return f"audit of {shown(self.path)}: passed (every claim certified or confirmed)"
+        n = len(self.not_rechecked)
+        return (f"audit of {shown(self.path)}: passed, but NOT FULLY CHECKED: {n} claim "
+                f"part(s) not re-checked (exit 3)" if n else
+                f"audit of {shown(self.path)}: passed, but NOT FULLY CHECKED: no claim "
+                "reached a verdict (exit 3)")
+
+    def head(self) -> list[str]:
+        return [f"manifest sha256 {self.manifest_sha256 or '(none)'} (compare with the "
+                "published one)", self.summary()]
+
     def lines(self) -> list[str]:
-        out = [f"manifest sha256 {self.manifest_sha256 or '(none)'} (compare with the "
-               "published one)", f"audit of {self.path}: {self.status}"]
+        out = self.head()
         for v in self.verdicts:
-            out.append(f"  {v.verdict.upper():<15} {v.claim}: {v.statement}"
-                       + (f" ({v.detail})" if v.detail else ""))
-        out += [f"  ok    {c}" for c in self.checked]
+            out.append(f"  {v.verdict.upper():<15} {shown(v.claim)}: {shown(v.statement)}"
+                       + (f" ({shown(v.detail)})" if v.detail else ""))
+        out += [f"  ok    {shown(c)}" for c in self.checked]
         out += [f"  FAIL  {f}" for f in self.failures]
         return out
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         return {"manifest_sha256": self.manifest_sha256, "path": str(self.path),
                 "status": str(self.status), "ok": self.ok,
                 "verdicts": [{"claim": v.claim, "statement": v.statement,
@@ -131,7 +125,9 @@ class AuditResult:
                              for v in self.verdicts],
                 "failures": [{"file": f.file, "claim": f.claim, "reason": f.reason}
                              for f in self.failures],
-                "checked": list(self.checked)}
+                "checked": list(self.checked),
+                "fully_checked": self.fully_checked, "exit_code": self.exit_code,
+                "not_rechecked": len(self.not_rechecked), "summary": self.summary()}
 
 
 def audit(bundle_dir, *, solvers=SOLVERS, lemma_timeout: float | None = 60.0, jobs: int = 1,
@@ -142,13 +138,15 @@ def audit(bundle_dir, *, solvers=SOLVERS, lemma_timeout: float | None = 60.0, jo
 
     ``lemmas=False`` skips the lemma solver runs; ``use_solvers=False`` runs no
     solver at all (no lemma re-runs, no re-run of unsat claims, which are then
-    *not re-checked*).  ``spec_file``: the reviewer's own copy of the spec; the
-    audit fails unless the bundle's copy is byte-identical.  ``limits``: the most
-    work a bundle may ask for (:class:`rimmp_fm.check.limits.AuditLimits`;
-    beyond it the bundle is malformed).  ``solver_budget``: seconds (wall clock)
-    that all solver runs together may take, from the first one (the command line
-    gives ``limits.solver_seconds``; None: no budget); a claim whose re-run did
-    not fit is *not re-checked*, never confirmed."""
+    *not re-checked*: exit code 3).  ``spec_file``: the reviewer's own copy of
+    the spec; the audit fails unless the bundle's copy is the same text (line
+    endings and a byte-order mark aside).  ``limits``: the most work a bundle
+    may ask for (:class:`rimmp_fm.check.limits.AuditLimits`; beyond it the
+    bundle is malformed).  ``solver_budget``: seconds (wall clock) that all
+    solver runs together may take, from the first one (the command line gives
+    ``limits.solver_seconds``; None: no budget); the audit orders the re-runs
+    cheapest first and gives each a fair share of what is left, and a claim
+    whose re-run did not fit is *not re-checked*, never confirmed."""
     res = AuditResult(Path(bundle_dir))
     try:
         _Audit(res, solvers, lemma_timeout, jobs, lemmas and use_solvers, use_solvers,
@@ -156,6 +154,16 @@ def audit(bundle_dir, *, solvers=SOLVERS, lemma_timeout: float | None = 60.0, jo
     except Exception as e:  # a checker returns: an unforeseen defect is a failure too
         res.fail("(bundle)", f"could not be audited: {type(e).__name__}: {e}")
     return res
+
+
+@dataclass(order=True)
+class _Job:
+    """One solver re-run the audit schedules: ``cost`` (K values times solvers) orders
+    them, ``tie`` makes the order independent of the manifest's."""
+
+    cost: int
+    tie: str
+    run: Callable[[], None] = field(compare=False)
 
 
 class _Audit:
@@ -166,17 +174,26 @@ class _Audit:
         self.solvers, self.timeout, self.jobs, self.do_lemmas = solvers, timeout, jobs, lemmas
         self.use_solvers, self.spec_file, self.rerun_timeout = use_solvers, spec_file, \
             rerun_timeout
-        self.limits, self.budget, self._deadline = limits, solver_budget, None
-        self.spec = None
-        self.manifest_data: dict = {}
+        self.limits, self.budget = limits, solver_budget
+        self._end: float | None = None       # the budget's end (set by the first re-run)
+        self._job_end: float | None = None   # the running job's share of it
+        self.spec: Any = None
+        self.manifest_data: dict[str, Any] = {}
         self.docs: dict[str, object] = {}   # parsed JSON files, each read once
         self.bad_files: set[str] = set()
-        self.refuted_rows: list[dict] = []
-        self.refuted_used: set = set()      # the refuted pairs the strategy check relied on
+        self.refuted_rows: list[dict[str, Any]] = []
+        self.refuted_used: frozenset[Any] = frozenset()
+        self.queue: list[_Job] = []
+        self.after: list[Callable[[], None]] = []   # verdicts that wait for re-runs
+        self.expected: list[str] = []
 
     # ---------------------------------------------------------- plumbing
     def fail(self, file, reason, claim=None):
         self.res.fail(file, reason, claim)
+
+    def report(self, found: list[AuditFailure]) -> None:
+        for f in found:
+            self.res.fail(f.file, f.reason, f.claim)
 
     def ok(self, what):
         self.res.checked.append(what)
@@ -185,17 +202,16 @@ class _Audit:
         self.res.verdicts.append(ClaimVerdict(claim, statement, verdict, detail))
 
     def deadline(self) -> float | None:
-        """When the solver budget ends (it starts with the first solver run)."""
+        """When the running solver job must end: its fair share of the budget left
+        (the budget starts with the first solver run)."""
         if self.budget is None:
             return None
-        if self._deadline is None:
-            import time
-            self._deadline = time.monotonic() + self.budget
-        return self._deadline
+        if self._end is None:
+            self._end = time.monotonic() + self.budget
+        return self._job_end if self._job_end is not None else self._end
 
     def budget_note(self) -> str:
-        return (f"the audit's solver budget of {self.budget:g} s ran out before this re-run "
-                "finished (--solver-budget S gives more)")
+        return budget_note(self.budget)
 
     def failures(self) -> int:
         return len(self.res.failures)
@@ -234,6 +250,12 @@ class _Audit:
             self.run_strict()
         except R.BundleFormatError as e:
             self.res.malformed(e.file, e.reason)
+            return
+        self.res.verdicts += missing(self.expected, self.res.verdicts,
+                                     self.res.status != CheckStatus.PASSED)
+        order = {c: i for i, c in enumerate(self.expected)}
+        self.res.verdicts.sort(key=lambda v: (order.get(v.claim, len(order)),
+                                              v.statement.startswith("no other system move")))
 
     def run_strict(self) -> None:
         manifest, self.res.manifest_sha256 = R.read_manifest(self.dir)
@@ -244,6 +266,7 @@ class _Audit:
             return
         self.work_bounds(manifest)
         claims = self.claim_table(manifest["claims"])
+        self.needed(manifest["files"], claims)
         for c in claims:
             if isinstance(c, ProblemClaim):
                 self.problem(c)
@@ -251,8 +274,37 @@ class _Audit:
         if mission is not None:
             self.mission(mission)
         lemma_claims = [c for c in claims if isinstance(c, LemmaClaim)]
-        self.guard(B.RESULTS, None, self.lemmas, manifest, lemma_claims)
         self.guard(B.README, None, self.readme, manifest)
+        self.run_jobs()
+        # the lemma step re-runs its lemmas on the solvers: it takes what is left
+        self._job_end = None
+        self.guard(B.RESULTS, None, self.lemmas, manifest, lemma_claims)
+        self.lemma_rerun_line(lemma_claims)
+        for then in self.after:
+            then()
+
+    def run_jobs(self) -> None:
+        """The queued re-runs, cheapest first, each with a fair share of the budget
+        left (what one does not use passes on), the lemma step's share kept back."""
+        jobs = sorted(self.queue)
+        for i, job in enumerate(jobs):
+            end = self.deadline()
+            if end is not None:
+                shares = len(jobs) - i + (1 if self.do_lemmas else 0)
+                self._job_end = time.monotonic() + max(0.0, end - time.monotonic()) / shares
+            job.run()
+        self._job_end = None
+
+    def lemma_rerun_line(self, claims: list[LemmaClaim]) -> None:
+        """The lemma re-runs get a line whatever happened to them (at load some may not
+        finish: that is said, never left out)."""
+        if not self.do_lemmas or not claims:
+            return
+        if not any("lemmas re-run on" in c for c in self.res.checked) \
+                and not any(f.file.endswith(".smt2") for f in self.res.failures):
+            self.ok("lemma re-runs on the solvers: not every lemma was re-run as recorded "
+                    "within the solver budget (not re-checked; a certified lemma set rests on "
+                    "its certificates, not on the solvers)")
 
     # ---------------------------------------------------------- 1. hashes
     def hashes(self, files: dict) -> None:
@@ -280,7 +332,7 @@ class _Audit:
         from ..check.limits import check_bundle, check_spec
         check_spec(self.spec, manifest.get("options") or {}, self.limits, self.res.usage)
         names = [f"plans/{p.name}.json" for p in self.spec.problems]
-        names += ["strategy.json", "counter_strategy.json", REFUTED_FILE]
+        names += ["strategy.json", "counter_strategy.json", REC.REFUTED_FILE]
         # every such file present is counted, listed or not (an unlisted one fails
         # the hashes, but is still read by the checks below)
         docs = {n: self.read(n) for n in names
@@ -303,17 +355,18 @@ class _Audit:
                                             f"{self.limits.spec_bytes:,} for the spec copy")
         if self.spec_file is not None:
             try:
-                mine = Path(self.spec_file).read_bytes()
+                mine = R.read_reviewer_file(Path(self.spec_file), self.limits.spec_bytes)
             except OSError as e:          # bad input of the reviewer: exit 2
                 self.res.malformed(str(self.spec_file), f"the reviewer's spec is unreadable: "
                                                         f"{e.strerror or e}")
                 return False
-            if mine != data:
-                self.fail(name, f"not byte-identical to the reviewer's spec {self.spec_file}")
+            if R.spec_text(mine) != R.spec_text(data):
+                self.fail(name, f"not the text of the reviewer's spec {self.spec_file} (compared "
+                                "byte for byte, line endings and a byte-order mark aside)")
                 return False
-            self.ok(f"{name} is byte-identical to {self.spec_file}")
-        try:
-            self.spec = load_spec(R.read_text(self.dir, name), file=name)
+            self.ok(f"{name} is the text of {self.spec_file}")
+        try:   # bytes: always spec text, never a path to follow
+            self.spec = load_spec(data, file=name)
         except RimmpError as e:
             self.fail(name, f"the spec copy does not load: {e}")
             return False
@@ -327,274 +380,188 @@ class _Audit:
         self.ok(f"spec '{self.spec.name}' re-loaded from the bundle's {name}")
         return True
 
-    # ---------------------------------------------------------- 3. claims
-    def expected_ids(self) -> list[str]:
+    # ---------------------------------------------------------- 3. claims, files
+    def lemma_scopes(self) -> list[str]:
         from .obligations import lemma_set
-        ids = [f"problem {p.name}" for p in self.spec.problems]
-        if self.spec.mission is not None:
-            ids.append("mission")
         entries, robots = lemma_set(self.spec)
         scopes = list(dict.fromkeys(lem.scope for _, lem in entries))
-        scopes += [f"robot {r['robot']}" for r in robots if r["status"] != "instantiated"]
-        return ids + [f"braking invariant ({s})" for s in scopes]
+        return scopes + [f"robot {r['robot']}" for r in robots if r["status"] != "instantiated"]
 
     def claim_table(self, raw: list[dict]) -> list:
         """The typed claims, exactly one per expected id (failures for the rest)."""
-        want = self.expected_ids()
-        seen: dict[str, object] = {}
-        for i, d in enumerate(raw):
-            cid = d.get("id")
-            if not isinstance(cid, str):
-                self.fail(B.MANIFEST, f"claim {i} has no id")
-                continue
-            if cid in seen:
-                self.fail(B.MANIFEST, "a second claim with this id (claims must be unique)",
-                          cid)
-                seen[cid] = None
-                continue
-            try:
-                seen[cid] = claim_from_json(d)
-            except ValueError as e:
-                self.fail(B.MANIFEST, str(e), cid)
-                seen[cid] = None
-                continue
-            if cid not in want:
-                self.fail(B.MANIFEST, "not a claim this spec has (unknown problem, mission "
-                                      "or lemma set)", cid)
-                seen[cid] = None
-        for cid in want:
-            if cid not in seen:
-                self.fail(B.MANIFEST, "missing: the spec needs this claim", cid)
-        for cid, c in seen.items():
-            if c is not None and cid != getattr(c, "id", None):
-                self.fail(B.MANIFEST, "the id does not match the claim's subject", cid)
-                seen[cid] = None
-        good = [c for c in seen.values() if c is not None]
-        if len(good) == len(want) == len(raw):
+        self.expected = REC.expected_ids(self.spec, self.lemma_scopes())
+        good, found = REC.claim_table(raw, self.expected)
+        self.report(found)
+        if not found and len(good) == len(self.expected) == len(raw):
             self.ok(f"{len(good)} claims: one per problem, mission and lemma set, each "
                     "exactly what its facts give")
         return good
 
+    def fixed_files(self) -> list[str]:
+        """The files every bundle of this spec has besides its claims' own."""
+        from .obligations import REFUTATION
+        return [B.SPEC_FILE, B.README, REFUTATION, *self.kyx_files()]
+
+    def kyx_files(self) -> list[str]:
+        """The KeYmaera X archive, when the spec has a robot whose lemmas are
+        instantiated (the hook for its byte-for-byte regeneration check)."""
+        from .kyx import archive
+        from .obligations import KYX, lemma_set
+        entries, _ = lemma_set(self.spec)
+        return [KYX] if archive(None, entries) else []
+
+    def needed(self, files: dict, claims: list) -> None:
+        found = REC.unneeded(files, REC.needed_files(claims, self.fixed_files()))
+        self.report(found)
+        for f in found:
+            self.bad_files.add(f.file)
+
     # ---------------------------------------------------------- 4. problems
     def problem(self, c: ProblemClaim) -> None:
-        n = self.failures()
-        self.guard(c.file, c.id, self.problem_record, c)
-        ok = self.failures() == n
+        checked: list[bool] = []
+        ok = self.guard(c.file, c.id, self.problem_record, c, checked)
         if c.status == SolverStatus.SAT:
-            self.verdict(c.id, f"plan K={c.k}", Verdict.CERTIFIED if ok else Verdict.FAILED,
-                         "re-checked by the trusted core" if ok else "see the failures")
+            self.verdict(c.id, f"plan K={c.k}", *witness(bool(checked) or not ok, ok))
         elif c.status == SolverStatus.UNKNOWN:
             self.verdict(c.id, f"unknown within K_max = {c.k_max}", Verdict.NOT_RECHECKED,
-                         "nothing is claimed")
+                         NOTHING_CLAIMED)
         if c.unsat_upto:
             text = (f"no plan within K_max = {c.k_max}" if c.status == SolverStatus.UNSAT
                     else f"no plan with K < {c.k}")
-            self.unsat_part(c.id, text, c.file, ok, c.unsat_upto, problem=c.problem)
+            self.unsat_part(c.id, text, c.file, ok and bool(checked), c.unsat_upto,
+                            problem=c.problem)
 
-    def problem_record(self, c: ProblemClaim) -> None:
-        from ..check.plan import check_plan
-        problem = self.spec.problem(c.problem)
+    def problem_record(self, c: ProblemClaim, checked: list[bool]) -> None:
         d = self.read(c.file)
         if d is None:
             return
-        if not isinstance(d, dict):
-            raise ValueError("a plan record must be an object")
-        if d.get("status") != str(c.status):
-            self.fail(c.file, f"the claim is '{c.to_json()['claim']}' but the record's status "
-                              f"is {d.get('status')!r}", c.id)
-            return
-        if d.get("k_max") != c.k_max or d.get("problem") != c.problem:
-            self.fail(c.file, f"the record's k_max {d.get('k_max')!r} / problem "
-                              f"{d.get('problem')!r} do not match the claim", c.id)
-        horizons = d.get("horizons")
-        mine = [h.get("status") for h in horizons] if isinstance(horizons, list) \
-            and all(isinstance(h, dict) for h in horizons) else None
-        primary = dict(c.answers).get(d.get("backend"))
-        if mine is None or primary is None or [str(x) for x in primary] != mine:
-            self.fail(c.file, "the record's per-K answers are not the claim's answers of "
-                              f"{d.get('backend')!r}", c.id)
-        kmax_option = (self.manifest_data.get("options") or {}).get("kmax")
-        bound = problem.horizon if problem.horizon is not None else (
-            self.spec.mission.horizon if self.spec.mission is not None else None)
-        searched = kmax_option if kmax_option is not None else bound
-        if c.k_max != searched:
-            self.fail(B.MANIFEST, f"k_max {c.k_max} is not the K_max the bundle's options give "
-                                  f"({searched})", c.id)
-        if c.status != SolverStatus.SAT:
-            return
-        k = len(d.get("actions") or [])
-        if d.get("k") != k or c.k != k:
-            self.fail(c.file, f"the claim says K={c.k}, the record k={d.get('k')!r}, but it has "
-                              f"{k} actions", c.id)
-        for what, limit in (("the problem's horizon", bound), ("the recorded kmax", kmax_option),
-                            ("K_max", c.k_max)):
-            if isinstance(limit, int) and k > limit:
-                self.fail(c.file, f"a plan with K={k} exceeds {what} ({limit})", c.id)
-        types = self.spec.task(problem.task).var_types()
-        check = check_plan(self.spec, plan_from_json(d, types), problem=problem)
-        for f in check.failures:
-            self.fail(c.file, f"check_plan: {f}", c.id)
-        if check.ok:
-            self.ok(f"{c.file}: plan K={k} re-checked by check_plan (exact)")
+        n = self.failures()
+        self.report(REC.problem_record(self.spec, c, d, self.manifest_data.get("options") or {}))
+        checked.append(True)
+        if self.failures() == n and c.status == SolverStatus.SAT:
+            self.ok(f"{c.file}: plan K={c.k} re-checked by check_plan (exact)")
 
     def unsat_part(self, cid: str, text: str, file: str, record_ok: bool, upto: int,
                    **query) -> None:
         if not record_ok:
-            self.verdict(cid, text, Verdict.FAILED, "see the failures")
+            self.verdict(cid, text, Verdict.FAILED, SEE_FAILURES)
             return
         if not self.use_solvers:
-            self.verdict(cid, text, Verdict.NOT_RECHECKED, "no solvers were run")
+            self.verdict(cid, text, Verdict.NOT_RECHECKED, NO_SOLVERS)
             return
-        from .rerun import rerun
-        r = rerun(self.spec, upto, timeout=self.rerun_timeout, deadline=self.deadline(), **query)
-        if r.budget and not r.refuted_by:
-            self.verdict(cid, text, Verdict.NOT_RECHECKED, self.budget_note())
-            return
-        if r.confirmed:
-            self.verdict(cid, text, Verdict.CONFIRMED,
-                         f"re-run now: unsat on {' and '.join(b for b, _ in r.answers)}")
-            return
-        found = r.refuted_by
-        why = (f"{found[0][0]} finds a plan at K = {found[0][1]}" if found else
-               f"not unsat on two solvers: {r.summary()}")
-        self.fail(file, f"'{text}' is not confirmed on re-run: {why}", cid)
-        self.verdict(cid, text, Verdict.FAILED, why)
+
+        def job() -> None:
+            from .rerun import rerun
+            r = rerun(self.spec, upto, timeout=self.rerun_timeout, deadline=self.deadline(),
+                      **query)
+            verdict, detail = rerun_verdict(r, self.budget)
+            if verdict == Verdict.FAILED:
+                self.fail(file, f"'{text}' is not confirmed on re-run: {detail}", cid)
+            self.verdict(cid, text, verdict, detail)
+        self.queue.append(_Job(upto * len(SOLVERS), f"{cid}\0{text}", job))
 
     # ---------------------------------------------------------- 5. mission
     def mission(self, c: MissionClaim) -> None:
         if c.status == GameStatus.UNKNOWN:
-            self.verdict(c.id, "unknown", Verdict.NOT_RECHECKED, "nothing is claimed")
+            self.verdict(c.id, "unknown", Verdict.NOT_RECHECKED, NOTHING_CLAIMED)
             return
         if c.computed != (self.spec.mission.system is None):
             self.fail(B.MANIFEST, "computed_moves does not match the spec's mission", c.id)
-            self.verdict(c.id, str(c.status), Verdict.FAILED, "see the failures")
+            self.verdict(c.id, str(c.status), Verdict.FAILED, SEE_FAILURES)
             return
-        if c.rests_on_refuted and not self.guard(REFUTED_FILE, c.id, self.refuted, c):
-            self.refuted_rows = []
-            refuted_ok = False
-        else:
-            refuted_ok = True
-        ok = self.guard(c.file, c.id, self.strategy, c)
+        refuted_ok = True
+        if c.rests_on_refuted:
+            refuted_ok = self.guard(REC.REFUTED_FILE, c.id, self.refuted, c)
+            if not refuted_ok:
+                self.refuted_rows = []
+        checked: list[bool] = []
+        ok = self.guard(str(c.file), c.id, self.strategy, c, checked)
         what = ("realizable: the strategy" if c.status == GameStatus.REALIZABLE
                 else "unrealizable: the counter-strategy" + (
                     " against the recorded system moves" if c.computed else ""))
-        self.verdict(c.id, what, Verdict.CERTIFIED if ok else Verdict.FAILED,
-                     "re-checked by the trusted core" if ok else "see the failures")
-        if c.rests_on_refuted:
-            self.refuted_part(c, refuted_ok and ok)
+        own = witness(bool(checked) or not ok, ok)
+        if not c.rests_on_refuted:
+            self.verdict(c.id, what, *own)
+            return
+        parts: list[Verdict] = []
+        self.refuted_part(c, refuted_ok and ok and bool(checked), parts)
+        # the counter-strategy's verdict rests on its refuted pairs: decided after them
+        def then() -> None:
+            if not parts:      # a re-run that never reported: not re-checked, said so
+                parts.append(Verdict.NOT_RECHECKED)
+                self.verdict(c.id, "no other system move: the refuted pairs",
+                             Verdict.NOT_RECHECKED, "their re-runs did not all report")
+            self.verdict(c.id, what, *resting_on(own, parts))
+        self.after.append(then)
 
     def refuted(self, c: MissionClaim) -> None:
-        doc = self.read(REFUTED_FILE)
+        doc = self.read(REC.REFUTED_FILE)
         if doc is None:
-            self.fail(REFUTED_FILE, "missing: the claim rests on refuted pairs", c.id)
+            if REC.REFUTED_FILE not in self.bad_files:
+                self.fail(REC.REFUTED_FILE, "missing: the claim rests on refuted pairs", c.id)
+            else:
+                self.fail(REC.REFUTED_FILE, "not checked (an earlier check failed): the claim "
+                                            "rests on its refuted pairs", c.id)
             return
-        mission = self.spec.mission
-        rows = doc.get("pairs") if isinstance(doc, dict) else None
-        if not isinstance(rows, list) or doc.get("k_max") != mission.horizon \
-                or doc.get("task") != mission.task:
-            raise ValueError("needs 'pairs', the mission's task and its horizon as 'k_max'")
-        if len(rows) != c.refuted:
-            self.fail(REFUTED_FILE, f"{len(rows)} pairs, the claim says {c.refuted}", c.id)
-        names = {v.name for v in mission.variables}
-        for i, r in enumerate(rows):
-            if not isinstance(r, dict) or set(r) != {"source", "target", "k_max", "answers"}:
-                raise ValueError(f"pair {i} needs exactly source, target, k_max and answers")
-            if not all(isinstance(r[k], dict) and set(r[k]) == names
-                       for k in ("source", "target")):
-                raise ValueError(f"pair {i}: source and target must value the mission "
-                                 "variables")
-            if r["k_max"] != mission.horizon or not isinstance(r["answers"], dict) \
-                    or not r["answers"] or any(a != ["unsat"] * (mission.horizon + 1)
-                                                for a in r["answers"].values()):
-                self.fail(REFUTED_FILE, f"pair {i}: K_max must be the mission's horizon "
-                                        f"({mission.horizon}) and every K's answer unsat", c.id)
+        rows, found = REC.refuted_record(self.spec, c, doc)
+        self.report(found)
         self.refuted_rows = rows
 
-    def refuted_part(self, c: MissionClaim, ok: bool) -> None:
-        used = [r for r in self.refuted_rows
-                if (_key(r["source"]), _key(r["target"])) in self.refuted_used]
+    def refuted_part(self, c: MissionClaim, ok: bool, parts: list[Verdict]) -> None:
+        used = REC.used_pairs(self.refuted_rows, self.refuted_used)
         text = (f"no other system move: {len(used)} refuted pair(s) the counter-strategy "
                 f"relies on (of {len(self.refuted_rows)} recorded)")
+
+        def say(verdict: Verdict, detail: str) -> None:
+            parts.append(verdict)
+            self.verdict(c.id, text, verdict, detail)
         if not ok:
-            self.verdict(c.id, text, Verdict.FAILED, "see the failures")
+            say(Verdict.FAILED, SEE_FAILURES)
             return
         from ..check.limits import check_reruns
         check_reruns(len(used), self.limits, self.res.usage)      # before any pair is re-run
         if not self.use_solvers:
-            self.verdict(c.id, text, Verdict.NOT_RECHECKED, "no solvers were run")
+            say(Verdict.NOT_RECHECKED, NO_SOLVERS)
             return
-        from .rerun import rerun
         upto = self.spec.mission.horizon + 1
-        bad, late = [], 0
-        for i, r in enumerate(self.refuted_rows):
-            if r not in used:
-                continue
-            rr = rerun(self.spec, upto, source=r["source"], target=r["target"],
-                       timeout=self.rerun_timeout, deadline=self.deadline())
-            if rr.budget and not rr.refuted_by:
-                late += 1
-            elif not rr.confirmed:
-                found = rr.refuted_by
-                why = (f"{found[0][0]} finds a plan at K = {found[0][1]}" if found else
-                       f"not unsat on two solvers: {rr.summary()}")
-                self.fail(REFUTED_FILE, f"pair {i} ({_show(r['source'])} -> "
-                                        f"{_show(r['target'])}) is not confirmed: {why}", c.id)
-                bad.append(i)
-        if bad:
-            self.verdict(c.id, text, Verdict.FAILED, f"{len(bad)} pair(s) not confirmed")
-        elif late:
-            self.verdict(c.id, text, Verdict.NOT_RECHECKED,
-                         f"{len(used) - late} of {len(used)} pair(s) re-run now and unsat on two "
-                         f"solvers; {self.budget_note().replace('this re-run', 'the rest')}")
-        else:
-            self.verdict(c.id, text, Verdict.CONFIRMED, "every pair re-run now: unsat on two "
-                                                        "solvers")
+        tally = {"bad": 0, "late": 0, "done": 0}
 
-    def strategy(self, c: MissionClaim) -> None:
-        from ..check.plan import check_plan
-        from ..check.strategy import Evidence, check_outcome
-        mission = self.spec.mission
-        owner = "sys" if c.status == GameStatus.REALIZABLE else "env"
-        file = c.file
+        def pair(i: int, r: dict) -> Callable[[], None]:
+            def job() -> None:
+                from .rerun import rerun
+                rr = rerun(self.spec, upto, source=r["source"], target=r["target"],
+                           timeout=self.rerun_timeout, deadline=self.deadline())
+                if rr.late:
+                    tally["late"] += 1
+                elif not rr.confirmed:
+                    self.fail(REC.REFUTED_FILE, f"pair {i} ({REC.show_state(r['source'])} -> "
+                                                f"{REC.show_state(r['target'])}) is not "
+                                                f"confirmed: {rr.why_not()}", c.id)
+                    tally["bad"] += 1
+                tally["done"] += 1
+                if tally["done"] == len(used):
+                    say(*pairs_verdict(len(used), tally["bad"], tally["late"], self.budget))
+            return job
+        if not used:
+            say(*pairs_verdict(0, 0, 0, self.budget))
+        for n, (i, r) in enumerate(used):
+            self.queue.append(_Job(upto * len(SOLVERS), f"{c.id}\0{n:09d}", pair(i, r)))
+
+    def strategy(self, c: MissionClaim, checked: list[bool]) -> None:
+        file = str(c.file)
         doc = self.read(file)
         if doc is None:
             if file not in self.bad_files:
                 self.fail(file, f"missing: the mission claim is '{c.status}'", c.id)
             return
-        if not isinstance(doc, dict) or doc.get("owner") != owner:
-            self.fail(file, f"owner {doc.get('owner') if isinstance(doc, dict) else None!r}, "
-                            f"but the claim needs {owner!r}", c.id)
-            return
-        plans, task = {}, None
-        if c.computed:
-            task = self.spec.task(mission.task)
-            types = task.var_types()
-            for i, mv in enumerate(doc.get("moves") or []):
-                src, dst, rec = mv.get("source"), mv.get("target"), mv.get("plan") or {}
-                plans[(_key(src), _key(dst))] = rec
-                where = f"move {i} ({_show(src)} -> {_show(dst)})"
-                k = len(rec.get("actions") or [])
-                if rec.get("k") != k:
-                    self.fail(file, f"{where}: k {rec.get('k')!r} but {k} actions", c.id)
-                if mission.horizon is not None and k > mission.horizon:
-                    self.fail(file, f"{where}: a plan with K={k} exceeds the mission's horizon "
-                                    f"({mission.horizon})", c.id)
-                check = check_plan(self.spec, plan_from_json(rec, types), source=src,
-                                   target=dst, task=task.name)
-                for f in check.failures:
-                    self.fail(file, f"{where}: check_plan: {f}", c.id)
-        refuted = frozenset((_key(r["source"]), _key(r["target"])) for r in self.refuted_rows) \
-            if c.rests_on_refuted else None
-        graph = {k: doc.get(k) for k in ("owner", "nodes", "initial", "edges")}
-        check = check_outcome(mission, graph, None,
-                              Evidence(plans, task, refuted, mission.horizon))
+        check = REC.mission_record(self.spec, c, doc, self.refuted_rows)
         self.refuted_used = check.refuted_used
-        for f in check.failures:
-            self.fail(file, f"verify: {f}", c.id)
-        if check.ok:
-            what = "strategy" if owner == "sys" else "counter-strategy"
-            self.ok(f"{file}: {what} re-checked ({len(graph['nodes'])} nodes, Spot emptiness"
-                    + (f"; {len(plans)} computed moves re-checked by check_plan)" if c.computed
+        self.report(check.failures)
+        checked.append(True)
+        if not check.failures:
+            what = "strategy" if c.status == GameStatus.REALIZABLE else "counter-strategy"
+            self.ok(f"{file}: {what} re-checked ({check.nodes} nodes, Spot emptiness"
+                    + (f"; {check.moves} computed moves re-checked by check_plan)" if c.computed
                        else ")"))
 
     # ---------------------------------------------------------- 6. lemmas, README
@@ -616,14 +583,6 @@ class _Audit:
                                 "may say only what the claims say")
         else:
             self.ok(f"{B.README} is the text regenerated from the claims")
-
-
-def _key(s) -> tuple:
-    return tuple(sorted(dict(s or {}).items()))
-
-
-def _show(s) -> str:
-    return ", ".join(f"{k}={v}" for k, v in sorted(dict(s or {}).items()))
 
 
 __all__ = ["audit", "AuditResult", "AuditFailure", "ClaimVerdict", "Verdict"]

@@ -5,7 +5,8 @@ counter-strategy over computed moves have no witness: the audit regenerates
 each query from the bundle's spec with the installed encoder
 (:func:`rimmp_fm.tmp.plan`, ITMP) and asks two solvers now.  Agreement on
 unsat at every K makes the claim *confirmed* (never *certified*: both runs
-read the same encoding).  This module is outside the trusted core on purpose
+read the same encoding; the rule is :attr:`rimmp_fm.check.verdict.Rerun.confirmed`,
+in the trusted core).  This module is outside the trusted core on purpose
 and loads the encoder only when called.
 
 With a ``deadline`` (the audit's solver budget) each backend's run is a forked
@@ -14,39 +15,11 @@ child process, killed when the deadline passes: the run is then ``budget``
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
+from ..check.verdict import Rerun
 from ..status import SolverStatus
 from .discharge import BUDGET_SPENT
 
 RERUN_SOLVERS = ("z3", "cvc5")
-
-
-@dataclass(frozen=True)
-class Rerun:
-    """Each backend's answers for K = 0, 1, … (it stops at the first sat)."""
-
-    upto: int                                  # the claim: no plan with K < upto
-    answers: tuple[tuple[str, tuple[SolverStatus, ...]], ...]
-    errors: tuple[tuple[str, str], ...] = ()   # backend -> why it could not run
-    budget: bool = False                       # a run was stopped by the deadline
-
-    @property
-    def confirmed(self) -> bool:
-        return not self.errors and len(self.answers) >= 2 and all(
-            len(a) == self.upto and all(x == SolverStatus.UNSAT for x in a)
-            for _, a in self.answers)
-
-    @property
-    def refuted_by(self) -> list[tuple[str, int]]:
-        """(backend, K) where a backend found a plan within the claimed bound."""
-        return [(b, a.index(SolverStatus.SAT)) for b, a in self.answers
-                if SolverStatus.SAT in a]
-
-    def summary(self) -> str:
-        parts = [f"{b}: {', '.join(map(str, a)) or 'nothing'}" for b, a in self.answers]
-        parts += [f"{b}: {why}" for b, why in self.errors]
-        return "; ".join(parts)
 
 
 def rerun(spec, upto: int, *, problem=None, source=None, target=None,

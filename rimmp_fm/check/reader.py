@@ -168,6 +168,26 @@ def read_text(root: Path, name: str) -> str:
         raise BundleFormatError(name, f"not UTF-8: {e}") from None
 
 
+def read_reviewer_file(path: Path, cap: int) -> bytes:
+    """The bytes of a file the reviewer names (``audit --spec FILE``), at most ``cap``
+    (OSError if unreadable; a longer file is returned cut at ``cap + 1`` bytes, so it
+    can only compare unequal)."""
+    with open(path, "rb") as fh:
+        return fh.read(cap + 1)
+
+
+def spec_text(data: bytes) -> str | None:
+    """Spec bytes as the spec loader reads them: UTF-8, a leading byte-order mark
+    dropped, CRLF and CR line endings made LF (None if not UTF-8).  A bundle's copy
+    and the reviewer's file are compared in this form, so a spec saved with CRLF or a
+    BOM matches the normalised text its bundle stores."""
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError:
+        return None
+    return text.replace("\r\n", "\n").replace("\r", "\n")
+
+
 def sha256_file(root: Path, name: str) -> str:
     """sha256 of bundle file ``name``, streamed in chunks."""
     path = Path(root) / name
@@ -243,4 +263,5 @@ def read_manifest(root: Path) -> tuple[dict[str, Any], str]:
 __all__ = ["FORMAT", "FORMAT_VERSION", "MANIFEST", "UNSIGNED", "MAX_FILE_BYTES",
            "MAX_BUNDLE_BYTES", "MAX_DIGITS", "MAX_EXPONENT", "BundleFormatError", "BadNumber",
            "rational", "loads", "safe_name", "read_bytes", "read_json", "read_text",
+           "read_reviewer_file", "spec_text",
            "sha256_file", "list_files", "read_manifest"]

@@ -1,8 +1,12 @@
 """``rimmp-check audit DIR``: re-verify a certificate bundle without trusting the encoder.
 
-The manifest's sha256 is printed first (text and ``--json``), for comparison
-with a published value.  Exit codes: 0 every check passes, 1 some check fails (each failure is printed
-as ``FILE: reason``), 2 the bundle is unreadable or malformed.
+The manifest's sha256 is printed first (text, ``--quiet`` and ``--json``), for
+comparison with a published value, then the verdict line.  Exit codes: 0 every
+claim is certified or confirmed, 1 some check fails (each failure is printed as
+``FILE: reason``), 2 the bundle is unreadable or malformed, 3 nothing failed but
+some claim was not re-checked (``--no-solvers``, ``--no-lemmas`` for a lemma set
+that has no certificate, or a spent ``--solver-budget``): the bundle was not
+fully checked.
 """
 from __future__ import annotations
 
@@ -21,16 +25,17 @@ def register(sub) -> None:
                    help="skip re-running the lemmas on the solvers")
     p.add_argument("--no-solvers", action="store_true",
                    help="run no solver: no lemma re-runs, and unsat claims are reported as "
-                        "not re-checked")
+                        "not re-checked (exit 3: not fully checked)")
     p.add_argument("--solver-budget", type=positive_float, default=None, metavar="S",
                    help="seconds (wall clock) all solver runs of the audit may take together "
                         "(default: the audit's limit, 15); claims not re-run in time are "
-                        "reported as not re-checked")
+                        "reported as not re-checked (exit 3)")
     p.add_argument("--spec", metavar="FILE", default=None,
                    help="your own copy of the spec: the audit fails unless the bundle's "
                         "copy is byte-identical")
     p.add_argument("--json", action="store_true", help="print the audit as JSON")
-    p.add_argument("--quiet", action="store_true", help="print only failures")
+    p.add_argument("--quiet", action="store_true",
+                   help="print only the manifest sha256, the verdict line and the failures")
     p.set_defaults(run=run)
 
 
@@ -44,8 +49,10 @@ def run(args) -> int:
     if args.json:
         print_json(res.to_json())
     elif args.quiet:
+        from ..check.verdict import shown
+        print("\n".join(res.head()))
         for f in res.failures:
-            print(f"{args.dir}/{f.file}: {f.reason}")
+            print(f"{shown(args.dir)}/{shown(f.file)}: {shown(f.reason)}")
     else:
         print("\n".join(res.lines()))
     return res.exit_code

@@ -28,7 +28,9 @@ EXIT_CODES = {
     "synth": "0 realizable, 1 unrealizable, 3 unknown",
     "simulate": "0 safe and every waypoint reached, 1 a violation or not reached, 3 unknown",
     "bench": "0 the tables were printed",
-    "audit": "0 every check passed, 1 some check failed, 2 the bundle is malformed",
+    "audit": "0 every claim certified or confirmed, 1 some check failed, 2 the bundle is "
+             "malformed, 3 not fully checked (a claim not re-checked: --no-solvers, or the "
+             "solver budget ran out)",
 }
 COMMON_CODES = ("2 bad input (spec error, bad option, unwritable output), "
                 "70 an internal error (a bug: please report it), "

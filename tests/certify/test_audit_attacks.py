@@ -322,7 +322,8 @@ def test_audit_against_the_reviewers_own_spec(tmp_path):
     mine.write_bytes((SPECS / "zigzag.rimmp").read_bytes() + b"\n")
     res = _audit(b, spec_file=mine)
     assert res.exit_code == 1
-    assert any("not byte-identical" in f.reason for f in _failed_on(res, "spec.rimmp"))
+    assert any("not the text of the reviewer's spec" in f.reason
+               for f in _failed_on(res, "spec.rimmp"))
     missing = _audit(b, spec_file=tmp_path / "nowhere.rimmp")
     assert missing.exit_code == 2 and "unreadable" in missing.failures[0].reason
 
@@ -331,13 +332,16 @@ def test_the_cli_prints_the_manifest_sha256_first(tmp_path, capsys):
     from rimmp_fm.cli.main import main
     b = copy_bundle("zigzag", tmp_path)   # its "no shorter plan" needs a solver re-run
     digest = __import__("hashlib").sha256((b / "manifest.json").read_bytes()).hexdigest()
-    assert main(["audit", str(b), "--no-solvers"]) == 0
+    # "no shorter plan" is not re-run without solvers: not fully checked, exit 3
+    assert main(["audit", str(b), "--no-solvers"]) == 3
     text = capsys.readouterr().out
     assert text.splitlines()[0].startswith(f"manifest sha256 {digest}")
+    assert "NOT FULLY CHECKED" in text.splitlines()[1]
     assert "NOT RE-CHECKED" in text and "CERTIFIED" in text
-    assert main(["audit", str(b), "--no-solvers", "--json"]) == 0
+    assert main(["audit", str(b), "--no-solvers", "--json"]) == 3
     data = json.loads(capsys.readouterr().out)
     assert next(iter(data)) == "manifest_sha256" and data["manifest_sha256"] == digest
+    assert data["fully_checked"] is False and data["exit_code"] == 3
     assert main(["audit", str(b), "--no-solvers", "--spec", str(SPECS / "tug.rimmp")]) == 1
 
 

@@ -108,7 +108,9 @@ def test_check_writes_the_bundle_and_prints_what_is_certified(tmp_path, capsys):
     assert "braking invariant (universal)" in text and "confirmed by z3 and cvc5" in text
     assert f"rimmp-check audit {out}" in text
     assert (out / "manifest.json").is_file()
-    assert main(["audit", str(out), "--jobs", "2"]) == 0
+    # a generous budget: on a loaded machine the default 15 s could leave a re-run
+    # unfinished, which is exit 3 (not fully checked)
+    assert main(["audit", str(out), "--jobs", "2", "--solver-budget", "600"]) == 0
     assert "passed" in capsys.readouterr().out
 
 
@@ -123,7 +125,9 @@ def test_check_defaults_to_out_spec_name_and_reports_unrealizable(tmp_path, caps
 
 def test_audit_exit_codes(tmp_path, capsys):
     b = copy_bundle("zigzag", tmp_path)
-    assert main(["audit", str(b), "--no-lemmas"]) == 0
+    assert main(["audit", str(b), "--no-lemmas", "--solver-budget", "600"]) == 0
+    assert main(["audit", str(b), "--no-solvers"]) == 3       # "no shorter plan" not re-run
+    assert "NOT FULLY CHECKED" in capsys.readouterr().out
     (b / "plans/reach.json").write_text("{}")
     assert main(["audit", str(b), "--no-lemmas", "--quiet"]) == 1
     assert "plans/reach.json: sha256 differs" in capsys.readouterr().out
