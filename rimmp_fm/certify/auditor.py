@@ -262,6 +262,7 @@ class _Audit:
         self.manifest_data = manifest
         self.res.claims = manifest["claims"]
         self.hashes(manifest["files"])
+        self.report(REC.manifest_head(manifest))
         if not self.load_spec(manifest):
             return
         self.work_bounds(manifest)
@@ -276,6 +277,9 @@ class _Audit:
         lemma_claims = [c for c in claims if isinstance(c, LemmaClaim)]
         self.guard(B.README, None, self.readme, manifest)
         self.run_jobs()
+        results = self.read(B.RESULTS) if (self.dir / B.RESULTS).is_file() else None
+        if isinstance(results, dict):
+            self.report(REC.duplicate_rows(results.get("lemmas"), B.RESULTS))
         # the lemma step re-runs its lemmas on the solvers: it takes what is left
         self._job_end = None
         self.guard(B.RESULTS, None, self.lemmas, manifest, lemma_claims)

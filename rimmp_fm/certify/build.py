@@ -113,6 +113,7 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
         from ..errors import RimmpError
         raise RimmpError("certify needs the spec text (load it with rimmp_fm.load_spec)")
     confirm = _other_backend(backend) if confirm == "auto" else confirm
+    _auditable(spec, kmax)
     out = B.prepare(Path(out_dir))
     (out / B.SPEC_FILE).write_text(spec.text, encoding="utf-8")
     timings: dict[str, Any] = {"problems": {}, "lemmas": {}}
@@ -161,7 +162,56 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
     timings["total_seconds"] = round(time.perf_counter() - t0, 3)
     write_json(out / "timings.json", timings)
     result.manifest = B.write_manifest(out, head)
+    _readable(out, result.manifest)
     return result
+
+
+def _auditable(spec, kmax) -> None:
+    """Refuse up front (RimmpError: exit 2, the limit named) a spec whose bundle its own
+    audit would call malformed: the audit's limits on the spec (horizons, problems,
+    robots, mission size) are the pipeline's too."""
+    from ..check.limits import LIMITS, check_spec
+    from ..check.reader import BundleFormatError
+    from ..errors import RimmpError
+    try:
+        check_spec(spec, {"kmax": kmax}, LIMITS)
+    except BundleFormatError as e:
+        raise RimmpError(f"{spec.file or e.file}: the audit could not read this spec's "
+                         f"bundle: {e.reason}") from None
+
+
+def _readable(out: Path, manifest: dict) -> None:
+    """Every file of the written bundle through the audit's strict reader (numbers
+    within its caps, strict JSON): a bundle the audit would call malformed is refused
+    (RimmpError, exit 2, the file and the cap named), never left as an answer."""
+    from ..check import reader as R
+    from ..errors import RimmpError
+    try:
+        for name in manifest["files"]:
+            if name.endswith(".json"):
+                _numbers(R.read_json(out, name), name)
+            else:
+                R.read_bytes(out, name)
+    except (R.BundleFormatError, R.BadNumber) as e:
+        raise RimmpError(f"the bundle exceeds what its audit reads ({e}); numbers in a "
+                         f"bundle have at most {R.MAX_DIGITS} digits") from None
+
+
+def _numbers(doc, name: str) -> None:
+    """No string in ``doc`` holds a run of more digits than the reader's cap (BadNumber);
+    the reader's own checks of every number the audit uses come with the audit."""
+    import re
+    from ..check.reader import MAX_DIGITS, BadNumber
+    long_run = re.compile(r"\d{%d,}" % (MAX_DIGITS + 1))
+    stack = [doc]
+    while stack:
+        x = stack.pop()
+        if isinstance(x, dict):
+            stack += x.values()
+        elif isinstance(x, list):
+            stack += x
+        elif isinstance(x, str) and long_run.search(x):
+            raise BadNumber(f"{name}: a number of more than {MAX_DIGITS} digits")
 
 
 def _synthesize(spec, game, backend, jobs, timeout, progress):

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from textwrap import wrap
 
+from ..check.verdict import shown
 from .obligations import DEFINITIONS, INVARIANT
 
 GROUPS = [
@@ -33,7 +34,8 @@ def _item(c: dict) -> list[str]:
 
 def readme_text(manifest_head: dict, results: dict) -> str:
     name = manifest_head["spec"]
-    lines = [f'Certificate bundle for spec "{name}" (rimmp-fm {manifest_head["tool_version"]})',
+    lines = [f'Certificate bundle for spec "{shown(name)}" '
+             f'(rimmp-fm {shown(manifest_head["tool_version"])})',
              "",
              "Re-check everything (hashes, spec, plans, strategy, lemmas on two solvers):",
              "    rimmp-check audit THIS_DIRECTORY",

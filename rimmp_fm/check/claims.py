@@ -99,6 +99,17 @@ def _int(x, what: str, none: bool = False) -> int | None:
     return x
 
 
+#: the solvers whose answers a claim may record (their names become claim text)
+SOLVER_NAMES = ("z3", "cvc5", "yices")
+
+
+def _solver(x: object, what: str) -> str:
+    if x not in SOLVER_NAMES:
+        raise ValueError(f"{what} {x!r} is not one of the known solvers "
+                         f"({', '.join(SOLVER_NAMES)})")
+    return str(x)
+
+
 def _str(x, what: str) -> str:
     if not isinstance(x, str) or not x:
         raise ValueError(f"{what} must be a name")
@@ -184,7 +195,7 @@ class ProblemClaim:
         c = cls(_str(d.get("problem"), "problem"), status,
                 _int(d.get("k"), "k", none=status != SolverStatus.SAT),
                 _int(d.get("k_max"), "k_max"), d.get("shortest") is True,
-                tuple((_str(b, "backend"), _statuses(a, f"answers of {b}"))
+                tuple((_solver(b, "backend"), _statuses(a, f"answers of {b}"))
                       for b, a in answers.items()))
         c.check_answers()
         return c
@@ -346,7 +357,7 @@ class LemmaClaim:
             and text.startswith("REFUTED: ") else ""
         return cls(_str(d.get("scope"), "scope"), LemmaStatus(d.get("status")),
                    tuple(_str(f, "file") for f in files),
-                   tuple(_str(s, "solver") for s in solvers),
+                   tuple(_solver(s, "solver") for s in solvers),
                    reason if isinstance(reason, str) else "",
                    exact=d.get("certified") is True, refuted_by=refuted_by,
                    counterexample=tuple(sorted(cex.items())))

@@ -25,7 +25,7 @@ Monomial = tuple[tuple[str, int], ...]
 Scalar = int | Fraction     # what arithmetic with a Poly lifts to a constant polynomial
 # a polynomial's JSON form: [["p/q", {"x": 2, "y": 1}], ...]
 PolyJson = list[list[str | dict[str, int]]]
-MAX_DIGITS = 200          # cap on the digits of one number in a certificate file
+MAX_DIGITS = 1000         # cap on the digits of one number in a certificate file (reader's)
 MAX_EXPONENT = 64
 _NUM = re.compile(r"-?[0-9]+(/[0-9]+)?")
 _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")

@@ -38,7 +38,7 @@ UNSIGNED = ("timings.json",)   # the only file a bundle may hold unsigned (wall-
 MAX_FILE_BYTES = 16 * 1024 * 1024
 MAX_BUNDLE_BYTES = 64 * 1024 * 1024
 MAX_FILES = 10_000
-MAX_DIGITS = 200
+MAX_DIGITS = 1000   # the spec language's own cap on a number literal (lang.source)
 MAX_EXPONENT = 400
 _CHUNK = 1 << 16
 

@@ -23,6 +23,7 @@ auditor reports that as a failure of the file.
 """
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from typing import Any, Iterable, Mapping, Sequence
 
@@ -33,6 +34,34 @@ from .verdict import AuditFailure, failure, shown
 MANIFEST = "manifest.json"
 SPEC_FILE = "spec.rimmp"
 README = "README.txt"
+
+
+_VERSION = re.compile(r"[0-9A-Za-z][0-9A-Za-z.+-]{0,63}")
+
+
+def manifest_head(m: Mapping[str, Any]) -> list[AuditFailure]:
+    """The manifest's free text that reaches the regenerated README: the tool and its
+    version must be a version string (no newline, no control character)."""
+    out = []
+    if m.get("tool") != "rimmp-fm":
+        out.append(failure(MANIFEST, f"'tool' is {shown(repr(m.get('tool')))}, not 'rimmp-fm'"))
+    v = m.get("tool_version")
+    if not isinstance(v, str) or not _VERSION.fullmatch(v):
+        out.append(failure(MANIFEST, f"'tool_version' {shown(repr(v))} is not a version string"))
+    return out
+
+
+def duplicate_rows(rows: Any, file: str) -> list[AuditFailure]:
+    """results.json lists each lemma file once (a second row would be printed twice
+    but checked once)."""
+    seen: set[Any] = set()
+    out = []
+    for r in rows if isinstance(rows, list) else ():
+        name = r.get("file") if isinstance(r, dict) else None
+        if name in seen:
+            out.append(failure(file, f"lemma {shown(repr(name))} is listed twice"))
+        seen.add(name)
+    return out
 
 
 def expected_ids(spec: Any, lemma_scopes: Sequence[str]) -> list[str]:
@@ -251,6 +280,6 @@ def unneeded(listed: Iterable[str], needed: set[str]) -> list[AuditFailure]:
                           "cannot check it)") for name in sorted(listed) if name not in needed]
 
 
-__all__ = ["expected_ids", "claim_table", "problem_bound", "problem_record", "refuted_record",
+__all__ = ["manifest_head", "duplicate_rows", "expected_ids", "claim_table", "problem_bound", "problem_record", "refuted_record",
            "MissionCheck", "mission_record", "used_pairs", "needed_files", "unneeded", "key",
            "show_state"]

@@ -1,0 +1,305 @@
+"""Only checked claims pass: the audit exits 0 only when every claim part is certified
+or confirmed, a skipped check is never shown as passed, the audit (not the manifest)
+orders and budgets the solver re-runs, every listed file is one a claim needs, and
+free text from a bundle is shown escaped.  Each hostile case is a bundle re-hashed
+after the edit; forgeries exit 1 (2 if malformed), honest work passes, nothing
+exits 70."""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+import rimmp_fm
+from rimmp_fm.certify.bundle import rehash
+from rimmp_fm.check.claims import ProblemClaim
+from rimmp_fm.check.verdict import Rerun
+from rimmp_fm.status import SolverStatus
+
+from bundle_cases import CERTS, ROOT, SPECS, copy_bundle, edit_json
+
+WAREHOUSE_H2 = (SPECS / "warehouse.rimmp").read_text().replace("horizon 12", "horizon 2")
+
+
+def _failed_on(res, file, claim=None):
+    return [f for f in res.failures if f.file == file and (claim is None or f.claim == claim)]
+
+
+def _rewrite_readme(b):
+    from rimmp_fm.certify.readme import readme_text
+    m = json.loads((b / "manifest.json").read_text())
+    head = {k: v for k, v in m.items() if k not in ("format", "format_version", "unsigned",
+                                                     "files")}
+    results = json.loads((b / "lemmas/results.json").read_text())
+    (b / "README.txt").write_text(readme_text(head, results))
+
+
+def _cli(*args):
+    """The CLI in a fresh interpreter on a UTF-8 stdout (what a terminal gives)."""
+    env = {**os.environ, "PYTHONIOENCODING": "utf-8"}
+    return subprocess.run([sys.executable, "-m", "rimmp_fm.cli.main", *map(str, args)],
+                          capture_output=True, text=True, encoding="utf-8", env=env, cwd=ROOT,
+                          timeout=600)
+
+
+# ------------------------------------------------------------ exit 3: not fully checked
+def test_an_audit_without_solvers_of_an_unsat_claim_exits_3_and_says_so(tmp_path):
+    res = rimmp_fm.audit(CERTS / "zigzag", use_solvers=False)
+    assert res.ok and not res.fully_checked and res.exit_code == 3
+    assert "NOT FULLY CHECKED" in res.lines()[1]
+    data = res.to_json()
+    assert data["fully_checked"] is False and data["exit_code"] == 3 and data["status"] == \
+        "passed"
+
+
+def test_a_fully_certified_bundle_exits_0_without_solvers():
+    res = rimmp_fm.audit(CERTS / "relay", use_solvers=False)
+    assert res.fully_checked and res.exit_code == 0, res.lines()
+
+
+def test_quiet_still_prints_the_manifest_sha256_and_the_verdict_line():
+    run = _cli("audit", CERTS / "zigzag", "--no-solvers", "--quiet")
+    assert run.returncode == 3, run.stdout + run.stderr
+    first, second = run.stdout.splitlines()[:2]
+    assert first.startswith("manifest sha256 ") and "NOT FULLY CHECKED" in second
+    ok = _cli("audit", CERTS / "relay", "--no-solvers", "--quiet")
+    assert ok.returncode == 0 and ok.stdout.splitlines()[1].endswith(
+        "passed (every claim certified or confirmed)")
+
+
+def test_the_help_documents_exit_3():
+    run = _cli("audit", "--help")
+    assert "3 not fully checked" in " ".join(run.stdout.split())
+
+
+# ------------------------------------------------------------ a skipped check is not passed
+def test_a_plan_that_failed_its_hash_is_not_certified(tmp_path):
+    b = copy_bundle("zigzag", tmp_path)
+    edit_json(b / "plans/reach.json", lambda d: d["waypoints"][1].__setitem__(0, "7/2"))
+    res = rimmp_fm.audit(b, use_solvers=False)         # not re-hashed: the hash fails
+    assert res.exit_code == 1
+    assert any("sha256 differs" in f.reason for f in _failed_on(res, "plans/reach.json"))
+    mine = [v for v in res.verdicts if v.claim == "problem reach"]
+    assert mine and all(v.verdict == "failed" for v in mine), mine
+    assert all(v["verdict"] != "certified" for v in res.to_json()["verdicts"]
+               if v["claim"] == "problem reach")
+
+
+def test_a_strategy_that_failed_its_hash_is_not_certified(tmp_path):
+    b = copy_bundle("relay", tmp_path)
+    edit_json(b / "strategy.json", lambda d: d["edges"].reverse())
+    res = rimmp_fm.audit(b, use_solvers=False)
+    assert res.exit_code == 1
+    assert [str(v.verdict) for v in res.verdicts if v.claim == "mission"] == ["failed"]
+
+
+# ------------------------------------------------------------ the audit's own schedule
+def _two_problem_bundle(tmp_path):
+    """zigzag with a second, expensive problem (horizon 256, truly without a plan) whose
+    claim comes first, and a forged "no plan within 20" for reach (a plan exists)."""
+    b = copy_bundle("zigzag", tmp_path)
+    spec = b / "spec.rimmp"
+    text = spec.read_text()
+    head, sep, rest = text.partition("problem reach")
+    far = "problem far for R1 using go { goal false  horizon 256 }\n"
+    spec.write_text(head + far + sep + rest)
+    for name, k_max in (("far", 256), ("reach", 20)):
+        record = {"status": "unsat", "k": None, "backend": "z3", "actions": [], "waypoints": [],
+                  "tunnels": [], "horizons": [{"k": i, "status": "unsat"}
+                                              for i in range(k_max + 1)],
+                  "task": "go", "problem": name, "shortest": False, "k_max": k_max,
+                  "states": []}
+        (b / f"plans/{name}.json").write_text(json.dumps(record))
+    claims = [ProblemClaim(n, SolverStatus.UNSAT, None, k, False,
+                           (("z3", (SolverStatus.UNSAT,) * (k + 1)),
+                            ("cvc5", (SolverStatus.UNSAT,) * (k + 1)))).to_json()
+              for n, k in (("far", 256), ("reach", 20))]
+    edit_json(b / "manifest.json", lambda m: m.update(
+        claims=claims + [c for c in m["claims"] if c["kind"] != "plan"]))
+    _rewrite_readme(b)
+    rehash(b)
+    return b
+
+
+def test_re_runs_go_cheapest_first_with_a_fair_share_whatever_the_manifest_order(
+        tmp_path, monkeypatch):
+    """Hostile case 1: a true, expensive claim placed first cannot spend the budget of
+    the false one after it."""
+    import time
+    from rimmp_fm.certify import rerun as rerun_mod
+    b = _two_problem_bundle(tmp_path)
+    calls = []
+
+    def fake(spec, upto, *, problem=None, deadline=None, **kw):
+        calls.append((problem, upto, deadline - time.monotonic()))
+        if problem == "reach":     # the forged claim: a plan at K = 10
+            return Rerun(upto, (("z3", (SolverStatus.UNSAT,) * 10 + (SolverStatus.SAT,)),))
+        return Rerun(upto, (), (("z3", "the solver budget was spent"),), budget=True)
+    monkeypatch.setattr(rerun_mod, "rerun", fake)
+    res = rimmp_fm.audit(b, lemmas=False, solver_budget=15.0)
+    assert [c[:2] for c in calls] == [("reach", 21), ("far", 257)]
+    assert calls[0][2] <= 15.0 / 2 + 0.5       # its share: half of the budget, not all
+    assert res.exit_code == 1
+    assert any("finds a plan at K = 10" in f.reason for f in _failed_on(res, "plans/reach.json"))
+    far = next(v for v in res.verdicts if v.claim == "problem far")
+    assert far.verdict == "not re-checked"
+
+
+def test_a_true_claim_not_re_run_in_time_gives_exit_3_never_0(tmp_path):
+    b = _two_problem_bundle(tmp_path)
+    edit_json(b / "manifest.json", lambda m: m.update(
+        claims=[c for c in m["claims"] if c["id"] != "problem reach"]))
+    spec = b / "spec.rimmp"
+    text = spec.read_text()
+    start = text.index("problem reach")
+    spec.write_text(text[:start] + text[text.index("}", start) + 1:])
+    (b / "plans/reach.json").unlink()
+    _rewrite_readme(b)
+    rehash(b)
+    res = rimmp_fm.audit(b, lemmas=False, solver_budget=1e-6)
+    assert res.ok and res.exit_code == 3, res.lines()
+
+
+# ------------------------------------------------------------ hostile case 7
+@pytest.fixture(scope="module")
+def h2_bundle(tmp_path_factory):
+    out = tmp_path_factory.mktemp("h2") / "wh2"
+    rimmp_fm.certify(WAREHOUSE_H2, out, jobs=1, lemma_timeout=300.0)
+    return out
+
+
+def test_a_counter_strategy_over_unchecked_refuted_pairs_is_not_certified(h2_bundle):
+    res = rimmp_fm.audit(h2_bundle, use_solvers=False)
+    mission = {v.statement: str(v.verdict) for v in res.verdicts if v.claim == "mission"}
+    assert set(mission.values()) == {"not re-checked"}, mission
+    assert res.exit_code == 3
+    assert "CERTIFIED       mission" not in "\n".join(res.lines())
+
+
+# ------------------------------------------------------------ every listed file is needed
+@pytest.mark.parametrize("name,content", [
+    ("strategy.json", '{"owner": "sys", "nodes": [], "initial": [], "edges": []}\n'),
+    ("NOTES.txt", "certified by hand\n"),
+    ("plans/proof.json", "{}\n"),
+])
+def test_a_listed_file_no_claim_needs_is_refused(tmp_path, name, content):
+    b = copy_bundle("tug", tmp_path)                 # unrealizable: a counter-strategy
+    (b / name).parent.mkdir(exist_ok=True)
+    (b / name).write_text(content)
+    rehash(b)
+    res = rimmp_fm.audit(b, use_solvers=False)
+    assert res.exit_code == 1
+    assert any("no claim needs this file" in f.reason for f in _failed_on(res, name)), \
+        res.lines()
+
+
+def test_the_honest_bundles_list_only_needed_files():
+    for name in ("relay", "tug", "warehouse", "zigzag"):
+        res = rimmp_fm.audit(CERTS / name, use_solvers=False)
+        assert not any("no claim needs" in f.reason for f in res.failures), res.lines()
+
+
+# ------------------------------------------------------------ free text
+def test_a_tool_version_with_a_newline_is_rejected(tmp_path):
+    b = copy_bundle("relay", tmp_path)
+    edit_json(b / "manifest.json", lambda m: m.update(tool_version="0.1.0)\nCERTIFIED (all"))
+    _rewrite_readme(b)
+    assert "\nCERTIFIED (all" not in (b / "README.txt").read_text()
+    rehash(b)
+    res = rimmp_fm.audit(b, use_solvers=False)
+    assert res.exit_code == 1
+    assert any("'tool_version'" in f.reason for f in _failed_on(res, "manifest.json"))
+
+
+def test_a_confirming_backend_that_is_no_solver_is_rejected(tmp_path):
+    b = copy_bundle("zigzag", tmp_path)
+
+    def rename(m):
+        c = m["claims"][0]
+        c["answers"] = {("hand-checked, trust me" if k == "cvc5" else k): v
+                        for k, v in c["answers"].items()}
+    edit_json(b / "manifest.json", rename)
+    rehash(b)
+    res = rimmp_fm.audit(b, use_solvers=False)
+    assert res.exit_code == 1
+    assert any("not one of the known solvers" in f.reason
+               for f in _failed_on(res, "manifest.json", "problem reach"))
+
+
+def test_a_lemma_listed_twice_in_results_is_rejected(tmp_path):
+    b = copy_bundle("relay", tmp_path)
+    edit_json(b / "lemmas/results.json", lambda r: r["lemmas"].append(r["lemmas"][0]))
+    _rewrite_readme(b)
+    rehash(b)
+    res = rimmp_fm.audit(b, use_solvers=False)
+    assert res.exit_code == 1
+    assert any("listed twice" in f.reason for f in _failed_on(res, "lemmas/results.json"))
+
+
+def test_a_lone_surrogate_and_ansi_escapes_are_printed_escaped_never_exit_70(tmp_path):
+    b = copy_bundle("zigzag", tmp_path)
+
+    def forge(m):
+        m["files"]["plans/\ud800.json"] = "0" * 64
+        m["claims"][0]["id"] = "\x1b[32mpassed\x1b[0m"
+    edit_json(b / "manifest.json", forge)
+    for args in (("audit", b, "--no-solvers"), ("audit", b, "--no-solvers", "--quiet"),
+                 ("audit", b, "--no-solvers", "--json")):
+        run = _cli(*args)
+        assert run.returncode == 1, run.stdout + run.stderr
+        assert "\x1b" not in run.stdout and "\ud800" not in run.stdout
+        assert "Traceback" not in run.stderr
+    run = _cli("audit", b, "--no-solvers")
+    assert "\\ud800" in run.stdout and "\\x1b[32m" in run.stdout
+
+
+# ------------------------------------------------------------ the spec copy
+def test_a_spec_copy_that_is_a_path_is_not_followed(tmp_path):
+    """Hostile case 5: a one-line spec copy naming a file outside the bundle."""
+    b = copy_bundle("zigzag", tmp_path)
+    (b / "spec.rimmp").write_text(str(SPECS / "zigzag.rimmp"))
+    rehash(b)
+    res = rimmp_fm.audit(b, use_solvers=False)
+    assert res.exit_code == 1
+    assert any("does not load" in f.reason for f in _failed_on(res, "spec.rimmp"))
+
+
+@pytest.mark.parametrize("dress", ["crlf", "bom", "both", "cr"])
+def test_the_reviewers_spec_with_other_line_endings_or_a_bom_matches(tmp_path, dress):
+    b = copy_bundle("zigzag", tmp_path)
+    data = (b / "spec.rimmp").read_bytes()
+    if dress in ("crlf", "both"):
+        data = data.replace(b"\n", b"\r\n")
+    if dress == "cr":
+        data = data.replace(b"\n", b"\r")
+    if dress in ("bom", "both"):
+        data = b"\xef\xbb\xbf" + data
+    mine = tmp_path / "mine.rimmp"
+    mine.write_bytes(data)
+    res = rimmp_fm.audit(b, use_solvers=False, spec_file=mine)
+    assert res.ok, res.lines()
+    other = tmp_path / "other.rimmp"
+    other.write_bytes(data.replace(b"horizon 20", b"horizon 21"))
+    assert rimmp_fm.audit(b, use_solvers=False, spec_file=other).exit_code == 1
+
+
+# ------------------------------------------------------------ the pipeline's bundles
+def test_a_horizon_beyond_the_audits_limit_is_refused_up_front(tmp_path):
+    text = (SPECS / "zigzag.rimmp").read_text().replace("horizon 20", "horizon 300")
+    with pytest.raises(rimmp_fm.RimmpError, match="the audit's limit of 256"):
+        rimmp_fm.certify(text, tmp_path / "z")
+    assert not (tmp_path / "z").exists()
+
+
+def test_the_reader_takes_the_numbers_the_spec_language_writes():
+    from rimmp_fm.check import reader as R
+    from rimmp_fm.lang.source import MAX_DIGITS as SPEC_DIGITS
+    assert R.MAX_DIGITS >= SPEC_DIGITS
+    n = "7" * 242
+    assert R.rational(f"{n}/3") == int(n) / R.Fraction(3)
+    assert R.loads(f'{{"x": {n}}}'.encode(), "f.json") == {"x": int(n)}
+    with pytest.raises(R.BadNumber):
+        R.rational("7" * (R.MAX_DIGITS + 1))
