@@ -1,4 +1,4 @@
-"""The formula core and what the trusted core reads type check under ``mypy --strict``
+"""The formula core, the trusted core and the audit type check under ``mypy --strict``
 (pyproject.toml [tool.mypy])."""
 from __future__ import annotations
 
@@ -15,6 +15,8 @@ STRICT = ["rimmp_fm/logic", "rimmp_fm/geometry", "rimmp_fm/lang/model.py",
           "rimmp_fm/status.py", "rimmp_fm/_exact.py"]
 if (ROOT / "rimmp_fm" / "check").is_dir():
     STRICT.append("rimmp_fm/check")
+# the audit: its orchestration, its solver re-runs and its command
+STRICT += ["rimmp_fm/certify/auditor.py", "rimmp_fm/certify/rerun.py", "rimmp_fm/cli/audit.py"]
 
 
 def test_the_strict_packages_pass_mypy_strict(request):

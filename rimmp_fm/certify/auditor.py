@@ -30,14 +30,15 @@ claim part gets a verdict: *certified*, *confirmed*, *not re-checked* or
 """
 from __future__ import annotations
 
+import os
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Callable, Mapping, Sequence
 
 from ..check import reader as R
 from ..check import records as REC
-from ..check.claims import LemmaClaim, MissionClaim, ProblemClaim
+from ..check.claims import Claim, LemmaClaim, MissionClaim, ProblemClaim
 from ..check.limits import LIMITS, AuditLimits
 from ..check.verdict import (NO_SOLVERS, NOTHING_CLAIMED, SEE_FAILURES, AuditFailure,
                              ClaimVerdict, Verdict, budget_note, exit_code, fully_checked,
@@ -130,8 +131,10 @@ class AuditResult:
                 "not_rechecked": len(self.not_rechecked), "summary": self.summary()}
 
 
-def audit(bundle_dir, *, solvers=SOLVERS, lemma_timeout: float | None = 60.0, jobs: int = 1,
-          lemmas: bool = True, use_solvers: bool = True, spec_file=None,
+def audit(bundle_dir: str | os.PathLike[str], *, solvers: Sequence[str] = SOLVERS,
+          lemma_timeout: float | None = 60.0, jobs: int = 1,
+          lemmas: bool = True, use_solvers: bool = True,
+          spec_file: str | os.PathLike[str] | None = None,
           rerun_timeout: float | None = 120.0, limits: AuditLimits = LIMITS,
           solver_budget: float | None = None) -> AuditResult:
     """Audit the bundle at ``bundle_dir``.
@@ -167,8 +170,10 @@ class _Job:
 
 
 class _Audit:
-    def __init__(self, res: AuditResult, solvers, timeout, jobs, lemmas: bool,
-                 use_solvers: bool = True, spec_file=None, rerun_timeout=120.0,
+    def __init__(self, res: AuditResult, solvers: Sequence[str], timeout: float | None,
+                 jobs: int, lemmas: bool, use_solvers: bool = True,
+                 spec_file: str | os.PathLike[str] | None = None,
+                 rerun_timeout: float | None = 120.0,
                  limits: AuditLimits = LIMITS, solver_budget: float | None = None):
         self.res, self.dir = res, res.path
         self.solvers, self.timeout, self.jobs, self.do_lemmas = solvers, timeout, jobs, lemmas
@@ -188,14 +193,14 @@ class _Audit:
         self.expected: list[str] = []
 
     # ---------------------------------------------------------- plumbing
-    def fail(self, file, reason, claim=None):
+    def fail(self, file: str, reason: str, claim: str | None = None) -> None:
         self.res.fail(file, reason, claim)
 
     def report(self, found: list[AuditFailure]) -> None:
         for f in found:
             self.res.fail(f.file, f.reason, f.claim)
 
-    def ok(self, what):
+    def ok(self, what: str) -> None:
         self.res.checked.append(what)
 
     def verdict(self, claim: str, statement: str, verdict: Verdict, detail: str = "") -> None:
@@ -216,7 +221,8 @@ class _Audit:
     def failures(self) -> int:
         return len(self.res.failures)
 
-    def guard(self, file: str, claim, check, *args) -> bool:
+    def guard(self, file: str, claim: str | None, check: Callable[..., None], *args: Any
+              ) -> bool:
         """Run one check; True iff it added no failure.  Malformed content it trips
         over is a failure of ``file`` (unreadable files make the bundle malformed)."""
         n = self.failures()
@@ -231,7 +237,7 @@ class _Audit:
             self.fail(file, f"malformed content: {type(e).__name__}: {e}", claim)
         return self.failures() == n
 
-    def read(self, name: str):
+    def read(self, name: str) -> Any:
         if name in self.bad_files:
             return None
         if name not in self.docs:
@@ -311,7 +317,7 @@ class _Audit:
                     "its certificates, not on the solvers)")
 
     # ---------------------------------------------------------- 1. hashes
-    def hashes(self, files: dict) -> None:
+    def hashes(self, files: dict[str, str]) -> None:
         present = R.list_files(self.dir)          # refuses symlinks and special files
         good = 0
         for name, digest in files.items():
@@ -330,7 +336,7 @@ class _Audit:
             self.ok(f"sha256 of all {good} files matches the manifest")
 
     # ---------------------------------------------------------- 1b. work bounds
-    def work_bounds(self, manifest) -> None:
+    def work_bounds(self, manifest: dict[str, Any]) -> None:
         """Every count the audit's work grows with, against ``self.limits``, before any
         plan, strategy or solver is run (BundleFormatError: the bundle is malformed)."""
         from ..check.limits import check_bundle, check_spec
@@ -344,7 +350,7 @@ class _Audit:
         check_bundle(self.spec, docs, self.limits, self.res.usage)
 
     # ---------------------------------------------------------- 2. spec
-    def load_spec(self, manifest) -> bool:
+    def load_spec(self, manifest: dict[str, Any]) -> bool:
         from ..errors import RimmpError
         from ..lang.load import load_spec
         name = manifest.get("spec_file")
@@ -391,7 +397,7 @@ class _Audit:
         scopes = list(dict.fromkeys(lem.scope for _, lem in entries))
         return scopes + [f"robot {r['robot']}" for r in robots if r["status"] != "instantiated"]
 
-    def claim_table(self, raw: list[dict]) -> list:
+    def claim_table(self, raw: list[dict[str, Any]]) -> list[Claim]:
         """The typed claims, exactly one per expected id (failures for the rest)."""
         self.expected = REC.expected_ids(self.spec, self.lemma_scopes())
         good, found = REC.claim_table(raw, self.expected)
@@ -414,7 +420,7 @@ class _Audit:
         entries, _ = lemma_set(self.spec)
         return [KYX] if archive(None, entries) else []
 
-    def needed(self, files: dict, claims: list) -> None:
+    def needed(self, files: dict[str, str], claims: list[Claim]) -> None:
         found = REC.unneeded(files, REC.needed_files(claims, self.fixed_files()))
         self.report(found)
         for f in found:
@@ -446,7 +452,7 @@ class _Audit:
             self.ok(f"{c.file}: plan K={c.k} re-checked by check_plan (exact)")
 
     def unsat_part(self, cid: str, text: str, file: str, record_ok: bool, upto: int,
-                   **query) -> None:
+                   **query: Any) -> None:
         if not record_ok:
             self.verdict(cid, text, Verdict.FAILED, SEE_FAILURES)
             return
@@ -530,7 +536,7 @@ class _Audit:
         upto = self.spec.mission.horizon + 1
         tally = {"bad": 0, "late": 0, "done": 0}
 
-        def pair(i: int, r: dict) -> Callable[[], None]:
+        def pair(i: int, r: Mapping[str, Any]) -> Callable[[], None]:
             def job() -> None:
                 from .rerun import rerun
                 rr = rerun(self.spec, upto, source=r["source"], target=r["target"],
@@ -569,11 +575,11 @@ class _Audit:
                        else ")"))
 
     # ---------------------------------------------------------- 6. lemmas, README
-    def lemmas(self, manifest, claims: list[LemmaClaim]) -> None:
+    def lemmas(self, manifest: dict[str, Any], claims: list[LemmaClaim]) -> None:
         from .audit_lemmas import check_lemmas
         check_lemmas(self, manifest, claims)
 
-    def readme(self, manifest) -> None:
+    def readme(self, manifest: dict[str, Any]) -> None:
         from .readme import readme_text
         if B.README in self.bad_files:
             return

@@ -15,6 +15,8 @@ child process, killed when the deadline passes: the run is then ``budget``
 """
 from __future__ import annotations
 
+from typing import Any, Mapping, Sequence
+
 from ..check.verdict import Rerun
 from ..status import SolverStatus
 from .discharge import BUDGET_SPENT
@@ -22,13 +24,16 @@ from .discharge import BUDGET_SPENT
 RERUN_SOLVERS = ("z3", "cvc5")
 
 
-def rerun(spec, upto: int, *, problem=None, source=None, target=None,
-          backends=RERUN_SOLVERS, timeout: float | None = 60.0,
+def rerun(spec: Any, upto: int, *, problem: str | None = None,
+          source: Mapping[str, Any] | None = None, target: Mapping[str, Any] | None = None,
+          backends: Sequence[str] = RERUN_SOLVERS, timeout: float | None = 60.0,
           deadline: float | None = None) -> Rerun:
     """Re-ask "is there a plan with K < ``upto``?" on every backend (ITMP from K = 0);
     ``deadline`` (``time.monotonic()``): no run goes beyond it."""
     from ..tmp import plan
-    answers, errors, budget = [], [], False
+    answers: list[tuple[str, tuple[SolverStatus, ...]]] = []
+    errors: list[tuple[str, str]] = []
+    budget = False
     if deadline is not None and upto > 0:
         spec = _warm(spec, problem, source, target)
     for b in backends:
@@ -45,9 +50,9 @@ def rerun(spec, upto: int, *, problem=None, source=None, target=None,
                 continue
             kind, value = got
             if kind == "error":
-                errors.append((b, value))
+                errors.append((b, str(value)))
             else:
-                answers.append((b, tuple(SolverStatus(x) for x in value)))
+                answers.append((b, tuple(SolverStatus(x) for x in value)))  # type: ignore[attr-defined]
             continue
         try:
             res = plan(spec, **query)
@@ -58,7 +63,7 @@ def rerun(spec, upto: int, *, problem=None, source=None, target=None,
     return Rerun(upto, tuple(answers), tuple(errors), budget)
 
 
-def _warm(spec, problem, source, target):
+def _warm(spec: Any, problem: Any, source: Any, target: Any) -> Any:
     """The loaded spec with its task encoding cached, built here once: every forked
     re-run inherits it instead of building it again for each backend."""
     from ..tmp.formulas import task_encoding
@@ -71,7 +76,7 @@ def _warm(spec, problem, source, target):
     return spec
 
 
-def _child(conn, plan, spec, query) -> None:
+def _child(conn: Any, plan: Any, spec: Any, query: dict[str, Any]) -> None:
     try:
         res = plan(spec, **query)
         conn.send(("answers", [str(h.status) for h in res.horizons]))
@@ -81,7 +86,8 @@ def _child(conn, plan, spec, query) -> None:
         conn.close()
 
 
-def _before(deadline: float, plan, spec, query) -> tuple[str, object] | None:
+def _before(deadline: float, plan: Any, spec: Any, query: dict[str, Any]
+            ) -> tuple[str, object] | None:
     """``plan(spec, **query)`` in a forked child: ("answers", statuses) or ("error",
     why), or None if the deadline passed first (the child is killed)."""
     import multiprocessing as mp
@@ -99,7 +105,8 @@ def _before(deadline: float, plan, spec, query) -> tuple[str, object] | None:
     try:
         if parent.poll(max(0.0, deadline - time.monotonic())):
             try:
-                return parent.recv()
+                got: tuple[str, object] = parent.recv()
+                return got
             except EOFError:
                 return "error", f"the re-run process ended (exit {proc.exitcode})"
         return None

@@ -74,7 +74,7 @@ LEMMA_NOTE = ("the loop-invariant, differential-cut and dW steps are recorded, n
 REFUTED_FILE = "refuted.json"
 
 
-def _unsat_evidence(answers: Mapping[str, tuple], upto: int) -> tuple[Evidence, list[str]]:
+def _unsat_evidence(answers: Mapping[str, tuple[SolverStatus, ...]], upto: int) -> tuple[Evidence, list[str]]:
     """Evidence that every K < ``upto`` is unsat, from each backend's per-K answers."""
     full = [b for b, a in answers.items()
             if len(a) >= upto and all(x == SolverStatus.UNSAT for x in a[:upto])]
@@ -85,13 +85,13 @@ def _unsat_evidence(answers: Mapping[str, tuple], upto: int) -> tuple[Evidence, 
     return (Evidence.ONE_SOLVER if full else Evidence.NONE), full
 
 
-def _statuses(x, what: str) -> tuple[SolverStatus, ...]:
+def _statuses(x: object, what: str) -> tuple[SolverStatus, ...]:
     if not isinstance(x, list):
         raise ValueError(f"{what} must be a list of answers")
     return tuple(SolverStatus(a) for a in x)
 
 
-def _int(x, what: str, none: bool = False) -> int | None:
+def _int(x: object, what: str, none: bool = False) -> int | None:
     if x is None and none:
         return None
     if type(x) is not int or x < 0:
@@ -110,7 +110,7 @@ def _solver(x: object, what: str) -> str:
     return str(x)
 
 
-def _str(x, what: str) -> str:
+def _str(x: object, what: str) -> str:
     if not isinstance(x, str) or not x:
         raise ValueError(f"{what} must be a name")
     return x
@@ -157,7 +157,7 @@ class ProblemClaim:
     def unsat_evidence(self) -> tuple[Evidence, list[str]]:
         return _unsat_evidence(dict(self.answers), self.unsat_upto or 0)
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         d: dict[str, Any] = {"id": self.id, "kind": str(self.kind), "problem": self.problem,
                              "files": [self.file]}
         if self.status == SolverStatus.SAT:
@@ -186,7 +186,7 @@ class ProblemClaim:
         return d
 
     @classmethod
-    def from_json(cls, d: Mapping) -> "ProblemClaim":
+    def from_json(cls, d: Mapping[str, Any]) -> "ProblemClaim":
         answers = d.get("answers")
         if not isinstance(answers, dict):
             raise ValueError("'answers' must map each backend to its answers")
@@ -194,7 +194,7 @@ class ProblemClaim:
                   "unknown": SolverStatus.UNKNOWN}[d["kind"]]
         c = cls(_str(d.get("problem"), "problem"), status,
                 _int(d.get("k"), "k", none=status != SolverStatus.SAT),
-                _int(d.get("k_max"), "k_max"), d.get("shortest") is True,
+                _int(d.get("k_max"), "k_max") or 0, d.get("shortest") is True,
                 tuple((_solver(b, "backend"), _statuses(a, f"answers of {b}"))
                       for b, a in answers.items()))
         c.check_answers()
@@ -252,7 +252,7 @@ class MissionClaim:
     def rests_on_refuted(self) -> bool:
         return self.status == GameStatus.UNREALIZABLE and self.computed
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         files = [self.file] if self.file else []
         if self.rests_on_refuted:
             files.append(REFUTED_FILE)
@@ -270,8 +270,8 @@ class MissionClaim:
         return d
 
     @classmethod
-    def from_json(cls, d: Mapping) -> "MissionClaim":
-        status = GameStatus(d.get("status"))
+    def from_json(cls, d: Mapping[str, Any]) -> "MissionClaim":
+        status = GameStatus(str(d.get("status")))
         computed = d.get("computed_moves")
         if not isinstance(computed, bool):
             raise ValueError("'computed_moves' must be true or false")
@@ -309,7 +309,7 @@ class LemmaClaim:
     def certified(self) -> bool:
         return self.exact and self.status != LemmaStatus.REFUTED
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         if self.status == LemmaStatus.NOT_INSTANTIATED:
             return {"id": self.id, "kind": str(self.kind), "scope": self.scope,
                     "claim": "not instantiated", "certified": False,
@@ -344,7 +344,7 @@ class LemmaClaim:
         return d
 
     @classmethod
-    def from_json(cls, d: Mapping) -> "LemmaClaim":
+    def from_json(cls, d: Mapping[str, Any]) -> "LemmaClaim":
         files, solvers = d.get("files", []), d.get("solvers", [])
         if not isinstance(files, list) or not isinstance(solvers, list):
             raise ValueError("'files' and 'solvers' must be lists")
@@ -355,7 +355,7 @@ class LemmaClaim:
         text = d.get("claim", "")
         refuted_by = text.removeprefix("REFUTED: ") if isinstance(text, str) \
             and text.startswith("REFUTED: ") else ""
-        return cls(_str(d.get("scope"), "scope"), LemmaStatus(d.get("status")),
+        return cls(_str(d.get("scope"), "scope"), LemmaStatus(str(d.get("status"))),
                    tuple(_str(f, "file") for f in files),
                    tuple(_solver(s, "solver") for s in solvers),
                    reason if isinstance(reason, str) else "",
@@ -366,7 +366,7 @@ class LemmaClaim:
 Claim = ProblemClaim | MissionClaim | LemmaClaim
 
 
-def claim_from_json(d: Mapping) -> Claim:
+def claim_from_json(d: Mapping[str, Any]) -> Claim:
     """The typed record of a manifest claim; ValueError if it is not exactly what
     its record gives (unknown kind, a missing or extra field, a rewritten text or
     a ``certified`` flag its facts do not allow)."""
@@ -393,11 +393,11 @@ def claim_from_json(d: Mapping) -> Claim:
 
 
 # ------------------------------------------------------------ from the pipeline's results
-def _answers(res) -> tuple[SolverStatus, ...]:
+def _answers(res: Any) -> tuple[SolverStatus, ...]:
     return tuple(SolverStatus(h.status) for h in res.horizons)
 
 
-def problem_claim(name: str, res, confirm=None, confirm_backend: str | None = None
+def problem_claim(name: str, res: Any, confirm: Any = None, confirm_backend: str | None = None
                   ) -> ProblemClaim:
     """The claim of one ``problem`` from its PlanResult (and a second solver's run)."""
     answers = [(res.backend, _answers(res))]
@@ -407,7 +407,7 @@ def problem_claim(name: str, res, confirm=None, confirm_backend: str | None = No
                         bool(res.status == "sat" and res.shortest), tuple(answers))
 
 
-def mission_claim(res) -> MissionClaim:
+def mission_claim(res: Any) -> MissionClaim:
     status = GameStatus(res.status)
     computed = bool(res.arena.computed)
     refuted = len(getattr(res.arena, "refuted", ()) or ()) \
@@ -415,7 +415,7 @@ def mission_claim(res) -> MissionClaim:
     return MissionClaim(status, computed, refuted)
 
 
-def lemma_claims(results: dict) -> list[LemmaClaim]:
+def lemma_claims(results: dict[str, Any]) -> list[LemmaClaim]:
     """One claim per lemma scope (universal, robot R…) from ``lemmas/results.json``."""
     out = []
     rows = results["lemmas"]

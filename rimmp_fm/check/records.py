@@ -249,9 +249,9 @@ def mission_record(spec: Any, c: MissionClaim, doc: Any,
     refuted = frozenset((key(r["source"]), key(r["target"])) for r in refuted_rows) \
         if c.rests_on_refuted else None
     graph = {k: doc.get(k) for k in ("owner", "nodes", "initial", "edges")}
-    check = check_outcome(mission, graph, None, Evidence(plans, task, refuted, mission.horizon))
-    res.refuted_used = frozenset(check.refuted_used)
-    res.failures += [failure(file, f"verify: {x}", c.id) for x in check.failures]
+    outcome = check_outcome(mission, graph, None, Evidence(plans, task, refuted, mission.horizon))
+    res.refuted_used = frozenset(outcome.refuted_used)
+    res.failures += [failure(file, f"verify: {x}", c.id) for x in outcome.failures]
     res.nodes, res.moves = len(graph["nodes"] or ()), len(plans)
     return res
 
@@ -280,6 +280,6 @@ def unneeded(listed: Iterable[str], needed: set[str]) -> list[AuditFailure]:
                           "cannot check it)") for name in sorted(listed) if name not in needed]
 
 
-__all__ = ["manifest_head", "duplicate_rows", "expected_ids", "claim_table", "problem_bound", "problem_record", "refuted_record",
+__all__ = ["REFUTED_FILE", "manifest_head", "duplicate_rows", "expected_ids", "claim_table", "problem_bound", "problem_record", "refuted_record",
            "MissionCheck", "mission_record", "used_pairs", "needed_files", "unneeded", "key",
            "show_state"]

@@ -10,11 +10,14 @@ fully checked.
 """
 from __future__ import annotations
 
+import argparse
+from typing import Any
+
 from .common import print_json
 from .options import add_jobs, epilog, positive_float, resolve_jobs
 
 
-def register(sub) -> None:
+def register(sub: Any) -> None:
     p = sub.add_parser("audit", help="re-verify a certificate bundle (hashes, plans, strategy, "
                                      "lemmas on two solvers)", epilog=epilog("audit"))
     p.add_argument("dir", metavar="DIR", help="the certificate bundle directory")
@@ -39,7 +42,7 @@ def register(sub) -> None:
     p.set_defaults(run=run)
 
 
-def run(args) -> int:
+def run(args: argparse.Namespace) -> int:
     from ..certify.auditor import audit
     from ..check.limits import LIMITS
     budget = LIMITS.solver_seconds if args.solver_budget is None else args.solver_budget
