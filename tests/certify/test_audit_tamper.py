@@ -1,7 +1,9 @@
 """Property: any single edit of a JSON value or list element in any bundle file,
 followed by re-hashing the manifest, is either rejected by the audit or leaves
 a bundle that makes exactly the same claims.  Run over the four committed
-bundles (130 mutations each, 520 in all) without solver runs."""
+bundles (130 mutations each, 520 in all) without solver runs.  A second property
+reorders the manifest's claims or files (no verdict changes) and adds a listed file
+that no claim needs (refused)."""
 from __future__ import annotations
 
 import copy
@@ -134,3 +136,69 @@ def test_the_tamper_property_ran_at_least_500_mutations():
     if len(_tally) < len(BUNDLES):
         pytest.skip("the property test did not run in this session")
     assert sum(_tally.values()) >= 500, _tally
+
+
+# ------------------------------------------------------------ order and extra files
+SHAPE_PER_BUNDLE = 15
+EXTRA_FILES = ["NOTES.txt", "plans/proof.json", "plans/reach2.json", "strategy.json",
+               "counter_strategy.json", "refuted.json", "lemmas/universal-L9_extra.smt2",
+               "lemmas/universal-L9_extra.cert.json", "lemmas/passive-safety.kyx",
+               "lemmas/notes/readme.txt"]
+EXTRA_CONTENT = ["{}\n", '{"owner": "sys", "nodes": [], "initial": [], "edges": []}\n',
+                 "certified by hand\n", '{"pairs": [], "k_max": 0, "task": null}\n', ""]
+
+
+_BASE: dict = {}
+
+
+def _regenerate_readme(b: Path) -> None:
+    from rimmp_fm.certify.readme import readme_text
+    m = json.loads((b / "manifest.json").read_text())
+    head = {k: v for k, v in m.items() if k not in ("format", "format_version", "unsigned",
+                                                     "files")}
+    results = json.loads((b / "lemmas/results.json").read_text())
+    (b / "README.txt").write_text(readme_text(head, results))
+
+
+def _rewrite_manifest(b: Path, edit) -> None:
+    m = json.loads((b / "manifest.json").read_text())
+    edit(m)
+    (b / "manifest.json").write_text(json.dumps(m, indent=1, ensure_ascii=False) + "\n")
+
+
+@pytest.mark.parametrize("name", BUNDLES)
+@settings(max_examples=SHAPE_PER_BUNDLE, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@given(data=st.data())
+def test_reordered_claims_or_files_change_nothing_and_an_added_file_is_refused(name, data):
+    """Reordering the manifest's claims (README regenerated, as a forger would) or its
+    files changes no verdict; a file added and listed that no claim needs is refused."""
+    src = CERTS / name
+    op = data.draw(st.sampled_from(["claims", "files", "add"]), label="op")
+    with tempfile.TemporaryDirectory() as tmp:
+        b = Path(tmp) / name
+        shutil.copytree(src, b)
+        if op == "claims":
+            order = data.draw(st.permutations(range(len(_claims(src)))), label="order")
+            _rewrite_manifest(b, lambda m: m.update(claims=[m["claims"][i] for i in order]))
+            _regenerate_readme(b)
+            rehash(b)
+        elif op == "files":
+            names = list(json.loads((src / "manifest.json").read_text())["files"])
+            order = data.draw(st.permutations(names), label="order")
+            _rewrite_manifest(b, lambda m: m.update(files={k: m["files"][k] for k in order}))
+        else:
+            extra = data.draw(st.sampled_from(EXTRA_FILES), label="file")
+            assume(not (b / extra).exists())
+            (b / extra).parent.mkdir(parents=True, exist_ok=True)
+            (b / extra).write_text(data.draw(st.sampled_from(EXTRA_CONTENT), label="content"))
+            rehash(b)
+        res = rimmp_fm.audit(b, use_solvers=False)
+        base = _BASE.get(name) or _BASE.setdefault(name, rimmp_fm.audit(src, use_solvers=False))
+        assert not any(f.file == "(bundle)" for f in res.failures), res.failures
+        if op == "add":
+            assert res.exit_code in (1, 2) and any(f.file == extra for f in res.failures), \
+                res.lines()
+        else:
+            assert res.exit_code == base.exit_code, res.lines()
+            assert sorted(map(str, res.verdicts)) == sorted(map(str, base.verdicts))
