@@ -303,3 +303,33 @@ def test_the_reader_takes_the_numbers_the_spec_language_writes():
     assert R.loads(f'{{"x": {n}}}'.encode(), "f.json") == {"x": int(n)}
     with pytest.raises(R.BadNumber):
         R.rational("7" * (R.MAX_DIGITS + 1))
+
+
+# ------------------------------------------------------------ every line, under any load
+def test_the_lemma_re_runs_get_a_line_even_when_the_budget_runs_out():
+    """At load the lemma re-runs may not finish: that is said, never left out, and a
+    lemma set certified by its certificates stays certified."""
+    res = rimmp_fm.audit(CERTS / "relay", solver_budget=1e-6)
+    assert any("lemma re-runs on the solvers: not every lemma" in c for c in res.checked), \
+        res.lines()
+    assert {v.claim: str(v.verdict) for v in res.verdicts} == {
+        "mission": "certified", "braking invariant (universal)": "certified"}
+
+
+def test_every_claim_has_a_line_when_a_check_stops_early(tmp_path):
+    b = copy_bundle("relay", tmp_path)
+    edit_json(b / "lemmas/results.json", lambda r: r.update(lemmas="none"))
+    _rewrite_readme_safely(b)
+    rehash(b)
+    res = rimmp_fm.audit(b, use_solvers=False)
+    assert res.exit_code == 1
+    assert {v.claim for v in res.verdicts} == {"mission", "braking invariant (universal)"}
+    lemma = [v for v in res.verdicts if v.claim == "braking invariant (universal)"]
+    assert lemma and all(v.verdict == "failed" for v in lemma)
+
+
+def _rewrite_readme_safely(b):
+    try:
+        _rewrite_readme(b)
+    except (KeyError, TypeError):   # results.json no longer has what the README shows
+        pass
