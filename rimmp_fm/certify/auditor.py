@@ -318,20 +318,8 @@ class _Audit:
 
     # ---------------------------------------------------------- 1. hashes
     def hashes(self, files: dict[str, str]) -> None:
-        present = R.list_files(self.dir)          # refuses symlinks and special files
-        good = 0
-        for name, digest in files.items():
-            if not (self.dir / name).is_file():
-                self.fail(name, "missing (listed in the manifest)")
-                self.bad_files.add(name)
-            elif R.sha256_file(self.dir, name) != digest:
-                self.fail(name, "sha256 differs from the manifest: modified after signing")
-                self.bad_files.add(name)
-            else:
-                good += 1
-        for name in present:
-            if name not in files and name != B.MANIFEST and name not in R.UNSIGNED:
-                self.fail(name, "not listed in the manifest (unsigned content)")
+        found, self.bad_files, good = REC.file_hashes(self.dir, files)
+        self.report(found)
         if good == len(files):
             self.ok(f"sha256 of all {good} files matches the manifest")
 
@@ -384,9 +372,7 @@ class _Audit:
             self.fail(name, f"the spec copy does not load: {type(e).__name__}: "
                             f"{str(e).strip().splitlines()[-1] if str(e).strip() else ''}")
             return False
-        if self.spec.name != manifest["spec"]:
-            self.fail(name, f"spec '{self.spec.name}', but the manifest says "
-                            f"'{manifest['spec']}'")
+        self.report(REC.spec_name(self.spec, manifest))
         self.ok(f"spec '{self.spec.name}' re-loaded from the bundle's {name}")
         return True
 
@@ -475,8 +461,9 @@ class _Audit:
         if c.status == GameStatus.UNKNOWN:
             self.verdict(c.id, "unknown", Verdict.NOT_RECHECKED, NOTHING_CLAIMED)
             return
-        if c.computed != (self.spec.mission.system is None):
-            self.fail(B.MANIFEST, "computed_moves does not match the spec's mission", c.id)
+        shape = REC.mission_shape(self.spec, c)
+        if shape:
+            self.report(shape)
             self.verdict(c.id, str(c.status), Verdict.FAILED, SEE_FAILURES)
             return
         refuted_ok = True

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
 from ..status import GameStatus, SolverStatus
@@ -34,6 +35,43 @@ from .verdict import AuditFailure, failure, shown
 MANIFEST = "manifest.json"
 SPEC_FILE = "spec.rimmp"
 README = "README.txt"
+
+
+def file_hashes(root: Path, files: Mapping[str, str]
+                ) -> tuple[list[AuditFailure], set[str], int]:
+    """(failures, the files that failed, how many matched): every listed file present
+    with the manifest's sha256, and no unlisted file but the manifest and the unsigned
+    ones (the reader refuses symlinks and special files)."""
+    from . import reader as R
+    present = R.list_files(root)
+    out: list[AuditFailure] = []
+    bad: set[str] = set()
+    for name, digest in files.items():
+        if not (Path(root) / name).is_file():
+            out.append(failure(name, "missing (listed in the manifest)"))
+            bad.add(name)
+        elif R.sha256_file(root, name) != digest:
+            out.append(failure(name, "sha256 differs from the manifest: modified after signing"))
+            bad.add(name)
+    for name in present:
+        if name not in files and name != R.MANIFEST and name not in R.UNSIGNED:
+            out.append(failure(name, "not listed in the manifest (unsigned content)"))
+    return out, bad, len(files) - len(bad)
+
+
+def spec_name(spec: Any, m: Mapping[str, Any]) -> list[AuditFailure]:
+    """The re-loaded spec is the one the manifest names."""
+    if spec.name != m.get("spec"):
+        return [failure(SPEC_FILE, f"spec '{spec.name}', but the manifest says "
+                                   f"'{shown(m.get('spec'))}'")]
+    return []
+
+
+def mission_shape(spec: Any, c: MissionClaim) -> list[AuditFailure]:
+    """The mission claim's kind of moves is the spec's (computed iff no system block)."""
+    if c.computed != (spec.mission.system is None):
+        return [failure(MANIFEST, "computed_moves does not match the spec's mission", c.id)]
+    return []
 
 
 _VERSION = re.compile(r"[0-9A-Za-z][0-9A-Za-z.+-]{0,63}")
@@ -280,6 +318,6 @@ def unneeded(listed: Iterable[str], needed: set[str]) -> list[AuditFailure]:
                           "cannot check it)") for name in sorted(listed) if name not in needed]
 
 
-__all__ = ["REFUTED_FILE", "manifest_head", "duplicate_rows", "expected_ids", "claim_table", "problem_bound", "problem_record", "refuted_record",
+__all__ = ["REFUTED_FILE", "file_hashes", "spec_name", "mission_shape", "manifest_head", "duplicate_rows", "expected_ids", "claim_table", "problem_bound", "problem_record", "refuted_record",
            "MissionCheck", "mission_record", "used_pairs", "needed_files", "unneeded", "key",
            "show_state"]

@@ -333,3 +333,21 @@ def _rewrite_readme_safely(b):
         _rewrite_readme(b)
     except (KeyError, TypeError):   # results.json no longer has what the README shows
         pass
+
+
+def test_a_bundle_of_long_numbers_from_a_crlf_bom_spec_passes_its_own_audit(tmp_path):
+    """Honest work the audit once refused: 60-digit robot constants and a 242-digit
+    coordinate (the spec language takes them; the reader's caps now do too), in a
+    spec saved with CRLF line endings and a byte-order mark, audited with --spec of
+    that very file."""
+    text = (SPECS / "zigzag.rimmp").read_text()
+    text = text.replace("accel -1.0 .. 0.5", "accel -1.0 .. 0." + "3" * 59 + "1")
+    text = text.replace("delay 0.1", "delay 0." + "1" * 59 + "7")
+    text = text.replace("box(18, 8, 19.5, 9.5)", "box(18, 8, 19." + "4" * 240 + "1, 9.5)")
+    mine = tmp_path / "long.rimmp"
+    mine.write_bytes(b"\xef\xbb\xbf" + text.replace("\n", "\r\n").encode())
+    out = tmp_path / "bundle"
+    rimmp_fm.certify(rimmp_fm.load_spec(mine), out, jobs=1, lemma_timeout=300.0)
+    res = rimmp_fm.audit(out, use_solvers=False, spec_file=mine)
+    assert res.ok and res.exit_code == 3, res.lines()      # only "no shorter plan" waits
+    assert [v.statement for v in res.not_rechecked] == ["no plan with K < 10"]
