@@ -176,8 +176,8 @@ def _auditable(spec, kmax) -> None:
     try:
         check_spec(spec, {"kmax": kmax}, LIMITS)
     except BundleFormatError as e:
-        raise RimmpError(f"{spec.file or e.file}: the audit could not read this spec's "
-                         f"bundle: {e.reason}") from None
+        raise RimmpError(f"{spec.file or e.file}: its audit would refuse this spec's bundle "
+                         f"as malformed: {e.reason}") from None
 
 
 def _readable(out: Path, manifest: dict) -> None:

@@ -292,6 +292,11 @@ def test_a_horizon_beyond_the_audits_limit_is_refused_up_front(tmp_path):
     with pytest.raises(rimmp_fm.RimmpError, match="the audit's limit of 256"):
         rimmp_fm.certify(text, tmp_path / "z")
     assert not (tmp_path / "z").exists()
+    spec = tmp_path / "z300.rimmp"
+    spec.write_text(text)
+    run = _cli(spec, "--out", tmp_path / "cli")
+    assert run.returncode == 2 and "exceeds the audit's limit of 256" in run.stderr
+    assert not (tmp_path / "cli").exists()
 
 
 def test_the_reader_takes_the_numbers_the_spec_language_writes():
