@@ -257,6 +257,9 @@ class _Audit:
         except R.BundleFormatError as e:
             self.res.malformed(e.file, e.reason)
             return
+        if not self.expected:    # no spec to say which claims: the manifest's, as written
+            self.expected = list(dict.fromkeys(
+                c["id"] for c in self.res.claims if isinstance(c.get("id"), str)))
         self.res.verdicts += missing(self.expected, self.res.verdicts,
                                      self.res.status != CheckStatus.PASSED)
         order = {c: i for i, c in enumerate(self.expected)}
