@@ -356,3 +356,26 @@ def test_a_bundle_of_long_numbers_from_a_crlf_bom_spec_passes_its_own_audit(tmp_
     res = rimmp_fm.audit(out, use_solvers=False, spec_file=mine)
     assert res.ok and res.exit_code == 3, res.lines()      # only "no shorter plan" waits
     assert [v.statement for v in res.not_rechecked] == ["no plan with K < 10"]
+
+
+def test_refuted_pairs_are_re_run_in_the_audits_order_not_the_files(h2_bundle, tmp_path,
+                                                                    monkeypatch):
+    import shutil
+    from rimmp_fm.certify import rerun as rerun_mod
+    seen: list = []
+
+    def fake(spec, upto, *, source=None, target=None, deadline=None, **kw):
+        seen.append((json.dumps(source, sort_keys=True), json.dumps(target, sort_keys=True),
+                     deadline is not None))
+        return Rerun(upto, (("z3", (SolverStatus.UNSAT,) * upto),
+                            ("cvc5", (SolverStatus.UNSAT,) * upto)))
+    monkeypatch.setattr(rerun_mod, "rerun", fake)
+    first = rimmp_fm.audit(h2_bundle, lemmas=False, solver_budget=600.0)
+    order, seen[:] = list(seen), []
+    b = tmp_path / "wh2"
+    shutil.copytree(h2_bundle, b)
+    edit_json(b / "refuted.json", lambda d: d["pairs"].reverse())
+    rehash(b)
+    again = rimmp_fm.audit(b, lemmas=False, solver_budget=600.0)
+    assert order and seen == order and all(d for _, _, d in order)
+    assert first.exit_code == again.exit_code == 0, again.lines()
