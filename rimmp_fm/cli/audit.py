@@ -35,7 +35,7 @@ def register(sub: Any) -> None:
                         "reported as not re-checked (exit 3)")
     p.add_argument("--spec", metavar="FILE", default=None,
                    help="your own copy of the spec: the audit fails unless the bundle's "
-                        "copy is byte-identical")
+                        "copy is the same text (line endings and a byte-order mark aside)")
     p.add_argument("--json", action="store_true", help="print the audit as JSON")
     p.add_argument("--quiet", action="store_true",
                    help="print only the manifest sha256, the verdict line and the failures")
