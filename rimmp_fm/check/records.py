@@ -5,8 +5,12 @@ solver run, each a function of the re-loaded spec, the typed claims
 (:mod:`.claims`) and the parsed JSON (:mod:`.reader`), returning failures
 (:class:`.verdict.AuditFailure`) instead of raising:
 
+- :func:`file_hashes`: every listed file present with its sha256, nothing
+  unlisted; :func:`manifest_head` and :func:`spec_name`: the manifest's free
+  text (tool, version) and the spec it names;
 - :func:`claim_table`: exactly one claim per expected id (problems, mission,
-  lemma sets), each exactly what its facts give;
+  lemma sets), each exactly what its facts give; :func:`mission_shape`: the
+  mission claim's kind of moves is the spec's;
 - :func:`problem_record`: a plan record matches its claim (status, K_max,
   per-K answers), K <= the problem's horizon, the recorded ``kmax`` and K_max,
   and the plan passes :func:`.plan.check_plan`;
@@ -16,7 +20,8 @@ solver run, each a function of the re-loaded spec, the typed claims
   (K <= the mission's horizon, :func:`.plan.check_plan`) and the outcome graph
   (:func:`.strategy.check_outcome`);
 - :func:`needed_files` / :func:`unneeded`: every listed file is one a claim
-  needs (a bogus ``strategy.json`` next to a counter-strategy is refused).
+  needs (a bogus ``strategy.json`` next to a counter-strategy is refused);
+  :func:`duplicate_rows`: results.json lists each lemma once.
 
 Malformed content may still raise (ValueError, TypeError, KeyError): the
 auditor reports that as a failure of the file.
