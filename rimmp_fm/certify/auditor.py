@@ -410,7 +410,9 @@ class _Audit:
         return [KYX] if archive(None, entries) else []
 
     def needed(self, files: dict[str, str], claims: list[Claim]) -> None:
-        found = REC.unneeded(files, REC.needed_files(claims, self.fixed_files()))
+        have = {c.id for c in claims}
+        found = REC.unneeded(files, REC.needed_files(claims, self.fixed_files()),
+                             [cid for cid in self.expected if cid not in have])
         self.report(found)
         for f in found:
             self.bad_files.add(f.file)

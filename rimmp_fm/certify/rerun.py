@@ -52,7 +52,8 @@ def rerun(spec: Any, upto: int, *, problem: str | None = None,
             if kind == "error":
                 errors.append((b, str(value)))
             else:
-                answers.append((b, tuple(SolverStatus(x) for x in value)))  # type: ignore[attr-defined]
+                statuses: Any = value      # the child sends a list of status strings
+                answers.append((b, tuple(SolverStatus(x) for x in statuses)))
             continue
         try:
             res = plan(spec, **query)

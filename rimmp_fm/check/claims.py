@@ -74,7 +74,8 @@ LEMMA_NOTE = ("the loop-invariant, differential-cut and dW steps are recorded, n
 REFUTED_FILE = "refuted.json"
 
 
-def _unsat_evidence(answers: Mapping[str, tuple[SolverStatus, ...]], upto: int) -> tuple[Evidence, list[str]]:
+def _unsat_evidence(answers: Mapping[str, tuple[SolverStatus, ...]], upto: int
+                    ) -> tuple[Evidence, list[str]]:
     """Evidence that every K < ``upto`` is unsat, from each backend's per-K answers."""
     full = [b for b, a in answers.items()
             if len(a) >= upto and all(x == SolverStatus.UNSAT for x in a[:upto])]

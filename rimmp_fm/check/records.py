@@ -266,8 +266,8 @@ def mission_record(spec: Any, c: MissionClaim, doc: Any,
     file = str(c.file)
     res = MissionCheck()
     if not isinstance(doc, dict) or doc.get("owner") != owner:
-        res.failures.append(failure(file, f"owner {doc.get('owner') if isinstance(doc, dict) else None!r}, "
-                                          f"but the claim needs {owner!r}", c.id))
+        has = doc.get("owner") if isinstance(doc, dict) else None
+        res.failures.append(failure(file, f"owner {has!r}, but the claim needs {owner!r}", c.id))
         return res
     plans: dict[Any, Any] = {}
     task = None
@@ -317,12 +317,31 @@ def needed_files(claims: Iterable[Claim], fixed: Iterable[str]) -> set[str]:
     return out
 
 
-def unneeded(listed: Iterable[str], needed: set[str]) -> list[AuditFailure]:
+def could_need(missing_ids: Iterable[str]) -> tuple[set[str], tuple[str, ...]]:
+    """(names, folder prefixes) of the files the claims in ``missing_ids`` (expected but
+    missing or refused, already failures) might need: not reported a second time."""
+    names: set[str] = set()
+    prefixes: list[str] = []
+    for cid in missing_ids:
+        if cid.startswith("problem "):
+            names.add(f"plans/{cid.removeprefix('problem ')}.json")
+        elif cid == "mission":
+            names |= {"strategy.json", "counter_strategy.json", REFUTED_FILE}
+        else:
+            prefixes.append("lemmas/")
+    return names, tuple(prefixes)
+
+
+def unneeded(listed: Iterable[str], needed: set[str], missing_ids: Iterable[str] = ()
+             ) -> list[AuditFailure]:
     """A failure for every listed file no claim needs (the audit cannot check it)."""
+    maybe, prefixes = could_need(missing_ids)
     return [failure(name, "listed in the manifest, but no claim needs this file (the audit "
-                          "cannot check it)") for name in sorted(listed) if name not in needed]
+                          "cannot check it)") for name in sorted(listed)
+            if name not in needed and name not in maybe and not name.startswith(prefixes)]
 
 
-__all__ = ["REFUTED_FILE", "file_hashes", "spec_name", "mission_shape", "manifest_head", "duplicate_rows", "expected_ids", "claim_table", "problem_bound", "problem_record", "refuted_record",
-           "MissionCheck", "mission_record", "used_pairs", "needed_files", "unneeded", "key",
-           "show_state"]
+__all__ = ["REFUTED_FILE", "file_hashes", "spec_name", "mission_shape", "manifest_head",
+           "duplicate_rows", "expected_ids", "claim_table", "problem_bound", "problem_record",
+           "refuted_record", "MissionCheck", "mission_record", "used_pairs", "needed_files",
+           "could_need", "unneeded", "key", "show_state"]

@@ -191,6 +191,7 @@ def shown(s: object) -> str:
     return "".join(c if c.isprintable() or c == " " else repr(c)[1:-1] for c in text)
 
 
-__all__ = ["Verdict", "AuditFailure", "failure", "ClaimVerdict", "Rerun", "witness", "rerun_verdict", "pairs_verdict",
-           "resting_on", "missing", "fully_checked", "exit_code", "shown", "budget_note",
-           "SEE_FAILURES", "NO_SOLVERS", "NOTHING_CLAIMED", "SKIPPED"]
+__all__ = ["Verdict", "AuditFailure", "failure", "ClaimVerdict", "Rerun", "witness",
+           "rerun_verdict", "pairs_verdict", "resting_on", "missing", "fully_checked",
+           "exit_code", "shown", "budget_note", "SEE_FAILURES", "NO_SOLVERS",
+           "NOTHING_CLAIMED", "SKIPPED"]

@@ -379,3 +379,12 @@ def test_refuted_pairs_are_re_run_in_the_audits_order_not_the_files(h2_bundle, t
     again = rimmp_fm.audit(b, lemmas=False, solver_budget=600.0)
     assert order and seen == order and all(d for _, _, d in order)
     assert first.exit_code == again.exit_code == 0, again.lines()
+
+
+def test_a_refused_claims_own_file_is_not_reported_a_second_time(tmp_path):
+    b = copy_bundle("zigzag", tmp_path)
+    edit_json(b / "manifest.json", lambda m: m["claims"][0].pop("id"))
+    rehash(b)
+    res = rimmp_fm.audit(b, use_solvers=False)
+    assert res.exit_code == 1
+    assert not any("no claim needs" in f.reason for f in res.failures), res.lines()
