@@ -42,7 +42,8 @@ from ..check.claims import Claim, LemmaClaim, MissionClaim, ProblemClaim
 from ..check.limits import LIMITS, AuditLimits
 from ..check.verdict import (NO_SOLVERS, NOTHING_CLAIMED, SEE_FAILURES, AuditFailure,
                              ClaimVerdict, Verdict, budget_note, exit_code, fully_checked,
-                             missing, pairs_verdict, rerun_verdict, resting_on, shown, witness)
+                             missing, on_bad_files, pairs_verdict, rerun_verdict, resting_on,
+                             shown, witness)
 from ..status import CheckStatus, GameStatus, SolverStatus
 from . import bundle as B
 
@@ -191,6 +192,7 @@ class _Audit:
         self.queue: list[_Job] = []
         self.after: list[Callable[[], None]] = []   # verdicts that wait for re-runs
         self.expected: list[str] = []
+        self.claim_files: dict[str, list[str]] = {}   # claim id -> the files it rests on
 
     # ---------------------------------------------------------- plumbing
     def fail(self, file: str, reason: str, claim: str | None = None) -> None:
@@ -262,6 +264,7 @@ class _Audit:
                 c["id"] for c in self.res.claims if isinstance(c.get("id"), str)))
         self.res.verdicts += missing(self.expected, self.res.verdicts,
                                      self.res.status != CheckStatus.PASSED)
+        self.res.verdicts = on_bad_files(self.res.verdicts, self.claim_files, self.bad_files)
         order = {c: i for i, c in enumerate(self.expected)}
         self.res.verdicts.sort(key=lambda v: (order.get(v.claim, len(order)),
                                               v.statement.startswith("no other system move")))
@@ -391,6 +394,7 @@ class _Audit:
         self.expected = REC.expected_ids(self.spec, self.lemma_scopes())
         good, found = REC.claim_table(raw, self.expected)
         self.report(found)
+        self.claim_files = {c.id: list(c.to_json().get("files") or ()) for c in good}
         if not found and len(good) == len(self.expected) == len(raw):
             self.ok(f"{len(good)} claims: one per problem, mission and lemma set, each "
                     "exactly what its facts give")

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass
-from typing import Iterable, Sequence
+from typing import Iterable, Mapping, Sequence
 
 from ..status import CheckFailure, CheckStatus, ExitCode, SolverStatus
 
@@ -166,6 +166,21 @@ def missing(claim_ids: Iterable[str], verdicts: Sequence[ClaimVerdict],
             for c in claim_ids if c not in have]
 
 
+def on_bad_files(verdicts: Sequence[ClaimVerdict], files: Mapping[str, Iterable[str]],
+                 bad: Iterable[str]) -> list[ClaimVerdict]:
+    """Every verdict, a certified or confirmed one made failed when a file its claim rests
+    on (``files``: claim id -> its files) failed an earlier check (its hash, say)."""
+    bad = set(bad)
+    out = []
+    for v in verdicts:
+        hit = sorted(set(files.get(v.claim, ())) & bad)
+        if hit and v.verdict in (Verdict.CERTIFIED, Verdict.CONFIRMED):
+            v = ClaimVerdict(v.claim, v.statement, Verdict.FAILED,
+                             f"{SKIPPED.removeprefix('not checked: ')}: {', '.join(hit)}")
+        out.append(v)
+    return out
+
+
 def fully_checked(verdicts: Sequence[ClaimVerdict]) -> bool:
     """Every claim part certified or confirmed (and there is at least one)."""
     return bool(verdicts) and all(v.verdict in (Verdict.CERTIFIED, Verdict.CONFIRMED)
@@ -192,6 +207,6 @@ def shown(s: object) -> str:
 
 
 __all__ = ["Verdict", "AuditFailure", "failure", "ClaimVerdict", "Rerun", "witness",
-           "rerun_verdict", "pairs_verdict", "resting_on", "missing", "fully_checked",
+           "rerun_verdict", "pairs_verdict", "resting_on", "missing", "on_bad_files", "fully_checked",
            "exit_code", "shown", "budget_note", "SEE_FAILURES", "NO_SOLVERS",
            "NOTHING_CLAIMED", "SKIPPED"]

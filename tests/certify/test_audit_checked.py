@@ -388,3 +388,18 @@ def test_a_refused_claims_own_file_is_not_reported_a_second_time(tmp_path):
     res = rimmp_fm.audit(b, use_solvers=False)
     assert res.exit_code == 1
     assert not any("no claim needs" in f.reason for f in res.failures), res.lines()
+
+
+def test_a_lemma_set_whose_certificate_failed_its_hash_is_not_certified(tmp_path):
+    """The certificate still checks (only its layout changed), but it is not the signed
+    file: the set rests on a file that failed its hash, so it is failed."""
+    b = copy_bundle("relay", tmp_path)
+    cert = b / "lemmas/universal-L1_margin.cert.json"
+    cert.write_text(json.dumps(json.loads(cert.read_text()), indent=3) + "\n")
+    res = rimmp_fm.audit(b, use_solvers=False)
+    assert res.exit_code == 1
+    assert any("sha256 differs" in f.reason
+               for f in _failed_on(res, "lemmas/universal-L1_margin.cert.json"))
+    lemma = [v for v in res.verdicts if v.claim == "braking invariant (universal)"]
+    assert lemma and all(v.verdict == "failed" for v in lemma), lemma
+    assert "universal-L1_margin.cert.json" in lemma[0].detail
