@@ -9,7 +9,7 @@ without trusting the encoder (:mod:`.auditor`).
 """
 from .auditor import AuditFailure, AuditResult, audit
 from .build import CertifyResult, certify
-from .lemmas import Lemma, braking_lemmas, false_brake_with_A
+from ..check.braking import Lemma, braking_lemmas, false_brake_with_A
 
 __all__ = ["certify", "CertifyResult", "audit", "AuditResult", "AuditFailure", "Lemma",
            "braking_lemmas", "false_brake_with_A"]

@@ -10,6 +10,9 @@ must be discharged again.
 from __future__ import annotations
 
 from .._version import __version__
+from ..check import reader as R
+from ..check.brakingaudit import KYX, audit_lemmas
+from ..check.brakingkyx import archive
 from ..check.lemmatext import check_lemma_texts
 from . import bundle as B
 
@@ -73,16 +76,36 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
         solvers = list(dict.fromkeys(s for r in mine for s in r.get("answers") or {}))
         if list(c.solvers) != (solvers if c.status == "discharged" else []):
             a.fail(B.MANIFEST, "the claim's solvers are not those of results.json", c.id)
-    from .obligations import audit_certificates      # exact, no solver involved
-    exact = audit_certificates(a, entries, rows, [c for c in claims
-                                                  if c.status != "not instantiated"])
+    # the verdicts: the trusted core re-derives every lemma and checks its certificate
+    core = audit_lemmas(a.dir, entries, rows, frozenset(a.bad_files), a.limits)
+    bad_scopes = {scope for _, _, scope in core.failures}
+    for file, reason, _ in core.failures:
+        a.fail(file, reason)
+    for what in core.passed:
+        a.ok(what)
+    _check_kyx(a, entries)
     static_ok = len(a.res.failures) == n0
-    if static_ok:   # certified by the trusted core, whatever the solvers say now
-        for c in claims:
-            if c.certified and exact.get(c.scope):
-                a.verdict(c.id, _statement(c), Verdict.CERTIFIED,
-                          "every lemma's polynomial certificate re-checked exactly")
-        claims = [c for c in claims if not (c.certified and exact.get(c.scope))]
+    # a failure outside the core's per-lemma checks (texts, results.json, the archive)
+    # concerns every scope; a certificate that fails concerns its own scope only, so a
+    # refuted or broken robot scope leaves the universal claim standing
+    everyone = len(a.res.failures) - n0 > len(core.failures)
+    for c in claims:
+        if c.status == "not instantiated" or not c.certified:
+            continue
+        got = core.scopes.get(c.scope)
+        if everyone or c.scope in bad_scopes:
+            a.verdict(c.id, _statement(c), Verdict.FAILED, "see the failures")
+        elif got == "certified" and not c.refuted_by:
+            a.verdict(c.id, _statement(c), Verdict.CERTIFIED,
+                      "every lemma re-checked exactly by the trusted core")
+        elif got == "refuted" and c.refuted_by:
+            a.verdict(c.id, _statement(c), Verdict.CERTIFIED,
+                      "refuted: the exact counterexample re-checked by the trusted core")
+        else:
+            a.fail(B.MANIFEST, f"claim '{c.id}' is certified {'refuted' if c.refuted_by else ''}"
+                               f", but the trusted core finds the scope {got}", c.id)
+            a.verdict(c.id, _statement(c), Verdict.FAILED, "see the failures")
+    claims = [c for c in claims if not c.certified and c.status != "not instantiated"]
     if not a.do_lemmas:
         a.ok("lemma solver runs skipped")
         _verdicts(a, claims, Verdict.NOT_RECHECKED if static_ok else Verdict.FAILED,
@@ -119,7 +142,28 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
             a.verdict(c.id, _statement(c), Verdict.NOT_RECHECKED, "nothing is claimed")
 
 
+def _check_kyx(a, entries) -> None:
+    """The archive is regenerated from the spec copy and compared byte for byte."""
+    want = archive(None, entries)
+    present = (a.dir / KYX).is_file()
+    if not want:
+        if present:
+            a.fail(KYX, "the spec has no instantiated robot, so rimmp-fm writes no archive")
+        return
+    if KYX in a.bad_files:
+        return
+    if not present:
+        a.fail(KYX, "missing")
+    elif R.read_text(a.dir, KYX) != want:
+        a.fail(KYX, "the KeYmaera X archive differs from the one rimmp-fm derives from the "
+                    "spec (regenerated and compared byte for byte)")
+    else:
+        a.ok(f"{KYX} is the archive rimmp-fm derives from the spec")
+
+
 def _statement(c) -> str:
+    if c.refuted_by:
+        return "the margin is refuted"
     return "the lemmas hold" if c.certified else f"lemmas {c.status}"
 
 

@@ -24,7 +24,7 @@ from ..status import CheckFailure
 from ..check.polycert import (FORMAT, Atom, EqTerm, Leaf, Product, Split, Statement, Sum,
                               Verdict, check_certificate, proof_from_json, proof_to_json,
                               statement_from_json)
-from .polyform import goals
+from ..check.brakingform import goals
 
 DATA = Path(__file__).with_name("data") / "braking_certificates.json"
 
@@ -50,6 +50,39 @@ SEARCH: dict[str, dict[str, Any]] = {
     "L5_passive_safety": {"hints": "B", "max_splits": 8}}
 
 
+def _manual_heading(goal: Statement) -> dict:
+    """v ∓ v·u = ½·v·(1 ∓ u)² + ½·v·w² − ½·v·(dx² + dy² − 1), {u, w} = {dx, dy}."""
+    target = goal.conclusion[0].poly
+    u = next(x for x in ("dx", "dy") if x in target.variables())
+    w = "dy" if u == "dx" else "dx"
+    sign = target.subs({"v": Fraction(1), u: Fraction(1)}).constant()   # v ∓ v·u at 1: 0 or 2
+    one_u = Poly.const(1) + (Poly.var(u) if sign == 2 else -Poly.var(u))
+    half = Fraction(1, 2)
+    leaf = Leaf(0, Sum((Product(half, ((0, 0),), one_u), Product(half, ((0, 0),), Poly.var(w))),
+                       (EqTerm((1, 0), -half * Poly.var("v")),)))
+    return proof_to_json(leaf)
+
+
+def _manual_obstacle(goal: Statement) -> dict:
+    """V − x ≥ 0 by a sign split on g = V − x: g ≥ 0 is the goal; −g > 0 contradicts
+    V² − dxo² − dyo² ≥ 0: (x − V)² + 2V(x − V) + (V² − dxo² − dyo²) + y² = 0."""
+    g = goal.conclusion[0].poly
+    x_var = next(x for x in ("dxo", "dyo") if x in g.variables())
+    y_var = "dyo" if x_var == "dxo" else "dxo"
+    k = len(goal.hypotheses)                       # the sign split's clause
+    one = Poly.const(1)
+    pos = Leaf(0, Sum((Product(Fraction(1), ((k, 0),), one),)))
+    neg = Leaf(None, Sum((Product(Fraction(1), ((k, 1), (k, 1)), one),
+                          Product(Fraction(2), ((0, 0), (k, 1)), one),
+                          Product(Fraction(1), ((1, 0),), one),
+                          Product(Fraction(1), (), Poly.var(y_var)))))
+    return proof_to_json(Split(None, (pos, neg), g))
+
+
+#: lemmas whose certificates are written by hand (the finder's q is 1 or one variable)
+MANUAL = {"L6a_dI_heading": _manual_heading, "L6b_dI_obstacle": _manual_obstacle}
+
+
 def find_certificate(lemma, factors: int = 3, max_splits: int = 4, hints=()) -> dict | None:
     """Search a certificate for every goal of ``lemma`` (None if one is not found)."""
     from .certfind import find_proof
@@ -63,12 +96,23 @@ def find_certificate(lemma, factors: int = 3, max_splits: int = 4, hints=()) -> 
     return {"format": FORMAT, "lemma": lemma.id, "scope": lemma.scope, "goals": out}
 
 
+def manual_certificate(lemma) -> dict:
+    """The hand-written certificate of a lemma in :data:`MANUAL`."""
+    return {"format": FORMAT, "lemma": lemma.id, "scope": lemma.scope,
+            "goals": [{"statement": g.to_json(), "proof": MANUAL[lemma.id](g)}
+                      for g in goals(lemma)]}
+
+
 def generate(path: Path = DATA) -> dict:
     """Find the universal certificates again and write them to ``path``."""
-    from .lemmas import braking_lemmas
+    from ..check.braking import braking_lemmas
+    from ..check.brakingaudit import is_identity
     docs = {}
     for lem in braking_lemmas():
-        doc = find_certificate(lem, **SEARCH.get(lem.id, {}))
+        if is_identity(lem):          # decided by the core, no certificate
+            continue
+        doc = (manual_certificate(lem) if lem.id in MANUAL else
+               find_certificate(lem, **SEARCH.get(lem.id, {})))
         if doc is None:
             raise RuntimeError(f"no certificate found for {lem.id}")
         if check(lem, doc).status != "certified":
@@ -122,22 +166,23 @@ def certificate_for(lemma) -> dict:
     """The certificate document of one braking lemma (universal or instantiated; a
     custom margin's lemma is certified or refuted at run time)."""
     if lemma.margin is not None:
-        from .margin import margin_certificate
-        return margin_certificate(lemma)
+        from ..check.brakingaudit import margin_document
+        return margin_document(lemma)
     doc = universal_certificates()[lemma.id]
     return doc if lemma.params is None else instantiate(doc, lemma.params, lemma.scope)
 
 
 def check(lemma, doc) -> Verdict:
-    """The core checker's verdict on ``doc`` for ``lemma``'s goals."""
-    return check_certificate(doc, goals(lemma), f"certificate of {lemma.id} ({lemma.scope})")
+    """The trusted core's verdict on ``doc`` for ``lemma`` (its goals derived by the core)."""
+    from ..check.brakingaudit import certificate_verdict
+    return certificate_verdict(lemma, doc, f"certificate of {lemma.id} ({lemma.scope})")
 
 
 # ------------------------------------------------------------ the seed's typo, refuted
 def brake_with_A_counterexample() -> dict[str, Fraction]:
     """Exact values where braking with −A breaks the invariant: every hypothesis of
     :func:`.lemmas.false_brake_with_A` holds, its conclusion does not."""
-    from .lemmas import UNIVERSAL_POINT
+    from ..check.braking import UNIVERSAL_POINT
     p = dict(UNIVERSAL_POINT)                      # A = 1/2 < B = 1
     v, t = Fraction(1), Fraction(1, 10)
     s1 = (v * v + 2 * p["V"] * v + 2 * p["B"] * p["Ds"]) / (2 * p["B"])
@@ -147,15 +192,9 @@ def brake_with_A_counterexample() -> dict[str, Fraction]:
 
 
 def refutation_doc(lemma, values: Mapping[str, Fraction]) -> dict:
-    """A refutation certificate: the goal that ``values`` falsifies, with the values."""
-    gs = goals(lemma)
-    k = next((i for i, g in enumerate(gs)
-              if all(any(a.holds(values) for a in c) for c in g.hypotheses)
-              and not any(a.holds(values) for a in g.conclusion)), 0)
-    return {"format": FORMAT, "lemma": lemma.id, "scope": lemma.scope,
-            "goals": [{"statement": g.to_json()} for g in gs],
-            "refutation": {"goal": k, "values": {x: _text(v) for x, v in values.items()
-                                                 if x in lemma.variables}}}
+    """A refutation certificate (:func:`rimmp_fm.check.brakingaudit.refutation_doc`)."""
+    from ..check.brakingaudit import refutation_doc as doc
+    return doc(lemma, values)
 
 
 def _text(v: Fraction) -> str:

@@ -296,7 +296,9 @@ class LemmaClaim:
 
     @property
     def certified(self) -> bool:
-        return self.exact and self.status != LemmaStatus.REFUTED
+        """Checked by the trusted core: every lemma proved, or (``refuted_by``) a custom
+        margin's lemma refuted by an exact counterexample and every other one proved."""
+        return self.exact
 
     def to_json(self) -> dict:
         if self.status == LemmaStatus.NOT_INSTANTIATED:
@@ -314,10 +316,14 @@ class LemmaClaim:
             "certified": self.certified, "status": str(self.status), "files": list(self.files),
             "note": LEMMA_NOTE, "solvers": list(self.solvers)}
         confirmed = self.status == LemmaStatus.DISCHARGED and len(self.solvers) >= 2
-        if self.certified:
+        if self.certified and self.refuted_by:
+            d.update(evidence=str(Evidence.CHECKED), how=CERTIFICATE_CHECK,
+                     statement_by="refuted by an exact counterexample, re-checked by the "
+                                  "trusted core")
+        elif self.certified:
             d.update(evidence=str(Evidence.CHECKED), how=CERTIFICATE_CHECK,
                      confirmed_by=list(self.solvers),
-                     statement_by="certified by exact polynomial certificates; confirmed by "
+                     statement_by="certified by the trusted core; confirmed by "
                                   + (" and ".join(self.solvers) if confirmed else "no solver"))
             if self.status != LemmaStatus.DISCHARGED:
                 d["reason"] = "not discharged by the solvers: see lemmas/results.json"
@@ -411,15 +417,16 @@ def lemma_claims(results: dict) -> list[LemmaClaim]:
     for scope, status in results["scopes"].items():
         mine = [r for r in rows if r["scope"] == scope]
         solvers = tuple(dict.fromkeys(s for r in mine for s in r["answers"]))
-        certs = [r["certificate"] for r in mine if r.get("certificate")]
+        certs = [r["certificate"] for r in mine if (r.get("certificate") or {}).get("file")]
         refuted = [r for r in mine if (r.get("certificate") or {}).get("status") == "refuted"]
-        exact = (results.get("certificates") or {}).get("scopes", {}).get(scope) == "certified"
+        exact = (results.get("certificates") or {}).get("scopes", {}).get(scope) in (
+            "certified", "refuted")
         out.append(LemmaClaim(
             scope, LemmaStatus(status),
             tuple(r["file"] for r in mine) + ("lemmas/results.json",)
             + tuple(c["file"] for c in certs),
             solvers if status == LemmaStatus.DISCHARGED else (),
-            exact=exact and status != LemmaStatus.REFUTED,
+            exact=exact,
             refuted_by=(f"{refuted[0]['title']}, {refuted[0]['reason']}" if refuted else ""),
             counterexample=tuple(sorted((refuted[0]["certificate"].get("counterexample")
                                          or {}).items())) if refuted else ()))

@@ -22,57 +22,26 @@ from pathlib import Path
 import json
 
 from . import certs
+from ..check.braking import RECORDED_STEPS, Lemma, false_brake_with_A
+from ..check.brakingmargin import MARGIN_ID
+from ..check.brakingaudit import (CHECKER, KYX, REFUTATION, RESULTS_FILE as RESULTS, cert_file,
+                                  certificate_verdict, has_certificate_file, identity_failures,
+                                  identity_row, lemma_entries, refutation_doc)
+from ..check.brakingkyx import archive
 from .discharge import CONFIGS, SOLVERS, discharge, verdict
-from .lemmas import (RECORDED_STEPS, Lemma, braking_lemmas, false_brake_with_A, robot_params,
-                     stopping_distances)
 
 INVARIANT = "v >= 0 & (v > 0 -> |x - xo| > s(v) | |y - yo| > s(v))"
 DEFINITIONS = {"s(v)": "v^2/(2B) + V*v/B + D_s",
                "S(v)": "s(v) + (A/B + 1)*(A*eps^2/2 + eps*(v + V))",
                "safe": "d_inf(p, O) > S(v); otherwise the supervisor brakes with a = -B"}
 EXPECT = ["sat", "unsat"]
-REFUTATION = "lemmas/universal-F3_brake_with_A.refutation.json"
-RESULTS_FILE = "lemmas/results.json"
-KYX = "lemmas/passive-safety.kyx"     # KeYmaera X archive: every instantiated robot
-CHECKER = "rimmp_fm.check.polycert (exact rational arithmetic, no solver)"
-
-
-def cert_file(rel: str) -> str:
-    """The certificate file next to the lemma ``rel`` (``….smt2`` → ``….cert.json``)."""
-    return rel.removesuffix(".smt2") + ".cert.json"
+RESULTS_FILE = RESULTS
 
 
 def lemma_set(spec) -> tuple[list[tuple[str, Lemma]], list[dict]]:
-    """(bundle path, lemma) for every lemma, and one row per controllable robot."""
-    entries = [(f"lemmas/universal-{lem.id}.smt2", lem) for lem in braking_lemmas()]
-    robots = []
-    for r in spec.robots:
-        if not r.controllable:
-            continue
-        params, why = robot_params(spec, r)
-        row: dict = {"robot": r.name}
-        if params is None:
-            row.update(status="not instantiated", reason=why)
-        else:
-            row.update(status="instantiated", params={k: str(x) for k, x in params.items()})
-            if spec.moving_obstacle_speed is None:
-                row["note"] = "the spec declares no moving_obstacles speed: V = 0"
-            if r.speed is not None:
-                top = Fraction(r.speed[1])
-                dist = stopping_distances(params, top)
-                row["at_top_speed"] = {"v": str(top), "s(v)": str(dist["s"]),
-                                       "S(v)": str(dist["S"])}
-            entries += [(f"lemmas/{r.name}-{lem.id}.smt2", lem)
-                        for lem in braking_lemmas(params, f"robot {r.name}")]
-            if r.margin is not None:
-                from ..lang.margin import text
-                from .margin import margin_lemma, margin_term
-                lem = margin_lemma(params, margin_term(r.margin, params, r.name),
-                                   f"robot {r.name}", text(r.margin))
-                entries.append((f"lemmas/{r.name}-{lem.id}.smt2", lem))
-                row["margin"] = text(r.margin)
-        robots.append(row)
-    return entries, robots
+    """(bundle path, lemma) for every lemma, and one row per controllable robot (derived
+    by the trusted core, :func:`rimmp_fm.check.brakingaudit.lemma_entries`)."""
+    return lemma_entries(spec)
 
 
 def write_lemmas(out: Path, entries) -> None:
@@ -81,13 +50,13 @@ def write_lemmas(out: Path, entries) -> None:
         path = Path(out) / rel
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(lem.smt2(), encoding="utf-8")
-        _write(Path(out) / cert_file(rel), certs.certificate_for(lem))
-    from .kyx import archive
+        if has_certificate_file(lem):
+            _write(Path(out) / cert_file(rel), certs.certificate_for(lem))
     text = archive(None, entries)
     if text:
         (Path(out) / KYX).write_text(text, encoding="utf-8")
     typo = false_brake_with_A()
-    _write(Path(out) / REFUTATION, certs.refutation_doc(typo, certs.brake_with_A_counterexample()))
+    _write(Path(out) / REFUTATION, refutation_doc(typo, certs.brake_with_A_counterexample()))
 
 
 def _write(path: Path, doc: dict) -> None:
@@ -96,21 +65,26 @@ def _write(path: Path, doc: dict) -> None:
 
 
 def check_certificates(out: Path, entries) -> tuple[dict[str, dict], dict]:
-    """The core checker's verdict on each lemma's certificate file in the bundle at
-    ``out`` (by lemma path), and on the −A refutation; unreadable files fail."""
-    rows = {}
-    for rel, lem in entries:
-        rows[rel] = _verdict(Path(out), cert_file(rel), lem)
-    return rows, _verdict(Path(out), REFUTATION, false_brake_with_A())
+    """The trusted core's verdict on each lemma of the bundle at ``out`` (by lemma
+    path: its certificate file, or the identity expanded), and on the −A refutation."""
+    rows = {rel: _verdict(Path(out), rel, lem) for rel, lem in entries}
+    return rows, _verdict(Path(out), REFUTATION, false_brake_with_A(), REFUTATION)
 
 
-def _verdict(out: Path, rel: str, lem) -> dict:
-    try:
-        doc = json.loads((out / rel).read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, ValueError) as e:
-        return {"file": rel, "status": "failed", "failures": [f"unreadable: {e}"]}
-    v = certs.check(lem, doc)
-    row: dict = {"file": rel, "status": v.status, "failures": [str(f) for f in v.failures]}
+def _verdict(out: Path, rel: str, lem, file: str | None = None) -> dict:
+    if file is None and not has_certificate_file(lem):
+        bad = identity_failures(lem)
+        return identity_row() if not bad else {"status": "failed",
+                                               "failures": [str(f) for f in bad]}
+    file = file or cert_file(rel)
+    doc = json.loads((out / file).read_text(encoding="utf-8"))   # written just now
+    if file == REFUTATION:
+        from ..check.brakingform import goals
+        from ..check.polycert import check_certificate
+        v = check_certificate(doc, goals(lem), f"refutation of {lem.id}")
+    else:
+        v = certificate_verdict(lem, doc, f"certificate of {lem.id} ({lem.scope})")
+    row: dict = {"file": file, "status": v.status, "failures": [str(f) for f in v.failures]}
     if v.status == "refuted":
         row["counterexample"] = {**{k: str(x) for k, x in (lem.params or {}).items()},
                                  **doc["refutation"]["values"]}
@@ -127,7 +101,7 @@ def run_lemmas(out: Path, entries, solvers=SOLVERS, timeout: float | None = 60.0
     for (rel, lem), by_solver in zip(entries, runs):
         status, reason = verdict(EXPECT, by_solver)
         if checked[rel]["status"] == "refuted":     # an exact counterexample outranks solvers
-            from .margin import describe
+            from ..check.brakingmargin import describe
             cex = {k: Fraction(x) for k, x in checked[rel]["counterexample"].items()}
             status, reason = "refuted", "exact counterexample: " + describe(cex)
         rows.append({"id": lem.id, "scope": lem.scope, "file": rel, "title": lem.title,
@@ -152,54 +126,24 @@ def scope_status(rows: list[dict]) -> dict[str, str]:
 
 
 def certified_scopes(rows: list[dict]) -> dict[str, str]:
-    """Per scope: certified iff every lemma's certificate checks, else failed."""
+    """Per scope: certified iff the core proves every lemma; refuted iff it proves every
+    lemma but a custom margin's, which an exact counterexample refutes; else failed."""
     out: dict[str, str] = {}
     for row in rows:
-        ok = (row.get("certificate") or {}).get("status") == "certified"
-        out[row["scope"]] = "certified" if ok and out.get(row["scope"], "certified") == \
-            "certified" else "failed"
-    return out
-
-
-def audit_certificates(a, entries, rows: dict, claims) -> dict[str, bool]:
-    """The audit's exact re-check of every certificate and of the −A refutation
-    (``a``: the running audit; ``rows``: results.json's lemma rows by file;
-    ``claims``: the typed lemma claims).  Returns, per scope, whether every
-    certificate of its lemmas checks."""
-    verdicts, typo = check_certificates(a.dir, entries)
-    good, scope_ok = 0, {}
-    for rel, lem in entries:
-        v = verdicts[rel]
-        ok = v["status"] == "certified"
-        scope_ok[lem.scope] = scope_ok.get(lem.scope, True) and ok
-        recorded = ((rows.get(rel) or {}).get("certificate") or {}).get("status")
-        if v["status"] == "refuted" and recorded == "refuted":
-            good += 1                               # a refuted margin, re-refuted exactly
-        elif not ok:
-            a.fail(v["file"], "the polynomial certificate does not check: "
-                   + "; ".join(v["failures"][:3]))
-        elif recorded != "certified":
-            a.fail(RESULTS_FILE, f"{rel}: the certificate checks, but results.json records "
-                                 f"{recorded!r}")
+        st = (row.get("certificate") or {}).get("status")
+        cur = out.get(row["scope"], "certified")
+        if st == "refuted" and row["id"] == MARGIN_ID and cur == "certified":
+            out[row["scope"]] = "refuted"
+        elif st != "certified":
+            out[row["scope"]] = "failed"
         else:
-            good += 1
-    for c in claims:
-        if c.certified and not scope_ok.get(c.scope, False):
-            a.fail("manifest.json", f"claim '{c.id}' is certified, but not every "
-                                    "certificate of its lemmas checks", c.id)
-    if good == len(entries):
-        a.ok(f"{good} lemma certificates re-checked exactly by {CHECKER}: as recorded")
-    if typo["status"] == "refuted":
-        a.ok("the seed's typo (braking with a = -A) is refuted by its exact counterexample")
-    else:
-        a.fail(REFUTATION, "the counterexample does not refute braking with a = -A: "
-                           + "; ".join(typo["failures"][:3]))
-    return scope_ok
+            out[row["scope"]] = cur
+    return out
 
 
 def results_json(rows, versions, robots, solvers=SOLVERS) -> dict:
     typo = false_brake_with_A()
-    refuted = certs.check(typo, certs.refutation_doc(typo, certs.brake_with_A_counterexample()))
+    refuted = certs.check(typo, refutation_doc(typo, certs.brake_with_A_counterexample()))
     return {"invariant": INVARIANT, "definitions": DEFINITIONS,
             "form": "each lemma is: for all values, hypotheses -> conclusion; the .smt2 asserts "
                     "the hypotheses, checks them at a witness (expect sat), then asserts the "
@@ -220,5 +164,5 @@ def results_json(rows, versions, robots, solvers=SOLVERS) -> dict:
 
 
 __all__ = ["lemma_set", "write_lemmas", "run_lemmas", "scope_status", "results_json",
-           "check_certificates", "certified_scopes", "audit_certificates", "cert_file",
+           "check_certificates", "certified_scopes", "cert_file", "lemma_set", "KYX",
            "INVARIANT", "DEFINITIONS", "EXPECT", "REFUTATION", "CHECKER"]

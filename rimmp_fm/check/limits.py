@@ -56,6 +56,8 @@ class AuditLimits:
     computed_moves: int = 10_000        # plan records in a strategy over computed moves
     refuted_pairs: int = 10_000         # pairs recorded in refuted.json
     rerun_pairs: int = 256              # refuted pairs a counter-strategy relies on (re-run)
+    certificate_terms: int = 20_000     # JSON values of one lemma certificate (counted before
+    #                                     any polynomial is built; an honest one has < 4,000)
     solver_seconds: float = 15.0        # wall-clock budget of all solver runs together
 
 

@@ -164,6 +164,12 @@ class Poly:
     __repr__ = __str__
 
 
+def add_into(acc: dict[Monomial, Fraction], p: Poly) -> None:
+    """``acc += p`` in place (a sum of many polynomials in time linear in their terms)."""
+    for m, c in p.terms.items():
+        acc[m] = acc.get(m, Fraction(0)) + c
+
+
 def lift(x: Poly | Scalar) -> Poly:
     return x if isinstance(x, Poly) else Poly.const(x)
 
@@ -191,7 +197,7 @@ def poly_from_json(data: object, where: str) -> Poly | CheckFailure:
     if not isinstance(data, list):
         return CheckFailure("polynomial", where, "a polynomial is a list of [coefficient, "
                                                  "{variable: exponent}] terms")
-    out = Poly()
+    acc: dict[Monomial, Fraction] = {}       # accumulated in place: linear in the terms
     for i, term in enumerate(data):
         at = f"{where}[{i}]"
         if not (isinstance(term, list) and len(term) == 2 and isinstance(term[1], dict)):
@@ -205,9 +211,10 @@ def poly_from_json(data: object, where: str) -> Poly | CheckFailure:
                     or not 1 <= e <= MAX_EXPONENT:
                 return CheckFailure("polynomial", at, f"bad variable or exponent {x!r}: {e!r}")
             mono.append((x, e))
-        out = out + Poly({tuple(sorted(mono)): c})
-    return out
+        key = tuple(sorted(mono))
+        acc[key] = acc.get(key, Fraction(0)) + c
+    return Poly(acc)
 
 
-__all__ = ["Poly", "Monomial", "Scalar", "PolyJson", "lift", "num_text", "num_from_json",
+__all__ = ["Poly", "add_into", "Monomial", "Scalar", "PolyJson", "lift", "num_text", "num_from_json",
            "poly_from_json"]

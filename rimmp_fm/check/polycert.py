@@ -42,7 +42,7 @@ from fractions import Fraction
 from typing import Any, Mapping
 
 from ..status import CheckFailure
-from .poly import Poly, PolyJson, num_from_json, poly_from_json
+from .poly import Monomial, Poly, PolyJson, add_into, num_from_json, poly_from_json
 
 FORMAT = "rimmp-fm polynomial certificate"
 RELS = (">=", ">", "=")
@@ -183,7 +183,8 @@ def _check(stmt: Statement, node: Node, chosen: dict[int, int], where: str,
 def _value(stmt: Statement, s: Sum, chosen: dict[int, int],
            where: str) -> tuple[Poly, bool, list[CheckFailure]]:
     """(Σ value, has a strictly positive term, failures) of one certificate sum."""
-    total, pos = Poly(), False
+    acc: dict[Monomial, Fraction] = {}      # Σ accumulated in place (linear, not quadratic)
+    pos = False
     bad: list[CheckFailure] = []
 
     def usable(ij: tuple[int, int], k: str) -> Atom | None:
@@ -216,7 +217,7 @@ def _value(stmt: Statement, s: Sum, chosen: dict[int, int],
         else:
             qc = t.q.constant()
             pos = pos or (strict and qc is not None and qc != 0)
-            total = total + prod * t.q * t.q
+            add_into(acc, prod * t.q * t.q)
     for n, e in enumerate(s.eqs):
         k = f"{where}/equation {n}"
         atom = usable(e.hyp, k)
@@ -226,8 +227,8 @@ def _value(stmt: Statement, s: Sum, chosen: dict[int, int],
             bad.append(CheckFailure("cert-hyp", k, f"hypothesis {e.hyp[0]}.{e.hyp[1]} is not "
                                                    "an equation"))
             continue
-        total = total + e.r * atom.poly
-    return total, pos, bad
+        add_into(acc, e.r * atom.poly)
+    return Poly(acc), pos, bad
 
 
 def _short(p: Poly) -> str:
@@ -396,6 +397,29 @@ def _ntext(c: Fraction) -> str:
     return str(c.numerator) if c.denominator == 1 else f"{c.numerator}/{c.denominator}"
 
 
+# ------------------------------------------------------------ comparing goals
+def _normal_atom(a: Atom) -> tuple[str, Poly]:
+    """``a`` with its polynomial scaled to leading coefficient ±1 (1 for an equation):
+    g ⋈ 0 and c·g ⋈ 0 are the same atom for c > 0 (any c ≠ 0 for g = 0)."""
+    if a.poly.is_zero():
+        return a.rel, a.poly
+    lead = a.poly.terms[max(a.poly.terms)]
+    scale = 1 / (lead if a.rel == "=" else abs(lead))
+    return a.rel, a.poly * scale
+
+
+def _normal(stmts: list[Statement]) -> frozenset[tuple[frozenset[frozenset[tuple[str, Poly]]],
+                                                      frozenset[tuple[str, Poly]]]]:
+    """The goals as a set of (set of hypothesis clauses, set of conclusion atoms), each
+    clause a set of normalised atoms: the same logical statement whatever the order of
+    clauses and atoms, repeated ones and positive scalings.  Substituted numbers can
+    make two atoms equal (A = V makes ``A >= 0`` and ``V >= 0`` one atom), and the
+    lemma's derivation and the certificate's substitution may merge them differently,
+    so goals are compared as statements, never as lists."""
+    return frozenset((frozenset(frozenset(_normal_atom(a) for a in c) for c in s.hypotheses),
+                      frozenset(_normal_atom(a) for a in s.conclusion)) for s in stmts)
+
+
 # ------------------------------------------------------------ lemma certificates
 @dataclass
 class Verdict:
@@ -422,7 +446,7 @@ def check_certificate(doc: object, expected: list[Statement] | None = None,
         goals = _list(doc["goals"], where)
         stmts = [_statement(_obj(g, ("statement",), f"{where}/goal {i}", ("proof",))["statement"],
                             f"{where}/goal {i}") for i, g in enumerate(goals)]
-        if expected is not None and stmts != list(expected):
+        if expected is not None and _normal(stmts) != _normal(expected):
             raise _Bad(CheckFailure("cert-statement", where,
                                     "the goals are not the polynomial form of the lemma "
                                     "rimmp-fm derives"))

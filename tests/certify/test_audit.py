@@ -6,7 +6,7 @@ import pytest
 
 import rimmp_fm
 from rimmp_fm.certify.bundle import rehash
-from rimmp_fm.certify.lemmas import false_brake_with_A
+from rimmp_fm.check.braking import false_brake_with_A
 
 from bundle_cases import BUNDLES, CERTS, copy_bundle, edit_json, reasons
 

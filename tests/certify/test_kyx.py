@@ -6,7 +6,7 @@ from lark.exceptions import LarkError
 
 import rimmp_fm
 from rimmp_fm.certify.kyx import archive, definitions, parse_kyx
-from rimmp_fm.certify.lemmas import robot_params
+from rimmp_fm.check.braking import robot_params
 from rimmp_fm.certify.obligations import lemma_set
 from rimmp_fm.cli.main import main
 

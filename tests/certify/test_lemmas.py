@@ -8,8 +8,8 @@ import pytest
 import rimmp_fm
 from rimmp_fm.certify import braking_lemmas, false_brake_with_A
 from rimmp_fm.certify.discharge import SolverRun, run_solver, verdict
-from rimmp_fm.certify.lemmas import Lemma, robot_params, stopping_distances
-from rimmp_fm.certify.smt import evaluate, gt, sym
+from rimmp_fm.check.braking import Lemma, robot_params, stopping_distances
+from rimmp_fm.check.brakingterm import evaluate, gt, sym
 
 from bundle_cases import SPECS
 
@@ -25,8 +25,11 @@ def test_the_lemma_set_and_its_witnesses():
     uni, inst = by_id(braking_lemmas()), by_id(braking_lemmas(R1, "robot R1"))
     assert set(uni) == {"L0_seed_margin", "L1_margin", "L2a_accel_margin", "L2b_accel_identity",
                         "L2c_accel_step", "L2d_axis", "L3_brake_step", "L3b_brake_stopped",
-                        "L4_no_collision", "L5_passive_safety"}
-    assert set(inst) == set(uni) - {"L2d_axis"}          # L2d has no parameters
+                        "L4_no_collision", "L5_passive_safety", "L6a_dI_heading",
+                        "L6b_dI_obstacle", "L6c_dI_norm", "L6d_norm_square"}
+    # L2d has no parameters; the dI side conditions hold for every parameter value
+    assert set(inst) == set(uni) - {"L2d_axis", "L6a_dI_heading", "L6b_dI_obstacle",
+                                    "L6c_dI_norm", "L6d_norm_square"}
     for lem in [*uni.values(), *inst.values()]:
         assert all(evaluate(h, lem.witness) for _, h in lem.hypotheses), lem.id
         assert lem.holds_at(lem.witness), lem.id

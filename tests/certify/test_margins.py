@@ -9,7 +9,7 @@ import pytest
 import rimmp_fm
 import rimmp_fm.lang.margin
 from rimmp_fm.certify import certs
-from rimmp_fm.certify.margin import MARGIN_ID
+from rimmp_fm.check.brakingmargin import MARGIN_ID
 from rimmp_fm.certify.obligations import lemma_set
 from rimmp_fm.cli.main import main
 from rimmp_fm.errors import SpecError
@@ -47,7 +47,7 @@ def margin_lemma(margin: str):
 
 
 @pytest.mark.parametrize("name", SOUND)
-def test_a_sound_margin_is_certified_by_a_certificate_found_at_run_time(name):
+def test_a_sound_margin_is_certified_by_the_exact_decision(name):
     lem = margin_lemma(SOUND[name])
     doc = certs.certificate_for(lem)
     assert "refutation" not in doc
@@ -138,3 +138,73 @@ def test_simulate_uses_the_robots_margin():
     for v in (0.0, 0.5, 1.0):
         assert float(sup.S(v)) == pytest.approx(v * v / 2 + 0.25 + 1.5 * (0.5 * 0.01 / 2 + 0.1 * v))
         assert float(sup.S(v)) < float(default.S(v))          # it ignores V: smaller
+
+
+# ------------------------------------------------------------ decided exactly
+DIP = SEED + " + (v - 1/3)*(v - 1/3) - 1/1000000"         # below S(v) only near v = 1/3
+BEYOND_TEMPLATE = SEED + " + v*v*(v - 2)*(v - 2)"           # degree 4: sound, not the LP's
+
+
+def test_a_dip_between_grid_points_is_refuted_with_an_exact_counterexample():
+    from rimmp_fm.check.brakingmargin import coeffs, decide, difference
+    lem = margin_lemma(DIP)
+    dec = decide(coeffs(difference(lem)))
+    assert not dec.holds and abs(dec.v - F(1, 3)) < F(1, 1000)     # inside the dip
+    doc = certs.certificate_for(lem)
+    assert certs.check(lem, doc).status == "refuted"
+    cex = {**lem.params, **{k: F(x) for k, x in doc["refutation"]["values"].items()}}
+    assert not lem.holds_at(cex) and cex["v"] == dec.v
+
+
+def test_a_sound_margin_outside_the_old_template_is_certified_without_a_solver():
+    from rimmp_fm.check.brakingmargin import coeffs, decide, difference
+    lem = margin_lemma(BEYOND_TEMPLATE)
+    assert decide(coeffs(difference(lem))).holds
+    doc = certs.certificate_for(lem)
+    assert "refutation" not in doc and certs.check(lem, doc).status == "certified"
+    forged = {**doc, "margin": {**doc["margin"], "decision": {
+        **doc["margin"]["decision"], "roots_in_(0,inf)": 1}}}
+    assert certs.check(lem, forged).status == "failed"        # re-derived and compared
+
+
+@pytest.mark.parametrize("D, holds", [
+    ([], True), ([F(0), F(0), F(1)], True),                        # v²
+    ([F(1), F(-2), F(1)], True),                                   # (v - 1)², a double root
+    ([F(-1), F(0), F(1)], False),                                  # v² - 1 < 0 on [0, 1)
+    ([F(0), F(-1)], False),                                        # -v
+    ([F(6), F(-5), F(1)], False),                                  # (v - 2)(v - 3)
+    ([F(1), F(-3), F(3), F(-1)], False),                           # (1 - v)³
+    ([F(4), F(0), F(-5), F(0), F(1)], False),                      # (v² - 1)(v² - 4)
+    ([F(1), F(2), F(1)], True),                                    # (v + 1)²: roots < 0
+])
+def test_the_one_variable_decision_is_exact(D, holds):
+    from rimmp_fm.check.brakingmargin import decide, value
+    dec = decide(D)
+    assert dec.holds == holds
+    if not holds:
+        assert dec.v >= 0 and value(D, dec.v) < 0
+
+
+def _bundle_verdicts(tmp_path, margin: str):
+    path = tmp_path / "m.rimmp"
+    path.write_text(SPEC.format(margin=margin))
+    out = tmp_path / "bundle"
+    main([str(path), "--out", str(out), "--quiet", "--jobs", "2"])
+    res = rimmp_fm.audit(out, lemmas=False, solvers=())
+    return res, {v.claim: v.verdict for v in res.verdicts}
+
+
+def test_a_sound_non_template_margin_bundle_passes_its_own_audit(tmp_path):
+    res, verdicts = _bundle_verdicts(tmp_path, BEYOND_TEMPLATE)
+    assert not res.failures, res.lines()
+    assert verdicts["braking invariant (robot Rb)"] == "certified"
+    assert verdicts["braking invariant (universal)"] == "certified"
+
+
+def test_a_refuted_robot_scope_leaves_the_universal_claim_certified(tmp_path):
+    res, verdicts = _bundle_verdicts(tmp_path, DIP)
+    assert not res.failures, res.lines()      # an honest refutation is not a forgery
+    assert verdicts["braking invariant (universal)"] == "certified"
+    assert verdicts["braking invariant (robot Rb)"] == "certified"     # refuted, exactly
+    manifest = (tmp_path / "bundle/manifest.json").read_text()
+    assert "REFUTED" in manifest and "disputed" not in manifest

@@ -10,9 +10,10 @@ import pytest
 import rimmp_fm
 from rimmp_fm.certify import braking_lemmas, false_brake_with_A
 from rimmp_fm.certify import certs
-from rimmp_fm.certify.lemmas import robot_params
+from rimmp_fm.check.braking import robot_params
 
-from rimmp_fm.certify.smt import evaluate
+from rimmp_fm.check.brakingterm import evaluate
+from rimmp_fm.check.brakingaudit import identity_failures, is_identity
 from rimmp_fm.check.poly import Poly, poly_from_json
 from rimmp_fm.check.polycert import (Atom, Leaf, Product, Statement, Sum, check_certificate,
                                      check_proof, proof_from_json, statement_from_json)
@@ -76,6 +77,9 @@ def test_a_split_must_cover_its_clause_and_a_branch_uses_only_its_atom():
 
 def test_stored_universal_certificates_certify_every_universal_lemma():
     for lem in braking_lemmas():
+        if is_identity(lem):                 # decided by the core: no certificate
+            assert not identity_failures(lem), lem.id
+            continue
         v = certs.check(lem, certs.certificate_for(lem))
         assert v.status == "certified", (lem.id, v.failures)
 
@@ -89,6 +93,8 @@ def test_each_robot_is_certified_by_the_substituted_universal_certificate(spec_n
         if params is None:
             continue
         for lem in braking_lemmas(params, f"robot {r.name}"):
+            if is_identity(lem):
+                continue
             doc = certs.certificate_for(lem)
             names = statement_from_json(doc["goals"][0]["statement"]).variables()
             assert not names & set(params), (lem.id, names)       # numbers, not symbols
@@ -195,7 +201,7 @@ def _mutations(goal):
             a["rel"] = ">=" if a["rel"] == ">" else a["rel"]
     strict_leaf = any(leaf["proves"] == "false" or st["conclusion"][leaf["proves"]]["rel"] == ">"
                       for _, leaf in _leaves(pr))
-    if strict_leaf:
+    if strict_leaf and weak != st:      # (a sign split's strict case is the proof's own)
         yield "strictness of the hypotheses", weak, pr
 
 
@@ -218,7 +224,7 @@ def test_the_audit_re_checks_the_certificates_without_solvers(tmp_path):
     out = copy_bundle("zigzag", tmp_path)
     res = rimmp_fm.audit(out, lemmas=False, solvers=())
     assert res.ok, res.lines()
-    assert any("lemma certificates re-checked exactly" in c for c in res.checked)
+    assert any("lemmas re-checked exactly by the trusted core" in c for c in res.checked)
     assert any("refuted by its exact counterexample" in c for c in res.checked)
     cert = out / "lemmas/R1-L2c_accel_step.cert.json"
 
@@ -231,9 +237,11 @@ def test_the_audit_re_checks_the_certificates_without_solvers(tmp_path):
     rehash(out)
     res = rimmp_fm.audit(out, lemmas=False, solvers=())
     assert not res.ok
-    assert any(f.file == "lemmas/R1-L2c_accel_step.cert.json" and "does not check" in f.reason
+    assert any(f.file == "lemmas/R1-L2c_accel_step.cert.json" and "not proved" in f.reason
                for f in res.failures)
-    assert any("is certified, but not every certificate" in f.reason for f in res.failures)
+    verdicts = {v.claim: v.verdict for v in res.verdicts}
+    assert verdicts["braking invariant (robot R1)"] == "failed"
+    assert verdicts["braking invariant (universal)"] == "certified"   # its own scope
 
 
 def test_a_counterexample_that_misses_a_hypothesis_fails_the_audit(tmp_path):
@@ -259,14 +267,25 @@ def test_the_audit_certifies_the_lemmas_with_the_solvers_uninstalled(tmp_path):
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          timeout=600)
     assert run.returncode == 0, run.stdout + run.stderr
-    assert "19 lemma certificates re-checked exactly" in run.stdout
+    assert "lemmas re-checked exactly by the trusted core" in run.stdout
     assert "audit of" in run.stdout and "passed" in run.stdout
 
 
 def test_an_identity_claimed_strict_is_rejected():
     """The strictness flag on a conclusion: p ≡ 0 proves p >= 0, never p > 0."""
-    for lem_id in ("L0_seed_margin", "L2b_accel_identity"):
-        goal = certs.universal_certificates()[lem_id]["goals"][0]
-        st = copy.deepcopy(goal["statement"])
-        st["conclusion"][0]["rel"] = ">"
-        assert _rejects(st, goal["proof"]), lem_id
+    st = _stmt([], Atom(">", Poly()))
+    assert [f.code for f in check_proof(st, Leaf(0, Sum()))] == ["cert-strict"]
+
+
+def test_identities_are_decided_by_the_core_and_a_false_one_is_not():
+    """L0, L2b and L6c have no certificate: the core expands both sides; an identity
+    with one coefficient changed is refused."""
+    from dataclasses import replace
+    from rimmp_fm.check.brakingterm import eq
+    ids = {lem.id for lem in braking_lemmas() if is_identity(lem)}
+    assert ids == {"L0_seed_margin", "L2b_accel_identity", "L6c_dI_norm"}
+    lem = {x.id: x for x in braking_lemmas()}["L2b_accel_identity"]
+    lhs, rhs = lem.conclusion.args
+    bad = replace(lem, conclusion=eq(lhs, rhs + 1))
+    assert [f.code for f in identity_failures(bad)] == ["identity"]
+    assert "L0_seed_margin" not in certs.universal_certificates()    # no 0 >= 0 certificate

@@ -4,7 +4,7 @@ written as a custom margin, keeps it passively safe."""
 
 import rimmp_fm
 from rimmp_fm.certify import certs
-from rimmp_fm.certify.margin import MARGIN_ID
+from rimmp_fm.check.brakingmargin import MARGIN_ID
 from rimmp_fm.certify.obligations import lemma_set
 from rimmp_fm.motion import head_on, simulate
 

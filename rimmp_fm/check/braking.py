@@ -31,7 +31,7 @@ from dataclasses import dataclass, field, replace
 from fractions import Fraction
 from typing import Mapping
 
-from .smt import (Term, abs_, and_, eq, evaluate, ge, gt, implies, le, num, num_text, or_, sym,
+from .brakingterm import (Term, abs_, and_, eq, evaluate, ge, gt, implies, le, num, num_text, or_, sym,
                   symbols, to_smt2)
 
 PARAMS = ("A", "B", "eps", "V", "Ds")
@@ -249,6 +249,34 @@ def _lemmas(p: _P) -> list[dict]:
              + _norm(p),
              concl=or_(eq(v, 0), gt(2 * p.B * n, p.sB(v))),
              wit=lambda pt: {"v": Fraction(1, 2), **_far(s_at(num(Fraction(1, 2)), pt))}),
+        dict(id="L6a_dI_heading", title="dI side condition: the robot moves at most v per time",
+             statement="With the heading a unit vector (dx² + dy² = 1) and v >= 0,\n"
+                       "|v·dx| <= v and |v·dy| <= v: the cut |x - x0| <= v0 t + a t²/2 holds.",
+             hyps=[("v >= 0", ge(v, 0)), ("dx² + dy² = 1", eq(dx * dx + dy * dy, 1))],
+             concl=and_(le(v * dx, v), le(-(v * dx), v), le(v * dy, v), le(-(v * dy), v)),
+             wit=lambda pt: {"v": Fraction(1), "dx": Fraction(3, 5), "dy": Fraction(4, 5)},
+             universal_only=True),
+        dict(id="L6b_dI_obstacle", title="dI side condition: an obstacle moves at most V per time",
+             statement="With V >= 0 and dxo² + dyo² <= V², |dxo| <= V and |dyo| <= V:\n"
+                       "the cuts |xo - xo0| <= V t and |yo - yo0| <= V t hold.",
+             hyps=[("V >= 0", ge(p.V, 0)),
+                   ("dxo² + dyo² <= V²", le(sym("dxo") * sym("dxo") + sym("dyo") * sym("dyo"),
+                                            p.V * p.V))],
+             concl=and_(le(sym("dxo"), p.V), le(-sym("dxo"), p.V), le(sym("dyo"), p.V),
+                        le(-sym("dyo"), p.V)),
+             wit=lambda pt: {"dxo": Fraction(0), "dyo": Fraction(0)}, universal_only=True),
+        dict(id="L6c_dI_norm", title="dI: the heading stays a unit vector",
+             statement="Along dx' = -w dy, dy' = w dx: (dx² + dy²)' = 2dx(-w dy) + 2dy(w dx) = 0\n"
+                       "(a polynomial identity), so dx² + dy² = 1 is invariant.",
+             hyps=[], concl=eq(2 * dx * (-(sym("w") * dy)) + 2 * dy * (sym("w") * dx), 0),
+             wit=lambda pt: {"dx": Fraction(1), "dy": Fraction(0), "w": Fraction(0)},
+             universal_only=True),
+        dict(id="L6d_norm_square", title="the step n > D_s gives n² > D_s² (the postcondition)",
+             statement="With D_s >= 0 and n > D_s, n² > D_s²: L4's ‖(dx, dy)‖₂ > D_s is the\n"
+                       "archive's postcondition (x - xo)² + (y - yo)² > Ds².",
+             hyps=[("Ds >= 0", ge(p.Ds, 0)), ("n > Ds", gt(n, p.Ds))],
+             concl=gt(n * n, p.Ds * p.Ds),
+             wit=lambda pt: {"n": pt["Ds"] + 1}, universal_only=True),
     ]
 
 

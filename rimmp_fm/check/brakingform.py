@@ -16,9 +16,9 @@ The polynomial form is derived from the lemma's terms, the same terms the
 """
 from __future__ import annotations
 
-from ..check.poly import Poly
-from ..check.polycert import Atom, Statement
-from .smt import Term
+from .poly import Poly
+from .polycert import Atom, Statement
+from .brakingterm import Term
 
 _FLIP = {">=": ">", ">": ">="}
 
