@@ -2,8 +2,9 @@
 
 :func:`certify` runs the pipeline on a spec and writes a certificate bundle
 (:mod:`.bundle` has the layout): the plans, the strategy with the plan of
-every computed move, the braking-invariant lemmas (:mod:`.lemmas`) with two
-solvers' answers (:mod:`.discharge`), and a manifest of claims
+every computed move, the braking-invariant lemmas (stated by the trusted core,
+:mod:`rimmp_fm.check.braking`) with their certificates (:mod:`.certs`) and, on
+request, two solvers' answers (:mod:`.confirm`), and a manifest of claims
 (:mod:`.claims`) signed by sha256.  :func:`audit` re-verifies a bundle
 without trusting the encoder (:mod:`.auditor`).
 """

@@ -1,11 +1,15 @@
-"""The lemma part of the audit (:mod:`.auditor` step 5).
+"""The lemma part of the audit (:mod:`.auditor` step 5): orchestration around the core.
 
-The bundle's lemmas must be exactly the statements rimmp-fm derives from the
-re-loaded spec (so no lemma was swapped for an easier one; compared when the
-bundle comes from this tool version), every scope must have its claim with
-the status results.json gives, and each ``.smt2`` re-runs on the solvers,
-each reading the text with its own parser: a lemma recorded as discharged
-must be discharged again.
+The bundle's lemmas must be exactly the statements the trusted core derives
+from the re-loaded spec (so no lemma was swapped for an easier one), every
+scope must have its claim with the status results.json gives, and the core
+decides each scope's verdict (:func:`rimmp_fm.check.brakingaudit.audit_lemmas`:
+certificates read through the strict reader, counted, checked; identities
+expanded; margins decided), the archive regenerated and compared byte for
+byte.  A recorded release confirmation must be the package's.  Only a lemma
+set the core does not certify is re-run on the solvers (each reading the
+text with its own parser): a lemma recorded as discharged must be
+discharged again.
 """
 from __future__ import annotations
 
@@ -84,6 +88,7 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
     for what in core.passed:
         a.ok(what)
     _check_kyx(a, entries)
+    _check_confirmation(a, want, rows)
     static_ok = len(a.res.failures) == n0
     # a failure outside the core's per-lemma checks (texts, results.json, the archive)
     # concerns every scope; a certificate that fails concerns its own scope only, so a
@@ -112,7 +117,12 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
                   "no solvers were run" if static_ok else "see the failures")
         return
     from .discharge import discharge, verdict
-    files = [rel for rel in sorted(set(want) & set(rows)) if (a.dir / rel).is_file()]
+    asked = {c.scope for c in claims}        # a certified set needs no solver
+    files = [rel for rel in sorted(set(want) & set(rows))
+             if want[rel].scope in asked and (a.dir / rel).is_file()]
+    if not files:
+        a.ok("no lemma set needs a solver: each is decided by the trusted core")
+        return
     runs = discharge([a.dir / rel for rel in files], [EXPECT] * len(files),
                      a.solvers, a.timeout, a.jobs, deadline=a.deadline())
     good, bad_scopes, late_scopes = 0, set(), set()
@@ -140,6 +150,28 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
                       f"re-run now: discharged on {' and '.join(a.solvers)}")
         else:
             a.verdict(c.id, _statement(c), Verdict.NOT_RECHECKED, "nothing is claimed")
+
+
+def _check_confirmation(a, want: dict, rows: dict) -> None:
+    """A row confirmed "at release" carries exactly the release record's answers for
+    its text; a row confirmed "now" names the solvers whose answers it holds."""
+    from .confirm import AT_RELEASE, NOT_CONFIRMED, NOW, at_release
+    for rel, lem in want.items():
+        row = rows.get(rel)
+        if row is None:
+            continue
+        how = row.get("confirmed")
+        if how == AT_RELEASE:
+            rec = at_release(rel, lem.smt2()) if lem.scope == "universal" else None
+            if rec is None or row.get("answers") != rec:
+                a.fail(B.RESULTS, f"{rel}: 'confirmed at release', but the release record "
+                                  "has other answers for this text (or none)")
+        elif how == NOT_CONFIRMED:
+            if row.get("answers") or row.get("status") not in ("not confirmed", "refuted"):
+                a.fail(B.RESULTS, f"{rel}: 'not confirmed', but it records solver answers "
+                                  "or a solver's status")
+        elif how != NOW:
+            a.fail(B.RESULTS, f"{rel}: 'confirmed' must be now, at release or not confirmed")
 
 
 def _check_kyx(a, entries) -> None:

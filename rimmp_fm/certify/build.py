@@ -2,7 +2,8 @@
 
 Plans for every ``problem`` (ITMP, seed Alg. 2), the mission strategy or
 counter-strategy (seed Sec. V), the braking-invariant lemmas (DESIGN.md
-"Braking invariant") discharged by two solvers, then the bundle of
+"Braking invariant") certified by the trusted core (confirmed by two
+solvers on request, beside the mission work), then the bundle of
 :mod:`.bundle` with a manifest of claims (:mod:`.claims`).  UNSAT claims
 ("no plan within K_max", "no shorter plan") are re-derived by a second SMT
 backend (``confirm``) when one is given: they are confirmed, never
@@ -22,7 +23,7 @@ from .._version import __version__
 from . import bundle as B
 from .claims import REFUTED_FILE, lemma_claims, mission_claim, problem_claim
 from .discharge import SOLVERS
-from .obligations import lemma_set, results_json, run_lemmas, write_lemmas
+from .obligations import lemma_rows, lemma_set, results_json, write_lemmas
 from .readme import readme_text
 from .serialize import plan_json, write_json
 
@@ -86,7 +87,7 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
             game: str = "spot", jobs: int = 1, confirm: str | None = "auto",
             k_max: int | None = None, timeout: float | None = None,
             lemma_timeout: float | None = 60.0, solvers=SOLVERS, progress: bool = False,
-            kmax: int | None = None) -> CertifyResult:
+            kmax: int | None = None, confirm_lemmas: bool = False) -> CertifyResult:
     """Run the pipeline on ``spec`` (a Spec, a path or spec text) and write its
     certificate bundle to ``out_dir`` (replacing a previous bundle there).
 
@@ -97,7 +98,10 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
     the plans reproducible); ``k_max``/``timeout``: as for :func:`rimmp_fm.plan`
     (``kmax=`` is the old spelling of ``k_max``: deprecated);
     ``lemma_timeout``: seconds per lemma and solver; ``solvers``: the two (or
-    more) solvers that discharge the lemmas.
+    more) solvers that confirm the lemmas when ``confirm_lemmas`` (then in parallel
+    with the plans and the mission; otherwise the lemmas are certified by the trusted
+    core alone, and the universal ones carry the release's confirmation,
+    :mod:`.confirm`).
     """
     from ..lang.session import as_spec
     from ..tmp import plan
@@ -118,6 +122,15 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
     timings: dict[str, Any] = {"problems": {}, "lemmas": {}}
     claims: list[dict] = []
     result = CertifyResult(out, {}, timings=timings)
+
+    t1 = time.perf_counter()        # the lemmas first: their confirmation runs beside the rest
+    entries, robots = lemma_set(spec)
+    write_lemmas(out, entries)
+    from .confirm import start as start_confirmation
+    confirming = (start_confirmation(out, [rel for rel, _ in entries], solvers, lemma_timeout,
+                                     jobs if jobs and jobs > 0 else (os.cpu_count() or 1))
+                  if confirm_lemmas else None)
+    timings["lemmas"] = {"seconds": round(time.perf_counter() - t1, 3)}
 
     for p in spec.problems:
         t1 = time.perf_counter()
@@ -144,14 +157,18 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
         timings["mission"] = {"seconds": round(time.perf_counter() - t1, 3)}
 
     t1 = time.perf_counter()
-    entries, robots = lemma_set(spec)
-    write_lemmas(out, entries)
-    rows, versions, seconds = run_lemmas(out, entries, solvers, lemma_timeout,
-                                         jobs if jobs and jobs > 0 else (os.cpu_count() or 1))
+    runs = confirming.result() if confirming is not None else None
+    t_wait = time.perf_counter() - t1
+    rows, versions, seconds = lemma_rows(out, entries, runs)
     result.lemmas = results_json(rows, versions, robots, solvers)
     write_json(out / B.RESULTS, result.lemmas)
     claims += [c.to_json() for c in lemma_claims(result.lemmas)]
-    timings["lemmas"] = {"seconds": round(time.perf_counter() - t1, 3), "per_file": seconds}
+    timings["lemmas"] = {"seconds": round(timings["lemmas"]["seconds"]
+                                          + time.perf_counter() - t1 - t_wait, 3),
+                         "confirmation": "z3 and cvc5 now, beside the mission"
+                         if confirming is not None else "at release (universal) / none",
+                         "waited_for_confirmation_seconds": round(t_wait, 3),
+                         "per_file": seconds}
 
     head = {"tool": "rimmp-fm", "tool_version": __version__, "spec": spec.name,
             "spec_file": B.SPEC_FILE,

@@ -8,8 +8,10 @@ A robot's lemma is certified by substituting its numbers into the universal
 certificate (statement and proof) and re-checking the substituted identity.
 The seed's typo (braking with a = −A, :func:`.lemmas.false_brake_with_A`) is
 refuted by an exact rational counterexample.  Every check is the trusted
-core's :func:`rimmp_fm.check.polycert.check_certificate` against the goals
-:func:`.polyform.goals` derives from the lemma.
+core's (:func:`rimmp_fm.check.brakingaudit.certificate_verdict`) against the
+goals the core derives from the lemma; identities have no certificate (the
+core expands them) and a custom margin's certificate is the core's exact
+decision (:mod:`rimmp_fm.check.brakingmargin`).
 """
 from __future__ import annotations
 

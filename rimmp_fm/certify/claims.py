@@ -43,6 +43,7 @@ class Evidence(enum.StrEnum):
 
 class LemmaStatus(enum.StrEnum):
     DISCHARGED = "discharged"
+    NOT_CONFIRMED = "not confirmed"    # certified by the core; no solver was asked
     REFUTED = "refuted"
     UNKNOWN = "unknown"
     VACUOUS = "vacuous"
@@ -66,9 +67,11 @@ MOVES_CHECK = ("; every computed system move's plan is re-checked by the plan ch
 REFUTED_REASON = ("the counter-strategy is checked, but that the system has no other move "
                   "rests on the refuted pairs in refuted.json (ITMP unsat answers), which the "
                   "audit re-runs on two solvers: confirmed, never certified")
-CERTIFICATE_CHECK = ("every lemma's polynomial certificate (.cert.json) is re-checked by the "
-                     "trusted core's rimmp_fm.check.polycert with exact rational arithmetic, no "
-                     "solver involved; the two solvers' run is a second confirmation")
+CERTIFICATE_CHECK = ("every lemma is re-derived from the spec by the trusted core and proved "
+                     "there with exact rational arithmetic, no solver involved: its polynomial "
+                     "certificate (.cert.json) re-checked by rimmp_fm.check.polycert, an "
+                     "identity expanded, a custom margin decided by a Sturm sequence; the two "
+                     "solvers' run is a second confirmation")
 LEMMA_NOTE = ("the loop-invariant, differential-cut and dW steps are recorded, not "
               "machine-checked")
 REFUTED_FILE = "refuted.json"
@@ -287,6 +290,7 @@ class LemmaClaim:
     exact: bool = False
     refuted_by: str = ""      # the refuted lemma and the counterexample, in words
     counterexample: tuple[tuple[str, str], ...] = ()
+    confirmed: str = ""       # the solvers' run: "now", "at release" or "not confirmed"
 
     kind = ClaimKind.LEMMAS
 
@@ -316,6 +320,8 @@ class LemmaClaim:
             "certified": self.certified, "status": str(self.status), "files": list(self.files),
             "note": LEMMA_NOTE, "solvers": list(self.solvers)}
         confirmed = self.status == LemmaStatus.DISCHARGED and len(self.solvers) >= 2
+        when = f" {self.confirmed}" if self.confirmed in ("now", "at release") else ""
+        d["confirmed"] = self.confirmed
         if self.certified and self.refuted_by:
             d.update(evidence=str(Evidence.CHECKED), how=CERTIFICATE_CHECK,
                      statement_by="refuted by an exact counterexample, re-checked by the "
@@ -323,13 +329,17 @@ class LemmaClaim:
         elif self.certified:
             d.update(evidence=str(Evidence.CHECKED), how=CERTIFICATE_CHECK,
                      confirmed_by=list(self.solvers),
-                     statement_by="certified by the trusted core; confirmed by "
-                                  + (" and ".join(self.solvers) if confirmed else "no solver"))
-            if self.status != LemmaStatus.DISCHARGED:
+                     statement_by="certified by the trusted core; "
+                                  + (f"confirmed by {' and '.join(self.solvers)}{when}"
+                                     if confirmed else "not confirmed by a solver"))
+            if self.status == LemmaStatus.NOT_CONFIRMED:
+                d["reason"] = ("no solver was run on these lemmas (rimmp-check SPEC "
+                               "--confirm-lemmas runs z3 and cvc5)")
+            elif self.status != LemmaStatus.DISCHARGED:
                 d["reason"] = "not discharged by the solvers: see lemmas/results.json"
         elif confirmed:
             d.update(evidence=str(Evidence.TWO_SOLVERS),
-                     statement_by=f"confirmed by {' and '.join(self.solvers)}")
+                     statement_by=f"confirmed by {' and '.join(self.solvers)}{when}")
         else:
             d.update(evidence=str(Evidence.DISPUTED if self.status == LemmaStatus.REFUTED
                                   else Evidence.NONE),
@@ -355,7 +365,8 @@ class LemmaClaim:
                    tuple(_str(s, "solver") for s in solvers),
                    reason if isinstance(reason, str) else "",
                    exact=d.get("certified") is True, refuted_by=refuted_by,
-                   counterexample=tuple(sorted(cex.items())))
+                   counterexample=tuple(sorted(cex.items())),
+                   confirmed=d.get("confirmed") if isinstance(d.get("confirmed"), str) else "")
 
 
 Claim = ProblemClaim | MissionClaim | LemmaClaim
@@ -410,6 +421,15 @@ def mission_claim(res) -> MissionClaim:
     return MissionClaim(status, computed, refuted)
 
 
+def _confirmed(rows: list[dict]) -> str:
+    """The weakest confirmation of a scope's lemmas: now, at release or not confirmed."""
+    seen = {r.get("confirmed", "not confirmed") for r in rows}
+    for level in ("not confirmed", "at release", "now"):
+        if level in seen:
+            return level
+    return "not confirmed"
+
+
 def lemma_claims(results: dict) -> list[LemmaClaim]:
     """One claim per lemma scope (universal, robot R…) from ``lemmas/results.json``."""
     out = []
@@ -429,7 +449,8 @@ def lemma_claims(results: dict) -> list[LemmaClaim]:
             exact=exact,
             refuted_by=(f"{refuted[0]['title']}, {refuted[0]['reason']}" if refuted else ""),
             counterexample=tuple(sorted((refuted[0]["certificate"].get("counterexample")
-                                         or {}).items())) if refuted else ()))
+                                         or {}).items())) if refuted else (),
+            confirmed=_confirmed(mine)))
     for row in results.get("robots", []):
         if row["status"] != "instantiated":
             out.append(LemmaClaim(f"robot {row['robot']}", LemmaStatus.NOT_INSTANTIATED, (),

@@ -1,4 +1,4 @@
-"""The braking-invariant lemmas of one spec: which files, discharged how, with what result.
+"""The braking-invariant lemmas of one spec: the files written, and what results.json records.
 
 The universal lemmas (parameters symbolic) are in every bundle; each
 controllable robot with ``accel`` and ``delay`` adds its instance (A, B, ε
@@ -10,7 +10,8 @@ steps as "recorded, not machine-checked".  No wall-clock time goes in it.
 Next to every ``.smt2`` lies its polynomial certificate ``.cert.json``
 (:mod:`.certs`), checked exactly by the trusted core (:mod:`rimmp_fm.check.polycert`)
 with no solver involved: a scope whose every lemma's certificate checks is
-*certified*, and the two-solver run is a second, independent confirmation.
+*certified*, and a two-solver run (:mod:`.confirm`: at release for the universal
+lemmas, now with ``--confirm-lemmas``) is a second, independent confirmation.
 The seed's typo (braking with a = −A) is refuted in every bundle by an exact
 counterexample, :data:`REFUTATION`.
 """
@@ -28,7 +29,8 @@ from ..check.brakingaudit import (CHECKER, KYX, REFUTATION, RESULTS_FILE as RESU
                                   certificate_verdict, has_certificate_file, identity_failures,
                                   identity_row, lemma_entries, refutation_doc)
 from ..check.brakingkyx import archive
-from .discharge import CONFIGS, SOLVERS, discharge, verdict
+from . import confirm
+from .discharge import CONFIGS, SOLVERS, verdict
 
 INVARIANT = "v >= 0 & (v > 0 -> |x - xo| > s(v) | |y - yo| > s(v))"
 DEFINITIONS = {"s(v)": "v^2/(2B) + V*v/B + D_s",
@@ -93,35 +95,60 @@ def _verdict(out: Path, rel: str, lem, file: str | None = None) -> dict:
 
 def run_lemmas(out: Path, entries, solvers=SOLVERS, timeout: float | None = 60.0,
                jobs: int = 1) -> tuple[list[dict], dict, dict]:
-    """(rows, solver versions, seconds per file) for every lemma of the bundle at ``out``."""
-    runs = discharge([Path(out) / rel for rel, _ in entries], [EXPECT] * len(entries),
-                     solvers, timeout, jobs)
+    """(rows, solver versions, seconds per file) for every lemma of the bundle at ``out``,
+    each confirmed by ``solvers`` now (in this thread)."""
+    runs = confirm.start(out, [rel for rel, _ in entries], solvers, timeout, jobs).result()
+    return lemma_rows(out, entries, runs)
+
+
+def lemma_rows(out: Path, entries, runs=None) -> tuple[list[dict], dict, dict]:
+    """(rows, solver versions, seconds per file) for every lemma of the bundle at ``out``:
+    the core's verdict on each, and its confirmation — ``runs`` (the solvers' answers now,
+    one per entry), else the release record for a universal lemma whose text it has, else
+    none."""
     rows, versions, seconds = [], {}, {}
     checked, _ = check_certificates(out, entries)
-    for (rel, lem), by_solver in zip(entries, runs):
-        status, reason = verdict(EXPECT, by_solver)
+    for i, (rel, lem) in enumerate(entries):
+        if runs is not None:
+            by_solver = runs[i]
+            answers = {s: r.answers for s, r in by_solver.items()}
+            status, reason = verdict(EXPECT, by_solver)
+            confirmed = confirm.NOW
+            for s, r in by_solver.items():
+                if r.version:
+                    versions[s] = r.version
+            seconds[rel] = {s: round(r.seconds, 3) for s, r in by_solver.items()}
+        else:
+            answers = (confirm.at_release(rel, lem.smt2()) if lem.scope == "universal"
+                       else None) or {}
+            if answers:
+                status, reason = "discharged", ("unsat by " + " and ".join(answers)
+                                                + " at release; the hypotheses are satisfiable")
+                confirmed = confirm.AT_RELEASE
+            else:
+                status, reason = "not confirmed", "no solver was run"
+                confirmed = confirm.NOT_CONFIRMED
         if checked[rel]["status"] == "refuted":     # an exact counterexample outranks solvers
             from ..check.brakingmargin import describe
             cex = {k: Fraction(x) for k, x in checked[rel]["counterexample"].items()}
             status, reason = "refuted", "exact counterexample: " + describe(cex)
         rows.append({"id": lem.id, "scope": lem.scope, "file": rel, "title": lem.title,
-                     "uses": list(lem.uses), "expect": EXPECT,
-                     "answers": {s: r.answers for s, r in by_solver.items()},
-                     "status": status, "reason": reason, "certificate": checked[rel]})
-        for s, r in by_solver.items():
-            if r.version:
-                versions[s] = r.version
-        seconds[rel] = {s: round(r.seconds, 3) for s, r in by_solver.items()}
+                     "uses": list(lem.uses), "expect": EXPECT, "answers": answers,
+                     "confirmed": confirmed, "status": status, "reason": reason,
+                     "certificate": checked[rel]})
+    if runs is None and any(r["confirmed"] == confirm.AT_RELEASE for r in rows):
+        versions = {s: f"{v} (at release)" for s, v in confirm.release_versions().items()}
     return rows, versions, seconds
 
 
 def scope_status(rows: list[dict]) -> dict[str, str]:
-    """Per scope: discharged iff every lemma is; refuted if one is; else unknown."""
+    """Per scope: discharged iff every lemma is; refuted if one is; not confirmed if no
+    solver was asked about one; else unknown."""
     out: dict[str, str] = {}
     for row in rows:
         cur, st = out.get(row["scope"], "discharged"), row["status"]
-        rank = {"discharged": 0, "unknown": 1, "vacuous": 2, "refuted": 3}
-        out[row["scope"]] = st if rank.get(st, 1) > rank.get(cur, 0) else cur
+        rank = {"discharged": 0, "not confirmed": 1, "unknown": 2, "vacuous": 3, "refuted": 4}
+        out[row["scope"]] = st if rank.get(st, 2) > rank.get(cur, 0) else cur
     return out
 
 
@@ -163,6 +190,6 @@ def results_json(rows, versions, robots, solvers=SOLVERS) -> dict:
             "recorded_steps": RECORDED_STEPS}
 
 
-__all__ = ["lemma_set", "write_lemmas", "run_lemmas", "scope_status", "results_json",
+__all__ = ["lemma_set", "write_lemmas", "run_lemmas", "lemma_rows", "scope_status", "results_json",
            "check_certificates", "certified_scopes", "cert_file", "lemma_set", "KYX",
            "INVARIANT", "DEFINITIONS", "EXPECT", "REFUTATION", "CHECKER"]

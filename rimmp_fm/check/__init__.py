@@ -6,8 +6,12 @@ Spot emptiness through its own printer ``spot_text``), ``reader`` reads
 bundle files strictly (no floats, no duplicate keys, capped numbers and
 sizes, no symlinks) and ``decode`` turns plan records into exact values,
 ``lemmatext`` compares the bundle's lemma texts with the statements derived
-from its spec, ``poly`` / ``polycert`` check the exact polynomial
-certificates of the braking lemmas (stdlib ``fractions`` only), and
+from its spec, ``braking`` / ``brakingterm`` / ``brakingform`` state the
+braking lemmas and derive their polynomial goals from the spec's robot
+constants, ``poly`` / ``polycert`` check their exact polynomial certificates
+(stdlib ``fractions`` only), ``brakingmargin`` decides a custom margin by
+Sturm sequences, ``brakingaudit`` gives the lemma verdicts per scope and
+``brakingkyx`` the KeYmaera X archive the audit regenerates, and
 ``limits`` bounds the work a bundle may ask of the audit (counted first).
 
 It imports only the error types, the statuses, the version, the spec loader

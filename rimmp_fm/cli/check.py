@@ -2,7 +2,7 @@
 
 spec -> (ITMP for every ``problem``) -> (mission graph and strategy synthesis
 for the ``mission``), each answer re-checked by its independent checker ->
-braking-invariant lemmas on two solvers -> the bundle in ``--out DIR``
+braking-invariant lemmas certified by the trusted core -> the bundle in ``--out DIR``
 (default ``out/SPEC_NAME/``), which ``rimmp-check audit DIR`` re-verifies.
 
 The bundle is built in a temporary sibling of DIR and swapped in only when it
@@ -37,6 +37,10 @@ def register(sub) -> None:
     c.add_argument("--out", metavar="DIR",
                    help="write the certificate bundle to DIR (default: out/SPEC_NAME); a "
                         "previous bundle there is replaced only when the new one is complete")
+    c.add_argument("--confirm-lemmas", action="store_true",
+                   help="also run z3 and cvc5 on every braking lemma now, beside the mission "
+                        "work (the lemmas are certified by the trusted core either way; the "
+                        "universal ones carry the release's confirmation)")
     c.add_argument("--kyx", metavar="FILE.kyx", type=output_file(".kyx"),
                    help="also write each robot's hybrid program and passive-safety conjecture "
                         "as a KeYmaera X archive (the bundle holds it too)")
@@ -72,7 +76,8 @@ def run(args) -> int:
         try:
             cert = certify(spec, bundle.tmp, backend=args.backend, game=args.game,
                            jobs=resolve_jobs(args.jobs), k_max=args.kmax, timeout=args.timeout,
-                           progress=pair_bar(not args.quiet and not args.json))
+                           progress=pair_bar(not args.quiet and not args.json),
+                           confirm_lemmas=args.confirm_lemmas)
         except OSError as e:  # a full disk, a file system gone read-only: name DIR
             if e.errno not in USER_ERRNOS:
                 raise

@@ -137,10 +137,11 @@ def test_audit_exit_codes(tmp_path, capsys):
 
 
 def test_undischarged_lemmas_are_reported_as_such(tmp_path):
-    """A solver that gives no answer (here: killed at once) leaves the lemmas
-    unknown for the solvers: the bundle says so and the audit's re-run notes it;
-    the lemma set is still certified by its polynomial certificates (exit 0)."""
-    res = rimmp_fm.certify(SPECS / "relay.rimmp", tmp_path / "r", lemma_timeout=1e-3)
+    """With --confirm-lemmas, a solver that gives no answer (here: killed at once) leaves
+    the lemmas unknown for the solvers: the bundle says so; the lemma set is still
+    certified by the trusted core (exit 0), so the audit asks no solver about it."""
+    res = rimmp_fm.certify(SPECS / "relay.rimmp", tmp_path / "r", lemma_timeout=1e-3,
+                           confirm_lemmas=True)
     claim = next(c for c in res.claims if c["id"] == "braking invariant (universal)")
     assert claim["status"] == "unknown" and "not discharged" in claim["reason"]
     assert claim["certified"] is True and claim["evidence"] == "checked"
@@ -148,5 +149,19 @@ def test_undischarged_lemmas_are_reported_as_such(tmp_path):
     readme = (res.path / "README.txt").read_text()
     assert "unknown    lemmas/universal-L1_margin.smt2" in readme
     audit = rimmp_fm.audit(res.path, jobs=2)
-    assert audit.ok and any("recorded as unknown, discharged on re-run" in c
-                            for c in audit.checked)
+    assert audit.ok and any("no lemma set needs a solver" in c for c in audit.checked)
+
+
+def test_lemma_claims_say_which_confirmation_was_done(tmp_path):
+    """Without --confirm-lemmas the universal lemmas carry the release's confirmation and
+    a robot's lemmas none; with it, both are confirmed now."""
+    res = rimmp_fm.certify(SPECS / "zigzag.rimmp", tmp_path / "z")
+    by_id = {c["id"]: c for c in res.claims}
+    assert by_id["braking invariant (universal)"]["statement_by"] == \
+        "certified by the trusted core; confirmed by z3 and cvc5 at release"
+    assert by_id["braking invariant (robot R1)"]["statement_by"] == \
+        "certified by the trusted core; not confirmed by a solver"
+    assert res.exit_code == 0 and rimmp_fm.audit(res.path, lemmas=False, solvers=()).ok
+    now = rimmp_fm.certify(SPECS / "zigzag.rimmp", tmp_path / "n", confirm_lemmas=True)
+    assert {c["statement_by"] for c in now.claims if c["kind"] == "lemmas"} == \
+        {"certified by the trusted core; confirmed by z3 and cvc5 now"}

@@ -57,3 +57,30 @@ def test_rimmp_check_kyx_writes_the_file_and_every_bundle_with_a_robot_has_one(t
         assert definitions(parse_kyx(committed))
     assert main([str(SPECS / "relay.rimmp"), "--kyx", str(tmp_path / "r.kyx")]) == 2
     assert not (tmp_path / "r.kyx").exists()
+
+
+def test_the_archive_has_the_stopped_branch():
+    spec = rimmp_fm.load_spec(SPECS / "zigzag.rimmp")
+    text = archive(spec.name, lemma_set(spec)[0])
+    assert "{ ?v = 0; a := 0; w := 0; }" in text
+    parse_kyx(text)
+
+
+@pytest.mark.parametrize("tamper", [
+    lambda t: t.replace("Real B = ", "Real B = 1000; /* was ", 1).replace(
+        ";  /* braking", " */  /* braking", 1),
+    lambda t: t.replace("> Ds^2)", "> 0)", 1),
+])
+def test_a_tampered_archive_is_rejected_naming_the_file(tmp_path, tamper):
+    from bundle_cases import copy_bundle, reasons
+    from rimmp_fm.certify.bundle import rehash
+    out = copy_bundle("warehouse", tmp_path)
+    kyx = out / "lemmas/passive-safety.kyx"
+    text = kyx.read_text()
+    bad = tamper(text)
+    assert bad != text
+    kyx.write_text(bad)
+    rehash(out)
+    res = rimmp_fm.audit(out, lemmas=False, solvers=())
+    assert not res.ok and any("byte for byte" in r for r in reasons(res, "lemmas/passive-safety.kyx"))
+    assert main(["audit", str(out), "--no-solvers", "--quiet"]) == 1

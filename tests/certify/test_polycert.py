@@ -289,3 +289,92 @@ def test_identities_are_decided_by_the_core_and_a_false_one_is_not():
     bad = replace(lem, conclusion=eq(lhs, rhs + 1))
     assert [f.code for f in identity_failures(bad)] == ["identity"]
     assert "L0_seed_margin" not in certs.universal_certificates()    # no 0 >= 0 certificate
+
+
+# ------------------------------------------------------------ coincidences of parameters
+_VALUES = [F(0), F(1, 2), F(1), F(4, 5), F(3, 10), F(2)]
+
+
+def test_a_robot_with_a_equal_to_v_is_certified():
+    """accel -1 .. 0.5 with moving_obstacles speed 0.5: A = V merges atoms."""
+    for params in ({**R1, "V": F(1, 2)}, {**R1, "V": F(3, 10)}, {**R1, "A": F(3, 10)}):
+        for lem in braking_lemmas(params, "robot R"):
+            if not is_identity(lem):
+                v = certs.check(lem, certs.certificate_for(lem))
+                assert v.status == "certified", (params, lem.id, v.failures)
+
+
+def test_robot_parameters_with_coincidences_are_certified():
+    from hypothesis import given, settings, strategies as st
+    pick = st.sampled_from(_VALUES)
+
+    @settings(max_examples=15, deadline=None)
+    @given(A=pick, B=st.sampled_from(_VALUES[1:]), eps=st.sampled_from(_VALUES[1:]), V=pick,
+           Ds=pick)
+    def prop(A, B, eps, V, Ds):
+        params = {"A": A, "B": B, "eps": eps, "V": V, "Ds": Ds}
+        for lem in braking_lemmas(params, "robot R"):
+            if not is_identity(lem):
+                v = certs.check(lem, certs.certificate_for(lem))
+                assert v.status == "certified", (params, lem.id, v.failures)
+    prop()
+
+
+# ------------------------------------------------------------ lax reads, oversized files
+def _audit_exit(out) -> tuple[int, str]:
+    import contextlib
+    import io
+    from rimmp_fm.cli.main import main
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        code = main(["audit", str(out), "--no-solvers"])
+    return code, buf.getvalue()
+
+
+@pytest.mark.parametrize("edit", ["duplicate key", "float"])
+def test_a_certificate_with_a_duplicate_key_or_a_float_is_malformed(tmp_path, edit):
+    """The certificate goes through the strict reader: the bundle is malformed (exit 2),
+    naming the file, as for every other file the reader refuses."""
+    from bundle_cases import copy_bundle
+    from rimmp_fm.certify.bundle import rehash
+    out = copy_bundle("zigzag", tmp_path)
+    cert = out / "lemmas/R1-L3_brake_step.cert.json"
+    text = cert.read_text()
+    if edit == "duplicate key":
+        text = text.replace('"format":', '"lemma":"L3_brake_step","format":', 1)
+    else:
+        text = text.replace('"c":"1"', '"c":1.0', 1)
+    assert text != cert.read_text()
+    cert.write_text(text)
+    rehash(out)
+    code, printed = _audit_exit(out)
+    assert code == 2 and "lemmas/R1-L3_brake_step.cert.json" in printed
+
+
+def test_an_oversized_certificate_is_refused_before_it_is_checked(tmp_path):
+    import time
+    from bundle_cases import copy_bundle, edit_json
+    from rimmp_fm.certify.bundle import rehash
+    out = copy_bundle("zigzag", tmp_path)
+    cert = out / "lemmas/R1-L3_brake_step.cert.json"
+
+    def pad(doc):
+        leaf = doc["goals"][0]["proof"]
+        while "cases" in leaf:
+            leaf = leaf["cases"][0]
+        leaf["terms"] += [{"c": "0", "hyps": [[0, 0]]} for _ in range(12_000)]
+    edit_json(cert, pad)
+    rehash(out)
+    t0 = time.process_time()
+    code, printed = _audit_exit(out)
+    assert code == 2 and "exceed the audit's limit" in printed
+    assert time.process_time() - t0 < 30
+
+
+def test_building_a_long_polynomial_is_linear_in_its_terms():
+    """12,000 distinct terms: accumulated in place, not by 12,000 copies."""
+    import time
+    data = [["1", {"x": 1 + k % 60, "y": 1 + k // 60}] for k in range(12_000)]
+    t0 = time.process_time()
+    p = poly_from_json(data, "p")
+    assert len(p.terms) == 12_000 and time.process_time() - t0 < 10
