@@ -374,7 +374,8 @@ def test_an_oversized_certificate_is_refused_before_it_is_checked(tmp_path):
 def test_building_a_long_polynomial_is_linear_in_its_terms():
     """12,000 distinct terms: accumulated in place, not by 12,000 copies."""
     import time
-    data = [["1", {"x": 1 + k % 60, "y": 1 + k // 60}] for k in range(12_000)]
+    data = [["1", {"x": 1 + k % 40, "y": 1 + k // 40 % 40, "z": 1 + k // 1600}]
+            for k in range(12_000)]
     t0 = time.process_time()
     p = poly_from_json(data, "p")
     assert len(p.terms) == 12_000 and time.process_time() - t0 < 10
