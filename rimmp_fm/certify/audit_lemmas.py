@@ -83,8 +83,8 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
     # the verdicts: the trusted core re-derives every lemma and checks its certificate
     core = audit_lemmas(a.dir, entries, rows, frozenset(a.bad_files), a.limits)
     bad_scopes = {scope for _, _, scope in core.failures}
-    for file, reason, _ in core.failures:
-        a.fail(file, reason)
+    for file, reason, scope in core.failures:
+        a.fail(file, reason, f"braking invariant ({scope})" if scope else None)
     for what in core.passed:
         a.ok(what)
     _check_kyx(a, entries)

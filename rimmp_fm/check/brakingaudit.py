@@ -250,8 +250,9 @@ def audit_lemmas(root: Path, entries: Iterable[tuple[str, Lemma]],
                                                       "braking argument is refuted")]
         if status == "failed":
             out.failures.append((cert_file(rel) if has_certificate_file(lem) else rel,
-                                 "the lemma is not proved: "
-                                 + "; ".join(str(f) for f in bad[:3]), scope))
+                                 ("the polynomial certificate does not check: "
+                                  if has_certificate_file(lem) else "the identity does not "
+                                  "hold: ") + "; ".join(str(f) for f in bad[:3]), scope))
             out.scopes[scope] = "failed"
         elif rec_status != status:
             out.failures.append((RESULTS_FILE, f"{rel}: the core says {status}, results.json "

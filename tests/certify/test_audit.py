@@ -20,7 +20,9 @@ def test_every_committed_bundle_passes_the_audit(name):
     res = rimmp_fm.audit(CERTS / name, jobs=2)
     assert res.ok and res.exit_code == 0, res.lines()
     text = "\n".join(res.checked)
-    assert "sha256 of all" in text and "re-loaded" in text and "lemmas re-run" in text
+    assert "sha256 of all" in text and "re-loaded" in text
+    assert "lemmas re-checked exactly by the trusted core" in text
+    assert "no lemma set needs a solver" in text          # every set is certified
     claims = {c["id"]: c for c in res.claims}
     verdicts = {(v.claim, v.statement): str(v.verdict) for v in res.verdicts}
     assert res.verdicts and set(verdicts.values()) <= {"certified", "confirmed"}
@@ -166,9 +168,9 @@ def test_a_lemma_replaced_by_a_false_one_is_rejected(tmp_path):
     res = rimmp_fm.audit(b, jobs=2, lemma_timeout=300.0)
     found = reasons(res, target)
     assert any("differs from the statement" in r for r in found)
-    assert any("recorded as discharged, but on re-run: refuted" in r and "answers sat" in r
-               for r in found)
     assert {f.file for f in res.failures} == {target}
+    verdicts = {v.claim: v.verdict for v in res.verdicts}
+    assert verdicts["braking invariant (universal)"] == "failed"
 
 
 def test_a_lemma_result_tampered_in_the_manifest_is_rejected(tmp_path):

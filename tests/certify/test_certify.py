@@ -44,7 +44,9 @@ def test_the_zigzag_bundle_layout_and_its_claims(tmp_path):
     assert kinds["braking invariant (universal)"] == ("lemmas", True, "checked")
     assert kinds["braking invariant (robot R1)"] == ("lemmas", True, "checked")
     lemma_claim = next(c for c in res.claims if c["id"] == "braking invariant (robot R1)")
-    assert lemma_claim["confirmed_by"] == ["z3", "cvc5"]          # the second confirmation
+    assert lemma_claim["confirmed_by"] == [] and lemma_claim["confirmed"] == "not confirmed"
+    universal = next(c for c in res.claims if c["id"] == "braking invariant (universal)")
+    assert universal["confirmed_by"] == ["z3", "cvc5"] and universal["confirmed"] == "at release"
     assert "lemmas/R1-L2c_accel_step.cert.json" in lemma_claim["files"]
     assert "lemmas/universal-F3_brake_with_A.refutation.json" in files
     assert res.exit_code == 0
@@ -53,7 +55,7 @@ def test_the_zigzag_bundle_layout_and_its_claims(tmp_path):
     assert "recorded, not machine-checked" in readme
     results = json.loads((out / "lemmas/results.json").read_text())
     assert all(s["status"] == "recorded, not machine-checked" for s in results["recorded_steps"])
-    assert set(results["scopes"].values()) == {"discharged"}
+    assert results["scopes"] == {"universal": "discharged", "robot R1": "not confirmed"}
 
 
 def test_certifying_twice_gives_the_same_signed_bundle(tmp_path):

@@ -237,7 +237,7 @@ def test_the_audit_re_checks_the_certificates_without_solvers(tmp_path):
     rehash(out)
     res = rimmp_fm.audit(out, lemmas=False, solvers=())
     assert not res.ok
-    assert any(f.file == "lemmas/R1-L2c_accel_step.cert.json" and "not proved" in f.reason
+    assert any(f.file == "lemmas/R1-L2c_accel_step.cert.json" and "does not check" in f.reason
                for f in res.failures)
     verdicts = {v.claim: v.verdict for v in res.verdicts}
     assert verdicts["braking invariant (robot R1)"] == "failed"
