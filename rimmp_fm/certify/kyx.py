@@ -68,4 +68,5 @@ def _value(t) -> Fraction:
     raise ValueError(f"not a constant: {op}")
 
 
-__all__ = ["entry", "archive", "write_kyx", "parse_kyx", "definitions"]  # entry, archive: the core's
+# entry and archive are the core's, re-exported for the CLI and the tests
+__all__ = ["entry", "archive", "write_kyx", "parse_kyx", "definitions"]

@@ -29,10 +29,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 from fractions import Fraction
-from typing import Mapping
+from typing import Any, Mapping
 
-from .brakingterm import (Term, abs_, and_, eq, evaluate, ge, gt, implies, le, num, num_text, or_, sym,
-                  symbols, to_smt2)
+from .brakingterm import (Term, abs_, and_, eq, evaluate, ge, gt, implies, le, num, num_text,
+                          or_, sym, symbols, to_smt2)
 
 PARAMS = ("A", "B", "eps", "V", "Ds")
 
@@ -125,8 +125,10 @@ class _P:
 
     def __init__(self, values: Mapping[str, Fraction] | None):
         self.values = dict(values or {})
-        g = lambda n: num(self.values[n]) if n in self.values else sym(n)  # noqa: E731
-        self.A, self.B, self.eps, self.V, self.Ds = (g(n) for n in PARAMS)
+        self.A, self.B, self.eps, self.V, self.Ds = (self._param(x) for x in PARAMS)
+
+    def _param(self, name: str) -> Term:
+        return num(self.values[name]) if name in self.values else sym(name)
 
     def sB(self, u: Term) -> Term:      # 2B·s(u) = u² + 2V·u + 2B·D_s
         return u * u + 2 * self.V * u + 2 * self.B * self.Ds
@@ -143,7 +145,9 @@ class _P:
                 ("V >= 0", ge(V, 0)), ("Ds >= 0", ge(Ds, 0))]
 
     def val(self, t: Term, point: Mapping[str, Fraction]) -> Fraction:
-        return evaluate(t, {**self.values, **point})
+        x = evaluate(t, {**self.values, **point})
+        assert not isinstance(x, bool), "internal: a formula where a number was expected"
+        return x
 
 
 v, a, t, d, d1 = sym("v"), sym("a"), sym("t"), sym("d"), sym("d1")
@@ -169,13 +173,16 @@ def _norm(p: _P) -> list[tuple[str, Term]]:
     return [("n = ‖(dx, dy)‖₂", and_(ge(n, 0), eq(n * n, dx * dx + dy * dy)))]
 
 
-def _lemmas(p: _P) -> list[dict]:
+def _lemmas(p: _P) -> list[dict[str, Any]]:
     """The lemma table: id, title, statement, hypotheses, conclusion, witness builder."""
     P = p.assumptions()
     acc = [("v >= 0", ge(v, 0)), ("-B <= a <= A", and_(le(-p.B, a), le(a, p.A))),
            ("0 <= t <= eps", and_(le(0, t), le(t, p.eps)))]
-    s_at = lambda u, pt: p.val(p.sB(u), pt) / (2 * p.val(p.B, pt))   # noqa: E731
-    S_at = lambda u, pt: p.val(p.SB(u), pt) / (2 * p.val(p.B, pt))   # noqa: E731
+    def s_at(u: Term, pt: Mapping[str, Fraction]) -> Fraction:
+        return p.val(p.sB(u), pt) / (2 * p.val(p.B, pt))
+
+    def S_at(u: Term, pt: Mapping[str, Fraction]) -> Fraction:
+        return p.val(p.SB(u), pt) / (2 * p.val(p.B, pt))
     z = {"v": Fraction(0), "a": Fraction(0), "t": Fraction(0)}
     return [
         dict(id="L0_seed_margin", title="S(v) is the seed's Def. 7 margin",
@@ -310,7 +317,7 @@ def _with_witness(lem: Lemma, witness: Mapping[str, Fraction]) -> Lemma:
     return replace(lem, witness=dict(witness))
 
 
-def robot_params(spec, robot) -> tuple[dict[str, Fraction] | None, str | None]:
+def robot_params(spec: Any, robot: Any) -> tuple[dict[str, Fraction] | None, str | None]:
     """(A, B, ε, V, D_s) of a controllable robot, or (None, why the lemmas do not apply)."""
     if robot.accel is None or robot.delay is None:
         return None, f"robot {robot.name} declares no {'accel' if robot.accel is None else 'delay'}"

@@ -16,9 +16,14 @@ The polynomial form is derived from the lemma's terms, the same terms the
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
+from .brakingterm import Term
 from .poly import Poly
 from .polycert import Atom, Statement
-from .brakingterm import Term
+
+if TYPE_CHECKING:
+    from .braking import Lemma
 
 _FLIP = {">=": ">", ">": ">="}
 
@@ -116,7 +121,7 @@ def cnf(f: Term, positive: bool = True, conclusion: bool = False) -> Clauses:
     return [[Atom(rel, g)]] if positive else [[Atom(_FLIP[rel], -g)]]
 
 
-def goals(lemma) -> list[Statement]:
+def goals(lemma: "Lemma") -> list[Statement]:
     """The polynomial goals of ``lemma`` (their conjunction is equivalent to it)."""
     hyps: Clauses = []
     for _, h in lemma.hypotheses:

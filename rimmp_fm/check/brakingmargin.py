@@ -311,5 +311,5 @@ def describe(values: Mapping[str, Fraction]) -> str:
     return ", ".join(f"{label} = {values[k]}" for k, label in names if k in values)
 
 
-__all__ = ["describe", "MARGIN_ID", "USES", "margin_term", "margin_lemma", "difference", "coeffs", "decide",
-           "Decision", "counterexample", "margin_certificate", "sturm", "cauchy_bound", "value"]
+__all__ = ["describe", "MARGIN_ID", "USES", "margin_term", "margin_lemma", "difference", "coeffs",
+           "decide",           "Decision", "counterexample", "margin_certificate", "sturm", "cauchy_bound", "value"]

@@ -1,21 +1,21 @@
-"""A small SMT-LIB2 term AST for the certificate lemmas: build, print, evaluate.
+"""A small SMT-LIB2 term AST for the braking lemmas (trusted core): build, print, evaluate.
 
-The lemmas of :mod:`.lemmas` are built as terms (not strings, STYLE
-"Formulas as strings") and printed only here, at the edge, as the ``.smt2``
-text that the solvers of :mod:`.discharge` read.  Terms are real-valued
-polynomials with comparisons and the boolean connectives of QF_NRA, plus
-``ite`` (for |x|).  :func:`evaluate` computes a term exactly with Fractions; it
-checks lemma witnesses and backs the sampling tests, never a solver answer.
+The lemmas of :mod:`.braking` are built as terms (not strings) and printed only
+here, at the edge, as the ``.smt2`` text that a solver reads.  Terms are
+real-valued polynomials with comparisons and the boolean connectives of
+QF_NRA, plus ``ite`` (for |x|).  :func:`evaluate` computes a term exactly with
+Fractions; it checks lemma witnesses and backs the sampling tests, never a
+solver answer.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Mapping, Union
+from typing import Any, Callable, Mapping, TypeVar, Union
 
-from ..logic import ast as A
 
 Value = Union[Fraction, bool]
+T = TypeVar("T")
 
 
 @dataclass(frozen=True)
@@ -28,32 +28,48 @@ class Term:
     value: Fraction | None = None
 
     # arithmetic sugar: a + b, a * 2, -a …
-    def __add__(self, o): return Term("+", (self, lift(o)))
-    def __radd__(self, o): return Term("+", (lift(o), self))
-    def __sub__(self, o): return Term("-", (self, lift(o)))
-    def __rsub__(self, o): return Term("-", (lift(o), self))
-    def __mul__(self, o): return Term("*", (self, lift(o)))
-    def __rmul__(self, o): return Term("*", (lift(o), self))
-    def __neg__(self): return Term("-", (self,))
+    def __add__(self, o: "Operand") -> "Term": return Term("+", (self, lift(o)))
+    def __radd__(self, o: "Operand") -> "Term": return Term("+", (lift(o), self))
+    def __sub__(self, o: "Operand") -> "Term": return Term("-", (self, lift(o)))
+    def __rsub__(self, o: "Operand") -> "Term": return Term("-", (lift(o), self))
+    def __mul__(self, o: "Operand") -> "Term": return Term("*", (self, lift(o)))
+    def __rmul__(self, o: "Operand") -> "Term": return Term("*", (lift(o), self))
+    def __neg__(self) -> "Term": return Term("-", (self,))
+
+
+Operand = Union[Term, int, Fraction]
 
 
 def sym(name: str) -> Term:
     return Term("sym", name=name)
 
 
-def num(v) -> Term:
+def num(v: int | Fraction | str) -> Term:
     return Term("num", value=Fraction(v))
 
 
-def lift(x) -> Term:
+def lift(x: Operand) -> Term:
     return x if isinstance(x, Term) else num(x)
 
 
-def _cmp(op):
-    return lambda a, b: Term(op, (lift(a), lift(b)))
+def le(a: Operand, b: Operand) -> Term:
+    return Term("<=", (lift(a), lift(b)))
 
 
-le, lt, ge, gt, eq = _cmp("<="), _cmp("<"), _cmp(">="), _cmp(">"), _cmp("=")
+def lt(a: Operand, b: Operand) -> Term:
+    return Term("<", (lift(a), lift(b)))
+
+
+def ge(a: Operand, b: Operand) -> Term:
+    return Term(">=", (lift(a), lift(b)))
+
+
+def gt(a: Operand, b: Operand) -> Term:
+    return Term(">", (lift(a), lift(b)))
+
+
+def eq(a: Operand, b: Operand) -> Term:
+    return Term("=", (lift(a), lift(b)))
 
 
 def and_(*xs: Term) -> Term:
@@ -72,7 +88,7 @@ def implies(a: Term, b: Term) -> Term:
     return Term("=>", (a, b))
 
 
-def ite(c: Term, a, b) -> Term:
+def ite(c: Term, a: Operand, b: Operand) -> Term:
     return Term("ite", (c, lift(a), lift(b)))
 
 
@@ -83,7 +99,10 @@ def abs_(x: Term) -> Term:
 
 def symbols(t: Term) -> set[str]:
     out: set[str] = set()
-    _fold(t, lambda n, xs: out.add(n.name) if n.op == "sym" else None)
+    def visit(n: Term, xs: list[None]) -> None:
+        if n.op == "sym" and n.name is not None:
+            out.add(n.name)
+    _fold(t, visit)
     return out
 
 
@@ -96,34 +115,46 @@ def num_text(v: Fraction) -> str:
     return f"(- {text})" if v < 0 else text
 
 
-def _fold(t: Term, combine):
-    """Post-order fold: ``combine(node, values of its args)`` — the formula fold
-    (:func:`rimmp_fm.logic.ast.fold`: iterative, shared subterms computed once)."""
-    return A.fold(t, lambda n, xs: combine(n, list(xs)), kids=lambda n: n.args)
+def _fold(t: Term, combine: Callable[[Term, list[T]], T]) -> T:
+    """Post-order fold: ``combine(node, values of its args)``, iterative, shared
+    subterms computed once."""
+    done: dict[int, T] = {}
+    stack: list[tuple[Term, bool]] = [(t, False)]
+    while stack:
+        n, ready = stack.pop()
+        if id(n) in done:
+            continue
+        if n.args and not ready:
+            stack.append((n, True))
+            stack.extend((x, False) for x in n.args if id(x) not in done)
+            continue
+        done[id(n)] = combine(n, [done[id(x)] for x in n.args])
+    return done[id(t)]
 
 
 def to_smt2(t: Term) -> str:
     """The SMT-LIB2 text of ``t``."""
-    def text(n, xs):
+    def text(n: Term, xs: list[str]) -> str:
         if n.op == "sym":
-            return n.name
+            return str(n.name)
         if n.op == "num":
-            return num_text(n.value)
+            return num_text(n.value or Fraction(0))
         return "(" + " ".join([n.op] + xs) + ")"
     return _fold(t, text)
 
 
 # ------------------------------------------------------------ exact evaluation
-_CMP = {"<=": lambda a, b: a <= b, "<": lambda a, b: a < b, ">=": lambda a, b: a >= b,
+_CMP: dict[str, Callable[[Any, Any], bool]] = {
+        "<=": lambda a, b: a <= b, "<": lambda a, b: a < b, ">=": lambda a, b: a >= b,
         ">": lambda a, b: a > b, "=": lambda a, b: a == b}
 
 
 def evaluate(t: Term, env: Mapping[str, Fraction]) -> Value:
     """The exact value of ``t`` under ``env`` (every symbol must be bound)."""
-    def value(n, xs):
+    def value(n: Term, xs: list[Any]) -> Any:
         op = n.op
         if op == "sym":
-            return Fraction(env[n.name])
+            return Fraction(env[str(n.name)])
         if op == "num":
             return n.value
         if op == "+":
@@ -148,7 +179,8 @@ def evaluate(t: Term, env: Mapping[str, Fraction]) -> Value:
         if op == "ite":
             return xs[1] if xs[0] else xs[2]
         raise ValueError(f"cannot evaluate operator {op!r}")
-    return _fold(t, value)
+    out: Value = _fold(t, value)
+    return out
 
 
 __all__ = ["Term", "sym", "num", "lift", "le", "lt", "ge", "gt", "eq", "and_", "or_", "not_",

@@ -216,5 +216,6 @@ def poly_from_json(data: object, where: str) -> Poly | CheckFailure:
     return Poly(acc)
 
 
-__all__ = ["Poly", "add_into", "Monomial", "Scalar", "PolyJson", "lift", "num_text", "num_from_json",
+__all__ = ["Poly", "add_into", "Monomial", "Scalar", "PolyJson", "lift", "num_text",
+           "num_from_json",
            "poly_from_json"]

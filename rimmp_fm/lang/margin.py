@@ -9,6 +9,8 @@ numbers (what the certificate checker needs).
 """
 from __future__ import annotations
 
+from typing import Any, Callable
+
 from ..errors import spec_error_at
 
 NAMES = ("v", "A", "B", "eps", "V", "D_s")
@@ -35,7 +37,7 @@ def check_margin(tree, robot: str) -> None:
                                        "expression in v; only the parameters may divide")
 
 
-def fold(tree, leaf, node):
+def fold(tree: Any, leaf: Callable[[Any], Any], node: Callable[[Any, list[Any]], Any]) -> Any:
     """Post-order fold without recursion: ``leaf(n)`` at numbers and names,
     ``node(n, values of the children)`` elsewhere."""
     done: dict[int, object] = {}

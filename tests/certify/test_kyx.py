@@ -82,5 +82,6 @@ def test_a_tampered_archive_is_rejected_naming_the_file(tmp_path, tamper):
     kyx.write_text(bad)
     rehash(out)
     res = rimmp_fm.audit(out, lemmas=False, solvers=())
-    assert not res.ok and any("byte for byte" in r for r in reasons(res, "lemmas/passive-safety.kyx"))
+    assert not res.ok
+    assert any("byte for byte" in r for r in reasons(res, "lemmas/passive-safety.kyx"))
     assert main(["audit", str(out), "--no-solvers", "--quiet"]) == 1
