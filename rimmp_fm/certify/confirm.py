@@ -39,11 +39,12 @@ def text_sha256(text: str) -> str:
 
 @lru_cache(maxsize=1)
 def release_record() -> dict[str, Any]:
-    """The recorded confirmation ({} when the package has none)."""
-    try:
-        data: dict[str, Any] = json.loads(DATA.read_text(encoding="utf-8"))
-    except FileNotFoundError:
+    """The recorded confirmation ({} when the package has none), read like a bundle file
+    by the strict reader (the audit compares a bundle's rows with it)."""
+    from ..check.reader import read_json
+    if not DATA.is_file():
         return {}
+    data: dict[str, Any] = read_json(DATA.parent, DATA.name)
     return data
 
 

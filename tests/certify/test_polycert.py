@@ -379,3 +379,25 @@ def test_building_a_long_polynomial_is_linear_in_its_terms():
     t0 = time.process_time()
     p = poly_from_json(data, "p")
     assert len(p.terms) == 12_000 and time.process_time() - t0 < 10
+
+
+def test_a_bundle_with_a_equal_to_v_passes_its_own_audit(tmp_path):
+    """The new user's robot: accel -1 .. 0.5 with moving_obstacles speed 0.5 (A = V)."""
+    text = (SPECS / "zigzag.rimmp").read_text()
+    spec = rimmp_fm.load_spec(text)
+    r = next(r for r in spec.robots if r.controllable)
+    params, _ = robot_params(spec, r)
+    a = float(params["A"])        # a decimal the spec language reads (checked below)
+    if "moving_obstacles" in text:
+        import re
+        text = re.sub(r"moving_obstacles speed [0-9./]+", f"moving_obstacles speed {a}", text)
+    else:
+        text += f"\nmoving_obstacles speed {a}\n"
+    spec = rimmp_fm.load_spec(text)
+    params, _ = robot_params(spec, spec.robot(r.name))
+    assert params["A"] == params["V"]
+    res = rimmp_fm.certify(spec, tmp_path / "b")
+    lemma = [c for c in res.claims if c["kind"] == "lemmas"]
+    assert lemma and all(c["certified"] for c in lemma)
+    audit = rimmp_fm.audit(res.path, lemmas=False, solvers=())
+    assert not audit.failures, audit.lines()
