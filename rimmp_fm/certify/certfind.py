@@ -1,6 +1,6 @@
 """Find polynomial certificates: an LP over products of hypotheses, then exact verification.
 
-Untrusted search, trusted result: for one goal (:mod:`.polyform`) the finder
+Untrusted search, trusted result: for one goal (:mod:`rimmp_fm.check.brakingform`) the finder
 splits hypothesis clauses lazily (only when no certificate is found with the
 atoms at hand) and, at each leaf, asks scipy's HiGHS ``linprog`` for
 coefficients c_j ≥ 0 of the products Π g_i · q² (at most ``factors`` atoms,

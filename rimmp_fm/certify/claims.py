@@ -315,6 +315,9 @@ class LemmaClaim:
         text = ("the arithmetic proof obligations of the passive-safety invariant hold" + which)
         if self.refuted_by:
             text = f"REFUTED: {self.refuted_by}"
+        elif self.status == LemmaStatus.REFUTED:     # never printed as holding
+            text = ("DISPUTED: a solver refutes a lemma" + which + " that no exact "
+                    "counterexample confirms (see lemmas/results.json)")
         d: dict[str, Any] = {
             "id": self.id, "kind": str(self.kind), "scope": self.scope, "claim": text,
             "certified": self.certified, "status": str(self.status), "files": list(self.files),

@@ -1,4 +1,4 @@
-"""Custom supervisor margins: sound ones certified by a certificate found at run time,
+"""Custom supervisor margins, decided exactly by the trusted core: sound ones certified,
 unsound ones refuted by an exact counterexample that, replayed numerically, really
 lets the robot's disc reach an obstacle point while it still moves."""
 from fractions import Fraction as F
@@ -208,3 +208,13 @@ def test_a_refuted_robot_scope_leaves_the_universal_claim_certified(tmp_path):
     assert verdicts["braking invariant (robot Rb)"] == "certified"     # refuted, exactly
     manifest = (tmp_path / "bundle/manifest.json").read_text()
     assert "REFUTED" in manifest and "disputed" not in manifest
+
+
+def test_a_disputed_lemma_set_never_prints_as_holding():
+    from rimmp_fm.certify.claims import LemmaClaim, LemmaStatus, claim_from_json
+    c = LemmaClaim("robot Rb", LemmaStatus.REFUTED, ("lemmas/results.json",), (),
+                   confirmed="now")
+    d = c.to_json()
+    assert d["claim"].startswith("DISPUTED") and "hold" not in d["claim"]
+    assert d["certified"] is False and d["evidence"] == "disputed"
+    assert claim_from_json(d) == c
