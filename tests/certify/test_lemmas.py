@@ -162,3 +162,19 @@ def test_a_robot_outside_the_assumptions_is_not_instantiated():
     assert params is None and "B = 0" in why
     params, why = robot_params(spec, dataclasses.replace(r1, delay=None))
     assert params is None and "delay" in why
+
+
+def test_rimmp_check_confirm_lemmas_runs_the_solvers_beside_the_mission(tmp_path, capsys):
+    import json
+    from rimmp_fm.cli.main import main
+    from bundle_cases import SPECS
+    out = tmp_path / "z"
+    assert main([str(SPECS / "zigzag.rimmp"), "--out", str(out), "--quiet",
+                 "--confirm-lemmas"]) == 0
+    printed = capsys.readouterr().out
+    assert printed.count("certified by the trusted core; confirmed by z3 and cvc5 now") == 2
+    results = json.loads((out / "lemmas/results.json").read_text())
+    assert {r["confirmed"] for r in results["lemmas"]} == {"now"}
+    assert all(r["answers"].keys() == {"z3", "cvc5"} for r in results["lemmas"])
+    timings = json.loads((out / "timings.json").read_text())
+    assert timings["lemmas"]["confirmation"] == "z3 and cvc5 now, beside the mission"
