@@ -1,15 +1,22 @@
-"""The lemma part of the audit (:mod:`.auditor` step 5).
+"""The lemma part of the audit (:mod:`.auditor` step 5): orchestration around the core.
 
-The bundle's lemmas must be exactly the statements rimmp-fm derives from the
-re-loaded spec (so no lemma was swapped for an easier one; compared when the
-bundle comes from this tool version), every scope must have its claim with
-the status results.json gives, and each ``.smt2`` re-runs on the solvers,
-each reading the text with its own parser: a lemma recorded as discharged
-must be discharged again.
+The bundle's lemmas must be exactly the statements the trusted core derives
+from the re-loaded spec (so no lemma was swapped for an easier one), every
+scope must have its claim with the status results.json gives, and the core
+decides each scope's verdict (:func:`rimmp_fm.check.brakingaudit.audit_lemmas`:
+certificates read through the strict reader, counted, checked; identities
+expanded; margins decided), the archive regenerated and compared byte for
+byte.  A recorded release confirmation must be the package's.  Only a lemma
+set the core does not certify is re-run on the solvers (each reading the
+text with its own parser): a lemma recorded as discharged must be
+discharged again.
 """
 from __future__ import annotations
 
 from .._version import __version__
+from ..check import reader as R
+from ..check.brakingaudit import KYX, audit_lemmas
+from ..check.brakingkyx import archive
 from ..check.lemmatext import check_lemma_texts
 from . import bundle as B
 
@@ -73,23 +80,49 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
         solvers = list(dict.fromkeys(s for r in mine for s in r.get("answers") or {}))
         if list(c.solvers) != (solvers if c.status == "discharged" else []):
             a.fail(B.MANIFEST, "the claim's solvers are not those of results.json", c.id)
-    from .obligations import audit_certificates      # exact, no solver involved
-    exact = audit_certificates(a, entries, rows, [c for c in claims
-                                                  if c.status != "not instantiated"])
+    # the verdicts: the trusted core re-derives every lemma and checks its certificate
+    core = audit_lemmas(a.dir, entries, rows, frozenset(a.bad_files), a.limits)
+    bad_scopes = {scope for _, _, scope in core.failures}
+    for file, reason, scope in core.failures:
+        a.fail(file, reason, f"braking invariant ({scope})" if scope else None)
+    for what in core.passed:
+        a.ok(what)
+    _check_kyx(a, entries)
+    _check_confirmation(a, want, rows)
     static_ok = len(a.res.failures) == n0
-    if static_ok:   # certified by the trusted core, whatever the solvers say now
-        for c in claims:
-            if c.certified and exact.get(c.scope):
-                a.verdict(c.id, _statement(c), Verdict.CERTIFIED,
-                          "every lemma's polynomial certificate re-checked exactly")
-        claims = [c for c in claims if not (c.certified and exact.get(c.scope))]
+    # a failure outside the core's per-lemma checks (texts, results.json, the archive)
+    # concerns every scope; a certificate that fails concerns its own scope only, so a
+    # refuted or broken robot scope leaves the universal claim standing
+    everyone = len(a.res.failures) - n0 > len(core.failures)
+    for c in claims:
+        if c.status == "not instantiated" or not c.certified:
+            continue
+        got = core.scopes.get(c.scope)
+        if everyone or c.scope in bad_scopes:
+            a.verdict(c.id, _statement(c), Verdict.FAILED, "see the failures")
+        elif got == "certified" and not c.refuted_by:
+            a.verdict(c.id, _statement(c), Verdict.CERTIFIED,
+                      "every lemma re-checked exactly by the trusted core")
+        elif got == "refuted" and c.refuted_by:
+            a.verdict(c.id, _statement(c), Verdict.CERTIFIED,
+                      "refuted: the exact counterexample re-checked by the trusted core")
+        else:
+            a.fail(B.MANIFEST, f"claim '{c.id}' is certified {'refuted' if c.refuted_by else ''}"
+                               f", but the trusted core finds the scope {got}", c.id)
+            a.verdict(c.id, _statement(c), Verdict.FAILED, "see the failures")
+    claims = [c for c in claims if not c.certified and c.status != "not instantiated"]
     if not a.do_lemmas:
         a.ok("lemma solver runs skipped")
         _verdicts(a, claims, Verdict.NOT_RECHECKED if static_ok else Verdict.FAILED,
                   "no solvers were run" if static_ok else "see the failures")
         return
     from .discharge import discharge, verdict
-    files = [rel for rel in sorted(set(want) & set(rows)) if (a.dir / rel).is_file()]
+    asked = {c.scope for c in claims}        # a certified set needs no solver
+    files = [rel for rel in sorted(set(want) & set(rows))
+             if want[rel].scope in asked and (a.dir / rel).is_file()]
+    if not files:
+        a.ok("no lemma set needs a solver: each is decided by the trusted core")
+        return
     runs = discharge([a.dir / rel for rel in files], [EXPECT] * len(files),
                      a.solvers, a.timeout, a.jobs, deadline=a.deadline())
     good, bad_scopes, late_scopes = 0, set(), set()
@@ -119,7 +152,50 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
             a.verdict(c.id, _statement(c), Verdict.NOT_RECHECKED, "nothing is claimed")
 
 
+def _check_confirmation(a, want: dict, rows: dict) -> None:
+    """A row confirmed "at release" carries exactly the release record's answers for
+    its text; a row confirmed "now" names the solvers whose answers it holds."""
+    from .confirm import AT_RELEASE, NOT_CONFIRMED, NOW, at_release
+    for rel, lem in want.items():
+        row = rows.get(rel)
+        if row is None:
+            continue
+        how = row.get("confirmed")
+        if how == AT_RELEASE:
+            rec = at_release(rel, lem.smt2()) if lem.scope == "universal" else None
+            if rec is None or row.get("answers") != rec:
+                a.fail(B.RESULTS, f"{rel}: 'confirmed at release', but the release record "
+                                  "has other answers for this text (or none)")
+        elif how == NOT_CONFIRMED:
+            if row.get("answers") or row.get("status") not in ("not confirmed", "refuted"):
+                a.fail(B.RESULTS, f"{rel}: 'not confirmed', but it records solver answers "
+                                  "or a solver's status")
+        elif how != NOW:
+            a.fail(B.RESULTS, f"{rel}: 'confirmed' must be now, at release or not confirmed")
+
+
+def _check_kyx(a, entries) -> None:
+    """The archive is regenerated from the spec copy and compared byte for byte."""
+    want = archive(None, entries)
+    present = (a.dir / KYX).is_file()
+    if not want:
+        if present:
+            a.fail(KYX, "the spec has no instantiated robot, so rimmp-fm writes no archive")
+        return
+    if KYX in a.bad_files:
+        return
+    if not present:
+        a.fail(KYX, "missing")
+    elif R.read_text(a.dir, KYX) != want:
+        a.fail(KYX, "the KeYmaera X archive differs from the one rimmp-fm derives from the "
+                    "spec (regenerated and compared byte for byte)")
+    else:
+        a.ok(f"{KYX} is the archive rimmp-fm derives from the spec")
+
+
 def _statement(c) -> str:
+    if c.refuted_by:
+        return "the margin is refuted"
     return "the lemmas hold" if c.certified else f"lemmas {c.status}"
 
 

@@ -15,8 +15,13 @@ true):
 3. ``decode`` and ``plan`` — a plan re-checked with exact rationals;
    ``moves``, ``spot_text`` and ``strategy`` — a strategy or counter-strategy
    (moves by enumeration, Spot emptiness through its own printer);
-4. ``lemmatext``, ``poly`` and ``polycert`` — the braking lemmas' texts and
-   their exact polynomial certificates (stdlib ``fractions`` only).
+4. the braking lemmas: ``braking`` / ``brakingterm`` / ``brakingform`` state
+   them and derive their polynomial goals from the spec's robot constants,
+   ``lemmatext`` compares the bundle's lemma texts with those statements,
+   ``poly`` / ``polycert`` check their exact polynomial certificates (stdlib
+   ``fractions`` only), ``brakingmargin`` decides a custom margin by Sturm
+   sequences, ``brakingaudit`` gives the lemma verdicts per scope and
+   ``brakingkyx`` writes the KeYmaera X archive the audit regenerates.
 
 It imports only the error types, the statuses, the version, the spec loader
 and model (:mod:`rimmp_fm.lang`), the formula AST and types, the reference

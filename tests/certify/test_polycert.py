@@ -10,9 +10,10 @@ import pytest
 import rimmp_fm
 from rimmp_fm.certify import braking_lemmas, false_brake_with_A
 from rimmp_fm.certify import certs
-from rimmp_fm.certify.lemmas import robot_params
+from rimmp_fm.check.braking import robot_params
 
-from rimmp_fm.certify.smt import evaluate
+from rimmp_fm.check.brakingterm import evaluate
+from rimmp_fm.check.brakingaudit import identity_failures, is_identity
 from rimmp_fm.check.poly import Poly, poly_from_json
 from rimmp_fm.check.polycert import (Atom, Leaf, Product, Statement, Sum, check_certificate,
                                      check_proof, proof_from_json, statement_from_json)
@@ -76,6 +77,9 @@ def test_a_split_must_cover_its_clause_and_a_branch_uses_only_its_atom():
 
 def test_stored_universal_certificates_certify_every_universal_lemma():
     for lem in braking_lemmas():
+        if is_identity(lem):                 # decided by the core: no certificate
+            assert not identity_failures(lem), lem.id
+            continue
         v = certs.check(lem, certs.certificate_for(lem))
         assert v.status == "certified", (lem.id, v.failures)
 
@@ -89,6 +93,8 @@ def test_each_robot_is_certified_by_the_substituted_universal_certificate(spec_n
         if params is None:
             continue
         for lem in braking_lemmas(params, f"robot {r.name}"):
+            if is_identity(lem):
+                continue
             doc = certs.certificate_for(lem)
             names = statement_from_json(doc["goals"][0]["statement"]).variables()
             assert not names & set(params), (lem.id, names)       # numbers, not symbols
@@ -195,7 +201,7 @@ def _mutations(goal):
             a["rel"] = ">=" if a["rel"] == ">" else a["rel"]
     strict_leaf = any(leaf["proves"] == "false" or st["conclusion"][leaf["proves"]]["rel"] == ">"
                       for _, leaf in _leaves(pr))
-    if strict_leaf:
+    if strict_leaf and weak != st:      # (a sign split's strict case is the proof's own)
         yield "strictness of the hypotheses", weak, pr
 
 
@@ -218,7 +224,7 @@ def test_the_audit_re_checks_the_certificates_without_solvers(tmp_path):
     out = copy_bundle("zigzag", tmp_path)
     res = rimmp_fm.audit(out, lemmas=False, solvers=())
     assert res.ok, res.lines()
-    assert any("lemma certificates re-checked exactly" in c for c in res.checked)
+    assert any("lemmas re-checked exactly by the trusted core" in c for c in res.checked)
     assert any("refuted by its exact counterexample" in c for c in res.checked)
     cert = out / "lemmas/R1-L2c_accel_step.cert.json"
 
@@ -233,7 +239,9 @@ def test_the_audit_re_checks_the_certificates_without_solvers(tmp_path):
     assert not res.ok
     assert any(f.file == "lemmas/R1-L2c_accel_step.cert.json" and "does not check" in f.reason
                for f in res.failures)
-    assert any("is certified, but not every certificate" in f.reason for f in res.failures)
+    verdicts = {v.claim: v.verdict for v in res.verdicts}
+    assert verdicts["braking invariant (robot R1)"] == "failed"
+    assert verdicts["braking invariant (universal)"] == "certified"   # its own scope
 
 
 def test_a_counterexample_that_misses_a_hypothesis_fails_the_audit(tmp_path):
@@ -259,14 +267,137 @@ def test_the_audit_certifies_the_lemmas_with_the_solvers_uninstalled(tmp_path):
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          timeout=600)
     assert run.returncode == 0, run.stdout + run.stderr
-    assert "19 lemma certificates re-checked exactly" in run.stdout
+    assert "lemmas re-checked exactly by the trusted core" in run.stdout
     assert "audit of" in run.stdout and "passed" in run.stdout
 
 
 def test_an_identity_claimed_strict_is_rejected():
     """The strictness flag on a conclusion: p ≡ 0 proves p >= 0, never p > 0."""
-    for lem_id in ("L0_seed_margin", "L2b_accel_identity"):
-        goal = certs.universal_certificates()[lem_id]["goals"][0]
-        st = copy.deepcopy(goal["statement"])
-        st["conclusion"][0]["rel"] = ">"
-        assert _rejects(st, goal["proof"]), lem_id
+    st = _stmt([], Atom(">", Poly()))
+    assert [f.code for f in check_proof(st, Leaf(0, Sum()))] == ["cert-strict"]
+
+
+def test_identities_are_decided_by_the_core_and_a_false_one_is_not():
+    """L0, L2b and L6c have no certificate: the core expands both sides; an identity
+    with one coefficient changed is refused."""
+    from dataclasses import replace
+    from rimmp_fm.check.brakingterm import eq
+    ids = {lem.id for lem in braking_lemmas() if is_identity(lem)}
+    assert ids == {"L0_seed_margin", "L2b_accel_identity", "L6c_dI_norm"}
+    lem = {x.id: x for x in braking_lemmas()}["L2b_accel_identity"]
+    lhs, rhs = lem.conclusion.args
+    bad = replace(lem, conclusion=eq(lhs, rhs + 1))
+    assert [f.code for f in identity_failures(bad)] == ["identity"]
+    assert "L0_seed_margin" not in certs.universal_certificates()    # no 0 >= 0 certificate
+
+
+# ------------------------------------------------------------ coincidences of parameters
+_VALUES = [F(0), F(1, 2), F(1), F(4, 5), F(3, 10), F(2)]
+
+
+def test_a_robot_with_a_equal_to_v_is_certified():
+    """accel -1 .. 0.5 with moving_obstacles speed 0.5: A = V merges atoms."""
+    for params in ({**R1, "V": F(1, 2)}, {**R1, "V": F(3, 10)}, {**R1, "A": F(3, 10)}):
+        for lem in braking_lemmas(params, "robot R"):
+            if not is_identity(lem):
+                v = certs.check(lem, certs.certificate_for(lem))
+                assert v.status == "certified", (params, lem.id, v.failures)
+
+
+def test_robot_parameters_with_coincidences_are_certified():
+    from hypothesis import given, settings, strategies as st
+    pick = st.sampled_from(_VALUES)
+
+    @settings(max_examples=15, deadline=None)
+    @given(A=pick, B=st.sampled_from(_VALUES[1:]), eps=st.sampled_from(_VALUES[1:]), V=pick,
+           Ds=pick)
+    def prop(A, B, eps, V, Ds):
+        params = {"A": A, "B": B, "eps": eps, "V": V, "Ds": Ds}
+        for lem in braking_lemmas(params, "robot R"):
+            if not is_identity(lem):
+                v = certs.check(lem, certs.certificate_for(lem))
+                assert v.status == "certified", (params, lem.id, v.failures)
+    prop()
+
+
+# ------------------------------------------------------------ lax reads, oversized files
+def _audit_exit(out) -> tuple[int, str]:
+    import contextlib
+    import io
+    from rimmp_fm.cli.main import main
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        code = main(["audit", str(out), "--no-solvers"])
+    return code, buf.getvalue()
+
+
+@pytest.mark.parametrize("edit", ["duplicate key", "float"])
+def test_a_certificate_with_a_duplicate_key_or_a_float_is_malformed(tmp_path, edit):
+    """The certificate goes through the strict reader: the bundle is malformed (exit 2),
+    naming the file, as for every other file the reader refuses."""
+    from bundle_cases import copy_bundle
+    from rimmp_fm.certify.bundle import rehash
+    out = copy_bundle("zigzag", tmp_path)
+    cert = out / "lemmas/R1-L3_brake_step.cert.json"
+    text = cert.read_text()
+    if edit == "duplicate key":
+        text = text.replace('"format":', '"lemma":"L3_brake_step","format":', 1)
+    else:
+        text = text.replace('"c":"1"', '"c":1.0', 1)
+    assert text != cert.read_text()
+    cert.write_text(text)
+    rehash(out)
+    code, printed = _audit_exit(out)
+    assert code == 2 and "lemmas/R1-L3_brake_step.cert.json" in printed
+
+
+def test_an_oversized_certificate_is_refused_before_it_is_checked(tmp_path):
+    import time
+    from bundle_cases import copy_bundle, edit_json
+    from rimmp_fm.certify.bundle import rehash
+    out = copy_bundle("zigzag", tmp_path)
+    cert = out / "lemmas/R1-L3_brake_step.cert.json"
+
+    def pad(doc):
+        leaf = doc["goals"][0]["proof"]
+        while "cases" in leaf:
+            leaf = leaf["cases"][0]
+        leaf["terms"] += [{"c": "0", "hyps": [[0, 0]]} for _ in range(12_000)]
+    edit_json(cert, pad)
+    rehash(out)
+    t0 = time.process_time()
+    code, printed = _audit_exit(out)
+    assert code == 2 and "exceed the audit's limit" in printed
+    assert time.process_time() - t0 < 30
+
+
+def test_building_a_long_polynomial_is_linear_in_its_terms():
+    """12,000 distinct terms: accumulated in place, not by 12,000 copies."""
+    import time
+    data = [["1", {"x": 1 + k % 40, "y": 1 + k // 40 % 40, "z": 1 + k // 1600}]
+            for k in range(12_000)]
+    t0 = time.process_time()
+    p = poly_from_json(data, "p")
+    assert len(p.terms) == 12_000 and time.process_time() - t0 < 10
+
+
+def test_a_bundle_with_a_equal_to_v_passes_its_own_audit(tmp_path):
+    """The new user's robot: accel -1 .. 0.5 with moving_obstacles speed 0.5 (A = V)."""
+    text = (SPECS / "zigzag.rimmp").read_text()
+    spec = rimmp_fm.load_spec(text)
+    r = next(r for r in spec.robots if r.controllable)
+    params, _ = robot_params(spec, r)
+    a = float(params["A"])        # a decimal the spec language reads (checked below)
+    if "moving_obstacles" in text:
+        import re
+        text = re.sub(r"moving_obstacles speed [0-9./]+", f"moving_obstacles speed {a}", text)
+    else:
+        text += f"\nmoving_obstacles speed {a}\n"
+    spec = rimmp_fm.load_spec(text)
+    params, _ = robot_params(spec, spec.robot(r.name))
+    assert params["A"] == params["V"]
+    res = rimmp_fm.certify(spec, tmp_path / "b")
+    lemma = [c for c in res.claims if c["kind"] == "lemmas"]
+    assert lemma and all(c["certified"] for c in lemma)
+    audit = rimmp_fm.audit(res.path, lemmas=False, solvers=())
+    assert not audit.failures, audit.lines()
