@@ -24,7 +24,7 @@ from .claims import REFUTED_FILE, lemma_claims, mission_claim, problem_claim
 from .discharge import SOLVERS
 from .obligations import lemma_set, results_json, run_lemmas, write_lemmas
 from .readme import readme_text
-from .serialize import plan_json, write_json
+from .serialize import move_plan_json, plan_json, write_json
 
 if TYPE_CHECKING:
     from ..lang.model import Spec
@@ -136,7 +136,7 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
     if spec.mission is not None:
         t1 = time.perf_counter()
         result.synthesis = syn = _synthesize(spec, game, backend, jobs, timeout, progress)
-        _write_strategy(out, syn)
+        _write_strategy(out, syn, spec)
         claim = mission_claim(syn)
         if claim.rests_on_refuted:
             write_json(out / REFUTED_FILE, refuted_json(spec, syn, backend))
@@ -165,16 +165,19 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
 
 
 def _synthesize(spec, game, backend, jobs, timeout, progress):
+    """The mission through synth's own planner (batched sessions, symmetry reuse, carried
+    plans re-checked): the arena keeps each plan's states (``Arena.witnesses``), which is
+    all the bundle needs, so no move is planned twice."""
     from ..mission import synthesize
-    from .planner import WitnessPlanner
+    from ..mission.planners import ItmpPlanner
     planner = None
     if spec.mission.system is None:
-        planner = WitnessPlanner(backend, spec.mission.horizon, timeout)
+        planner = ItmpPlanner(backend, spec.mission.horizon, timeout=timeout)
     return synthesize(spec, game=game, backend=backend, jobs=jobs if jobs and jobs > 0 else None,
                       planner=planner, progress=progress)
 
 
-def _write_strategy(out: Path, syn) -> str | None:
+def _write_strategy(out: Path, syn, spec) -> str | None:
     """strategy.json / counter_strategy.json: the outcome graph and the plan of every
     computed system move on it (once per source/target pair)."""
     g = syn.graph
@@ -182,6 +185,7 @@ def _write_strategy(out: Path, syn) -> str | None:
         return None
     data = g.to_json(syn.arena)
     name = "strategy.json" if g.owner == "sys" else "counter_strategy.json"
+    task, k_max = spec.mission.task, spec.mission.horizon
     doc = {"owner": data["owner"], "game": syn.counter_strategy_game or syn.game,
            "computed_moves": bool(syn.arena.computed), **data, "moves": []}
     if syn.arena.computed:
@@ -194,9 +198,10 @@ def _write_strategy(out: Path, syn) -> str | None:
             seen.add((na.state, nb.state))
             rec = syn.arena.plans.get((na.state, nb.state))
             if rec is not None and rec.get("actions"):
+                states = syn.arena.witnesses.get((na.state, nb.state))
                 doc["moves"].append({"source": syn.arena.space.as_dict(syn.arena.states[na.state]),
                                      "target": syn.arena.space.as_dict(syn.arena.states[nb.state]),
-                                     "plan": rec})
+                                     "plan": move_plan_json(rec, states, task, k_max)})
     write_json(out / name, doc)
     return name
 

@@ -45,6 +45,20 @@ def plan_json(res, spec_file: str | None = "spec.rimmp") -> dict:
     return d
 
 
+def move_plan_json(rec: dict, states, task: str, k_max: int | None) -> dict:
+    """The signed plan record of a computed move from the mission graph's record (a
+    PlanResult's JSON without timings, :func:`rimmp_fm.mission.planners.plan_record`)
+    and its states: the same fields as :func:`plan_json` (a move has no problem)."""
+    d = strip_timings(dict(rec))
+    horizons = d.get("horizons") or []
+    d["task"] = task
+    d["shortest"] = d.get("status") == "sat" and all(h.get("status") == "unsat"
+                                                      for h in horizons[:-1])
+    d["k_max"] = k_max
+    d["states"] = encode_states(states or [])
+    return d
+
+
 # ------------------------------------------------------------ JSON text
 def dumps(obj, indent: int = 0) -> str:
     """Reproducible, compact-but-readable JSON: a value whose one-line form fits
@@ -77,5 +91,5 @@ def sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-__all__ = ["plan_json", "encode_states", "strip_timings",
+__all__ = ["plan_json", "move_plan_json", "encode_states", "strip_timings",
            "dumps", "write_json", "read_json", "sha256"]

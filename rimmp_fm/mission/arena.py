@@ -42,6 +42,9 @@ class Arena:
     were pruned by the relaxation).  ``work`` says how the computed moves were
     obtained (planner calls, pairs asked, answers reused: :meth:`.computed.
     ComputedMoves.work`); like ``plans`` it takes no part in equality.
+    ``witnesses[(i, j)]`` are the K+1 states (px, py and the task variables)
+    of the plan of ``plans[(i, j)]``, kept so that a certificate bundle can
+    store a plan the trusted core re-checks without planning it again.
     """
 
     space: StateSpace
@@ -55,6 +58,7 @@ class Arena:
     stats: dict = field(default_factory=dict)
     refuted: tuple[tuple[tuple, tuple], ...] = field(default=(), compare=False)
     work: dict = field(default_factory=dict, compare=False)
+    witnesses: dict[tuple[int, int], list[dict]] = field(default_factory=dict, compare=False)
 
     def moves(self, turn: str, i: int) -> tuple[Move, ...]:
         return (self.env if turn == ENV else self.sys).get(i, ())
@@ -131,8 +135,10 @@ def build_arena(mission: Mission, space: StateSpace | None = None,
     def renum(edges):
         return {num[s]: tuple((num[s2], name) for s2, name in ms) for s, ms in edges.items()}
     plans = {(num[a], num[b]): p for (a, b), p in plans.items() if a in num and b in num}
+    witnesses = {(num[a], num[b]): w for (a, b), w in getattr(sys_moves, "witnesses", {}).items()
+                 if a in num and b in num}
     def pairs(ps):
         return tuple(sorted(ps, key=lambda ab: (space.key(ab[0]), space.key(ab[1]))))
     return Arena(space, states, tuple(sorted(num[s] for s in init)), renum(env_edges),
                  renum(sys_edges), computed, plans, pairs(unknown), dict(stats),
-                 pairs(refuted), dict(work))
+                 pairs(refuted), dict(work), witnesses)

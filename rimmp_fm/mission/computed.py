@@ -48,6 +48,8 @@ class ComputedMoves:
         self.reuse = reuse      # a .reuse.PlanReuse, or None: ask every pair
         self.progress = progress or PairProgress(False)
         self.plans: dict[tuple[tuple, tuple], dict] = {}
+        #: the states of every plan found or carried (what a certificate bundle re-checks)
+        self.witnesses: dict[tuple[tuple, tuple], list[dict]] = {}
         self.unknown: list[tuple[tuple, tuple]] = []
         self.refuted: list[tuple[tuple, tuple]] = []
         self.stats: Counter = Counter()
@@ -74,7 +76,9 @@ class ComputedMoves:
             self.stats[rec["status"]] += 1
             if rec["status"] == "sat":
                 out[s].append((t, PLAN))
-                self.plans[(s, t)] = rec["plan"]   # the record's states stay out of the arena
+                self.plans[(s, t)] = rec["plan"]   # the record's states stay out of the plan
+                if rec.get("states"):
+                    self.witnesses[(s, t)] = rec["states"]
             elif rec["status"] == "unknown":
                 self.unknown.append((s, t))
             else:

@@ -114,7 +114,8 @@ class ItmpPlanner:
     a planner whose answer is a function of the ITMP problem; a planner
     without the attribute is asked for every pair.  ``carries``: it also
     re-checks carried plans itself when given a :class:`Carry` (so the checks
-    run in the workers with ``--jobs N`` or dask).
+    run in the workers with ``--jobs N`` or dask).  ``timeout``: seconds per
+    solver call (one K), as for ``rimmp_fm.tmp.plan``.
     """
 
     backend: str = "z3"
@@ -122,6 +123,7 @@ class ItmpPlanner:
     batches: bool = True
     reuse: bool = True
     carries: bool = True
+    timeout: float | None = None
 
     def __call__(self, spec, source: dict, target):
         try:
@@ -135,9 +137,9 @@ class ItmpPlanner:
         if isinstance(target, Targets):
             return PlanBatch(itmp.plan_targets(spec, source, target.targets,
                                                backend=self.backend, k_max=self.k_max,
-                                               lower=target.lower))
+                                               timeout=self.timeout, lower=target.lower))
         return itmp.plan(spec, source=source, target=target, backend=self.backend,
-                         k_max=self.k_max)
+                         k_max=self.k_max, timeout=self.timeout)
 
 
 @dataclass
