@@ -158,16 +158,47 @@ def _in_domain(ty: Any, v: Any) -> bool:
     return True
 
 
+# ------------------------------------------------------------ shared work
+class CheckCache:
+    """What repeated checks of plans over one spec may share, exactly.
+
+    The motion part of the check (Eq. (2): waypoints, segments, tunnels, the
+    robot disc against the workspace and every obstacle) is a function of the
+    radius, the waypoints and the tunnels alone; many plans of a mission graph
+    share them (a plan carried to another pair of its problem class keeps its
+    waypoints and tunnels and changes only the discrete states and actions).
+    So its failures are kept by that exact key (Fractions, not floats) and
+    replayed; the tunnels' text is parsed once per distinct text.  The discrete
+    part (states, actions, frame rule, conditions) is checked on every call;
+    what is shared there is the grounded pre/eff of each action, and the truth
+    value of a pre or eff at a step, kept by the values (and their types) of
+    exactly the variables that formula reads, which is all it depends on.
+    A cache belongs to one spec object (checked on use).
+    """
+
+    def __init__(self, spec: Spec):
+        self.spec = spec
+        self.motion: dict[tuple, tuple[tuple[int | None, str], ...]] = {}
+        self.tunnels: dict[tuple, list[list[HalfPlane]]] = {}
+        self.grounded: dict[tuple[str, str], tuple] = {}
+        self.truth: dict[tuple, bool] = {}
+        self.hits = 0   # motion checks answered from the cache
+
+
 # ------------------------------------------------------------ the checker
 def check_plan(spec: Spec, plan: Any, problem: "Problem | str | None" = None,
                source: Mapping[str, Any] | None = None,
                target: Mapping[str, Any] | None = None,
-               task: str | None = None) -> CheckResult:
+               task: str | None = None, cache: CheckCache | None = None) -> CheckResult:
     """Re-check ``plan`` (``.actions``, ``.waypoints``, ``.tunnels``, ``.states``;
-    ``.task`` names the task if neither ``problem`` nor ``task`` does)."""
+    ``.task`` names the task if neither ``problem`` nor ``task`` does).
+    ``cache``: a :class:`CheckCache` of ``spec`` shared by several checks (the
+    verdict is the same with or without it; a cache of another spec is not used)."""
     res = CheckResult()
+    if cache is not None and cache.spec is not spec:
+        cache = None
     try:
-        _Checker(spec, plan, problem, source, target, task, res).run()
+        _Checker(spec, plan, problem, source, target, task, res, cache).run()
     except Exception as e:  # a checker returns: a malformed plan is a failure too
         res.part = "malformed"
         res.fail(None, f"plan could not be checked: {type(e).__name__}: {e}")
@@ -177,7 +208,8 @@ def check_plan(spec: Spec, plan: Any, problem: "Problem | str | None" = None,
 class _Checker:
     def __init__(self, spec: Spec, plan: Any, problem: "Problem | str | None",
                  source: Mapping[str, Any] | None, target: Mapping[str, Any] | None,
-                 task: str | None, res: CheckResult):
+                 task: str | None, res: CheckResult, cache: CheckCache | None = None):
+        self.cache = cache
         if isinstance(problem, str):
             problem = spec.problem(problem)
         self.spec, self.problem, self.res = spec, problem, res
@@ -189,8 +221,7 @@ class _Checker:
         self.regions: dict[str, Any] = {str(a.name): a.polygon.vertices for a in spec.regions}
         self.actions = list(plan.actions)
         self.points = [(Fraction(x), Fraction(y)) for x, y in plan.waypoints]
-        self.tunnels = [[_as_hp(hp) for hp in (t.halfplanes if hasattr(t, "halfplanes") else t)]
-                        for t in plan.tunnels]
+        self.tunnels = _tunnels(plan.tunnels, cache)
         self.states = [dict(s) for s in plan.states]
 
     def fail(self, step: int | None, reason: str) -> None:
@@ -203,10 +234,28 @@ class _Checker:
             self.fail(None, f"{K} actions need {K + 1} waypoints, {K + 1} states and {K} tunnels "
                             f"(got {len(self.points)}, {len(self.states)}, {len(self.tunnels)})")
             return
-        for part, check in (("state", self.check_states), ("motion", self.check_motion),
+        for part, check in (("state", self.check_states), ("motion", self.cached_motion),
                             ("action", self.check_actions), ("condition", self.check_conditions)):
             self.res.part = part
             check()
+
+    def cached_motion(self) -> None:
+        """:meth:`check_motion`, or its failures replayed from the cache (same key: same
+        radius, waypoints and tunnels, exactly)."""
+        if self.cache is None:
+            self.check_motion()
+            return
+        key = (self.r, tuple(self.points), tuple(tuple(t) for t in self.tunnels))
+        got = self.cache.motion.get(key)
+        if got is None:
+            before = len(self.res.failures)
+            self.check_motion()
+            got = self.cache.motion[key] = tuple((f.step, f.detail)
+                                                 for f in self.res.failures[before:])
+            return
+        self.cache.hits += 1
+        for step, reason in got:
+            self.fail(step, reason)
 
     # ---------------------------------------------------------- states
     def check_states(self) -> None:
@@ -263,16 +312,42 @@ class _Checker:
                 self.fail(k, f"'{name}' is not an action of task '{self.task.name}'")
                 continue
             s0, s1 = self.states[k], self.states[k + 1]
-            pre, eff = _ground(act.pre, self.regions), _ground(act.eff, self.regions)
-            if not evaluate(pre, [s0], "finite"):
+            pre, eff, reads_pre, reads_eff, primed = self.grounded(act)
+            if not self.holds(("pre", self.task.name, name), pre, reads_pre, [s0]):
                 self.fail(k, f"the precondition of {name} does not hold")
-            if not evaluate(eff, [s0, s1], "finite"):
+            if not self.holds(("eff", self.task.name, name), eff, reads_eff, [s0, s1]):
                 self.fail(k, f"the effect of {name} does not hold")
-            primed = {n.key for n in A.walk(eff) if isinstance(n, (A.Var, A.Prop)) and n.primes}
             for v in frame:
                 if v not in primed and s0.get(v) != s1.get(v):
                     self.fail(k, f"frame rule: {name} does not change '{v}' but it goes "
                                  f"from {s0.get(v)!r} to {s1.get(v)!r}")
+
+    def grounded(self, act: Any) -> tuple:
+        """(pre, eff) with inside/stay expanded, the variables each reads, and the
+        variables eff primes."""
+        key = (self.task.name, act.name)
+        got = self.cache.grounded.get(key) if self.cache is not None else None
+        if got is None:
+            pre, eff = _ground(act.pre, self.regions), _ground(act.eff, self.regions)
+            got = (pre, eff, _reads(pre), _reads(eff),
+                   {n.key for n in A.walk(eff) if isinstance(n, (A.Var, A.Prop)) and n.primes})
+            if self.cache is not None:
+                self.cache.grounded[key] = got
+        return got
+
+    def holds(self, what: tuple, f: A.Formula, reads: tuple, trace: list) -> bool:
+        """``trace`` ⊨ ``f`` (finite semantics); with a cache, kept by the exact values
+        (with their types: True is not 1) of the variables ``f`` reads."""
+        if self.cache is None:
+            return evaluate(f, trace, "finite")
+        # every state of the trace: the evaluator computes each node at every position
+        key = (what,) + tuple((name,) + tuple((type(v), v) for v in
+                                              (st.get(name, _MISSING) for st in trace))
+                              for name in reads)
+        got = self.cache.truth.get(key)
+        if got is None:   # a missing variable raises here, as without the cache
+            got = self.cache.truth[key] = evaluate(f, trace, "finite")
+        return got
 
     # ---------------------------------------------------------- v0, vf, require
     def check_conditions(self) -> None:
@@ -305,6 +380,32 @@ class _Checker:
                 self.fail(None, f"require {i}{where} does not hold on the plan")
 
 
+_MISSING = object()
+
+
+def _reads(f: A.Formula) -> tuple[str, ...]:
+    """The variables whose values the evaluation of ``f`` reads (primed or not)."""
+    return tuple(sorted({n.key for n in A.walk(f) if isinstance(n, (A.Var, A.Prop))}))
+
+
+def _tunnels(raw: Sequence[Any], cache: "CheckCache | None") -> list[list[HalfPlane]]:
+    """The tunnels as exact half-planes; with a cache, parsed once per distinct text."""
+    def parse() -> list[list[HalfPlane]]:
+        return [[_as_hp(hp) for hp in (t.halfplanes if hasattr(t, "halfplanes") else t)]
+                for t in raw]
+    if cache is None or any(hasattr(t, "halfplanes") for t in raw):
+        return parse()
+    try:
+        key = tuple(tuple(tuple((type(x), x) for x in hp) for hp in t) for t in raw)
+        hash(key)
+    except TypeError:   # not plain data: nothing to share
+        return parse()
+    got = cache.tunnels.get(key)
+    if got is None:
+        got = cache.tunnels[key] = parse()
+    return [list(t) for t in got]
+
+
 def _implies_facet(hp: HalfPlane, nx: Fraction, ny: Fraction, c: Fraction, r: Fraction
                    ) -> bool:
     """hp (h·p op c') implies n·p <= c - r‖n‖: h = λn with λ > 0 and c'/λ <= c - r‖n‖."""
@@ -329,4 +430,4 @@ def _pt(p: Point) -> str:
     return f"({p[0]}, {p[1]})"
 
 
-__all__ = ["check_plan", "CheckResult", "Failure"]
+__all__ = ["check_plan", "CheckCache", "CheckResult", "Failure"]

@@ -31,6 +31,7 @@ trace, so neither deep formulas nor long traces hit the recursion limit.
 from __future__ import annotations
 
 import numbers
+import operator
 from fractions import Fraction
 from typing import Any, Mapping, Sequence
 
@@ -158,8 +159,7 @@ class _Evaluator:
                 raise TraceError(f"enumeration values can only be compared with = or != "
                                  f"('{_show(f)}')")
             return (l == r) == (f.op == "=")
-        return {"<": l < r, "<=": l <= r, "=": l == r, "!=": l != r,
-                ">=": l >= r, ">": l > r}[f.op]
+        return _CMP[f.op](l, r)   # only the comparison asked for (exact Fractions)
 
     def _term(self, t: A.Node, k: int) -> Fraction | str:
         """Exact value of term ``t`` at instant k (Fraction, or str for enums)."""
@@ -167,7 +167,8 @@ class _Evaluator:
 
     def _term_node(self, node: A.Node, kids: tuple[Fraction | str, ...], k: int) -> Fraction | str:
         if isinstance(node, A.Num):
-            return Fraction(node.value)
+            v = node.value
+            return v if type(v) is Fraction else Fraction(v)
         if isinstance(node, A.Sym):
             return node.name
         if isinstance(node, A.Var):
@@ -188,7 +189,11 @@ class _Evaluator:
                 if isinstance(x, float) else ""
             raise TraceError(f"variable '{v.key}' is numeric but has value {x!r} "
                              f"({type(x).__name__}) in the trace{hint}")
-        return Fraction(x)
+        return x if type(x) is Fraction else Fraction(x)
+
+
+_CMP = {"<": operator.lt, "<=": operator.le, "=": operator.eq, "!=": operator.ne,
+        ">=": operator.ge, ">": operator.gt}
 
 
 def _num(x: Fraction | str, node: A.Node) -> Fraction:

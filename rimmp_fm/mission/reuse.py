@@ -113,9 +113,18 @@ class ProblemKeys:
         self.acts = tuple(_Act(a.name, a.pre, a.eff, frozenset(primed_variables(a.eff)),
                                tuple(sorted(_mentioned(a.pre) | _mentioned(a.eff))))
                           for a in task.actions)
+        self._frozen: dict = {}
 
     def frozen(self, s: Mapping, t: Mapping) -> tuple[frozenset, tuple[bool, ...]]:
-        """The greatest W (see the module doc) and, per action, whether it is dead."""
+        """The greatest W (see the module doc) and, per action, whether it is dead
+        (kept per pair: classifying and carrying ask for the same pairs)."""
+        memo = (tuple(s[x] for x in self.names), tuple(t[x] for x in self.names))
+        got = self._frozen.get(memo)
+        if got is None:
+            got = self._frozen[memo] = self._fixpoint(s, t)
+        return got
+
+    def _fixpoint(self, s: Mapping, t: Mapping) -> tuple[frozenset, tuple[bool, ...]]:
         W = {x for x in self.names if s[x] == t[x]}
         while True:
             w = {x: s[x] for x in W}
@@ -317,6 +326,14 @@ class PlanReuse:
         self.workers = 1   # > 1: the mission graph has the planner carry in its workers
 
     @functools.cached_property
+    def checks(self):
+        """The plan checker's shared work: the carried plans of one class keep their
+        waypoints and tunnels, so their exact motion check runs once per class (and
+        process); the discrete states are re-checked for every pair."""
+        from ..check.plan import CheckCache
+        return CheckCache(self.spec)
+
+    @functools.cached_property
     def sym(self) -> Symmetry:
         """The verified symmetries, found on first use: only :meth:`classify` needs
         them, not the workers that only :meth:`carry`."""
@@ -346,7 +363,8 @@ class PlanReuse:
         if inv:
             acts = [inv["actions"].get(a, a) for a in acts]
         view = plan_view(rec["plan"], moved, acts, self.task.name)
-        chk = check_plan(self.spec, view, None, dict(s), dict(t), self.task.name)
+        chk = check_plan(self.spec, view, None, dict(s), dict(t), self.task.name,
+                         cache=self.checks)
         if not chk.ok:
             return None
         return {"status": "sat", "plan": dict(rec["plan"], actions=acts), "states": moved}
