@@ -20,12 +20,14 @@ from .common import print_json  # noqa: F401  (re-exported for callers of cli.ma
 from .options import Parser
 from .output import USER_ERRNOS
 from .streams import Streams
+from .version import VersionAction
 
 def build_parser() -> argparse.ArgumentParser:
     p = Parser(prog="rimmp-check", description="Reactive integrated mission and motion "
                "planning: parse, plan, synthesize, certify.",
                epilog="Run 'rimmp-check COMMAND --help' for a command's options and exit codes.")
     p.add_argument("--debug", action="store_true", help="show tracebacks of internal errors")
+    p.add_argument("--version", action=VersionAction)
     sub = p.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
     commands.register(sub)
     return p
@@ -70,7 +72,8 @@ def _main(argv: list[str]) -> int:
     debug = "--debug" in argv
     argv = [a for a in argv if a != "--debug"]
     first = next((a for a in argv if not a.startswith("-")), None)
-    if first is not None and first not in commands.NAMES and argv[0] not in ("-h", "--help"):
+    if first is not None and first not in commands.NAMES \
+            and argv[0] not in ("-h", "--help", "--version"):
         argv.insert(0, "check")
     with Streams() as streams:
         try:  # usage errors and --help raise SystemExit (2 and 0), as argparse does

@@ -16,12 +16,14 @@ registry catches only that.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Callable, Mapping, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Callable, Mapping, Protocol, runtime_checkable
 
 from ...errors import RimmpError, SolverNotAvailable
-from ...logic import ast as A
-from ..arena import Arena
-from ..strategy import OutcomeGraph
+
+if TYPE_CHECKING:   # annotations only: the registry (game_names, for --help) stays light
+    from ...logic import ast as A
+    from ..arena import Arena
+    from ..strategy import OutcomeGraph
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,84 @@
+"""Start-up: ``--help``, ``--version`` and ``parse`` import only what they use.
+
+Each case runs in a fresh interpreter and reports ``sys.modules`` after the command;
+the set of rimmp_fm modules ``--help`` imports is pinned, so a new eager import of
+the arena, the loader, Lark or a solver is a failing test, not a slower start."""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import rimmp_fm
+
+ROOT = Path(__file__).resolve().parents[2]
+
+#: what printing the usage needs: the command line, the error and status types, the
+#: cancellation flag and the two registries whose names the options list
+HELP_MODULES = {
+    "rimmp_fm", "rimmp_fm._lazy", "rimmp_fm._version", "rimmp_fm.cancel", "rimmp_fm.errors",
+    "rimmp_fm.status", "rimmp_fm.cli", "rimmp_fm.cli.audit", "rimmp_fm.cli.bench",
+    "rimmp_fm.cli.check", "rimmp_fm.cli.commands", "rimmp_fm.cli.common",
+    "rimmp_fm.cli.interrupt", "rimmp_fm.cli.main", "rimmp_fm.cli.options",
+    "rimmp_fm.cli.output", "rimmp_fm.cli.parse", "rimmp_fm.cli.plan", "rimmp_fm.cli.simulate",
+    "rimmp_fm.cli.streams", "rimmp_fm.cli.synth", "rimmp_fm.cli.version",
+    "rimmp_fm.mission", "rimmp_fm.mission.games", "rimmp_fm.mission.games.base",
+    "rimmp_fm.solvers", "rimmp_fm.solvers.base", "rimmp_fm.solvers.registry",
+}
+HEAVY = ("lark", "z3", "cvc5", "pysmt", "spot", "tulip", "yices", "numpy", "matplotlib",
+         "dask", "rich")
+
+PROBE = """
+import contextlib, io, json, sys
+from rimmp_fm.cli.main import main
+out = io.StringIO()
+with contextlib.redirect_stdout(out), contextlib.redirect_stderr(io.StringIO()):
+    try:
+        code = main(ARGV)
+    except SystemExit as e:
+        code = e.code
+json.dump({"code": code, "out": out.getvalue(), "modules": sorted(sys.modules)}, sys.stdout)
+"""
+
+
+def _run(argv: list[str]) -> dict:
+    r = subprocess.run([sys.executable, "-c", PROBE.replace("ARGV", repr(argv))],
+                       capture_output=True, text=True, cwd=ROOT, check=True)
+    return json.loads(r.stdout)
+
+
+def _ours(mods) -> set[str]:
+    return {m for m in mods if m == "rimmp_fm" or m.startswith("rimmp_fm.")}
+
+
+def _heavy(mods) -> set[str]:
+    return {m for m in mods if m.split(".")[0] in HEAVY}
+
+
+def test_help_imports_exactly_the_command_line_and_the_registries():
+    got = _run(["--help"])
+    assert got["code"] == 0 and "COMMAND" in got["out"]
+    assert _ours(got["modules"]) == HELP_MODULES
+    assert not _heavy(got["modules"])
+
+
+def test_version_names_the_tool_and_every_solver_without_importing_them():
+    got = _run(["--version"])
+    assert got["code"] == 0
+    lines = got["out"].splitlines()
+    assert lines[0].startswith(f"rimmp-fm {rimmp_fm.__version__} ")
+    assert [ln.split()[0] for ln in lines[1:]] == ["z3", "cvc5", "yices", "spot", "tulip"]
+    assert all(len(ln.split()) >= 3 for ln in lines[1:])
+    assert _ours(got["modules"]) == HELP_MODULES and not _heavy(got["modules"])
+
+
+def test_parse_loads_the_spec_but_no_solver_planner_or_game():
+    got = _run(["parse", str(ROOT / "specs/zigzag.rimmp")])
+    assert got["code"] == 0 and "spec zigzag" in got["out"]
+    ours = _ours(got["modules"])
+    assert "rimmp_fm.lang.load" in ours
+    assert not {m for m in ours if m.split(".")[1:2] in (["tmp"], ["certify"], ["check"], ["motion"])
+                or m.startswith(("rimmp_fm.mission.synth", "rimmp_fm.mission.arena",
+                                 "rimmp_fm.logic.bmc"))}
+    assert _heavy(got["modules"]) == {m for m in got["modules"] if m.split(".")[0] == "lark"}
