@@ -26,6 +26,8 @@ PLAN_COLUMNS = (("(c) fresh / incremental", "fresh/incremental"),
                 ("(a) deciding queries, binary s", "deciding_s"),
                 ("deepening s", "deepening s"),
                 ("(b) deepening / deciding", "deepening/deciding"),
+                ("(b') plan process / deciding", "process/deciding"),
+                ("(b') CPU", "process/deciding cpu"),
                 ("rimmp call s", "rimmp_call_s"),
                 ("(d) rimmp call / binary", "rimmp call/binary"))
 BACKENDS = ("z3", "cvc5", "yices")

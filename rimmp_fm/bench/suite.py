@@ -10,15 +10,17 @@ After the cells, the *limit figures* of every instance (issue "Performance"):
 
 (a) the two deciding queries alone, each in a fresh solver process on the
     dumped SMT-LIB2 script: the final K (sat) and K − 1 (unsat);
-(b) the deepening total (incremental ``plan``) divided by (a);
+(b) the deepening total (incremental ``plan``) divided by (a); (b') the whole
+    ``rimmp-check plan`` process divided by the two deciding queries solved
+    alone on the project's own dumped scripts (:mod:`.process_figure`);
 (c) incremental against fresh (re-encoding per K);
 (d) rimmp-fm's own call for the final-K query (encoding, pySMT, solving, in
     process) against the solver binary on its dumped script;
 (e) ``synthesize`` against a direct Spot game on the same arena (the arena as
     a Spot automaton, its product with the mission's parity automaton built
     and solved by Spot);
-(f) the mission graph: pairs, pruned, ITMP calls, and the speed-up of two
-    workers;
+(f) the mission graph: pairs, pruned, ITMP calls, the speed-up of two
+    workers, and the growth of the time per object over the family's sizes;
 (g) the audit against the production run that wrote the bundle
     (:mod:`.audit_figure`).
 
@@ -267,6 +269,7 @@ def run_suite(instances: Sequence[Instance], backends: Sequence[str], repeat: in
         for inst in instances:
             res.limits.append(_limits(inst, [c for c in cells if c.instance == inst.name],
                                       backends, timeout))
+        _growth(res.limits, cells)
         from .audit_figure import limits as audit_limits     # figure (g)
         res.limits.extend(audit_limits(instances))
     if simulations:   # the simulation figure (:mod:`.sim_figure`), after everything else
@@ -326,6 +329,9 @@ def _limits(inst: Instance, cells: list[Cell], backends, timeout) -> Limits:
                 f[f"deepening/deciding {b}"] = loop / alone
             if q.get("rimmp_call_s") and q.get("binary_final_s"):
                 f[f"rimmp call/binary {b}"] = q["rimmp_call_s"] / q["binary_final_s"]
+            from .process_figure import whole_plan   # (b'): the whole process, end to end
+            f.update({f"{key} {b}": v for key, v in (whole_plan(inst.text, b, timeout=timeout)
+                                                     or {}).items()})
     elif inst.kind == "mission":
         one = next((c for c in cells if c.variant == "jobs=1" and c.median), None)
         two = next((c for c in cells if c.variant == "jobs=2" and c.median), None)
@@ -345,6 +351,23 @@ def _limits(inst: Instance, cells: list[Cell], backends, timeout) -> Limits:
         if synth and direct:
             f["synth/direct spot game"] = synth / direct
     return lim
+
+
+def _growth(limits: list[Limits], cells: Sequence[Cell]) -> None:
+    """(f): per mission instance, the factor its ``jobs=1`` time grew by per object
+    against the next smaller size of its family (the k-th root over k objects)."""
+    one = {(c.family, c.size): c.median for c in cells
+           if c.kind == "mission" and c.variant == "jobs=1" and c.median}
+    for lim in limits:
+        cell = next((c for c in cells if c.instance == lim.instance and (c.family, c.size)
+                     in one), None)
+        if cell is None:
+            continue
+        smaller = [n for fam, n in one if fam == cell.family and n < cell.size]
+        if smaller:
+            n = max(smaller)
+            lim.figures["growth per object"] = \
+                (one[(cell.family, cell.size)] / one[(cell.family, n)]) ** (1 / (cell.size - n))
 
 
 def _binary(backend: str) -> str | None:

@@ -159,6 +159,9 @@ def _in_domain(ty: Any, v: Any) -> bool:
 
 
 # ------------------------------------------------------------ shared work
+#: an action's grounded pre and eff, the variables each reads, the variables eff primes
+Grounded = tuple[A.Formula, A.Formula, tuple[str, ...], tuple[str, ...], set[str]]
+
 class CheckCache:
     """What repeated checks of plans over one spec may share, exactly.
 
@@ -178,10 +181,10 @@ class CheckCache:
 
     def __init__(self, spec: Spec):
         self.spec = spec
-        self.motion: dict[tuple, tuple[tuple[int | None, str], ...]] = {}
-        self.tunnels: dict[tuple, list[list[HalfPlane]]] = {}
-        self.grounded: dict[tuple[str, str], tuple] = {}
-        self.truth: dict[tuple, bool] = {}
+        self.motion: dict[tuple[Any, ...], tuple[tuple[int | None, str], ...]] = {}
+        self.tunnels: dict[tuple[Any, ...], list[list[HalfPlane]]] = {}
+        self.grounded: dict[tuple[str, str], Grounded] = {}
+        self.truth: dict[tuple[Any, ...], bool] = {}
         self.hits = 0   # motion checks answered from the cache
 
 
@@ -275,7 +278,8 @@ class _Checker:
             self.fail(None, "the spec has no workspace")
             return
         ws = _edges(self.spec.workspace.polygon.vertices)
-        obstacles = [(o.name, o.polygon.vertices) for o in self.spec.obstacles]
+        obstacles = [(o.name, [(Fraction(x), Fraction(y)) for x, y in o.polygon.vertices])
+                     for o in self.spec.obstacles]
         for k, p in enumerate(self.points):
             for nx, ny, c in ws:
                 if not _margin_at_least(c - nx * p[0] - ny * p[1], self.r, nx, ny, False):
@@ -291,8 +295,13 @@ class _Checker:
                 if not any(_implies_facet(hp, nx, ny, c, self.r) for hp in tun):
                     self.fail(k, f"tunnel {k} is not bounded by the shrunk workspace facet "
                                  f"{nx}*px + {ny}*py <= {c} - r*|n|")
-            for name, verts in obstacles:
-                if not any(_separates(hp, verts, self.r) for hp in tun):
+            for j, (name, verts) in enumerate(obstacles):
+                # any half-plane of the tunnel will do; the one at the place where a
+                # tunnel built by ITMP puts the j-th obstacle's side is tried first
+                # (the order of the search cannot change its answer)
+                first = len(tun) - len(obstacles) + j
+                order = [tun[first]] + tun if 0 <= first < len(tun) else tun
+                if not any(_separates(hp, verts, self.r) for hp in order):
                     self.fail(k, f"tunnel {k} has no half-plane that keeps the robot disc off "
                                  f"obstacle {name}")
         for k in range(len(self.tunnels) - 1):
@@ -322,7 +331,7 @@ class _Checker:
                     self.fail(k, f"frame rule: {name} does not change '{v}' but it goes "
                                  f"from {s0.get(v)!r} to {s1.get(v)!r}")
 
-    def grounded(self, act: Any) -> tuple:
+    def grounded(self, act: Any) -> Grounded:
         """(pre, eff) with inside/stay expanded, the variables each reads, and the
         variables eff primes."""
         key = (self.task.name, act.name)
@@ -335,7 +344,8 @@ class _Checker:
                 self.cache.grounded[key] = got
         return got
 
-    def holds(self, what: tuple, f: A.Formula, reads: tuple, trace: list) -> bool:
+    def holds(self, what: tuple[str, str, str], f: A.Formula, reads: tuple[str, ...],
+              trace: list[dict[str, Any]]) -> bool:
         """``trace`` ⊨ ``f`` (finite semantics); with a cache, kept by the exact values
         (with their types: True is not 1) of the variables ``f`` reads."""
         if self.cache is None:
@@ -416,14 +426,18 @@ def _implies_facet(hp: HalfPlane, nx: Fraction, ny: Fraction, c: Fraction, r: Fr
     return lam > 0 and _margin_at_least(c - hc / lam, r, nx, ny, False)
 
 
-def _separates(hp: HalfPlane, vertices: Sequence[Any], r: Fraction) -> bool:
+def _separates(hp: HalfPlane, vertices: Sequence[Point], r: Fraction) -> bool:
     """Every point of hp is farther than r from the obstacle: h·q - c >= r‖h‖ for
-    every vertex q (strictly if hp is closed)."""
+    every vertex q (strictly if hp is closed); the vertices are Fractions."""
     hx, hy, c, strict = hp
     if hx == 0 and hy == 0:
         return False
-    return all(_margin_at_least(hx * Fraction(q[0]) + hy * Fraction(q[1]) - c, r, hx, hy,
-                                not strict) for q in vertices)
+    rhs = r * r * (hx * hx + hy * hy)   # (r‖h‖)², once per half-plane (_margin_at_least)
+    for qx, qy in vertices:
+        d = hx * qx + hy * qy - c
+        if not (d >= 0 and d * d >= rhs if strict else d > 0 and d * d > rhs):
+            return False
+    return True
 
 
 def _pt(p: Point) -> str:

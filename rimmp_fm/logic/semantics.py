@@ -159,7 +159,7 @@ class _Evaluator:
                 raise TraceError(f"enumeration values can only be compared with = or != "
                                  f"('{_show(f)}')")
             return (l == r) == (f.op == "=")
-        return _CMP[f.op](l, r)   # only the comparison asked for (exact Fractions)
+        return bool(_CMP[f.op](l, r))   # only the comparison asked for (exact Fractions)
 
     def _term(self, t: A.Node, k: int) -> Fraction | str:
         """Exact value of term ``t`` at instant k (Fraction, or str for enums)."""

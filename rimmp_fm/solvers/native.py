@@ -1,7 +1,9 @@
 """The in-process backends: z3 and cvc5 through pySMT's native wrappers.
 
-Each session owns one solver made by ``env.factory.Solver(name=..., logic=...)``
-of its own ``Environment``.  The check itself calls the native API
+Each session owns one solver of pySMT's wrapper class for its backend
+(:func:`pysmt_solver_class`, in the logic pySMT's factory would pick) over its
+own ``Environment``; the factory itself is not used, as it imports every
+solver pySMT knows before it answers.  The check itself calls the native API
 (``z3.Solver.check(*assumptions)`` / ``cvc5.Solver.checkSatAssuming``) so
 that an "unknown" keeps the solver's own reason (``reason_unknown()`` /
 ``getUnknownExplanation()``) and an "unsat" yields the failed assumptions
@@ -40,6 +42,19 @@ def _logic(name: str):
     return getattr(logics, name)
 
 
+#: backend -> (pySMT wrapper module, class)
+WRAPPERS = {"z3": ("pysmt.solvers.z3", "Z3Solver"), "cvc5": ("pysmt.solvers.cvcfive", "CVC5Solver")}
+
+
+def pysmt_solver_class(name: str) -> type:
+    """pySMT's solver class for backend ``name`` (ImportError, or pySMT's
+    SolverAPINotFound, when the solver's Python API is missing)."""
+    from importlib import import_module
+    module, cls = WRAPPERS[name]
+    solver_class: type = getattr(import_module(module), cls)
+    return solver_class
+
+
 class _PysmtNative(BaseSession):
     solver_name = ""
 
@@ -47,9 +62,11 @@ class _PysmtNative(BaseSession):
         super().__init__(env, logic, timeout)
         opts = dict(self._default_options())
         opts.update(solver_options)
-        with env:
-            self.solver = env.factory.Solver(name=self.solver_name, logic=_logic(logic),
-                                             solver_options=opts)
+        from pysmt.logics import get_closer_logic
+        cls = pysmt_solver_class(self.solver_name)
+        with env:   # what env.factory.Solver(name=..., logic=...) builds
+            self.solver = cls(environment=env, logic=get_closer_logic(cls.LOGICS, _logic(logic)),
+                              solver_options=opts)
 
     def _default_options(self) -> dict:
         return {}

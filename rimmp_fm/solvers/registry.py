@@ -38,10 +38,16 @@ def _import(module: str, install: str, backend: str):
 def _load_pysmt_solver(backend: str, module: str, install: str):
     _import("pysmt", "pysmt", backend)
     _import(module, install, backend)
-    from pysmt.environment import Environment
-    if backend not in Environment().factory.all_solvers():
+    # this backend's pySMT wrapper alone: pySMT's solver factory would import every
+    # solver it knows to list them (cvc5 alone is a tenth of a second of start-up)
+    from pysmt.exceptions import SolverAPINotFound
+
+    from .native import pysmt_solver_class
+    try:
+        pysmt_solver_class(backend)
+    except (ImportError, SolverAPINotFound):
         raise SolverNotAvailable(f"pySMT does not find its {backend} wrapper: "
-                                 f"pip install {install} (and pysmt==0.9.6)")
+                                 f"pip install {install} (and pysmt==0.9.6)") from None
 
 
 def _load_z3():

@@ -1,0 +1,117 @@
+"""Limit figure (b'): the whole ``rimmp-check plan`` process against the two deciding queries.
+
+Figure (b) divides the deepening *inside* one process by the two deciding
+queries (a).  What a user waits for is the whole command: interpreter
+start-up, imports, parsing, the relaxed pre-pass, the deepening, the plan
+check and the printing.  Here the command ``rimmp-check plan SPEC --json``
+runs as a child process, and so do the two deciding queries, the final K
+(sat) and K − 1 (unsat), each solved alone by the solver binary on the
+SMT-LIB2 script the project dumps itself with ``rimmp-check plan
+--no-incremental --smt2 DIR``.  Wall and CPU seconds (``RUSAGE_CHILDREN``, so
+a solver's own processes count) are the minimum over ``repeat`` runs; the
+ratio is within one run.  Target (issue "one planner"): <= 1.5 on z3 at 16
+and 24 walls.
+
+``python -m rimmp_fm.bench.process_figure [N …]`` prints the figure for
+``zigzag(N)`` (default 16 and 24).
+"""
+from __future__ import annotations
+
+import json
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+
+#: the command line as the console script runs it (:mod:`rimmp_fm.cli.entry`)
+COMMAND = (sys.executable, "-m", "rimmp_fm.cli.entry")
+
+
+def _timed(argv: list[str], timeout: float | None) -> tuple[float, float, subprocess.CompletedProcess]:
+    """(wall s, CPU s of the child and its children, the completed process)."""
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    run = subprocess.run(argv, capture_output=True, text=True, timeout=timeout)
+    wall = time.perf_counter() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+    return wall, cpu, run
+
+
+def _script(directory: str, k: int) -> str | None:
+    names = sorted(n for n in os.listdir(directory) if n.endswith(f"_k{k:03d}.smt2"))
+    return os.path.join(directory, names[-1]) if names else None
+
+
+def whole_plan(text: str, backend: str = "z3", binary: str | None = None,
+               timeout: float | None = 600.0, repeat: int = 1) -> dict | None:
+    """The figures of one spec (its only problem) on ``backend``: ``plan process s``,
+    ``plan process cpu s``, ``deciding binary s`` / ``cpu s`` and the two ratios
+    ``process/deciding`` (wall) and ``process/deciding cpu``.  None when the solver
+    binary is missing, the plan is not sat, or a deciding query answers otherwise."""
+    if binary is None:
+        from .suite import _binary
+        binary = _binary(backend)
+    if binary is None:
+        return None
+    limit = None if timeout is None else 4 * timeout
+    with tempfile.TemporaryDirectory() as d:
+        spec = os.path.join(d, "spec.rimmp")
+        with open(spec, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        proc: list[tuple[float, float]] = []
+        k = None
+        for _ in range(max(1, repeat)):
+            wall, cpu, run = _timed([*COMMAND, "plan", spec, "--backend", backend, "--json"],
+                                    limit)
+            if run.returncode != 0:
+                return None
+            k = json.loads(run.stdout)["k"]
+            proc.append((wall, cpu))
+        if not k:
+            return None
+        dump = os.path.join(d, "smt2")
+        _timed([*COMMAND, "plan", spec, "--backend", backend, "--no-incremental",
+                "--kmax", str(k), "--smt2", dump], limit)
+        alone: list[tuple[float, float]] = []
+        for _ in range(max(1, repeat)):
+            wall = cpu = 0.0
+            for kk, want in ((k, "sat"), (k - 1, "unsat")):
+                script = _script(dump, kk)
+                if script is None:
+                    return None
+                w, c, run = _timed([binary, script], limit)
+                if (run.stdout.split() or ["?"])[0] != want:
+                    return None
+                wall, cpu = wall + w, cpu + c
+            alone.append((wall, cpu))
+    pw, pc = min(w for w, _ in proc), min(c for _, c in proc)
+    dw, dc = min(w for w, _ in alone), min(c for _, c in alone)
+    return {"plan process s": pw, "plan process cpu s": pc, "deciding binary s": dw,
+            "deciding binary cpu s": dc, "process/deciding": pw / dw if dw else None,
+            "process/deciding cpu": pc / dc if dc else None}
+
+
+def main(argv: list[str] | None = None) -> int:
+    from .families import zigzag
+    sizes = [int(a) for a in (argv if argv is not None else sys.argv[1:])] or [16, 24]
+    for n in sizes:
+        fig = whole_plan(zigzag(n).text, "z3", repeat=3)
+        if fig is None:
+            print(f"zigzag({n}): no figure (no z3 binary, or no plan)")
+            continue
+        print(f"zigzag({n}) z3: plan process {fig['plan process s']:.3f} s wall "
+              f"{fig['plan process cpu s']:.3f} s CPU; deciding queries alone "
+              f"{fig['deciding binary s']:.3f} s wall {fig['deciding binary cpu s']:.3f} s CPU; "
+              f"process/deciding {fig['process/deciding']:.2f} wall, "
+              f"{fig['process/deciding cpu']:.2f} CPU")
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    raise SystemExit(main())
+
+
+__all__ = ["whole_plan", "COMMAND"]
