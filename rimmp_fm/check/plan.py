@@ -23,6 +23,7 @@ their variables' domains.  A checker returns, it never raises (STYLE item 11).
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any, Mapping, Sequence
@@ -102,8 +103,15 @@ def _as_hp(x: Any) -> HalfPlane:
 
 
 def _in_hp(hp: HalfPlane, p: Point) -> bool:
-    v = hp[0] * p[0] + hp[1] * p[1]
-    return bool(v < hp[2]) if hp[3] else bool(v <= hp[2])
+    """h·p < c (h·p <= c if closed), exactly: the sign of h·p - c over a positive
+    common denominator, in integers (no gcd per operation)."""
+    hx, hy, c, strict = hp
+    px, py = p
+    dx, dy = hx.denominator * px.denominator, hy.denominator * py.denominator
+    m = math.lcm(dx, dy, c.denominator)
+    v = hx.numerator * px.numerator * (m // dx) + hy.numerator * py.numerator * (m // dy) \
+        - c.numerator * (m // c.denominator)
+    return v < 0 if strict else v <= 0
 
 
 # ------------------------------------------------------------ formulas
@@ -432,10 +440,21 @@ def _separates(hp: HalfPlane, vertices: Sequence[Point], r: Fraction) -> bool:
     hx, hy, c, strict = hp
     if hx == 0 and hy == 0:
         return False
-    rhs = r * r * (hx * hx + hy * hy)   # (r‖h‖)², once per half-plane (_margin_at_least)
+    # In integers: the condition is invariant when h and c are scaled by L > 0 (both
+    # sides scale by L) and the vertex by its common denominator D > 0 (then compared
+    # with D r‖h‖); squares compared with r = rn/rd.  Fractions with the solver's long
+    # denominators spend most of their time in gcds.
+    L = math.lcm(hx.denominator, hy.denominator, c.denominator)
+    Hx, Hy = hx.numerator * (L // hx.denominator), hy.numerator * (L // hy.denominator)
+    C = c.numerator * (L // c.denominator)
+    rn, rd = r.numerator, r.denominator
+    norm = rn * rn * (Hx * Hx + Hy * Hy)
     for qx, qy in vertices:
-        d = hx * qx + hy * qy - c
-        if not (d >= 0 and d * d >= rhs if strict else d > 0 and d * d > rhs):
+        D = math.lcm(qx.denominator, qy.denominator)
+        d = Hx * qx.numerator * (D // qx.denominator) + Hy * qy.numerator * (D // qy.denominator) \
+            - C * D                                    # D·L·(h·q - c)
+        lhs, rhs = d * d * rd * rd, D * D * norm      # (D·L·(h·q - c))² vs (D·r‖L·h‖)²
+        if not (d >= 0 and lhs >= rhs if strict else d > 0 and lhs > rhs):
             return False
     return True
 
