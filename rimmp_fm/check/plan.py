@@ -178,8 +178,9 @@ class CheckCache:
     radius, the waypoints and the tunnels alone; many plans of a mission graph
     share them (a plan carried to another pair of its problem class keeps its
     waypoints and tunnels and changes only the discrete states and actions).
-    So its failures are kept by that exact key (Fractions, not floats) and
-    replayed; the tunnels' text is parsed once per distinct text.  The discrete
+    So its failures are kept by that exact key (numerators and denominators) and
+    replayed; waypoints and tunnels given as one and the same tuple object are
+    parsed once.  The discrete
     part (states, actions, frame rule, conditions) is checked on every call;
     what is shared there is the grounded pre/eff of each action, and the truth
     value of a pre or eff at a step, kept by the values (and their types) of
@@ -190,7 +191,8 @@ class CheckCache:
     def __init__(self, spec: Spec):
         self.spec = spec
         self.motion: dict[tuple[Any, ...], tuple[tuple[int | None, str], ...]] = {}
-        self.tunnels: dict[tuple[Any, ...], list[list[HalfPlane]]] = {}
+        #: id of an immutable (tuple) waypoint or tunnel list -> (that object, parsed, key)
+        self.shared: dict[int, tuple[Any, Any, tuple[Any, ...]]] = {}
         self.grounded: dict[tuple[str, str], Grounded] = {}
         self.truth: dict[tuple[Any, ...], bool] = {}
         self.hits = 0   # motion checks answered from the cache
@@ -231,8 +233,8 @@ class _Checker:
         self.r = Fraction(self.robot.radius or 0)
         self.regions: dict[str, Any] = {str(a.name): a.polygon.vertices for a in spec.regions}
         self.actions = list(plan.actions)
-        self.points = [(Fraction(x), Fraction(y)) for x, y in plan.waypoints]
-        self.tunnels = _tunnels(plan.tunnels, cache)
+        self.points, self.points_key = _shared(cache, plan.waypoints, _parse_points)
+        self.tunnels, self.tunnels_key = _shared(cache, plan.tunnels, _parse_tunnels)
         self.states = [dict(s) for s in plan.states]
 
     def fail(self, step: int | None, reason: str) -> None:
@@ -256,7 +258,7 @@ class _Checker:
         if self.cache is None:
             self.check_motion()
             return
-        key = (self.r, tuple(self.points), tuple(tuple(t) for t in self.tunnels))
+        key = (self.r.numerator, self.r.denominator, self.points_key, self.tunnels_key)
         got = self.cache.motion.get(key)
         if got is None:
             before = len(self.res.failures)
@@ -359,8 +361,7 @@ class _Checker:
         if self.cache is None:
             return evaluate(f, trace, "finite")
         # every state of the trace: the evaluator computes each node at every position
-        key = (what,) + tuple((name,) + tuple((type(v), v) for v in
-                                              (st.get(name, _MISSING) for st in trace))
+        key = (what,) + tuple((name,) + tuple(_atom(st.get(name, _MISSING)) for st in trace)
                               for name in reads)
         got = self.cache.truth.get(key)
         if got is None:   # a missing variable raises here, as without the cache
@@ -406,22 +407,40 @@ def _reads(f: A.Formula) -> tuple[str, ...]:
     return tuple(sorted({n.key for n in A.walk(f) if isinstance(n, (A.Var, A.Prop))}))
 
 
-def _tunnels(raw: Sequence[Any], cache: "CheckCache | None") -> list[list[HalfPlane]]:
-    """The tunnels as exact half-planes; with a cache, parsed once per distinct text."""
-    def parse() -> list[list[HalfPlane]]:
-        return [[_as_hp(hp) for hp in (t.halfplanes if hasattr(t, "halfplanes") else t)]
-                for t in raw]
-    if cache is None or any(hasattr(t, "halfplanes") for t in raw):
-        return parse()
-    try:
-        key = tuple(tuple(tuple((type(x), x) for x in hp) for hp in t) for t in raw)
-        hash(key)
-    except TypeError:   # not plain data: nothing to share
-        return parse()
-    got = cache.tunnels.get(key)
-    if got is None:
-        got = cache.tunnels[key] = parse()
-    return [list(t) for t in got]
+def _atom(v: Any) -> tuple[Any, ...]:
+    """A value as part of a cache key: its type and value (True is not 1), a Fraction
+    as its numerator and denominator (hashing those is cheap, a Fraction's is not)."""
+    return (Fraction, v.numerator, v.denominator) if type(v) is Fraction else (type(v), v)
+
+
+def _frac_key(x: Fraction) -> tuple[int, int]:
+    return x.numerator, x.denominator
+
+
+def _parse_points(raw: Sequence[Any]) -> tuple[list[Point], tuple[Any, ...]]:
+    pts = [(Fraction(x), Fraction(y)) for x, y in raw]
+    return pts, tuple(_frac_key(x) + _frac_key(y) for x, y in pts)
+
+
+def _parse_tunnels(raw: Sequence[Any]) -> tuple[list[list[HalfPlane]], tuple[Any, ...]]:
+    tuns = [[_as_hp(hp) for hp in (t.halfplanes if hasattr(t, "halfplanes") else t)]
+            for t in raw]
+    return tuns, tuple(tuple(_frac_key(a) + _frac_key(b) + _frac_key(c) + (strict,)
+                             for a, b, c, strict in t) for t in tuns)
+
+
+def _shared(cache: "CheckCache | None", raw: Any, parse: Any) -> tuple[Any, Any]:
+    """``parse(raw)``: the exact values and their key.  With a cache, a raw tuple (which
+    cannot change) that is the very object parsed before gives that parse again."""
+    if cache is None or type(raw) is not tuple:
+        value, key = parse(raw)
+        return value, key
+    hit = cache.shared.get(id(raw))
+    if hit is None or hit[0] is not raw:
+        value, key = parse(raw)
+        hit = (raw, value, key)
+        cache.shared[id(raw)] = hit
+    return list(hit[1]), hit[2]
 
 
 def _implies_facet(hp: HalfPlane, nx: Fraction, ny: Fraction, c: Fraction, r: Fraction

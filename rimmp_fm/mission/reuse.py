@@ -299,12 +299,20 @@ def inverse(auto: dict | None) -> dict | None:
             "actions": {b: a for a, b in auto["actions"].items()}}
 
 
-def plan_view(plan: Mapping, states: list[dict], actions: list[str], task: str):
-    """What :func:`~rimmp_fm.check.plan.check_plan` reads, from a plan record."""
-    pts = [(Fraction(x), Fraction(y)) for x, y in plan.get("waypoints", [])]
-    return SimpleNamespace(actions=list(actions), waypoints=pts,
-                           tunnels=[list(map(tuple, t)) for t in plan.get("tunnels", [])],
+def plan_view(plan: Mapping, states: list[dict], actions: list[str], task: str,
+              geometry: tuple | None = None):
+    """What :func:`~rimmp_fm.check.plan.check_plan` reads, from a plan record.
+    ``geometry``: the record's (waypoints, tunnels) as :func:`plan_geometry` gave them."""
+    pts, tuns = geometry if geometry is not None else plan_geometry(plan)
+    return SimpleNamespace(actions=list(actions), waypoints=pts, tunnels=tuns,
                            states=states, task=task)
+
+
+def plan_geometry(plan: Mapping) -> tuple[tuple, tuple]:
+    """A record's waypoints (Fractions) and tunnels as tuples: immutable, so the plan
+    checker's cache can parse them once for every plan carried from this record."""
+    pts = tuple((Fraction(x), Fraction(y)) for x, y in plan.get("waypoints", []))
+    return pts, tuple(tuple(map(tuple, t)) for t in plan.get("tunnels", []))
 
 
 # ------------------------------------------------------------ the mission graph's cache
@@ -324,6 +332,15 @@ class PlanReuse:
         self.keys = ProblemKeys(task)
         self.answers: dict = {}
         self.workers = 1   # > 1: the mission graph has the planner carry in its workers
+        self._geometries: dict = {}
+
+    def _geometry(self, plan: dict) -> tuple:
+        """:func:`plan_geometry` of a record, once per record object (kept alive here,
+        so its id is not reused)."""
+        hit = self._geometries.get(id(plan))
+        if hit is None or hit[0] is not plan:
+            hit = self._geometries[id(plan)] = (plan, plan_geometry(plan))
+        return hit[1]
 
     @functools.cached_property
     def checks(self):
@@ -362,7 +379,7 @@ class PlanReuse:
         acts = list(rec["plan"].get("actions", []))
         if inv:
             acts = [inv["actions"].get(a, a) for a in acts]
-        view = plan_view(rec["plan"], moved, acts, self.task.name)
+        view = plan_view(rec["plan"], moved, acts, self.task.name, self._geometry(rec["plan"]))
         chk = check_plan(self.spec, view, None, dict(s), dict(t), self.task.name,
                          cache=self.checks)
         if not chk.ok:

@@ -70,3 +70,21 @@ def test_a_cache_of_another_spec_object_is_not_used():
     other = rimmp_fm.load_spec(ROOT / "specs/zigzag.rimmp")
     cache = CheckCache(other)
     assert _check(spec, record, cache).ok and not cache.motion and cache.hits == 0
+
+
+def test_an_immutable_geometry_is_parsed_once_and_another_object_is_checked_afresh():
+    from types import SimpleNamespace
+    spec, record = _zigzag()
+    plan = plan_from_json(record, spec.task("go").var_types())
+    shared = SimpleNamespace(actions=plan.actions, states=plan.states, task="go",
+                             waypoints=tuple(plan.waypoints),
+                             tunnels=tuple(tuple(map(tuple, t)) for t in record["tunnels"]))
+    cache = CheckCache(spec)
+    assert check_plan(spec, shared, problem="reach", cache=cache).ok
+    assert check_plan(spec, shared, problem="reach", cache=cache).ok
+    assert len(cache.shared) == 2 and cache.hits == 1
+    moved = list(shared.waypoints)
+    moved[1] = (moved[1][0] + 100, moved[1][1])
+    bad = SimpleNamespace(**{**vars(shared), "waypoints": tuple(moved)})
+    assert "motion" in {f.code for f in check_plan(spec, bad, problem="reach",
+                                                   cache=cache).failures}
