@@ -23,6 +23,7 @@ their variables' domains.  A checker returns, it never raises (STYLE item 11).
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any, Mapping, Sequence
@@ -102,8 +103,15 @@ def _as_hp(x: Any) -> HalfPlane:
 
 
 def _in_hp(hp: HalfPlane, p: Point) -> bool:
-    v = hp[0] * p[0] + hp[1] * p[1]
-    return bool(v < hp[2]) if hp[3] else bool(v <= hp[2])
+    """h·p < c (h·p <= c if closed), exactly: the sign of h·p - c over a positive
+    common denominator, in integers (no gcd per operation)."""
+    hx, hy, c, strict = hp
+    px, py = p
+    dx, dy = hx.denominator * px.denominator, hy.denominator * py.denominator
+    m = math.lcm(dx, dy, c.denominator)
+    v = hx.numerator * px.numerator * (m // dx) + hy.numerator * py.numerator * (m // dy) \
+        - c.numerator * (m // c.denominator)
+    return v < 0 if strict else v <= 0
 
 
 # ------------------------------------------------------------ formulas
@@ -158,16 +166,52 @@ def _in_domain(ty: Any, v: Any) -> bool:
     return True
 
 
+# ------------------------------------------------------------ shared work
+#: an action's grounded pre and eff, the variables each reads, the variables eff primes
+Grounded = tuple[A.Formula, A.Formula, tuple[str, ...], tuple[str, ...], set[str]]
+
+class CheckCache:
+    """What repeated checks of plans over one spec may share, exactly.
+
+    The motion part of the check (Eq. (2): waypoints, segments, tunnels, the
+    robot disc against the workspace and every obstacle) is a function of the
+    radius, the waypoints and the tunnels alone; many plans of a mission graph
+    share them (a plan carried to another pair of its problem class keeps its
+    waypoints and tunnels and changes only the discrete states and actions).
+    So its failures are kept by that exact key (numerators and denominators) and
+    replayed; waypoints and tunnels given as one and the same tuple object are
+    parsed once.  The discrete
+    part (states, actions, frame rule, conditions) is checked on every call;
+    what is shared there is the grounded pre/eff of each action, and the truth
+    value of a pre or eff at a step, kept by the values (and their types) of
+    exactly the variables that formula reads, which is all it depends on.
+    A cache belongs to one spec object (checked on use).
+    """
+
+    def __init__(self, spec: Spec):
+        self.spec = spec
+        self.motion: dict[tuple[Any, ...], tuple[tuple[int | None, str], ...]] = {}
+        #: id of an immutable (tuple) waypoint or tunnel list -> (that object, parsed, key)
+        self.shared: dict[int, tuple[Any, Any, tuple[Any, ...]]] = {}
+        self.grounded: dict[tuple[str, str], Grounded] = {}
+        self.truth: dict[tuple[Any, ...], bool] = {}
+        self.hits = 0   # motion checks answered from the cache
+
+
 # ------------------------------------------------------------ the checker
 def check_plan(spec: Spec, plan: Any, problem: "Problem | str | None" = None,
                source: Mapping[str, Any] | None = None,
                target: Mapping[str, Any] | None = None,
-               task: str | None = None) -> CheckResult:
+               task: str | None = None, cache: CheckCache | None = None) -> CheckResult:
     """Re-check ``plan`` (``.actions``, ``.waypoints``, ``.tunnels``, ``.states``;
-    ``.task`` names the task if neither ``problem`` nor ``task`` does)."""
+    ``.task`` names the task if neither ``problem`` nor ``task`` does).
+    ``cache``: a :class:`CheckCache` of ``spec`` shared by several checks (the
+    verdict is the same with or without it; a cache of another spec is not used)."""
     res = CheckResult()
+    if cache is not None and cache.spec is not spec:
+        cache = None
     try:
-        _Checker(spec, plan, problem, source, target, task, res).run()
+        _Checker(spec, plan, problem, source, target, task, res, cache).run()
     except Exception as e:  # a checker returns: a malformed plan is a failure too
         res.part = "malformed"
         res.fail(None, f"plan could not be checked: {type(e).__name__}: {e}")
@@ -177,7 +221,8 @@ def check_plan(spec: Spec, plan: Any, problem: "Problem | str | None" = None,
 class _Checker:
     def __init__(self, spec: Spec, plan: Any, problem: "Problem | str | None",
                  source: Mapping[str, Any] | None, target: Mapping[str, Any] | None,
-                 task: str | None, res: CheckResult):
+                 task: str | None, res: CheckResult, cache: CheckCache | None = None):
+        self.cache = cache
         if isinstance(problem, str):
             problem = spec.problem(problem)
         self.spec, self.problem, self.res = spec, problem, res
@@ -188,9 +233,8 @@ class _Checker:
         self.r = Fraction(self.robot.radius or 0)
         self.regions: dict[str, Any] = {str(a.name): a.polygon.vertices for a in spec.regions}
         self.actions = list(plan.actions)
-        self.points = [(Fraction(x), Fraction(y)) for x, y in plan.waypoints]
-        self.tunnels = [[_as_hp(hp) for hp in (t.halfplanes if hasattr(t, "halfplanes") else t)]
-                        for t in plan.tunnels]
+        self.points, self.points_key = _shared(cache, plan.waypoints, _parse_points)
+        self.tunnels, self.tunnels_key = _shared(cache, plan.tunnels, _parse_tunnels)
         self.states = [dict(s) for s in plan.states]
 
     def fail(self, step: int | None, reason: str) -> None:
@@ -203,10 +247,28 @@ class _Checker:
             self.fail(None, f"{K} actions need {K + 1} waypoints, {K + 1} states and {K} tunnels "
                             f"(got {len(self.points)}, {len(self.states)}, {len(self.tunnels)})")
             return
-        for part, check in (("state", self.check_states), ("motion", self.check_motion),
+        for part, check in (("state", self.check_states), ("motion", self.cached_motion),
                             ("action", self.check_actions), ("condition", self.check_conditions)):
             self.res.part = part
             check()
+
+    def cached_motion(self) -> None:
+        """:meth:`check_motion`, or its failures replayed from the cache (same key: same
+        radius, waypoints and tunnels, exactly)."""
+        if self.cache is None:
+            self.check_motion()
+            return
+        key = (self.r.numerator, self.r.denominator, self.points_key, self.tunnels_key)
+        got = self.cache.motion.get(key)
+        if got is None:
+            before = len(self.res.failures)
+            self.check_motion()
+            got = self.cache.motion[key] = tuple((f.step, f.detail)
+                                                 for f in self.res.failures[before:])
+            return
+        self.cache.hits += 1
+        for step, reason in got:
+            self.fail(step, reason)
 
     # ---------------------------------------------------------- states
     def check_states(self) -> None:
@@ -226,7 +288,8 @@ class _Checker:
             self.fail(None, "the spec has no workspace")
             return
         ws = _edges(self.spec.workspace.polygon.vertices)
-        obstacles = [(o.name, o.polygon.vertices) for o in self.spec.obstacles]
+        obstacles = [(o.name, [(Fraction(x), Fraction(y)) for x, y in o.polygon.vertices])
+                     for o in self.spec.obstacles]
         for k, p in enumerate(self.points):
             for nx, ny, c in ws:
                 if not _margin_at_least(c - nx * p[0] - ny * p[1], self.r, nx, ny, False):
@@ -242,8 +305,13 @@ class _Checker:
                 if not any(_implies_facet(hp, nx, ny, c, self.r) for hp in tun):
                     self.fail(k, f"tunnel {k} is not bounded by the shrunk workspace facet "
                                  f"{nx}*px + {ny}*py <= {c} - r*|n|")
-            for name, verts in obstacles:
-                if not any(_separates(hp, verts, self.r) for hp in tun):
+            for j, (name, verts) in enumerate(obstacles):
+                # any half-plane of the tunnel will do; the one at the place where a
+                # tunnel built by ITMP puts the j-th obstacle's side is tried first
+                # (the order of the search cannot change its answer)
+                first = len(tun) - len(obstacles) + j
+                order = [tun[first]] + tun if 0 <= first < len(tun) else tun
+                if not any(_separates(hp, verts, self.r) for hp in order):
                     self.fail(k, f"tunnel {k} has no half-plane that keeps the robot disc off "
                                  f"obstacle {name}")
         for k in range(len(self.tunnels) - 1):
@@ -263,16 +331,42 @@ class _Checker:
                 self.fail(k, f"'{name}' is not an action of task '{self.task.name}'")
                 continue
             s0, s1 = self.states[k], self.states[k + 1]
-            pre, eff = _ground(act.pre, self.regions), _ground(act.eff, self.regions)
-            if not evaluate(pre, [s0], "finite"):
+            pre, eff, reads_pre, reads_eff, primed = self.grounded(act)
+            if not self.holds(("pre", self.task.name, name), pre, reads_pre, [s0]):
                 self.fail(k, f"the precondition of {name} does not hold")
-            if not evaluate(eff, [s0, s1], "finite"):
+            if not self.holds(("eff", self.task.name, name), eff, reads_eff, [s0, s1]):
                 self.fail(k, f"the effect of {name} does not hold")
-            primed = {n.key for n in A.walk(eff) if isinstance(n, (A.Var, A.Prop)) and n.primes}
             for v in frame:
                 if v not in primed and s0.get(v) != s1.get(v):
                     self.fail(k, f"frame rule: {name} does not change '{v}' but it goes "
                                  f"from {s0.get(v)!r} to {s1.get(v)!r}")
+
+    def grounded(self, act: Any) -> Grounded:
+        """(pre, eff) with inside/stay expanded, the variables each reads, and the
+        variables eff primes."""
+        key = (self.task.name, act.name)
+        got = self.cache.grounded.get(key) if self.cache is not None else None
+        if got is None:
+            pre, eff = _ground(act.pre, self.regions), _ground(act.eff, self.regions)
+            got = (pre, eff, _reads(pre), _reads(eff),
+                   {n.key for n in A.walk(eff) if isinstance(n, (A.Var, A.Prop)) and n.primes})
+            if self.cache is not None:
+                self.cache.grounded[key] = got
+        return got
+
+    def holds(self, what: tuple[str, str, str], f: A.Formula, reads: tuple[str, ...],
+              trace: list[dict[str, Any]]) -> bool:
+        """``trace`` ⊨ ``f`` (finite semantics); with a cache, kept by the exact values
+        (with their types: True is not 1) of the variables ``f`` reads."""
+        if self.cache is None:
+            return evaluate(f, trace, "finite")
+        # every state of the trace: the evaluator computes each node at every position
+        key = (what,) + tuple((name,) + tuple(_atom(st.get(name, _MISSING)) for st in trace)
+                              for name in reads)
+        got = self.cache.truth.get(key)
+        if got is None:   # a missing variable raises here, as without the cache
+            got = self.cache.truth[key] = evaluate(f, trace, "finite")
+        return got
 
     # ---------------------------------------------------------- v0, vf, require
     def check_conditions(self) -> None:
@@ -305,6 +399,50 @@ class _Checker:
                 self.fail(None, f"require {i}{where} does not hold on the plan")
 
 
+_MISSING = object()
+
+
+def _reads(f: A.Formula) -> tuple[str, ...]:
+    """The variables whose values the evaluation of ``f`` reads (primed or not)."""
+    return tuple(sorted({n.key for n in A.walk(f) if isinstance(n, (A.Var, A.Prop))}))
+
+
+def _atom(v: Any) -> tuple[Any, ...]:
+    """A value as part of a cache key: its type and value (True is not 1), a Fraction
+    as its numerator and denominator (hashing those is cheap, a Fraction's is not)."""
+    return (Fraction, v.numerator, v.denominator) if type(v) is Fraction else (type(v), v)
+
+
+def _frac_key(x: Fraction) -> tuple[int, int]:
+    return x.numerator, x.denominator
+
+
+def _parse_points(raw: Sequence[Any]) -> tuple[list[Point], tuple[Any, ...]]:
+    pts = [(Fraction(x), Fraction(y)) for x, y in raw]
+    return pts, tuple(_frac_key(x) + _frac_key(y) for x, y in pts)
+
+
+def _parse_tunnels(raw: Sequence[Any]) -> tuple[list[list[HalfPlane]], tuple[Any, ...]]:
+    tuns = [[_as_hp(hp) for hp in (t.halfplanes if hasattr(t, "halfplanes") else t)]
+            for t in raw]
+    return tuns, tuple(tuple(_frac_key(a) + _frac_key(b) + _frac_key(c) + (strict,)
+                             for a, b, c, strict in t) for t in tuns)
+
+
+def _shared(cache: "CheckCache | None", raw: Any, parse: Any) -> tuple[Any, Any]:
+    """``parse(raw)``: the exact values and their key.  With a cache, a raw tuple (which
+    cannot change) that is the very object parsed before gives that parse again."""
+    if cache is None or type(raw) is not tuple:
+        value, key = parse(raw)
+        return value, key
+    hit = cache.shared.get(id(raw))
+    if hit is None or hit[0] is not raw:
+        value, key = parse(raw)
+        hit = (raw, value, key)
+        cache.shared[id(raw)] = hit
+    return list(hit[1]), hit[2]
+
+
 def _implies_facet(hp: HalfPlane, nx: Fraction, ny: Fraction, c: Fraction, r: Fraction
                    ) -> bool:
     """hp (h·p op c') implies n·p <= c - r‖n‖: h = λn with λ > 0 and c'/λ <= c - r‖n‖."""
@@ -315,18 +453,33 @@ def _implies_facet(hp: HalfPlane, nx: Fraction, ny: Fraction, c: Fraction, r: Fr
     return lam > 0 and _margin_at_least(c - hc / lam, r, nx, ny, False)
 
 
-def _separates(hp: HalfPlane, vertices: Sequence[Any], r: Fraction) -> bool:
+def _separates(hp: HalfPlane, vertices: Sequence[Point], r: Fraction) -> bool:
     """Every point of hp is farther than r from the obstacle: h·q - c >= r‖h‖ for
-    every vertex q (strictly if hp is closed)."""
+    every vertex q (strictly if hp is closed); the vertices are Fractions."""
     hx, hy, c, strict = hp
     if hx == 0 and hy == 0:
         return False
-    return all(_margin_at_least(hx * Fraction(q[0]) + hy * Fraction(q[1]) - c, r, hx, hy,
-                                not strict) for q in vertices)
+    # In integers: the condition is invariant when h and c are scaled by L > 0 (both
+    # sides scale by L) and the vertex by its common denominator D > 0 (then compared
+    # with D r‖h‖); squares compared with r = rn/rd.  Fractions with the solver's long
+    # denominators spend most of their time in gcds.
+    L = math.lcm(hx.denominator, hy.denominator, c.denominator)
+    Hx, Hy = hx.numerator * (L // hx.denominator), hy.numerator * (L // hy.denominator)
+    C = c.numerator * (L // c.denominator)
+    rn, rd = r.numerator, r.denominator
+    norm = rn * rn * (Hx * Hx + Hy * Hy)
+    for qx, qy in vertices:
+        D = math.lcm(qx.denominator, qy.denominator)
+        d = Hx * qx.numerator * (D // qx.denominator) + Hy * qy.numerator * (D // qy.denominator) \
+            - C * D                                    # D·L·(h·q - c)
+        lhs, rhs = d * d * rd * rd, D * D * norm      # (D·L·(h·q - c))² vs (D·r‖L·h‖)²
+        if not (d >= 0 and lhs >= rhs if strict else d > 0 and lhs > rhs):
+            return False
+    return True
 
 
 def _pt(p: Point) -> str:
     return f"({p[0]}, {p[1]})"
 
 
-__all__ = ["check_plan", "CheckResult", "Failure"]
+__all__ = ["check_plan", "CheckCache", "CheckResult", "Failure"]

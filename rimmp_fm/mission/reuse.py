@@ -113,9 +113,18 @@ class ProblemKeys:
         self.acts = tuple(_Act(a.name, a.pre, a.eff, frozenset(primed_variables(a.eff)),
                                tuple(sorted(_mentioned(a.pre) | _mentioned(a.eff))))
                           for a in task.actions)
+        self._frozen: dict = {}
 
     def frozen(self, s: Mapping, t: Mapping) -> tuple[frozenset, tuple[bool, ...]]:
-        """The greatest W (see the module doc) and, per action, whether it is dead."""
+        """The greatest W (see the module doc) and, per action, whether it is dead
+        (kept per pair: classifying and carrying ask for the same pairs)."""
+        memo = (tuple(s[x] for x in self.names), tuple(t[x] for x in self.names))
+        got = self._frozen.get(memo)
+        if got is None:
+            got = self._frozen[memo] = self._fixpoint(s, t)
+        return got
+
+    def _fixpoint(self, s: Mapping, t: Mapping) -> tuple[frozenset, tuple[bool, ...]]:
         W = {x for x in self.names if s[x] == t[x]}
         while True:
             w = {x: s[x] for x in W}
@@ -290,12 +299,20 @@ def inverse(auto: dict | None) -> dict | None:
             "actions": {b: a for a, b in auto["actions"].items()}}
 
 
-def plan_view(plan: Mapping, states: list[dict], actions: list[str], task: str):
-    """What :func:`~rimmp_fm.check.plan.check_plan` reads, from a plan record."""
-    pts = [(Fraction(x), Fraction(y)) for x, y in plan.get("waypoints", [])]
-    return SimpleNamespace(actions=list(actions), waypoints=pts,
-                           tunnels=[list(map(tuple, t)) for t in plan.get("tunnels", [])],
+def plan_view(plan: Mapping, states: list[dict], actions: list[str], task: str,
+              geometry: tuple | None = None):
+    """What :func:`~rimmp_fm.check.plan.check_plan` reads, from a plan record.
+    ``geometry``: the record's (waypoints, tunnels) as :func:`plan_geometry` gave them."""
+    pts, tuns = geometry if geometry is not None else plan_geometry(plan)
+    return SimpleNamespace(actions=list(actions), waypoints=pts, tunnels=tuns,
                            states=states, task=task)
+
+
+def plan_geometry(plan: Mapping) -> tuple[tuple, tuple]:
+    """A record's waypoints (Fractions) and tunnels as tuples: immutable, so the plan
+    checker's cache can parse them once for every plan carried from this record."""
+    pts = tuple((Fraction(x), Fraction(y)) for x, y in plan.get("waypoints", []))
+    return pts, tuple(tuple(map(tuple, t)) for t in plan.get("tunnels", []))
 
 
 # ------------------------------------------------------------ the mission graph's cache
@@ -315,6 +332,23 @@ class PlanReuse:
         self.keys = ProblemKeys(task)
         self.answers: dict = {}
         self.workers = 1   # > 1: the mission graph has the planner carry in its workers
+        self._geometries: dict = {}
+
+    def _geometry(self, plan: dict) -> tuple:
+        """:func:`plan_geometry` of a record, once per record object (kept alive here,
+        so its id is not reused)."""
+        hit = self._geometries.get(id(plan))
+        if hit is None or hit[0] is not plan:
+            hit = self._geometries[id(plan)] = (plan, plan_geometry(plan))
+        return hit[1]
+
+    @functools.cached_property
+    def checks(self):
+        """The plan checker's shared work: the carried plans of one class keep their
+        waypoints and tunnels, so their exact motion check runs once per class (and
+        process); the discrete states are re-checked for every pair."""
+        from ..check.plan import CheckCache
+        return CheckCache(self.spec)
 
     @functools.cached_property
     def sym(self) -> Symmetry:
@@ -345,8 +379,9 @@ class PlanReuse:
         acts = list(rec["plan"].get("actions", []))
         if inv:
             acts = [inv["actions"].get(a, a) for a in acts]
-        view = plan_view(rec["plan"], moved, acts, self.task.name)
-        chk = check_plan(self.spec, view, None, dict(s), dict(t), self.task.name)
+        view = plan_view(rec["plan"], moved, acts, self.task.name, self._geometry(rec["plan"]))
+        chk = check_plan(self.spec, view, None, dict(s), dict(t), self.task.name,
+                         cache=self.checks)
         if not chk.ok:
             return None
         return {"status": "sat", "plan": dict(rec["plan"], actions=acts), "states": moved}
