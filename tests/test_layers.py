@@ -24,6 +24,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("tmp",),
     ("mission",),
     ("certify",),
+    ("report",),
     ("motion",),
     ("viz",),
     ("bench",),

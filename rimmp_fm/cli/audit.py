@@ -7,7 +7,7 @@ as ``FILE: reason``), 2 the bundle is unreadable or malformed.
 from __future__ import annotations
 
 from .common import print_json
-from .options import add_jobs, epilog, positive_float, resolve_jobs
+from .options import add_jobs, epilog, output_file, positive_float, resolve_jobs
 
 
 def register(sub) -> None:
@@ -31,6 +31,8 @@ def register(sub) -> None:
                         "copy is byte-identical")
     p.add_argument("--json", action="store_true", help="print the audit as JSON")
     p.add_argument("--quiet", action="store_true", help="print only failures")
+    p.add_argument("--html", type=output_file(".html", ".htm"), default=None, metavar="FILE",
+                   help="also write the reviewer's page (as 'rimmp-check report' does)")
     p.set_defaults(run=run)
 
 
@@ -41,6 +43,9 @@ def run(args) -> int:
     res = audit(args.dir, lemma_timeout=args.timeout, jobs=resolve_jobs(args.jobs),
                 lemmas=not args.no_lemmas, use_solvers=not args.no_solvers,
                 spec_file=args.spec, solver_budget=budget)
+    if args.html:
+        from .report import write
+        write(args, args.html, res)
     if args.json:
         print_json(res.to_json())
     elif args.quiet:

@@ -1,0 +1,189 @@
+"""The report page's content, checked on the HTML text (no browser needed)."""
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+from report_cases import BUNDLES, CERTS, Tags, page, sections, tampered
+
+
+@pytest.fixture(scope="module")
+def pages():
+    return {name: page(CERTS / name) for name in BUNDLES}
+
+
+def test_every_committed_bundle_is_reported(pages):
+    assert set(BUNDLES) == {"relay", "tug", "warehouse", "zigzag"}
+
+
+@pytest.mark.parametrize("name", BUNDLES)
+def test_one_claim_row_per_verdict_with_the_audits_verdict(pages, name):
+    html, ev = pages[name]
+    rows = Tags(html).find("tr", class_="claim-row")
+    want = [(v["claim"], v["verdict"]) for v in ev.audit["verdicts"]]
+    assert want and [(r["data-claim"], r["data-verdict"]) for r in rows] == want
+
+
+@pytest.mark.parametrize("name", BUNDLES)
+def test_the_page_is_self_contained(pages, name):
+    html, _ = pages[name]
+    tags = Tags(html)
+    assert not tags.find("link") and not tags.find("img") and not tags.find("iframe")
+    assert all("src" not in a for _, a in tags.tags)
+    assert "http://" not in html.replace('xmlns="http://www.w3.org/2000/svg"', "")
+    assert "https://" not in html
+    assert len(html.encode()) < 2_000_000
+
+
+@pytest.mark.parametrize("name", BUNDLES)
+def test_the_manifest_hash_and_versions_head_the_page(pages, name):
+    html, ev = pages[name]
+    assert sections(html)[0] == "provenance"
+    assert ev.audit["manifest_sha256"] in html
+    for k in ("rimmp-fm", "z3", "cvc5", "Spot", "Python"):
+        assert f"<th>{k} (this audit)</th>" in html
+
+
+def test_a_plan_has_one_path_per_segment_and_one_polygon_per_tunnel(pages):
+    html, ev = pages["zigzag"]
+    plan = ev.plans["reach"]
+    tags = Tags(html)
+    assert len(tags.find("path", class_="segment")) == len(plan.waypoints) - 1 == 10
+    assert len(tags.find("polygon", class_="tunnel")) == len(plan.tunnels)
+    assert len(tags.find("circle", class_="waypoint")) == len(plan.waypoints)
+    assert {"w1", "w2", "w3", "w4", "exit"} <= set(
+        t for t in __import__("re").findall(r'class="label [a-z]+-label"[^>]*>([^<]+)<', html))
+
+
+def test_every_computed_move_of_the_strategy_opens_with_its_plan(pages):
+    html, ev = pages["warehouse"]
+    tags = Tags(html)
+    moves = tags.find("details", class_="move")
+    assert len(moves) == len(ev.move_plans) == len(ev.strategy["moves"]) > 0
+    total = sum(len(p.waypoints) - 1 for _, _, p in ev.move_plans)
+    assert len(tags.find("path", class_="segment")) == total
+    assert len(tags.find("polygon", class_="tunnel")) == sum(len(p.tunnels)
+                                                            for _, _, p in ev.move_plans)
+    assert len(tags.find("g", class_="gnode")) == len(ev.strategy["nodes"])
+
+
+def test_the_counter_strategy_is_drawn_with_a_losing_lasso(pages):
+    html, ev = pages["tug"]
+    assert "Counter-strategy of the environment" in html
+    lasso = Tags(html).find("path", class_="lasso")
+    assert lasso, "the lasso's edges are drawn"
+    edges = {(int(e[0]), int(e[1])) for e in ev.strategy["edges"]}
+    assert all((int(a["data-from"]), int(a["data-to"])) in edges for a in lasso)
+
+
+def test_the_braking_lemmas_are_one_row_each_and_the_typo_is_refuted(pages):
+    from rimmp_fm.certify.obligations import lemma_set
+    html, ev = pages["warehouse"]
+    rows = Tags(html).find("tr", class_="lemma-row")
+    assert len(rows) == len(lemma_set(ev.spec)[0])
+    assert 'id="typo"' in html and "is <strong>false</strong>" in html
+    assert "every hypothesis holds and the conclusion is false" in html
+
+
+def test_the_trusted_core_is_listed_with_line_counts(pages):
+    from pathlib import Path
+
+    import rimmp_fm.check as core
+    html, _ = pages["relay"]
+    for p in sorted(Path(core.__file__).parent.glob("*.py")):
+        n = len(p.read_text(encoding="utf-8").splitlines())
+        assert f"<code>rimmp_fm/check/{p.name}</code></td><td>{n}</td>" in html
+    assert "recorded, not machine-checked" in html and "fractions.Fraction" in html
+
+
+def test_claims_link_to_anchored_spec_lines(pages):
+    html, ev = pages["zigzag"]
+    n = len(ev.spec_text.splitlines())
+    assert all(f'id="L{i}"' in html for i in range(1, n + 1))
+    problem_line = ev.spec.problems[0].pos.line
+    assert f'href="#L{problem_line}"' in html
+
+
+def test_a_tampered_bundle_reports_the_failure_first(tmp_path):
+    html, ev = page(tampered(tmp_path))
+    assert ev.exit_code == 1 and ev.audit["failures"]
+    assert sections(html)[0] == "failures"
+    from rimmp_fm.certify.auditor import audit
+    res = audit(tmp_path / "zigzag", use_solvers=False)
+    terminal = [line.removeprefix("  FAIL  ") for line in res.lines() if "FAIL" in line]
+    from html import escape
+    for line in terminal:
+        assert escape(line) in html
+
+
+def test_a_large_graph_gets_a_summary_and_a_search_box_instead_of_a_picture():
+    from rimmp_fm.report import drawings
+    from rimmp_fm.report.collect import AuditOptions, Evidence
+    from rimmp_fm.lang.load import load_spec
+    from rimmp_fm.bench.families import game
+    n = 150                                  # 302 nodes
+    spec = load_spec(game(n).text)
+    nodes, edges = [], []
+    for s in range(n + 1):
+        nodes += [{"id": 2 * s, "turn": "env", "state": {"s": s}},
+                  {"id": 2 * s + 1, "turn": "sys", "state": {"s": s}}]
+        edges += [[2 * s, 2 * s + 1, "idle"], [2 * s + 1, 2 * min(s + 1, n), "climb"]]
+    ev = Evidence(CERTS, {"verdicts": [], "failures": []}, 0, 0.0, AuditOptions(), [], "")
+    ev.spec, ev.strategy = spec, {"owner": "sys", "nodes": nodes, "edges": edges,
+                                  "initial": [0]}
+    html = drawings.strategy(ev)
+    assert 'class="graph"' not in html and 'class="summary"' in html
+    assert 'id="strategy-search"' in html
+    assert html.count("<tr><td>") == len(edges) // 2
+
+
+def test_layers_put_every_node_once_and_successors_after_their_first_reach():
+    from rimmp_fm.report.graph import layers
+    nodes = list(range(6))
+    edges = [(0, 1, ""), (1, 2, ""), (2, 0, ""), (2, 3, ""), (4, 5, "")]   # 4, 5 unreachable
+    lay = layers(nodes, edges, [0])
+    assert sorted(n for layer in lay for n in layer) == nodes
+    depth = {n: i for i, layer in enumerate(lay) for n in layer}
+    assert depth[0] == 0 and depth[1] == 1 and depth[2] == 2 and depth[3] == 3
+    assert depth[5] == depth[4] + 1
+
+
+def _run(*args, cwd):
+    return subprocess.run([sys.executable, "-m", "rimmp_fm.cli.main", *args], cwd=cwd,
+                          capture_output=True, text=True, timeout=900)
+
+
+def test_report_command_writes_the_default_file_and_exits_like_the_audit(tmp_path):
+    r = _run("report", str(CERTS / "relay"), "--no-solvers", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    out = tmp_path / "relay-report.html"
+    assert out.is_file() and "<!DOCTYPE html>" in out.read_text()
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]   # no temp left
+    bad = tampered(tmp_path / "t")
+    r = _run("report", str(bad), "--no-solvers", "--out", str(tmp_path / "bad.html"),
+             cwd=tmp_path)
+    assert r.returncode == 1 and "sha256 differs" in r.stdout
+    assert sections((tmp_path / "bad.html").read_text())[0] == "failures"
+
+
+def test_report_refuses_a_page_inside_the_bundle(tmp_path):
+    import shutil
+    b = tmp_path / "relay"
+    shutil.copytree(CERTS / "relay", b)
+    r = _run("report", str(b), "--no-solvers", "--out", str(b / "page.html"), cwd=tmp_path)
+    assert r.returncode == 2 and "inside the bundle" in r.stderr
+    assert not (b / "page.html").exists()
+
+
+def test_audit_html_writes_the_same_page(tmp_path):
+    r = _run("audit", str(CERTS / "tug"), "--no-solvers", "--html", str(tmp_path / "a.html"),
+             cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    s = _run("report", str(CERTS / "tug"), "--no-solvers", "--out", str(tmp_path / "b.html"),
+             cwd=tmp_path)
+    assert s.returncode == 0
+    a, b = ((tmp_path / n).read_text() for n in ("a.html", "b.html"))
+    cut = 'id="claims"'          # after the provenance (dates, command lines, times differ)
+    assert a[a.index(cut):] == b[b.index(cut):]
