@@ -104,10 +104,12 @@ def plan_svg(spec, plan, robot, title: str, anchor: str) -> str:
                    f'<title>tunnel of step {i + 1}</title></polygon>')
     for a in spec.regions:
         out.append(f'<polygon class="region" points="{fr.pts(a.polygon.vertices)}"/>')
+    clip_ws = f' clip-path="url(#{escape(anchor)}-ws)"' if spec.workspace is not None else ""
     for a in spec.obstacles:
         pts = fr.pts(a.polygon.vertices)
         if rs > 0:
-            out.append(f'<polygon class="cobstacle" points="{pts}" stroke-width="{2 * rs:.1f}"/>')
+            out.append(f'<polygon class="cobstacle" points="{pts}" stroke-width="{2 * rs:.1f}"'
+                       f'{clip_ws}/>')
         out.append(f'<polygon class="obstacle" points="{pts}"/>')
     for kind, a in [("region", a) for a in spec.regions] + [("obstacle", a)
                                                              for a in spec.obstacles]:
