@@ -112,6 +112,14 @@ def write_text(path, text: str) -> None:
         fh.write(text)
 
 
+def made_dir_mode(path) -> None:
+    """Give a ``mkdtemp`` directory (mode 0700) the mode ``mkdir`` would give it under
+    the umask, so a bundle can be served or shared as it is."""
+    mask = os.umask(0)
+    os.umask(mask)
+    os.chmod(path, 0o777 & ~mask)
+
+
 @contextlib.contextmanager
 def atomic_path(path, suffix: str = "") -> Iterator[Path]:
     """A temporary sibling path for writers that take a file name (matplotlib)."""
@@ -174,6 +182,7 @@ class BundleWriter:
         try:
             self.tmp = Path(tempfile.mkdtemp(prefix=f".{self.out.name}.tmp-",
                                              dir=self.out.parent))
+            made_dir_mode(self.tmp)
         except OSError as e:
             self._unlock()
             raise io_error(self.out, e) from None
