@@ -8,7 +8,7 @@ from .obligations import DEFINITIONS, INVARIANT
 GROUPS = [
     ("CERTIFIED: an independent checker re-verifies a witness in this bundle",
      lambda c: c.get("certified") is True),
-    ("CONFIRMED BY TWO SOLVERS: no witness to re-check; two SMT solvers give the same answer",
+    ("CONFIRMED BY TWO SOLVERS: no witness to re-check; the audit re-runs it on z3 and cvc5",
      lambda c: not c.get("certified") and c.get("evidence") == "two solvers"),
     ("CLAIMED ONLY OR NOT DECIDED: one solver's word, a disagreement, or no answer",
      lambda c: not c.get("certified") and c.get("evidence") != "two solvers"),
@@ -31,6 +31,28 @@ def _item(c: dict) -> list[str]:
     return rows
 
 
+def _parts(c: dict) -> list[tuple[int, dict]]:
+    """(group, item) for each part of claim ``c``, under the heading of the audit's
+    verdict for that part: a plan is certified and its "no shorter plan" confirmed;
+    a counter-strategy over computed moves is certified and its refuted pairs
+    confirmed."""
+    if c.get("kind") == "plan" and c.get("shorter_evidence"):
+        drop = ("statement_by", "reason", "shorter_evidence", "confirmed_by")
+        plan = {k: v for k, v in c.items() if k not in drop} | {"claim": f"plan K={c['k']}"}
+        shorter = {"id": c["id"], "claim": f"no plan with K < {c['k']}", "files": c["files"],
+                   "statement_by": c.get("statement_by"), "reason": c.get("reason")}
+        return [(0, plan), (1 if c["shorter_evidence"] == "two solvers" else 2, shorter)]
+    if c.get("kind") == "mission" and "refuted_pairs" in c:
+        strategy = {k: v for k, v in c.items() if k != "reason"} | {
+            "claim": "unrealizable: the counter-strategy against the recorded system moves",
+            "files": [f for f in c["files"] if f != "refuted.json"]}
+        pairs = {"id": c["id"], "claim": f"no other system move: {c['refuted_pairs']} refuted "
+                                         "pair(s)", "files": ["refuted.json"],
+                 "reason": c.get("reason")}
+        return [(0, strategy), (1, pairs)]
+    return [(next(i for i, (_, pick) in enumerate(GROUPS) if pick(c)), c)]
+
+
 def readme_text(manifest_head: dict, results: dict) -> str:
     name = manifest_head["spec"]
     lines = [f'Certificate bundle for spec "{name}" (rimmp-fm {manifest_head["tool_version"]})',
@@ -38,12 +60,15 @@ def readme_text(manifest_head: dict, results: dict) -> str:
              "Re-check everything (hashes, spec, plans, strategy, lemmas on two solvers):",
              "    rimmp-check audit THIS_DIRECTORY",
              "The lemma files also run on the solvers directly, e.g. `z3 lemmas/FILE.smt2`",
-             "or `cvc5 --incremental --nl-cov=false lemmas/FILE.smt2` (two check-sat: the",
-             "witness of the hypotheses, expect sat; then the negated conclusion, expect unsat).",
+             "(pip's z3-solver installs `z3`; pip's cvc5 has no binary, so cvc5 runs as",
+             "`python -m rimmp_fm.certify._solve cvc5 lemmas/FILE.smt2 nl-cov=false`): two",
+             "check-sat, the witness of the hypotheses (expect sat), then the negated",
+             "conclusion (expect unsat).",
              ""]
     claims = manifest_head["claims"]
-    for title, pick in GROUPS:
-        mine = [c for c in claims if pick(c)]
+    parts = [p for c in claims for p in _parts(c)]
+    for group, (title, _) in enumerate(GROUPS):
+        mine = [c for g, c in parts if g == group]
         lines.append(title)
         lines += [row for c in mine for row in _item(c)] or ["  (none)"]
         lines.append("")
