@@ -71,3 +71,16 @@ def test_other_seeds_play_other_environment_moves(warehouse):
     from rimmp_fm.motion.mission_run import play
     firsts = {play(syn, 1, np.random.default_rng([s, 1]))[1][0].env_move for s in range(12)}
     assert len(firsts) > 2
+
+
+def test_the_map_labels_each_non_motion_action_with_its_mission_step(run):
+    import matplotlib.pyplot as plt
+
+    from rimmp_fm.viz.simplot import plot_map
+    fig, ax = plt.subplots()
+    plot_map(ax, run)
+    texts = [t.get_text() for t in ax.texts if t.get_text().startswith("step ")]
+    actions = [(i + 1, a) for i, m in enumerate(run.mission) if m.plan
+               for a in m.plan["actions"] if a != "move"]
+    assert actions and sorted(texts) == sorted(f"step {k}: {a}" for k, a in actions)
+    plt.close(fig)

@@ -109,3 +109,54 @@ def test_cli_reports_the_real_time_factor_and_only_the_closest_static_obstacles(
     assert len(d["static_clearance"]) == 30
     assert d["real_time_factor"] > 0 and d["loop_real_time_factor"] > d["real_time_factor"]
     assert set(d["timings"]) == {"load", "plan", "geometry", "loop", "report"}
+
+
+def _map_axes(res):
+    import matplotlib.pyplot as plt
+
+    from rimmp_fm.viz.simplot import plot_map
+    fig, ax = plt.subplots()
+    plot_map(ax, res)
+    fig.canvas.draw()
+    return fig, ax
+
+
+def test_the_map_labels_obstacles_and_gives_tunnels_one_legend_entry(corridor_run):
+    import matplotlib.pyplot as plt
+    fig, ax = _map_axes(corridor_run)
+    texts = {t.get_text() for t in ax.texts}
+    assert {o.name for o in corridor_run.world.obstacles} <= texts
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert len(labels) == len(set(labels)), labels
+    assert any(lab.startswith("tunnels") for lab in labels)
+    plt.close(fig)
+
+
+def test_the_legend_does_not_cover_a_waypoint(corridor_run):
+    import matplotlib.pyplot as plt
+    fig, ax = _map_axes(corridor_run)
+    box = ax.get_legend().get_window_extent()
+    pts = [s.start for s in corridor_run.segments] + [corridor_run.segments[-1].target]
+    for x, y in ax.transData.transform(pts):
+        assert not box.contains(x, y)
+    plt.close(fig)
+
+
+def test_contacts_standing_still_are_explained_as_passive_safety():
+    import matplotlib.pyplot as plt
+
+    from rimmp_fm.motion.result import Contact
+    from rimmp_fm.viz.simplot import _verdict, plot_speed
+    from types import SimpleNamespace
+    import numpy as np
+    res = SimpleNamespace(violations=[], contacts=[Contact("B1", 1.0, 2.0, 0.0),
+                                                   Contact("B1", 3.0, 4.0, 0.0)],
+                          traj={"t": np.linspace(0, 5, 6), "v": np.zeros(6)},
+                          limits=SimpleNamespace(vmax=1.0), interventions=[], period=0.1,
+                          time=5.0)
+    assert "passive safety" in _verdict(res) and "robot stood still" in _verdict(res)
+    fig, ax = plt.subplots()
+    plot_speed(ax, res)
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert labels.count("contact at v = 0 (passive safety: the robot stands)") == 1
+    plt.close(fig)
