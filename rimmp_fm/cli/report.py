@@ -73,9 +73,9 @@ def run(args) -> int:
     out = Path(args.out) if args.out else Path(f"{Path(args.dir).resolve().name}-report.html")
     check_outside(out, args.dir)     # before the audit runs
     ev = write(args, out)
+    from ..report.sections import failure_text
     for f in ev.audit.get("failures") or []:
-        about = f" [{f['claim']}]" if f.get("claim") else ""
-        print(f"{args.dir}/{f['file']}{about}: {f['reason']}")
+        print(f"  FAIL  {failure_text(f)}")
     if not args.quiet:
         print(f"audit of {args.dir}: {ev.audit.get('status')}; manifest sha256 "
               f"{ev.audit.get('manifest_sha256') or '(none)'}")

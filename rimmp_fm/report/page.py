@@ -65,8 +65,8 @@ svg .nlabel{text-anchor:middle;font-size:10px}
 .k-seg{border-color:#000!important}.k-wp{border-left:4px double #000!important}
 td.math,p.math{font-family:"DejaVu Serif",Georgia,serif}
 .hyp{white-space:normal}
-table.lemmas td.math{min-width:28em;word-break:break-word}
-table.lemmas td:nth-child(3){min-width:12em}
+table.lemmas td.math{min-width:18em;word-break:break-word}
+table.lemmas td:nth-child(3){min-width:8em}
 .typo{border:2px dashed var(--bad);padding:4px 12px}
 details>summary{cursor:pointer}
 figure{margin:12px 0}
@@ -78,6 +78,8 @@ figure{margin:12px 0}
  .scroll{max-height:none;overflow:visible}
  section{break-inside:auto} figure,tr{break-inside:avoid}
  a{color:inherit;text-decoration:none}
+ details::details-content{content-visibility:visible;display:block}
+ details>summary{list-style:none}
 }
 """
 

@@ -97,13 +97,14 @@ def _typed_claims(ev: Evidence) -> dict[str, Any]:
     return out
 
 
-def _rests_on(claim: str, statement: str, verdict: str) -> str:
+def _rests_on(claim: str, statement: str, verdict: str, versions: dict) -> str:
     if verdict == "failed":
         return "nothing: see the failures"
     if verdict == "not re-checked":
         return "nothing re-checked by this audit: the bundle's recorded answer only"
     if verdict == "confirmed":
-        return "z3 and cvc5 re-run now, both unsat (no witness; both read the same encoding)"
+        return (f"z3 ({versions.get('z3', '?')}) and cvc5 ({versions.get('cvc5', '?')}) re-run "
+                "now, both unsat (no witness; both read the same encoding)")
     if claim.startswith("problem"):
         return "the trusted core's plan checker (check/plan.py), exact rationals"
     if claim == "mission":
@@ -113,7 +114,8 @@ def _rests_on(claim: str, statement: str, verdict: str) -> str:
     return "the trusted core"
 
 
-def _bounds_and_lines(ev: Evidence, claim: str, typed: dict) -> tuple[str, str]:
+def _bounds_and_lines(ev: Evidence, claim: str, statement: str, typed: dict
+                      ) -> tuple[str, str]:
     spec = ev.spec
     if spec is None:
         return "—", ""
@@ -124,7 +126,10 @@ def _bounds_and_lines(ev: Evidence, claim: str, typed: dict) -> tuple[str, str]:
         if p is None:
             return "—", ""
         bits = []
-        if c is not None and getattr(c, "k", None) is not None:
+        upto = getattr(c, "unsat_upto", None) if c is not None else None
+        if statement.startswith("no plan") and upto:
+            bits.append(f"every K = 0..{upto - 1} re-run")
+        elif c is not None and getattr(c, "k", None) is not None:
             bits.append(f"K = {c.k}")
         if p.horizon is not None:
             bits.append(f"horizon {p.horizon}")
@@ -141,6 +146,8 @@ def _bounds_and_lines(ev: Evidence, claim: str, typed: dict) -> tuple[str, str]:
         m = spec.mission
         bound = (f"every computed move's plan K ≤ horizon {m.horizon}" if m.system is None
                  and m.horizon is not None else "declared moves (no plan length)")
+        if statement.startswith("no other system move") and m.horizon is not None:
+            bound = f"each refuted pair re-run for every K = 0..{m.horizon}"
         lines = [spec_link(_line(m), "mission")]
         lines += [spec_link(_line(x), w) for x, w in ((m.init, "init"), (m.assume, "assume"),
                                                       (m.guarantee, "guarantee"))
@@ -158,12 +165,12 @@ def claims(ev: Evidence) -> str:
     typed = _typed_claims(ev)
     rows = []
     for i, v in enumerate(vs):
-        bounds, lines = _bounds_and_lines(ev, v["claim"], typed)
+        bounds, lines = _bounds_and_lines(ev, v["claim"], v["statement"], typed)
         rows.append(f'<tr class="claim-row" data-claim="{escape(v["claim"])}" '
                     f'data-verdict="{escape(v["verdict"])}"><td>{escape(v["claim"])}</td>'
                     f'<td>{escape(v["statement"])}</td><td>{verdict_html(v["verdict"])}</td>'
                     f'<td>{escape(v.get("detail") or "")}</td>'
-                    f'<td>{escape(_rests_on(v["claim"], v["statement"], v["verdict"]))}</td>'
+                    f'<td>{escape(_rests_on(v["claim"], v["statement"], v["verdict"], ev.versions))}</td>'
                     f'<td>{escape(bounds)}</td><td>{lines}</td></tr>')
     if not rows:
         rows.append('<tr><td colspan="7">no claim was audited (see the failures)</td></tr>')

@@ -154,3 +154,32 @@ def test_the_harness_sees_console_errors_exceptions_and_requests(browser, tmp_pa
     assert any("broken" in p for p in problems)
     assert any(p.startswith("exception") for p in problems)
     assert "http://127.0.0.1:9/x.png" in browser.requests()
+
+
+@pytest.mark.parametrize("name", BUNDLES)
+def test_the_page_fits_a_laptop_screen_without_sideways_scrolling(browser, reports, name):
+    path, _ = reports[name]
+    browser.send("Emulation.setDeviceMetricsOverride", {"width": 1024, "height": 700,
+                                                        "deviceScaleFactor": 1,
+                                                        "mobile": False})
+    try:
+        browser.load(path)
+        assert browser.eval("document.documentElement.scrollWidth") <= 1024
+    finally:
+        browser.send("Emulation.clearDeviceMetricsOverride")
+
+
+def test_printing_hides_the_controls_and_shows_folded_content(browser, reports):
+    import base64
+    path, _ = reports["warehouse"]
+    browser.load(path)
+    browser.send("Emulation.setEmulatedMedia", {"media": "print"})
+    try:
+        assert browser.eval("getComputedStyle(document.querySelector('nav')).display") == "none"
+        h = browser.eval("document.querySelector('details.move svg.plan')"
+                         ".getBoundingClientRect().height")
+        assert h > 50, "a folded move's plan is printed"
+    finally:
+        browser.send("Emulation.setEmulatedMedia", {"media": ""})
+    pdf = base64.b64decode(browser.send("Page.printToPDF", {})["data"])
+    assert pdf.startswith(b"%PDF") and pdf.count(b"/Type /Page") > 3

@@ -164,7 +164,7 @@ def test_report_command_writes_the_default_file_and_exits_like_the_audit(tmp_pat
     bad = tampered(tmp_path / "t")
     r = _run("report", str(bad), "--no-solvers", "--out", str(tmp_path / "bad.html"),
              cwd=tmp_path)
-    assert r.returncode == 1 and "sha256 differs" in r.stdout
+    assert r.returncode == 1 and "FAIL  spec.rimmp: sha256 differs" in r.stdout
     assert sections((tmp_path / "bad.html").read_text())[0] == "failures"
 
 
