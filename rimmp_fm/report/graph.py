@@ -24,7 +24,7 @@ def layers(nodes: list[int], edges: list[tuple[int, int, str]], initial: list[in
         if a in succ and b in succ:
             succ[a].append(b)
     depth: dict[int, int] = {}
-    queue = deque()
+    queue: deque[int] = deque()
     for n in initial:
         if n in succ and n not in depth:
             depth[n] = 0
@@ -60,7 +60,8 @@ def layers(nodes: list[int], edges: list[tuple[int, int, str]], initial: list[in
     return out
 
 
-def graph_svg(doc: dict[str, Any], lasso: set[tuple[int, int]] = frozenset(),
+def graph_svg(doc: dict[str, Any], lasso: frozenset[tuple[int, int]] | set[tuple[int, int]]
+              = frozenset(),
               label=lambda n: str(n)) -> str:
     nodes = [n["id"] for n in doc["nodes"]]
     turn = {n["id"]: n.get("turn") for n in doc["nodes"]}
@@ -71,12 +72,13 @@ def graph_svg(doc: dict[str, Any], lasso: set[tuple[int, int]] = frozenset(),
     dx, dy, r = 150, 64, 13
     width = max(1, len(lay)) * dx + 60
     height = max((len(layer) for layer in lay), default=1) * dy + 60
-    xy = {n: (40 + i * dx, 40 + j * dy) for i, layer in enumerate(lay)
+    xy = {n: (40.0 + i * dx, 40.0 + j * dy) for i, layer in enumerate(lay)
           for j, n in enumerate(layer)}
     out = [f'<svg class="graph" role="img" viewBox="0 0 {width} {height}" width="{width}" '
            f'height="{height}" xmlns="http://www.w3.org/2000/svg">'
            '<title>the outcome graph</title><defs><marker id="arrow" viewBox="0 0 10 10" '
-           'refX="10" refY="5" markerWidth="7" markerHeight="7" orient="auto-start-reverse">'
+           'refX="10" refY="5" markerWidth="9" markerHeight="9" markerUnits="userSpaceOnUse" '
+           'orient="auto-start-reverse">'
            '<path d="M0,0 L10,5 L0,10 z"/></marker></defs>']
     for a, b, lab in edges:
         if a not in xy or b not in xy:

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 from html import escape
+from typing import Any
 
 _REL = {">=": "≥", ">": ">", "<=": "≤", "<": "<", "=": "="}
 _NAMES = {"eps": "ε", "Ds": "D<sub>s</sub>", "d1": "d′", "xo": "x<sub>o</sub>",
@@ -14,6 +15,11 @@ _NAMES = {"eps": "ε", "Ds": "D<sub>s</sub>", "d1": "d′", "xo": "x<sub>o</sub>
 _SUP = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 _SUM, _PROD, _ATOM = 1, 2, 3
+
+
+def Term_num(v: Fraction):
+    from ..certify.smt import num
+    return num(v)
 
 
 def number(v: Fraction) -> str:
@@ -33,8 +39,8 @@ def _term(t) -> tuple[str, int]:
         v = Fraction(t.value or 0)
         return number(v), (_ATOM if v >= 0 and v.denominator == 1 else _PROD)
     if op == "+":
-        parts = [_term(a)[0] for a in t.args]
-        return " + ".join(parts).replace("+ −", "− "), _SUM
+        terms = [_term(a)[0] for a in t.args]
+        return " + ".join(terms).replace("+ −", "− "), _SUM
     if op == "-":
         if len(t.args) == 1:
             s, lvl = _term(t.args[0])
@@ -44,8 +50,27 @@ def _term(t) -> tuple[str, int]:
         return " − ".join([head, *rest]), _SUM
     if op == "*":
         # x·x → x²
-        parts: list[list] = []          # runs of one symbol become powers: ε·ε -> ε²
-        for a in t.args:
+        flat: list[Any] = []            # (A·ε)·ε is A·ε·ε
+        todo = list(t.args)
+        while todo:
+            a = todo.pop(0)
+            if a.op == "*":
+                todo[:0] = list(a.args)
+            else:
+                flat.append(a)
+        coef = Fraction(1)              # a robot's numbers substituted: 2·1·1/4 is 1/2
+        rest: list[Any] = []
+        for a in flat:
+            if a.op == "num":
+                coef *= Fraction(a.value or 0)
+            else:
+                rest.append(a)
+        if coef == 0 or not rest:
+            return number(coef), (_ATOM if coef >= 0 and coef.denominator == 1 else _PROD)
+        if coef != 1:
+            rest.insert(0, Term_num(coef))
+        parts: list[list[Any]] = []     # runs of one symbol become powers: ε·ε -> ε²
+        for a in rest:
             if parts and a.op == "sym" and parts[-1][0] == a:
                 parts[-1][1] += 1
             else:
@@ -96,8 +121,8 @@ def lemma_statement(lem) -> str:
     hyps = " ∧ ".join(f'<span class="hyp" title="{escape(label)}">{_par(h)}</span>'
                       for label, h in lem.hypotheses)
     vs = ", ".join(name(v) for v in lem.variables)
-    head = f"{hyps}  ⇒  " if hyps else ""
-    return f"∀ {vs}:  {head}{formula(lem.conclusion)}"
+    head = f"{hyps}<br><strong>⇒</strong> " if hyps else ""
+    return f"∀ {vs}:  {head}{_par(lem.conclusion)}"
 
 
 def values(point) -> str:

@@ -61,7 +61,8 @@ svg .nlabel{text-anchor:middle;font-size:10px}
 .legend .k{display:inline-block;margin-right:10px;padding-left:4px;border-left:14px solid #ccc}
 .k-ws{border-color:#000!important}.k-margin{border-color:#ddd!important}
 .k-ob{border-color:#555!important}.k-region{border-left-style:dashed!important;
- border-color:#000!important}.k-tunnel{border-left-style:dotted!important;border-color:#2a5fb6!important}
+ border-color:#000!important}
+.k-tunnel{border-left-style:dotted!important;border-color:#2a5fb6!important}
 .k-seg{border-color:#000!important}.k-wp{border-left:4px double #000!important}
 td.math,p.math{font-family:"DejaVu Serif",Georgia,serif}
 .hyp{white-space:normal}

@@ -79,7 +79,8 @@ def provenance(ev: Evidence) -> str:
                          f"{k} {v}" for k, v in rec.items()))
                      + " <em>(the manifest's word, for comparison)</em>"))
         opts = m.get("options") or {}
-        rows.append(("bundle's run options", escape(", ".join(f"{k}={v}" for k, v in opts.items()))))
+        rows.append(("bundle's run options",
+                     escape(", ".join(f"{k}={v}" for k, v in opts.items()))))
     body = "".join(f"<tr><th>{k}</th><td>{v}</td></tr>" for k, v in rows)
     return f'<section id="provenance"><h2>Provenance</h2><table class="kv">{body}</table></section>'
 
@@ -166,11 +167,12 @@ def claims(ev: Evidence) -> str:
     rows = []
     for i, v in enumerate(vs):
         bounds, lines = _bounds_and_lines(ev, v["claim"], v["statement"], typed)
+        rests = _rests_on(v["claim"], v["statement"], v["verdict"], ev.versions)
         rows.append(f'<tr class="claim-row" data-claim="{escape(v["claim"])}" '
                     f'data-verdict="{escape(v["verdict"])}"><td>{escape(v["claim"])}</td>'
                     f'<td>{escape(v["statement"])}</td><td>{verdict_html(v["verdict"])}</td>'
                     f'<td>{escape(v.get("detail") or "")}</td>'
-                    f'<td>{escape(_rests_on(v["claim"], v["statement"], v["verdict"], ev.versions))}</td>'
+                    f'<td>{escape(rests)}</td>'
                     f'<td>{escape(bounds)}</td><td>{lines}</td></tr>')
     if not rows:
         rows.append('<tr><td colspan="7">no claim was audited (see the failures)</td></tr>')
