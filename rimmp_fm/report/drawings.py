@@ -161,7 +161,7 @@ def lemmas(ev: Evidence) -> str:
                  else f"braking invariant ({lem.scope})")
         cert = ev.certificates.get(cert_file(rel))
         cert_html = ("<details><summary>certificate</summary><pre class=\"cert\">"
-                     + escape(_cert_text(cert)) + "</pre></details>") if cert is not None \
+                     + escape(_cert_text(cert, cert_file(rel))) + "</pre></details>") if cert is not None \
             else "no certificate in the bundle"
         row = results.get(rel) or {}
         margin = (f"<br>custom margin M(v) = <code>{escape(_margin_text(spec, lem))}</code>: "
@@ -190,10 +190,16 @@ def _margin_text(spec, lem) -> str:
     return text(r.margin) if r is not None and r.margin is not None else "?"
 
 
-def _cert_text(doc: Any, limit: int = 12000) -> str:
+def _cert_text(doc: Any, file: str, limit: int = 4000) -> str:
     import json
-    s = json.dumps(doc, indent=1, ensure_ascii=False)
-    return s if len(s) <= limit else s[:limit] + f"\n… ({len(s) - limit:,} more characters)"
+    goals = doc.get("goals") if isinstance(doc, dict) else None
+    terms = sum(len((g.get("proof") or {}).get("terms") or []) for g in goals or []
+                if isinstance(g, dict))
+    head = (f"{len(goals)} goal(s), {terms} product term(s) in all\n"
+            if isinstance(goals, list) else "")
+    s = json.dumps(doc, separators=(",", ":"), ensure_ascii=False)
+    return head + (s if len(s) <= limit else s[:limit] + f" … ({len(s) - limit:,} more "
+                   f"characters: the whole certificate is {file} in the bundle)")
 
 
 def _typo() -> str:

@@ -24,7 +24,7 @@ table.kv th{width:16em;background:#f6f6f6}
 code,pre{font-family:"DejaVu Sans Mono",Menlo,Consolas,monospace;font-size:.9em}
 code.sha{word-break:break-all}
 pre{overflow-x:auto;background:#f7f7f7;border:1px solid var(--line);padding:6px}
-pre.cert{max-height:24em;overflow:auto}
+pre.cert{max-height:24em;overflow:auto;white-space:pre-wrap;word-break:break-all}
 .verdict{font-weight:600;white-space:nowrap}
 .v-certified{color:var(--ok)} .v-confirmed{color:#174ea6}
 .v-not-re-checked{color:var(--warn)} .v-failed{color:var(--bad)}
