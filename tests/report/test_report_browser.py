@@ -183,3 +183,32 @@ def test_printing_hides_the_controls_and_shows_folded_content(browser, reports):
         browser.send("Emulation.setEmulatedMedia", {"media": ""})
     pdf = base64.b64decode(browser.send("Page.printToPDF", {})["data"])
     assert pdf.startswith(b"%PDF") and pdf.count(b"/Type /Page") > 3
+
+
+def test_a_2002_node_strategy_opens_with_its_summary_and_a_working_search(browser, tmp_path):
+    from rimmp_fm.bench.families import game
+    from rimmp_fm.lang.load import load_spec
+    from rimmp_fm.report.collect import AuditOptions, Evidence
+    from rimmp_fm.report.page import render
+    n = 1000
+    spec = load_spec(game(n).text)
+    nodes, edges = [], []
+    for s in range(n + 1):
+        nodes += [{"id": 2 * s, "turn": "env", "state": {"s": s}},
+                  {"id": 2 * s + 1, "turn": "sys", "state": {"s": s}}]
+        edges += [[2 * s, 2 * s + 1, "idle"], [2 * s + 1, 2 * min(s + 1, n), "climb"]]
+    ev = Evidence(CERTS, {"status": "passed", "verdicts": [
+        {"claim": "mission", "statement": "realizable: the strategy", "verdict": "certified",
+         "detail": ""}], "failures": []}, 0, 0.0, AuditOptions(), [], "")
+    ev.spec, ev.strategy = spec, {"owner": "sys", "nodes": nodes, "edges": edges,
+                                  "initial": [0]}
+    path = tmp_path / "big.html"
+    path.write_text(render(ev), encoding="utf-8")
+    browser.load(path)
+    assert browser.problems() == []
+    assert _q(browser, "svg.graph") == 0 and _q(browser, "p.summary") == 1
+    assert _q(browser, "#strategy-table tbody tr") == n + 1
+    browser.eval("(() => {const q = document.getElementById('strategy-search');"
+                 "q.value = '1998'; q.dispatchEvent(new Event('input'));})()")
+    assert browser.eval("document.getElementById('strategy-count').textContent") == \
+        f"2 of {n + 1} rows"     # node 1998, and the row whose next node it is
