@@ -164,9 +164,7 @@ def lemmas(ev: Evidence) -> str:
                      + escape(_cert_text(cert, cert_file(rel))) + "</pre></details>") if cert is not None \
             else "no certificate in the bundle"
         row = results.get(rel) or {}
-        margin = (f"<br>custom margin M(v) = <code>{escape(_margin_text(spec, lem))}</code>: "
-                  f"{escape(str(row.get('status', 'not recorded')))}" if lem.margin is not None
-                  else "")
+        margin = _margin_html(spec, lem, row) if lem.margin is not None else ""
         rows.append(f'<tr class="lemma-row" data-lemma="{escape(lem.id)}" '
                     f'data-scope="{escape(lem.scope)}"><td>{escape(lem.id)}</td>'
                     f'<td>{escape(lem.scope)}</td><td>{escape(lem.title)}{margin}</td>'
@@ -182,6 +180,28 @@ def lemmas(ev: Evidence) -> str:
                        f"({escape(str(r.get('reason')))})</p>")
     out.append("</section>")
     return "".join(out)
+
+
+def _margin_html(spec, lem, row: dict) -> str:
+    """A custom margin, the status results.json records, and, for a refuted one, its
+    counterexample evaluated now on the lemma derived from the spec."""
+    out = (f'<br><span class="margin-row">custom supervisor margin M(v) = '
+           f'<code>{escape(_margin_text(spec, lem))}</code>: recorded '
+           f'<strong>{escape(str(row.get("status", "not recorded")))}</strong>')
+    cex = (row.get("certificate") or {}).get("counterexample")
+    if isinstance(cex, dict):
+        from ..certify.smt import evaluate
+        from ..check.reader import rational
+        try:
+            point = {k: rational(v) for k, v in cex.items()}
+            hyps = all(bool(evaluate(h, point)) for _, h in lem.hypotheses)
+            concl = bool(evaluate(lem.conclusion, point))
+            out += (f"; counterexample {values(point)}: evaluated now, every hypothesis "
+                    f"{'holds' if hyps else 'does NOT hold'} and the conclusion is "
+                    f"{'true' if concl else 'false'}")
+        except Exception as e:        # a counterexample that does not evaluate is shown so
+            out += f"; its counterexample does not evaluate ({escape(str(e))})"
+    return out + "</span>"
 
 
 def _margin_text(spec, lem) -> str:

@@ -229,6 +229,12 @@ def in_words(ev: Evidence) -> str:
                "guarded commands")
         env = (f"the environment's moves are robot {m.environment_robot}'s commands"
                if m.environment_robot else "the environment's moves are its declared commands")
+        if ev.strategy is not None and isinstance(ev.strategy.get("nodes"), list):
+            by_id = {n.get("id"): n for n in ev.strategy["nodes"] if isinstance(n, dict)}
+            starts = [by_id[i].get("state") for i in ev.strategy.get("initial") or []
+                      if i in by_id]
+            init += " (the strategy's initial node(s): " + "; ".join(
+                ", ".join(f"{k} = {v}" for k, v in (st or {}).items()) for st in starts) + ")"
         out.append(f'<p><strong>mission</strong> ({spec_link(_line(m))}): '
                    f'<code>{escape(assume)}</code> → <code>{escape(guar)}</code>, from the '
                    f'initial states <code>{escape(init)}</code>; {escape(how)}; {escape(env)}. '

@@ -187,3 +187,33 @@ def test_audit_html_writes_the_same_page(tmp_path):
     a, b = ((tmp_path / n).read_text() for n in ("a.html", "b.html"))
     cut = 'id="claims"'          # after the provenance (dates, command lines, times differ)
     assert a[a.index(cut):] == b[b.index(cut):]
+
+
+def test_a_refuted_custom_margin_shows_its_counterexample_evaluated_now():
+    import sys
+    from pathlib import Path
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "certify"))
+    from test_margins import SPEC, UNSOUND
+    from rimmp_fm.certify.margin import counterexample
+    from rimmp_fm.certify.obligations import lemma_set
+    from rimmp_fm.lang.load import load_spec
+    from rimmp_fm.report import drawings
+    from rimmp_fm.report.collect import AuditOptions, Evidence
+    spec = load_spec(SPEC.format(margin=UNSOUND["ignoring V"]))
+    rel, lem = next((r, m) for r, m in lemma_set(spec)[0] if m.margin is not None)
+    cex = counterexample(lem)
+    assert cex is not None
+    row = {"file": rel, "status": "refuted",
+           "certificate": {"counterexample": {k: str(v) for k, v in cex.items()}}}
+    ev = Evidence(CERTS, {"verdicts": [], "failures": []}, 0, 0.0, AuditOptions(), [], "")
+    ev.spec, ev.results = spec, {"lemmas": [row]}
+    import re
+
+    def margin_row() -> str:
+        return re.search(r'<span class="margin-row">(.*?)</span>', drawings.lemmas(ev)).group(1)
+    assert "custom supervisor margin M(v)" in margin_row()
+    assert "<strong>refuted</strong>" in margin_row()
+    assert "every hypothesis holds and the conclusion is false" in margin_row()
+    # a forged counterexample is not believed: evaluated now, it fails
+    row["certificate"]["counterexample"] = {k: "0" for k in cex}
+    assert "every hypothesis holds and the conclusion is false" not in margin_row()
