@@ -58,12 +58,8 @@ svg .elabel{font-size:9.5px;text-anchor:middle;paint-order:stroke;stroke:#fff;st
 svg .node{fill:#fff;stroke:#000;stroke-width:1.5}
 svg .node.initial{stroke-width:3.5}
 svg .nlabel{text-anchor:middle;font-size:10px}
-.legend .k{display:inline-block;margin-right:10px;padding-left:4px;border-left:14px solid #ccc}
-.k-ws{border-color:#000!important}.k-margin{border-color:#ddd!important}
-.k-ob{border-color:#555!important}.k-region{border-left-style:dashed!important;
- border-color:#000!important}
-.k-tunnel{border-left-style:dotted!important;border-color:#2a5fb6!important}
-.k-seg{border-color:#000!important}.k-wp{border-left:4px double #000!important}
+.legend .k{display:inline-block;margin-right:12px;white-space:nowrap}
+.legend svg{vertical-align:middle}
 td.math,p.math{font-family:"DejaVu Serif",Georgia,serif}
 .hyp{white-space:normal}
 table.lemmas td.math{min-width:18em;word-break:break-word}

@@ -140,12 +140,29 @@ def plan_svg(spec, plan, robot, title: str, anchor: str) -> str:
     return "".join(out)
 
 
-LEGEND = ('<p class="legend">Drawn: <span class="k k-ws">workspace</span> '
-          '<span class="k k-margin">C-space margin (robot radius: the centre stays out)</span> '
-          '<span class="k k-ob">obstacle (labelled)</span> '
-          '<span class="k k-region">region (labelled)</span> '
-          '<span class="k k-tunnel">tunnel of a step (dotted outline)</span> '
-          '<span class="k k-seg">segment (solid line)</span> '
-          '<span class="k k-wp">waypoint n, with the action of step n</span></p>')
+def _key(shape: str, text: str) -> str:
+    return (f'<span class="k"><svg width="24" height="14" viewBox="0 0 24 14" aria-hidden="true">'
+            f'{shape}</svg> {text}</span>')
+
+
+LEGEND = ('<p class="legend">Drawn: '
+          + _key('<rect x="1" y="1" width="22" height="12" fill="#fff" stroke="#000" '
+                 'stroke-width="2"/>', "workspace")
+          + _key('<rect x="1" y="1" width="22" height="12" fill="none" stroke="#bbb" '
+                 'stroke-width="5"/>', "C-space margin (the robot's radius: its centre "
+                                       "stays out)")
+          + _key('<rect x="1" y="1" width="22" height="12" fill="#555" stroke="#000"/>',
+                 "obstacle (labelled)")
+          + _key('<rect x="1" y="1" width="22" height="12" fill="none" stroke="#000" '
+                 'stroke-width="1.5" stroke-dasharray="6 3"/>', "region (labelled)")
+          + _key('<rect x="1" y="1" width="22" height="12" fill="#4a7fd6" fill-opacity=".15" '
+                 'stroke="#2a5fb6" stroke-dasharray="1 3"/>', "tunnel of a step")
+          + _key('<line x1="1" y1="7" x2="23" y2="7" stroke="#000" stroke-width="2.2"/>',
+                 "segment of a step")
+          + _key('<circle cx="12" cy="7" r="4" fill="#fff" stroke="#000" stroke-width="1.5"/>',
+                 "waypoint n, with the action of step n")
+          + _key('<circle cx="12" cy="7" r="5.5" fill="none" stroke="#000" '
+                 'stroke-dasharray="2 2"/>', "the robot's disc at its start")
+          + "</p>")
 
 __all__ = ["plan_svg", "tunnel_polygon", "clip", "LEGEND"]
