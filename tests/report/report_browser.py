@@ -47,7 +47,7 @@ class Browser:
             os.dup2(hi_b, 4)
 
         args = [binary, "--headless", "--remote-debugging-pipe", "--no-sandbox",
-                "--disable-gpu", "--no-first-run", "--no-default-browser-check",
+                "--disable-gpu", "--disable-dev-shm-usage", "--no-first-run", "--no-default-browser-check",
                 "--disable-extensions", "--disable-background-networking",
                 "--disable-component-update", "--disable-sync", "--mute-audio",
                 "--hide-scrollbars", "--force-device-scale-factor=1",
@@ -66,8 +66,13 @@ class Browser:
         self.session: str | None = None
 
     # ------------------------------------------------------------ protocol
-    def _read(self) -> dict:
+    def _read(self, hang: float = 300.0) -> dict:
+        """The next message; ``hang``: seconds of silence after which Chromium is taken
+        to hang (a guard against a stuck CI job, not a performance limit)."""
+        import select
         while b"\0" not in self.buf:
+            if not select.select([self.r], [], [], hang)[0]:
+                raise TimeoutError(f"chromium sent nothing for {hang:g} s")
             chunk = self.r.read(1 << 16)
             if not chunk:
                 raise RuntimeError("chromium closed the DevTools pipe")
@@ -89,7 +94,7 @@ class Browser:
                 return m.get("result", {})
             self.events.append(m)
 
-    def wait_for(self, method: str, timeout: float = 120.0) -> dict:
+    def wait_for(self, method: str, timeout: float = 300.0) -> dict:
         for i, e in enumerate(self.events):
             if e.get("method") == method:
                 return self.events.pop(i)
