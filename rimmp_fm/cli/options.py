@@ -29,9 +29,9 @@ EXIT_CODES = {
     "simulate": "0 safe and every waypoint reached, 1 a violation or not reached, 3 unknown",
     "bench": "0 the tables were printed",
     "audit": "0 every check passed, 1 some check failed, 2 the bundle is malformed",
-    "report": "those of audit (the page is written in every case): 0 every check passed, "
-              "1 some check failed, 2 the bundle is malformed",
 }
+EXIT_CODES["report"] = ("those of audit (the page is written in every case): "
+                        + EXIT_CODES["audit"])
 COMMON_CODES = ("2 bad input (spec error, bad option, unwritable output), "
                 "70 an internal error (a bug: please report it), "
                 "130 interrupted (Ctrl-C), 143 terminated (SIGTERM)")
