@@ -183,7 +183,16 @@ def claims(ev: Evidence) -> str:
             f'run, or the solver budget ran out; failed. {key}</p>'
             '<table class="claims"><thead><tr><th>claim</th><th>statement</th><th>verdict</th>'
             '<th>audit detail</th><th>rests on</th><th>K bounds</th><th>spec lines</th></tr>'
-            f'</thead><tbody>{"".join(rows)}</tbody></table></section>')
+            f'</thead><tbody>{"".join(rows)}</tbody></table>{_checked(ev)}</section>')
+
+
+def _checked(ev: Evidence) -> str:
+    items = ev.audit.get("checked") or []
+    if not items:
+        return ""
+    return (f'<details class="checked"><summary>what the audit checked ({len(items)} items, '
+            'as it prints them)</summary><ul>'
+            + "".join(f"<li>✔ {escape(str(c))}</li>" for c in items) + "</ul></details>")
 
 
 # ------------------------------------------------------------------ the claim in words
