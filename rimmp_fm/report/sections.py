@@ -300,12 +300,12 @@ def rests_on(ev: Evidence) -> str:
     from .. import check
     core = Path(check.__file__).resolve().parent
     files = sorted(core.glob("*.py"))
-    rows = "".join(f"<tr><td><code>rimmp_fm/check/{p.name}</code></td>"
-                   f"<td>{sum(1 for _ in p.open(encoding='utf-8'))}</td></tr>" for p in files)
-    total = sum(sum(1 for _ in p.open(encoding="utf-8")) for p in files)
+    lines = {p.name: len(p.read_text(encoding="utf-8").splitlines()) for p in files}
+    rows = "".join(f"<tr><td><code>rimmp_fm/check/{n}</code></td><td>{k}</td></tr>"
+                   for n, k in lines.items())
+    total = sum(lines.values())
     v = ev.versions
     used = {x["verdict"] for x in ev.audit.get("verdicts") or []}
-    steps = ""
     from ..certify.lemmas import RECORDED_STEPS
     steps = "".join(f"<li><strong>{escape(s['step'])}</strong>: {escape(s['text'])}</li>"
                     for s in RECORDED_STEPS)
