@@ -14,7 +14,7 @@ import argparse
 from typing import Any
 
 from .common import print_json
-from .options import add_jobs, epilog, positive_float, resolve_jobs
+from .options import add_jobs, epilog, output_file, positive_float, resolve_jobs
 
 
 def register(sub: Any) -> None:
@@ -39,6 +39,8 @@ def register(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="print the audit as JSON")
     p.add_argument("--quiet", action="store_true",
                    help="print only the manifest sha256, the verdict line and the failures")
+    p.add_argument("--html", type=output_file(".html", ".htm"), default=None, metavar="FILE",
+                   help="also write the reviewer's page (as 'rimmp-check report' does)")
     p.set_defaults(run=run)
 
 
@@ -49,6 +51,9 @@ def run(args: argparse.Namespace) -> int:
     res = audit(args.dir, lemma_timeout=args.timeout, jobs=resolve_jobs(args.jobs),
                 lemmas=not args.no_lemmas, use_solvers=not args.no_solvers,
                 spec_file=args.spec, solver_budget=budget)
+    if args.html:
+        from .report import write
+        write(args, args.html, res)
     if args.json:
         print_json(res.to_json())
     elif args.quiet:

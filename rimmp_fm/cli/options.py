@@ -32,6 +32,8 @@ EXIT_CODES = {
              "malformed, 3 not fully checked (a claim not re-checked: --no-solvers, or the "
              "solver budget ran out)",
 }
+EXIT_CODES["report"] = ("those of audit (the page is written in every case): "
+                        + EXIT_CODES["audit"])
 COMMON_CODES = ("2 bad input (spec error, bad option, unwritable output), "
                 "70 an internal error (a bug: please report it), "
                 "130 interrupted (Ctrl-C), 143 terminated (SIGTERM)")
