@@ -56,6 +56,11 @@ class AuditLimits:
     computed_moves: int = 10_000        # plan records in a strategy over computed moves
     refuted_pairs: int = 10_000         # pairs recorded in refuted.json
     rerun_pairs: int = 256              # refuted pairs a counter-strategy relies on (re-run)
+    unsat_atoms: int = 100_000          # one unsat certificate (check/unsat.py): its atoms,
+    unsat_lemmas: int = 100_000         # Farkas lemmas,
+    unsat_steps: int = 200_000          # RUP steps,
+    unsat_literals: int = 2_000_000     # literals of its clauses,
+    unsat_work: int = 4_000_000         # and Σ over its hints of the hinted clause's length
     solver_seconds: float = 15.0        # wall-clock budget of all solver runs together
 
 

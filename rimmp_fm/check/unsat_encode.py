@@ -1,0 +1,558 @@
+"""The trusted core's own clause-and-atom form of "a plan with exactly K steps exists".
+
+Written from DESIGN.md "Task language" and "Safety" and the parsed spec alone
+(no encoder, no pySMT, no solver): an unsat certificate (:mod:`.unsat`) is
+checked against *these* clauses, so "certified" means "for this spec", not
+"for a formula someone handed over".
+
+The query at K (instants 0..K, step k → k+1 for k < K):
+
+- every numeric variable x (px, py, ``real`` and ``lo..hi`` variables) is a
+  real ``x@k``; an integer also has one indicator ``x=v@k`` per value v,
+  exactly one true, each forcing x@k = v (a comparison of integers alone
+  with at most 64 valuations is the disjunction of the valuations that satisfy
+  it); an enumeration is its indicators alone; a boolean b is ``b@k``;
+- the action of step k is one of the indicators ``act=i@k`` (exactly one;
+  with no action and K > 0 that is the empty clause);
+- ``act=i@k`` implies pre_i and eff_i at k, and ``y@k+1 = y@k`` for every
+  task variable y that eff_i does not prime (the frame rule); ``stay`` is
+  px@k+1 = px@k ∧ py@k+1 = py@k and ``inside(r)`` the closed half-planes of
+  region r at the current instant;
+- every p@k is in the workspace with each facet h·p <= c moved in by r·n,
+  and for every obstacle some facet, moved out by r·n, has p@k and p@k+1
+  (p@K alone at K, the finite semantics' x' at K) strictly outside;
+- p@0 is the start; init and the source at 0, the goal and the target at K,
+  with a source or target the return p@K = start; every ``require`` at 0.
+
+Formulas are unrolled with the finite semantics of DESIGN.md (weak X,
+``last`` true at K only, U/F/G/R/W by their definitions), one literal per
+(subformula, instant), by Tseitin gates.
+
+The norm n of a facet is ‖h‖ when that is rational (every axis-parallel or
+Pythagorean facet), else a rational *lower* bound: the core's query is then a
+relaxation of production's (which moves facets by an upper bound), so its
+"no plan" holds for every sound choice of n and for the exact disc.
+
+Atoms are canonical: Σ a_i·x_i <= c or < c, variables sorted by name, the
+first coefficient 1; a comparison that normalises the other way is the
+negated atom (e >= c is ¬(e < c)).  The query's sha256 is taken over its
+printed clauses and atom table, so a certificate names exactly one query.
+"""
+from __future__ import annotations
+
+import hashlib
+import itertools
+from dataclasses import dataclass, field
+from fractions import Fraction
+from math import isqrt
+from typing import Any, Mapping, Sequence
+
+from ..lang.model import PX, PY, Problem, Spec, Task
+from ..logic import ast as A
+from ..logic.types import BoolType, EnumType, IntType
+
+MAX_INT_DOMAIN = 256      # an integer variable with more values is not encoded
+MAX_INT_PRODUCT = 64      # a comparison of integers alone over fewer valuations: by cases
+
+
+class Unsupported(ValueError):
+    """The spec uses something the core's encoding does not cover (a non-linear
+    term, an unbounded integer): no certificate can be checked for it."""
+
+
+@dataclass(frozen=True)
+class Atom:
+    """The canonical linear constraint Σ coef·var <= const (< const if strict)."""
+
+    coefs: tuple[tuple[str, Fraction], ...]
+    strict: bool
+    const: Fraction
+
+    def text(self) -> str:
+        lhs = " + ".join(f"{c}*{v}" for v, c in self.coefs)
+        return f"{lhs} {'<' if self.strict else '<='} {self.const}"
+
+
+@dataclass
+class Query:
+    """Clauses over integer variables (DIMACS literals), the atom behind each
+    atom variable, a name for every variable and the group of every clause."""
+
+    nvars: int
+    clauses: list[tuple[int, ...]]
+    atoms: dict[int, Atom]
+    names: dict[int, str]
+    groups: list[str]                   # clause i comes from groups[i]
+    origins: dict[str, Any] = field(default_factory=dict)   # group -> SourcePos | None
+    digest: str = ""
+
+
+def atom_key(coefs: Mapping[str, Fraction], strict: bool, const: Fraction
+             ) -> tuple[Atom, bool] | bool:
+    """The canonical atom of Σ coefs·x <= const (< if strict) and whether the
+    constraint is that atom (True) or its negation (False); a constant
+    constraint is its truth value (a bool, no atom)."""
+    items = sorted((v, Fraction(c)) for v, c in coefs.items() if c != 0)
+    if not items:
+        return (0 < const) if strict else (0 <= const)
+    lead = items[0][1]
+    scale = 1 / abs(lead)
+    items = [(v, c * scale) for v, c in items]
+    const = Fraction(const) * scale
+    if lead > 0:
+        return Atom(tuple(items), strict, const), True
+    # -e <= -c  is  e >= c  is  ¬(e < c);  -e < -c  is  ¬(e <= c)
+    return Atom(tuple((v, -c) for v, c in items), not strict, -const), False
+
+
+def norm_lower(hx: Fraction, hy: Fraction) -> Fraction:
+    """‖(hx, hy)‖ if rational, else a rational lower bound within 1e-12 relative."""
+    q = hx * hx + hy * hy
+    a, b = q.numerator, q.denominator
+    ra, rb = isqrt(a), isqrt(b)
+    if ra * ra == a and rb * rb == b:
+        return Fraction(ra, rb)
+    k = 14
+    # floor(sqrt(a·10^2k / b)) / 10^k <= sqrt(a/b)
+    return Fraction(isqrt(a * 10 ** (2 * k) // b), 10 ** k)
+
+
+def edges(vertices: Sequence[Any]) -> list[tuple[Fraction, Fraction, Fraction]]:
+    """(hx, hy, c) with interior h·p <= c for each edge (either orientation)."""
+    vs = [(Fraction(x), Fraction(y)) for x, y in vertices]
+    area2 = sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(vs, vs[1:] + vs[:1]))
+    sign = 1 if area2 > 0 else -1
+    out = []
+    for a, b in zip(vs, vs[1:] + vs[:1]):
+        hx, hy = sign * (b[1] - a[1]), sign * (a[0] - b[0])
+        if hx or hy:
+            out.append((hx, hy, hx * a[0] + hy * a[1]))
+    return out
+
+
+Lin = tuple[dict[str, Fraction], Fraction]     # Σ coef·var + const
+TRUE = 1   # variable 1 is true (unit clause 1): constants fold into it
+
+
+class _Cnf:
+    """Clauses with constant folding and shared Tseitin gates."""
+
+    def __init__(self) -> None:
+        self.n = 1
+        self.clauses: list[tuple[int, ...]] = [(TRUE,)]
+        self.groups: list[str] = ["true"]
+        self.group = "true"
+        self.names: dict[int, str] = {TRUE: "true"}
+        self.by_name: dict[str, int] = {}
+        self.atoms: dict[int, Atom] = {}
+        self.by_atom: dict[Atom, int] = {}
+        self.gates: dict[tuple[int, ...], int] = {}
+
+    def fresh(self, name: str) -> int:
+        self.n += 1
+        self.names[self.n] = name
+        return self.n
+
+    def var(self, name: str) -> int:
+        v = self.by_name.get(name)
+        if v is None:
+            v = self.by_name[name] = self.fresh(name)
+        return v
+
+    def add(self, lits: Sequence[int]) -> None:
+        if TRUE in lits:
+            return
+        out = tuple(sorted({x for x in lits if x != -TRUE}))
+        if any(-x in out for x in out):
+            return
+        self.clauses.append(out)
+        self.groups.append(self.group)
+
+    def linear(self, coefs: Mapping[str, Fraction], strict: bool, const: Fraction) -> int:
+        got = atom_key(coefs, strict, const)
+        if isinstance(got, bool):
+            return TRUE if got else -TRUE
+        atom, positive = got
+        v = self.by_atom.get(atom)
+        if v is None:
+            v = self.by_atom[atom] = self.fresh(atom.text())
+            self.atoms[v] = atom
+        return v if positive else -v
+
+    def and_(self, lits: Sequence[int]) -> int:
+        s = sorted({x for x in lits if x != TRUE})
+        if -TRUE in s or any(-x in s for x in s):
+            return -TRUE
+        if not s:
+            return TRUE
+        if len(s) == 1:
+            return s[0]
+        key = tuple(s)
+        g = self.gates.get(key)
+        if g is None:
+            g = self.gates[key] = self.fresh("and")
+            for x in s:
+                self.add((-g, x))
+            self.add([g] + [-x for x in s])
+        return g
+
+    def or_(self, lits: Sequence[int]) -> int:
+        return -self.and_([-x for x in lits])
+
+    def iff(self, a: int, b: int) -> int:
+        return self.and_([self.or_([-a, b]), self.or_([a, -b])])
+
+    def exactly_one(self, lits: Sequence[int]) -> None:
+        self.add(lits)
+        for i in range(len(lits)):
+            for j in range(i + 1, len(lits)):
+                self.add((-lits[i], -lits[j]))
+
+
+class _Encoder:
+    """The unrolled query of one task at one K (see the module docstring)."""
+
+    def __init__(self, spec: Spec, task: Task, K: int):
+        self.spec, self.task, self.K = spec, task, K
+        self.cnf = _Cnf()
+        self.types = {PX: None, PY: None, **task.var_types()}
+        for name, ty in self.types.items():
+            if isinstance(ty, IntType) and (ty.lo is None or ty.hi is None
+                                            or ty.hi - ty.lo + 1 > MAX_INT_DOMAIN):
+                raise Unsupported(f"integer variable '{name}' has no small finite domain")
+        self.regions = {str(a.name): edges(a.polygon.vertices) for a in spec.regions}
+        self.robot = spec.robot(task.robot)
+        self.r = Fraction(self.robot.radius or 0)
+        self.memo: dict[int, tuple[Any, list[int]]] = {}
+
+    # ------------------------------------------------------------ variables
+    def at(self, i: int) -> int:
+        return min(max(i, 0), self.K)
+
+    def values(self, name: str) -> list[Any]:
+        ty = self.types[name]
+        if isinstance(ty, EnumType):
+            return list(ty.values)
+        if isinstance(ty, IntType) and ty.lo is not None and ty.hi is not None:
+            return list(range(int(ty.lo), int(ty.hi) + 1))
+        raise Unsupported(f"'{name}' has no finite domain")
+
+    def ind(self, name: str, value: Any, i: int) -> int:
+        if value not in self.values(name):
+            return -TRUE
+        return self.cnf.var(f"{name}={value}@{i}")
+
+    def domains(self) -> None:
+        c = self.cnf
+        for i in range(self.K + 1):
+            for name, ty in self.types.items():
+                if isinstance(ty, (EnumType, IntType)):
+                    inds = [self.ind(name, v, i) for v in self.values(name)]
+                    c.exactly_one(inds)
+                if isinstance(ty, IntType):
+                    for v, d in zip(self.values(name), inds):
+                        c.add((-d, c.linear({f"{name}@{i}": Fraction(1)}, False, Fraction(v))))
+                        c.add((-d, -c.linear({f"{name}@{i}": Fraction(1)}, True, Fraction(v))))
+
+    # ------------------------------------------------------------ terms
+    def term(self, t: A.Node, k: int) -> tuple[str, Any]:
+        """("num", (coefs, const)) or ("enum", value) or ("evar", (name, instant))."""
+        if isinstance(t, A.Num):
+            return "num", ({}, Fraction(t.value))
+        if isinstance(t, A.Sym):
+            return "enum", t.name
+        if isinstance(t, A.Var):
+            i = self.at(k + t.primes)
+            if t.key not in self.types:
+                raise Unsupported(f"unknown variable '{t.key}'")
+            if isinstance(self.types[t.key], EnumType):
+                return "evar", (t.key, i)
+            if isinstance(self.types[t.key], BoolType):
+                raise Unsupported(f"boolean '{t.key}' used as a number")
+            return "num", ({f"{t.key}@{i}": Fraction(1)}, Fraction(0))
+        if isinstance(t, A.Neg):
+            return "num", _scale(self.num(t.arg, k), Fraction(-1))
+        if isinstance(t, (A.Add, A.Sub)):
+            a, b = self.num(t.left, k), self.num(t.right, k)
+            return "num", _plus(a, _scale(b, Fraction(1 if isinstance(t, A.Add) else -1)))
+        if isinstance(t, A.Mul):
+            a, b = self.num(t.left, k), self.num(t.right, k)
+            if not a[0]:
+                return "num", _scale(b, a[1])
+            if not b[0]:
+                return "num", _scale(a, b[1])
+            raise Unsupported("a product of two variables is not linear")
+        raise Unsupported(f"not a term: {type(t).__name__}")
+
+    def num(self, t: A.Node, k: int) -> Lin:
+        kind, v = self.term(t, k)
+        if kind != "num":
+            raise Unsupported("arithmetic on an enumeration value")
+        out: Lin = v
+        return out
+
+    def cmp(self, op: str, left: A.Node, right: A.Node, k: int) -> int:
+        c = self.cnf
+        lk, lv = self.term(left, k)
+        rk, rv = self.term(right, k)
+        if lk != "num" or rk != "num":
+            if "num" in (lk, rk) or op not in ("=", "!="):
+                raise Unsupported("an enumeration compared with a number or by an order")
+            eq = self.enum_eq(lk, lv, rk, rv)
+            return eq if op == "=" else -eq
+        coefs, const = _plus(lv, _scale(rv, Fraction(-1)))   # coefs·x + const  op  0
+        e, rhs = coefs, -const
+        ints = [v.rsplit("@", 1) for v in e]
+        if all(isinstance(self.types.get(n), IntType) for n, _ in ints):
+            sizes = [len(self.values(n)) for n, _ in ints]
+            if _product(sizes) <= MAX_INT_PRODUCT:   # only integers: by their values
+                return c.or_([c.and_([self.ind(n, x, int(i)) for (n, i), x in zip(ints, xs)])
+                              for xs in itertools.product(*(self.values(n) for n, _ in ints))
+                              if _holds(op, sum((e[f"{n}@{i}"] * x for (n, i), x
+                                                 in zip(ints, xs)), Fraction(0)), rhs)])
+        le = c.linear(e, False, rhs)
+        lt = c.linear(e, True, rhs)
+        return {"<=": le, "<": lt, ">=": -lt, ">": -le,
+                "=": c.and_([le, -lt]), "!=": c.or_([-le, lt])}[op]
+
+    def enum_eq(self, lk: str, lv: Any, rk: str, rv: Any) -> int:
+        if lk == "enum" and rk == "enum":
+            return TRUE if lv == rv else -TRUE
+        if lk == "enum":
+            lk, lv, rk, rv = rk, rv, lk, lv
+        if rk == "enum":
+            return self.ind(lv[0], rv, lv[1])
+        common = [v for v in self.values(lv[0]) if v in self.values(rv[0])]
+        return self.cnf.or_([self.cnf.and_([self.ind(lv[0], v, lv[1]), self.ind(rv[0], v, rv[1])])
+                             for v in common])
+
+    # ------------------------------------------------------------ formulas
+    def vec(self, f: A.Node) -> list[int]:
+        """The literal of ``f`` at every instant 0..K (finite semantics)."""
+        hit = self.memo.get(id(f))
+        if hit is not None and hit[0] is f:
+            return hit[1]
+        out = self._vec(f)
+        self.memo[id(f)] = (f, out)
+        return out
+
+    def _vec(self, f: A.Node) -> list[int]:
+        c, n, K = self.cnf, self.K + 1, self.K
+        if isinstance(f, A.BoolConst):
+            return [TRUE if f.value else -TRUE] * n
+        if isinstance(f, A.Prop):
+            if not isinstance(self.types.get(f.key), BoolType):
+                raise Unsupported(f"'{f.key}' is not a boolean variable")
+            return [c.var(f"{f.key}@{self.at(k + f.primes)}") for k in range(n)]
+        if isinstance(f, A.Cmp):
+            return [self.cmp(f.op, f.left, f.right, k) for k in range(n)]
+        if isinstance(f, A.In):
+            return [c.or_([self.cmp("=", f.term, v, k) for v in f.values]) for k in range(n)]
+        if isinstance(f, A.Inside):
+            hs = self.regions.get(f.region)
+            if hs is None:
+                raise Unsupported(f"inside({f.region}): no such region")
+            return [c.and_([c.linear({f"{PX}@{k}": hx, f"{PY}@{k}": hy}, False, h0)
+                            for hx, hy, h0 in hs]) for k in range(n)]
+        if isinstance(f, A.Stay):
+            return [c.and_([self.cmp("=", A.Var(v, 1), A.Var(v), k) for v in (PX, PY)])
+                    for k in range(n)]
+        if isinstance(f, A.Last):
+            return [TRUE if k == K else -TRUE for k in range(n)]
+        if isinstance(f, A.Not):
+            return [-x for x in self.vec(f.arg)]
+        if isinstance(f, (A.And, A.Or)):
+            kids = [self.vec(a) for a in f.args]
+            gate = c.and_ if isinstance(f, A.And) else c.or_
+            return [gate([kid[k] for kid in kids]) for k in range(n)]
+        if isinstance(f, A.Implies):
+            a, b = self.vec(f.left), self.vec(f.right)
+            return [c.or_([-x, y]) for x, y in zip(a, b)]
+        if isinstance(f, A.Iff):
+            a, b = self.vec(f.left), self.vec(f.right)
+            return [c.iff(x, y) for x, y in zip(a, b)]
+        if isinstance(f, A.Next):
+            a = self.vec(f.arg)
+            return a[1:] + [TRUE]
+        if isinstance(f, A.Until):
+            return self.until(self.vec(f.left), self.vec(f.right))
+        if isinstance(f, A.Eventually):
+            return self.until([TRUE] * n, self.vec(f.arg))
+        if isinstance(f, A.Always):
+            return [-x for x in self.until([TRUE] * n, [-y for y in self.vec(f.arg)])]
+        if isinstance(f, A.Release):
+            return [-x for x in self.until([-y for y in self.vec(f.left)],
+                                           [-y for y in self.vec(f.right)])]
+        if isinstance(f, A.WeakUntil):
+            a = self.vec(f.left)
+            u = self.until(a, self.vec(f.right))
+            g = [-x for x in self.until([TRUE] * n, [-y for y in a])]
+            return [c.or_([x, y]) for x, y in zip(u, g)]
+        raise Unsupported(f"cannot encode {type(f).__name__}")
+
+    def until(self, a: list[int], b: list[int]) -> list[int]:
+        """a U b at k = b@k ∨ (a@k ∧ (a U b)@k+1); at K it is b@K."""
+        out = [0] * len(a)
+        out[-1] = b[-1]
+        for k in range(len(a) - 2, -1, -1):
+            out[k] = self.cnf.or_([b[k], self.cnf.and_([a[k], out[k + 1]])])
+        return out
+
+    def require(self, group: str, lit: int) -> None:
+        self.cnf.group = group
+        self.cnf.add((lit,))
+
+    # ------------------------------------------------------------ the query
+    def point(self, p: tuple[Fraction, Fraction], i: int) -> int:
+        return self.cnf.and_([self.cmp("=", A.Var(v), A.Num(Fraction(x)), i)
+                              for v, x in zip((PX, PY), p)])
+
+    def motion(self) -> None:
+        c = self.cnf
+        if self.spec.workspace is None:
+            raise Unsupported("the spec has no workspace")
+        c.group = "workspace"
+        for k in range(self.K + 1):
+            for hx, hy, h0 in edges(self.spec.workspace.polygon.vertices):
+                c.add((c.linear({f"{PX}@{k}": hx, f"{PY}@{k}": hy}, False,
+                                h0 - self.r * norm_lower(hx, hy)),))
+        for o in self.spec.obstacles:
+            c.group = f"obstacle {o.name}"
+            facets = edges(o.polygon.vertices)
+            for k in range(self.K + 1):
+                j = self.at(k + 1)
+                c.add([c.and_([-c.linear({f"{PX}@{i}": hx, f"{PY}@{i}": hy}, False,
+                                         h0 + self.r * norm_lower(hx, hy)) for i in {k, j}])
+                       for hx, hy, h0 in facets])
+
+    def actions(self) -> None:
+        c = self.cnf
+        c.group = "actions"
+        frame = [v.name for v in self.task.variables]
+        for k in range(self.K):
+            sel = [c.var(f"act={a.name}@{k}") for a in self.task.actions]
+            c.exactly_one(sel)
+        for a, act in enumerate(self.task.actions):
+            primed = {n.key for n in A.walk(act.eff)
+                      if isinstance(n, (A.Var, A.Prop)) and n.primes > 0}
+            pre, eff = self.vec(act.pre), self.vec(act.eff)
+            for k in range(self.K):
+                s = c.var(f"act={act.name}@{k}")
+                c.group = f"pre {act.name}"
+                c.add((-s, pre[k]))
+                c.group = f"eff {act.name}"
+                c.add((-s, eff[k]))
+                for y in frame:
+                    if y not in primed:
+                        c.add((-s, self.keep(y, k)))
+
+    def keep(self, y: str, k: int) -> int:
+        c, ty = self.cnf, self.types[y]
+        if isinstance(ty, BoolType):
+            return c.iff(c.var(f"{y}@{k}"), c.var(f"{y}@{k + 1}"))
+        if isinstance(ty, (EnumType, IntType)):
+            return c.and_([c.iff(self.ind(y, v, k), self.ind(y, v, k + 1))
+                           for v in self.values(y)])
+        return self.cmp("=", A.Var(y, 1), A.Var(y), k)
+
+    def valuation(self, vals: Mapping[str, Any], i: int) -> int:
+        out = []
+        for name, v in vals.items():
+            ty = self.types.get(name)
+            if ty is None:
+                raise Unsupported(f"unknown task variable '{name}'")
+            if isinstance(ty, BoolType):
+                x = self.cnf.var(f"{name}@{i}")
+                out.append(x if v else -x)
+            elif isinstance(ty, (EnumType, IntType)):
+                out.append(self.ind(name, v, i))
+            else:
+                out.append(self.cmp("=", A.Var(name), A.Num(Fraction(v)), i))
+        return self.cnf.and_(out)
+
+
+def encode(spec: Spec, K: int, problem: Problem | str | None = None,
+           source: Mapping[str, Any] | None = None, target: Mapping[str, Any] | None = None,
+           task: str | None = None) -> Query:
+    """The core's query "a plan with exactly K steps exists" for ``problem`` (a
+    problem's init, goal and requires) or for the pair ``source`` → ``target`` of
+    ``task`` (a computed mission move: the robot returns to its start)."""
+    if isinstance(problem, str):
+        problem = spec.problem(problem)
+    tname = problem.task if problem is not None else task
+    if tname is None:
+        raise Unsupported("no task to plan over")
+    t = spec.task(tname)
+    e = _Encoder(spec, t, K)
+    c = e.cnf
+    robot = e.robot
+    if robot.start is None:
+        raise Unsupported(f"robot '{robot.name}' has no start pose")
+    start = (Fraction(robot.start[0]), Fraction(robot.start[1]))
+    c.group = "domains"
+    e.domains()
+    e.motion()
+    e.actions()
+    e.require("start", e.point(start, 0))
+    origins: dict[str, Any] = {"start": robot.pos, "actions": t.pos,
+                               "workspace": spec.workspace.pos if spec.workspace else None}
+    origins.update({f"obstacle {o.name}": o.pos for o in spec.obstacles})
+    for act in t.actions:
+        origins[f"pre {act.name}"] = act.pre.pos or act.pos
+        origins[f"eff {act.name}"] = act.eff.pos or act.pos
+    if problem is not None:
+        if problem.init is not None:
+            e.require("init", e.vec(problem.init.formula)[0])
+            origins["init"] = problem.init.pos
+        if problem.goal is not None:
+            e.require("goal", e.vec(problem.goal.formula)[K])
+            origins["goal"] = problem.goal.pos
+        for i, cl in enumerate(problem.require, start=1):
+            e.require(f"require {i}", e.vec(cl.formula)[0])
+            origins[f"require {i}"] = cl.pos
+    if source:
+        e.require("source", e.valuation(source, 0))
+    if target:
+        e.require("target", e.valuation(target, K))
+    if source is not None or target is not None:
+        e.require("return", e.point(start, K))
+        origins["return"] = robot.pos
+    q = Query(c.n, c.clauses, c.atoms, c.names, c.groups, origins)
+    q.digest = digest(q)
+    return q
+
+
+def digest(q: Query) -> str:
+    """sha256 over the printed query: header, every clause, every atom."""
+    h = hashlib.sha256()
+    h.update(f"p cnf {q.nvars} {len(q.clauses)}\n".encode())
+    for cl in q.clauses:
+        h.update((" ".join(map(str, cl)) + " 0\n").encode())
+    for v in sorted(q.atoms):
+        h.update(f"a {v} {q.atoms[v].text()}\n".encode())
+    return h.hexdigest()
+
+
+def _plus(a: Lin, b: Lin) -> Lin:
+    coefs = dict(a[0])
+    for v, x in b[0].items():
+        coefs[v] = coefs.get(v, Fraction(0)) + x
+    return {v: x for v, x in coefs.items() if x != 0}, a[1] + b[1]
+
+
+def _scale(a: Lin, s: Fraction) -> Lin:
+    return ({v: x * s for v, x in a[0].items() if x * s != 0}, a[1] * s)
+
+
+def _product(xs: Sequence[int]) -> int:
+    out = 1
+    for x in xs:
+        out *= x
+    return out
+
+
+def _holds(op: str, a: Fraction, b: Fraction) -> bool:
+    return {"<": a < b, "<=": a <= b, "=": a == b, "!=": a != b, ">=": a >= b, ">": a > b}[op]
+
+
+__all__ = ["Atom", "Query", "Unsupported", "encode", "digest", "atom_key", "norm_lower", "edges"]

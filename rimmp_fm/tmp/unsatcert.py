@@ -1,0 +1,342 @@
+"""The certifying producer: CDCL(T) on the trusted core's own query, writing an
+unsat certificate (:mod:`rimmp_fm.check.unsat`) as it goes.
+
+It solves the *core's* clauses (:func:`rimmp_fm.check.unsat_encode.encode`),
+not production's formula, so what it proves is about the spec.  A CDCL solver
+(two watched literals, first-UIP learning, VSIDS-like activities, restarts)
+whose every learned clause is a step with LRAT-style hints — the reasons of
+the literals it resolved away, in trail order, then the conflict — and an
+exact simplex (:mod:`.simplex`), checked at every propagation fixpoint, whose
+conflicts are theory lemmas with Farkas multipliers.  Only the clauses the
+empty clause depends on are written.  Nothing here is trusted: the core
+re-checks the certificate.
+"""
+from __future__ import annotations
+
+import heapq
+import time
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Any
+
+from ..check.unsat import FORMAT, VERSION
+from ..check.unsat_encode import Query
+from .simplex import Simplex
+
+
+@dataclass
+class Proved:
+    """The producer's answer: "unsat" with its certificate, "sat", or "unknown" (budget)."""
+
+    status: str
+    certificate: dict[str, Any] | None = None
+    seconds: float = 0.0
+    conflicts: int = 0
+    lemmas: int = 0
+
+
+def _q(x: Fraction) -> str | int:
+    return x.numerator if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
+
+
+class _Solver:
+    def __init__(self, q: Query, deadline: float | None, max_conflicts: int):
+        self.q, self.deadline, self.max_conflicts = q, deadline, max_conflicts
+        n = q.nvars
+        self.val: list[int] = [0] * (n + 1)     # 1 true, -1 false, 0 open
+        self.level = [0] * (n + 1)
+        self.reason = [0] * (n + 1)
+        self.pos = [0] * (n + 1)
+        self.trail: list[int] = []
+        self.lim: list[int] = []                # trail length at each decision
+        self.marks: list[int] = []              # simplex trail mark at each decision
+        self.clauses: dict[int, list[int]] = {}
+        self.kind: dict[int, str] = {}          # input / lemma / step
+        self.hints: dict[int, list[int]] = {}
+        self.mult: dict[int, list[Fraction]] = {}
+        self.watch: dict[int, list[int]] = {}
+        self.next_id = len(q.clauses) + 1
+        self.act = [0.0] * (n + 1)
+        self.inc = 1.0
+        self.phase = [False] * (n + 1)
+        self.heap = [(0.0, v) for v in range(1, n + 1)]
+        self.simplex = Simplex()
+        self.slack: dict[int, int] = {}
+        for v, atom in q.atoms.items():
+            self.slack[v] = self.simplex.slack(atom.coefs)
+        self.synced = 0
+        self.conflicts = 0
+        self.units: list[int] = []
+        self.empty: int | None = None
+        for i, cl in enumerate(q.clauses, start=1):
+            self.clauses[i] = list(cl)
+            self.kind[i] = "input"
+            if not cl:
+                self.empty = self.empty or i
+            elif len(cl) == 1:
+                self.units.append(i)
+            else:
+                self._watch(i)
+
+    # ------------------------------------------------------------ clauses
+    def _watch(self, cid: int) -> None:
+        cl = self.clauses[cid]
+        self.watch.setdefault(cl[0], []).append(cid)
+        self.watch.setdefault(cl[1], []).append(cid)
+
+    def _value(self, lit: int) -> int:
+        v = self.val[abs(lit)]
+        return v if lit > 0 else -v
+
+    def _assign(self, lit: int, reason: int) -> None:
+        v = abs(lit)
+        self.val[v] = 1 if lit > 0 else -1
+        self.level[v] = len(self.lim)
+        self.reason[v] = reason
+        self.pos[v] = len(self.trail)
+        self.trail.append(lit)
+
+    def _propagate(self, head: int) -> tuple[int, int | None]:
+        """Unit propagation from trail index ``head``: (new head, conflict clause or None)."""
+        while head < len(self.trail):
+            false = -self.trail[head]
+            head += 1
+            ws = self.watch.get(false, [])
+            keep: list[int] = []
+            i = 0
+            while i < len(ws):
+                cid = ws[i]
+                i += 1
+                cl = self.clauses[cid]
+                if cl[0] == false:
+                    cl[0], cl[1] = cl[1], cl[0]
+                if self._value(cl[0]) == 1:
+                    keep.append(cid)
+                    continue
+                for j in range(2, len(cl)):
+                    if self._value(cl[j]) != -1:
+                        cl[1], cl[j] = cl[j], cl[1]
+                        self.watch.setdefault(cl[1], []).append(cid)
+                        break
+                else:
+                    keep.append(cid)
+                    if self._value(cl[0]) == -1:
+                        keep.extend(ws[i:])
+                        self.watch[false] = keep
+                        return head, cid
+                    self._assign(cl[0], cid)
+            self.watch[false] = keep
+        return head, None
+
+    # ------------------------------------------------------------ theory
+    def _theory(self) -> list[tuple[int, Fraction]] | None:
+        sx = self.simplex
+        while self.synced < len(self.trail):
+            lit = self.trail[self.synced]
+            self.synced += 1
+            v = abs(lit)
+            atom = self.q.atoms.get(v)
+            if atom is None:
+                continue
+            if lit > 0:     # e <= c  /  e < c
+                got = sx.bound(self.slack[v], True, (atom.const, Fraction(-1 if atom.strict else 0)), lit)
+            else:           # e > c  /  e >= c
+                got = sx.bound(self.slack[v], False, (atom.const, Fraction(0 if atom.strict else 1)), lit)
+            if got is not None:
+                return got
+        return sx.check()
+
+    def _lemma(self, expl: list[tuple[int, Fraction]]) -> int:
+        merged: dict[int, Fraction] = {}
+        for lit, m in expl:
+            merged[lit] = merged.get(lit, Fraction(0)) + m
+        lits = [-lit for lit in merged]
+        cid = self._new(lits, "lemma")
+        self.mult[cid] = list(merged.values())
+        return cid
+
+    def _new(self, lits: list[int], kind: str) -> int:
+        cid = self.next_id
+        self.next_id += 1
+        self.clauses[cid] = lits
+        self.kind[cid] = kind
+        return cid
+
+    # ------------------------------------------------------------ search
+    def _backtrack(self, level: int) -> None:
+        if len(self.lim) <= level:
+            return
+        cut = self.lim[level]
+        for lit in self.trail[cut:]:
+            v = abs(lit)
+            self.phase[v] = lit > 0
+            self.val[v] = 0
+            heapq.heappush(self.heap, (-self.act[v], v))
+        del self.trail[cut:]
+        self.simplex.undo(self.marks[level])
+        del self.lim[level:]
+        del self.marks[level:]
+        self.synced = min(self.synced, len(self.trail))
+
+    def _bump(self, v: int) -> None:
+        self.act[v] += self.inc
+        if self.act[v] > 1e100:
+            self.act = [a * 1e-100 for a in self.act]
+            self.inc *= 1e-100
+        heapq.heappush(self.heap, (-self.act[v], v))
+
+    def _closure0(self, vars0: set[int]) -> set[int]:
+        todo = list(vars0)
+        while todo:
+            v = todo.pop()
+            for lit in self.clauses[self.reason[v]]:
+                u = abs(lit)
+                if u != v and u not in vars0:
+                    vars0.add(u)
+                    todo.append(u)
+        return vars0
+
+    def _analyze(self, confl: int) -> tuple[list[int], list[int]]:
+        """First-UIP clause of the conflict (UIP first) and its hints."""
+        dl = len(self.lim)
+        seen: set[int] = set()
+        zero: set[int] = set()
+        learnt: list[int] = []
+        resolved: list[int] = []
+        counter = 0
+
+        def take(cl: list[int]) -> None:
+            nonlocal counter
+            for lit in cl:
+                v = abs(lit)
+                if v in seen:
+                    continue
+                seen.add(v)
+                self._bump(v)
+                if self.level[v] == 0:
+                    zero.add(v)
+                elif self.level[v] == dl:
+                    counter += 1
+                else:
+                    learnt.append(lit)
+
+        take(self.clauses[confl])
+        i = len(self.trail) - 1
+        while True:
+            while abs(self.trail[i]) not in seen or self.level[abs(self.trail[i])] != dl:
+                i -= 1
+            lit = self.trail[i]
+            i -= 1
+            counter -= 1
+            if counter == 0:
+                uip = -lit
+                break
+            resolved.append(abs(lit))
+            take(self.clauses[self.reason[abs(lit)]])
+        self._closure0(zero)
+        used = sorted(resolved + list(zero), key=lambda v: self.pos[v])
+        return [uip] + learnt, [self.reason[v] for v in used] + [confl]
+
+    def _final(self, confl: int) -> int:
+        """The empty clause from a conflict at level 0."""
+        zero = self._closure0({abs(x) for x in self.clauses[confl]})
+        used = sorted(zero, key=lambda v: self.pos[v])
+        cid = self._new([], "step")
+        self.hints[cid] = [self.reason[v] for v in used] + [confl]
+        return cid
+
+    def _decide(self) -> int | None:
+        while self.heap:
+            _, v = heapq.heappop(self.heap)
+            if self.val[v] == 0:
+                return v if self.phase[v] else -v
+        return None
+
+    def run(self) -> tuple[str, int | None]:
+        if self.empty is not None:
+            cid = self._new([], "step")
+            self.hints[cid] = [self.empty]
+            return "unsat", cid
+        for cid in self.units:
+            lit = self.clauses[cid][0]
+            if self._value(lit) == -1:
+                return "unsat", self._final(cid)
+            if self._value(lit) == 0:
+                self._assign(lit, cid)
+        head = 0
+        restart, budget = 0, 64
+        while True:
+            head, confl = self._propagate(head)
+            if confl is None:
+                expl = self._theory()
+                if expl is not None:
+                    confl = self._lemma(expl)
+            if confl is not None:
+                self.conflicts += 1
+                top = max((self.level[abs(x)] for x in self.clauses[confl]), default=0)
+                if top == 0:
+                    return "unsat", self._final(confl)
+                self._backtrack(top)
+                learnt, hints = self._analyze(confl)
+                back = max((self.level[abs(x)] for x in learnt[1:]), default=0)
+                self._backtrack(back)
+                if learnt[1:]:
+                    j = max(range(1, len(learnt)), key=lambda j: self.level[abs(learnt[j])])
+                    learnt[1], learnt[j] = learnt[j], learnt[1]
+                cid = self._new(learnt, "step")
+                self.hints[cid] = hints
+                if len(learnt) > 1:
+                    self._watch(cid)
+                self._assign(learnt[0], cid)
+                head = min(head, len(self.trail) - 1)
+                self.inc *= 1.05
+                restart += 1
+                if self.conflicts >= self.max_conflicts or (
+                        self.deadline is not None and time.monotonic() > self.deadline):
+                    return "unknown", None
+                continue
+            if restart >= budget:
+                restart, budget = 0, int(budget * 1.5)
+                self._backtrack(0)
+                head = len(self.trail)
+            lit = self._decide()
+            if lit is None:
+                return "sat", None
+            self.lim.append(len(self.trail))
+            self.marks.append(self.simplex.mark())
+            self._assign(lit, 0)
+
+    def certificate(self, final: int) -> dict[str, Any]:
+        need, todo = {final}, [final]
+        while todo:
+            for h in self.hints.get(todo.pop(), ()):
+                if h not in need:
+                    need.add(h)
+                    todo.append(h)
+        order = sorted(need)
+        atoms = sorted({abs(x) for c in order if self.kind[c] == "lemma" for x in self.clauses[c]})
+        return {
+            "format": FORMAT, "version": VERSION, "query": self.q.digest,
+            "atoms": [[v, [[n, _q(c)] for n, c in self.q.atoms[v].coefs],
+                       "<" if self.q.atoms[v].strict else "<=", _q(self.q.atoms[v].const)]
+                      for v in atoms],
+            "inputs": [[c, sorted(self.clauses[c])] for c in order if self.kind[c] == "input"],
+            "lemmas": [[c, self.clauses[c], [_q(m) for m in self.mult[c]]]
+                       for c in order if self.kind[c] == "lemma"],
+            "steps": [[c, self.clauses[c], self.hints[c]] for c in order
+                      if self.kind[c] == "step"],
+        }
+
+
+def prove_unsat(q: Query, timeout: float | None = None,
+                max_conflicts: int = 1_000_000) -> Proved:
+    """Solve the core's query ``q``; with "unsat", the certificate that refutes it."""
+    t0 = time.monotonic()
+    s = _Solver(q, None if timeout is None else t0 + timeout, max_conflicts)
+    status, final = s.run()
+    cert = s.certificate(final) if status == "unsat" and final is not None else None
+    lemmas = len(cert["lemmas"]) if cert else 0
+    return Proved(status, cert, time.monotonic() - t0, s.conflicts, lemmas)
+
+
+__all__ = ["Proved", "prove_unsat"]
