@@ -389,7 +389,31 @@ class _Audit:
         if c.unsat_upto:
             text = (f"no plan within K_max = {c.k_max}" if c.status == SolverStatus.UNSAT
                     else f"no plan with K < {c.k}")
-            self.unsat_part(c.id, text, c.file, ok, c.unsat_upto, problem=c.problem)
+            if not self.unsat_certified(c, text, ok):
+                self.unsat_part(c.id, text, c.file, ok, c.unsat_upto, problem=c.problem)
+
+    def unsat_certified(self, c: ProblemClaim, text: str, record_ok: bool) -> bool:
+        """The "no" of ``c`` decided by its unsat certificates (the core's
+        check/unsat_claims.py): True if a verdict was given, False to fall back to
+        two solvers (no certificate, too large, a spec the core cannot encode)."""
+        from ..check.unsat_claims import check_no_plan
+        if not record_ok:
+            return False
+        got = check_no_plan(self.spec, c.unsat_upto or 0, c.unsat_certificates, c.problem,
+                            self.read, problem=c.problem, limits=self.limits)
+        if got.ok:
+            self.ok(f"{c.id}: '{text}' certified by {len(c.unsat_certificates)} unsat "
+                    f"certificate(s); conflicting: {', '.join(got.why)}")
+            self.verdict(c.id, text, Verdict.CERTIFIED,
+                         "every K refuted by an unsat certificate the trusted core re-checks")
+            return True
+        if got.fallback:
+            self.ok(f"{c.id}: '{text}' is not certified ({got.reason}): falls back to two "
+                    "solvers")
+            return False
+        self.fail(got.file, f"unsat certificate rejected: {got.reason}", c.id)
+        self.verdict(c.id, text, Verdict.FAILED, got.reason)
+        return True
 
     def problem_record(self, c: ProblemClaim) -> None:
         from ..check.plan import check_plan
@@ -520,6 +544,8 @@ class _Audit:
             return
         from ..check.limits import check_reruns
         check_reruns(len(used), self.limits, self.res.usage)      # before any pair is re-run
+        if self.pairs_certified(c, used, text):
+            return
         if not self.use_solvers:
             self.verdict(c.id, text, Verdict.NOT_RECHECKED, "no solvers were run")
             return
@@ -549,6 +575,33 @@ class _Audit:
         else:
             self.verdict(c.id, text, Verdict.CONFIRMED, "every pair re-run now: unsat on two "
                                                         "solvers")
+
+    def pairs_certified(self, c: MissionClaim, used: list, text: str) -> bool:
+        """Every refuted pair ``c`` relies on decided by its unsat certificates
+        (``unsat/pair-<i>/k<K>.json``, the core's check/unsat_claims.py): True if a
+        verdict was given, False to fall back to two solvers."""
+        from ..check.unsat_claims import cert_file, check_no_plan
+        mission, files = self.spec.mission, self.manifest_data.get("files") or {}
+        upto = mission.horizon + 1
+        for i, r in enumerate(self.refuted_rows):
+            if r not in used:
+                continue
+            subject = f"pair-{i}"
+            mine = [n for n in (cert_file(subject, k) for k in range(upto)) if n in files]
+            got = check_no_plan(self.spec, upto, mine, subject, self.read, source=r["source"],
+                                target=r["target"], task=mission.task, limits=self.limits)
+            if got.fallback:
+                self.ok(f"pair {i}: not certified ({got.reason}): the refuted pairs fall back "
+                        "to two solvers")
+                return False
+            if not got.ok:
+                self.fail(got.file, f"unsat certificate of pair {i} rejected: {got.reason}", c.id)
+                self.verdict(c.id, text, Verdict.FAILED, got.reason)
+                return True
+        self.verdict(c.id, text, Verdict.CERTIFIED, f"every one of the {len(used)} pair(s) "
+                     f"refuted at every K <= {mission.horizon} by unsat certificates the "
+                     "trusted core re-checks")
+        return True
 
     def strategy(self, c: MissionClaim) -> None:
         from ..check.plan import check_plan

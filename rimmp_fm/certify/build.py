@@ -5,12 +5,14 @@ counter-strategy (seed Sec. V), the braking-invariant lemmas (DESIGN.md
 "Braking invariant") discharged by two solvers, then the bundle of
 :mod:`.bundle` with a manifest of claims (:mod:`.claims`).  UNSAT claims
 ("no plan within K_max", "no shorter plan") are re-derived by a second SMT
-backend (``confirm``) when one is given: they are confirmed, never
-certified.  Signed files hold no wall-clock time (``timings.json`` is
+backend (``confirm``) when one is given, and each K of them carries an
+unsat certificate of the core's own query when the certifying producer finds
+one (:mod:`.unsatcerts`): the audit certifies those.  Signed files hold no wall-clock time (``timings.json`` is
 unsigned), so certifying the same spec twice gives the same bundle.
 """
 from __future__ import annotations
 
+import dataclasses
 import os
 import time
 import warnings
@@ -25,6 +27,7 @@ from .discharge import SOLVERS
 from .obligations import lemma_set, results_json, run_lemmas, write_lemmas
 from .readme import readme_text
 from .serialize import plan_json, write_json
+from .unsatcerts import write_unsat_certificates
 
 if TYPE_CHECKING:
     from ..lang.model import Spec
@@ -129,7 +132,9 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
         if confirm and (res.status == "unsat" or (res.status == "sat" and res.k and res.shortest)):
             upto = res.k_max if res.status == "unsat" else res.k - 1
             second = plan(spec, problem=p.name, backend=confirm, k_max=upto, timeout=timeout)
-        claims.append(problem_claim(p.name, res, second, confirm).to_json())
+        claim = problem_claim(p.name, res, second, confirm)
+        certs = write_unsat_certificates(out, spec, claim.unsat_upto, p.name, problem=p.name)
+        claims.append(dataclasses.replace(claim, unsat_certificates=certs).to_json())
         timings["problems"][p.name] = {"seconds": round(time.perf_counter() - t1, 3),
                                        "per_k": [round(h.seconds, 4) for h in res.horizons]}
 
@@ -139,7 +144,12 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
         _write_strategy(out, syn)
         claim = mission_claim(syn)
         if claim.rests_on_refuted:
-            write_json(out / REFUTED_FILE, refuted_json(spec, syn, backend))
+            refuted = refuted_json(spec, syn, backend)
+            write_json(out / REFUTED_FILE, refuted)
+            for i, r in enumerate(refuted["pairs"]):
+                write_unsat_certificates(out, spec, r["k_max"] + 1, f"pair-{i}",
+                                         source=r["source"], target=r["target"],
+                                         task=spec.mission.task)
         claims.append(claim.to_json())
         timings["mission"] = {"seconds": round(time.perf_counter() - t1, 3)}
 

@@ -57,6 +57,9 @@ PLAN_CHECK = ("the trusted core's plan checker (rimmp_fm.check.plan) re-checks t
 UNSAT_REASON = ("an unsat answer carries no witness that a checker could re-check; the audit "
                 "re-runs the query on two solvers, but both read the same encoding "
                 "(rimmp_fm.tmp.formulas), so an encoder error is not excluded")
+UNSAT_CERTIFIED = ("every K below the bound has an unsat certificate (Farkas lemmas and RUP "
+                   "steps) that the trusted core (rimmp_fm.check.unsat) re-checks against its "
+                   "own encoding of the spec (rimmp_fm.check.unsat_encode), not the encoder's")
 STRATEGY_CHECK = ("the outcome graph is re-checked by the trusted core's strategy checker "
                   "(rimmp_fm.check.strategy): alternating turns, initial states, every move a "
                   "real one (guarded commands by enumeration under the frame rule), and the "
@@ -116,6 +119,7 @@ class ProblemClaim:
     k_max: int
     shortest: bool
     answers: tuple[tuple[str, tuple[SolverStatus, ...]], ...]
+    unsat_certificates: tuple[str, ...] = ()     # one per K < unsat_upto (check/unsat_claims)
 
     @property
     def id(self) -> str:
@@ -132,7 +136,9 @@ class ProblemClaim:
 
     @property
     def certified(self) -> bool:
-        return self.status == SolverStatus.SAT
+        """A plan (the core re-checks it), or "no plan" with unsat certificates."""
+        return self.status == SolverStatus.SAT or (self.status == SolverStatus.UNSAT
+                                                   and bool(self.unsat_certificates))
 
     @property
     def unsat_upto(self) -> int | None:
@@ -172,6 +178,10 @@ class ProblemClaim:
             d["reason"] = UNSAT_REASON
         if self.status == SolverStatus.UNKNOWN:
             d["evidence"] = str(Evidence.NONE)
+        if self.unsat_certificates:
+            d["files"] = [self.file, *self.unsat_certificates]
+            d["unsat_certificates"] = list(self.unsat_certificates)
+            d["reason"] = UNSAT_CERTIFIED
         return d
 
     @classmethod
@@ -179,13 +189,17 @@ class ProblemClaim:
         answers = d.get("answers")
         if not isinstance(answers, dict):
             raise ValueError("'answers' must map each backend to its answers")
+        certs = d.get("unsat_certificates", [])
+        if not isinstance(certs, list):
+            raise ValueError("'unsat_certificates' must be a list of files")
         status = {"plan": SolverStatus.SAT, "no-plan": SolverStatus.UNSAT,
                   "unknown": SolverStatus.UNKNOWN}[d["kind"]]
         c = cls(_str(d.get("problem"), "problem"), status,
                 _int(d.get("k"), "k", none=status != SolverStatus.SAT),
                 _int(d.get("k_max"), "k_max"), d.get("shortest") is True,
                 tuple((_str(b, "backend"), _statuses(a, f"answers of {b}"))
-                      for b, a in answers.items()))
+                      for b, a in answers.items()),
+                tuple(_str(f, "file") for f in certs))
         c.check_answers()
         return c
 

@@ -38,6 +38,9 @@ def register(sub) -> None:
     q.add_argument("--json", action="store_true", help="print the result as JSON")
     q.add_argument("--smt2", metavar="DIR", type=output_dir,
                    help="also write the SMT-LIB2 queries to DIR (created if missing)")
+    q.add_argument("--certify-unsat", metavar="DIR", type=output_dir, dest="certify_unsat",
+                   help="prove every unsat K with an unsat certificate of the trusted core's own "
+                        "query, re-check it with the core, and write the certificates to DIR")
     q.set_defaults(run=run)
 
 
@@ -67,10 +70,14 @@ def run(args) -> int:
         if tmp:
             shutil.rmtree(tmp, ignore_errors=True)
             remove()
+    certs = _certify_unsat(spec, res, args.certify_unsat) if args.certify_unsat else None
     if args.json:
-        print_json(res.to_json())
+        print_json(_certified_json(res, certs))
     else:
         print_plan(res)
+        for rec in certs or ():
+            print(f"K = {rec['k']}: unsat " + ("certified (the trusted core re-checked its "
+                  "certificate)" if rec["certified"] else f"not certified: {rec['reason']}"))
     for line in res.blame_lines():
         print(line, file=sys.stderr)
     if not decides:
@@ -78,6 +85,26 @@ def run(args) -> int:
               f"{args.smt2}; no answer (unknown)", file=sys.stderr)
         return EXIT["unknown"]
     return EXIT[res.status]
+
+
+def _certify_unsat(spec, res, out_dir) -> list[dict]:
+    from ..certify.unsatcerts import certify_horizons
+    Path(out_dir).mkdir(parents=True, exist_ok=True)
+    return certify_horizons(spec, res, Path(out_dir))
+
+
+def _certified_json(res, certs: list[dict] | None) -> dict:
+    """``plan --json``: which answers are certified — a plan always (the core's plan
+    checker re-checked it), an unsat K only with a certificate the core accepted."""
+    d = res.to_json()
+    by_k = {rec["k"]: rec for rec in certs or ()}
+    for h in d["horizons"]:
+        rec = by_k.get(h["k"])
+        h["certified"] = (h["status"] == "sat" and res.status == "sat") or \
+            bool(rec and rec["certified"])
+        if rec and rec.get("file"):
+            h["certificate"] = rec["file"]
+    return d
 
 
 def _move_into(tmp: str, final: Path) -> None:

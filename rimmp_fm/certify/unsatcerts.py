@@ -1,0 +1,82 @@
+"""Writing the unsat certificates of a bundle (outside the core: it runs the producer).
+
+For a claim "no plan with K < n" every K in 0..n-1 gets the certificate the
+certifying producer (:mod:`rimmp_fm.tmp.unsatcert`) finds for the core's own
+query (:mod:`rimmp_fm.check.unsat_encode`).  All or nothing: if one K is not
+refuted within the budget (or the core cannot encode the spec), none is
+written and the claim rests on two solvers, as before.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Mapping
+
+from ..check.unsat_claims import cert_file
+from ..check.unsat_encode import Unsupported, encode
+from .serialize import write_json
+
+#: seconds the producer may spend on one query
+PRODUCER_TIMEOUT = 120.0
+
+
+def write_unsat_certificates(out: Path, spec, upto: int | None, subject: str,
+                             problem: str | None = None, source: Mapping[str, Any] | None = None,
+                             target: Mapping[str, Any] | None = None, task: str | None = None,
+                             timeout: float = PRODUCER_TIMEOUT) -> tuple[str, ...]:
+    """The bundle files of the certificates of K = 0..upto-1 (written), or () if one
+    of them cannot be produced."""
+    from ..tmp.unsatcert import prove_unsat
+    if not upto:
+        return ()
+    certs = []
+    for k in range(upto):
+        try:
+            q = encode(spec, k, problem, source, target, task)
+        except Unsupported:
+            return ()
+        got = prove_unsat(q, timeout=timeout)
+        if got.status != "unsat" or got.certificate is None:
+            return ()
+        certs.append(got.certificate)
+    names = tuple(cert_file(subject, k) for k in range(upto))
+    for name, cert in zip(names, certs):
+        write_json(Path(out) / name, cert)
+    return names
+
+
+__all__ = ["write_unsat_certificates", "certify_horizons", "PRODUCER_TIMEOUT"]
+
+
+def certify_horizons(spec, res, out_dir: Path | None = None,
+                     timeout: float = PRODUCER_TIMEOUT) -> list[dict[str, Any]]:
+    """For every unsat K of the PlanResult ``res``: the producer's certificate of the
+    core's query, re-checked by the core now (``rimmp-check plan --certify-unsat``).
+    One record per unsat K: ``{"k", "certified", "file"?, "reason"?}``; with
+    ``out_dir`` the accepted certificates are written there as ``k<K>.json``."""
+    from ..check.unsat import check_unsat
+    from ..tmp.unsatcert import prove_unsat
+    out = []
+    for h in res.horizons:
+        if str(h.status) != "unsat":
+            continue
+        rec: dict[str, Any] = {"k": h.k, "certified": False}
+        try:
+            q = encode(spec, h.k, res.problem, None, None, res.task if not res.problem else None)
+        except Unsupported as e:
+            rec["reason"] = f"the core cannot encode this spec: {e}"
+            out.append(rec)
+            continue
+        got = prove_unsat(q, timeout=timeout)
+        if got.certificate is None:
+            rec["reason"] = f"the certifying producer answered {got.status}"
+        else:
+            check = check_unsat(got.certificate, q)
+            rec["certified"] = check.ok
+            if not check.ok:
+                rec["reason"] = f"the core rejects the certificate: {check.reason}"
+            elif out_dir is not None:
+                name = f"k{h.k}.json"
+                write_json(Path(out_dir) / name, got.certificate)
+                rec["file"] = name
+        out.append(rec)
+    return out
