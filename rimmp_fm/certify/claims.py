@@ -182,6 +182,8 @@ class ProblemClaim:
             d["files"] = [self.file, *self.unsat_certificates]
             d["unsat_certificates"] = list(self.unsat_certificates)
             d["reason"] = UNSAT_CERTIFIED
+            d["statement_by"] = "certified by unsat certificates" + (
+                f"; {d['statement_by']}" if d.get("statement_by") else "")
         return d
 
     @classmethod
