@@ -269,6 +269,8 @@ def run_suite(instances: Sequence[Instance], backends: Sequence[str], repeat: in
                                       backends, timeout))
         from .audit_figure import limits as audit_limits     # figure (g)
         res.limits.extend(audit_limits(instances))
+        from .unsat_figure import limits as unsat_limits     # figure (h)
+        res.limits.extend(unsat_limits(instances))
     if simulations:   # the simulation figure (:mod:`.sim_figure`), after everything else
         from .sim_figure import figures
         res.limits += figures(simulations)

@@ -96,9 +96,11 @@ def atom_key(coefs: Mapping[str, Fraction], strict: bool, const: Fraction
     if not items:
         return (0 < const) if strict else (0 <= const)
     lead = items[0][1]
-    scale = 1 / abs(lead)
-    items = [(v, c * scale) for v, c in items]
-    const = Fraction(const) * scale
+    const = Fraction(const)
+    if abs(lead) != 1:      # (the common case |lead| = 1 needs no division)
+        scale = 1 / abs(lead)
+        items = [(v, c * scale) for v, c in items]
+        const = const * scale
     if lead > 0:
         return Atom(tuple(items), strict, const), True
     # -e <= -c  is  e >= c  is  ¬(e < c);  -e < -c  is  ¬(e <= c)
@@ -145,7 +147,7 @@ class _Cnf:
         self.names: dict[int, str] = {TRUE: "true"}
         self.by_name: dict[str, int] = {}
         self.atoms: dict[int, Atom] = {}
-        self.by_atom: dict[Atom, int] = {}
+        self.by_atom: dict[tuple[Any, ...], int] = {}
         self.gates: dict[tuple[int, ...], int] = {}
 
     def fresh(self, name: str) -> int:
@@ -173,9 +175,11 @@ class _Cnf:
         if isinstance(got, bool):
             return TRUE if got else -TRUE
         atom, positive = got
-        v = self.by_atom.get(atom)
+        key = (tuple((n, c.numerator, c.denominator) for n, c in atom.coefs), atom.strict,
+               atom.const.numerator, atom.const.denominator)   # ints hash fast, Fractions not
+        v = self.by_atom.get(key)
         if v is None:
-            v = self.by_atom[atom] = self.fresh(atom.text())
+            v = self.by_atom[key] = self.fresh(atom.text())
             self.atoms[v] = atom
         return v if positive else -v
 
@@ -412,18 +416,27 @@ class _Encoder:
         if self.spec.workspace is None:
             raise Unsupported("the spec has no workspace")
         c.group = "workspace"
+        walls = self.moved(self.spec.workspace.polygon.vertices, -1)
         for k in range(self.K + 1):
-            for hx, hy, h0 in edges(self.spec.workspace.polygon.vertices):
-                c.add((c.linear({f"{PX}@{k}": hx, f"{PY}@{k}": hy}, False,
-                                h0 - self.r * norm_lower(hx, hy)),))
+            for hx, hy, h0 in walls:
+                c.add((c.linear({f"{PX}@{k}": hx, f"{PY}@{k}": hy}, False, h0),))
         for o in self.spec.obstacles:
             c.group = f"obstacle {o.name}"
-            facets = edges(o.polygon.vertices)
+            facets = self.moved(o.polygon.vertices, +1)
             for k in range(self.K + 1):
                 j = self.at(k + 1)
-                c.add([c.and_([-c.linear({f"{PX}@{i}": hx, f"{PY}@{i}": hy}, False,
-                                         h0 + self.r * norm_lower(hx, hy)) for i in {k, j}])
-                       for hx, hy, h0 in facets])
+                c.add([c.and_([-c.linear({f"{PX}@{i}": hx, f"{PY}@{i}": hy}, False, h0)
+                               for i in {k, j}]) for hx, hy, h0 in facets])
+
+    def moved(self, vertices: Sequence[Any], out: int
+              ) -> list[tuple[Fraction, Fraction, Fraction]]:
+        """The facets h·p <= c + out·r·n of a polygon, each divided by its first
+        non-zero coefficient's size (the same half-plane; computed once, not per K)."""
+        got = []
+        for hx, hy, h0 in edges(vertices):
+            lead = abs(hx) if hx else abs(hy)
+            got.append((hx / lead, hy / lead, (h0 + out * self.r * norm_lower(hx, hy)) / lead))
+        return got
 
     def actions(self) -> None:
         c = self.cnf

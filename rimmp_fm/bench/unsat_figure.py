@@ -1,0 +1,131 @@
+"""Limit figure (h): what unsat certificates cost (issue "every no certified").
+
+For a spec with a single problem: *production* is ITMP on z3 (the plan and
+every unsat K); *with certificates* adds the certifying producer
+(:mod:`rimmp_fm.tmp.unsatcert`) on the trusted core's own query of every unsat
+K; *checking* is the core deriving its query and checking the certificate
+(:mod:`rimmp_fm.check.unsat`), against *solving* (production's solver seconds
+on those K); the certificate's size per unsat query; and the producer's time
+against z3 alone on the same core query.  Targets: with/without <= 3x on
+zigzag with 16 walls, checking/solving <= 1x.  Ratios are within one run.
+
+``python -m rimmp_fm.bench.unsat_figure [SPEC…]`` measures spec files (default:
+``specs/zigzag.rimmp``); the suites measure the zigzag instances (:func:`limits`).
+"""
+from __future__ import annotations
+
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Any, Sequence
+
+FAMILIES = ("zigzag",)
+
+
+def _z3_on(q: Any) -> float:
+    """Seconds z3 takes on the core's query ``q`` (its clauses and atoms as given)."""
+    import z3
+    reals: dict[str, Any] = {}
+    lits: dict[int, Any] = {}
+    for v in range(1, q.nvars + 1):
+        a = q.atoms.get(v)
+        if a is None:
+            lits[v] = z3.Bool(f"b{v}")
+            continue
+        terms = [z3.RealVal(str(c)) * reals.setdefault(n, z3.Real(n)) for n, c in a.coefs]
+        lits[v] = (z3.Sum(terms) < z3.RealVal(str(a.const))) if a.strict else \
+            (z3.Sum(terms) <= z3.RealVal(str(a.const)))
+    s = z3.Solver()
+    for cl in q.clauses:
+        s.add(z3.Or([lits[x] if x > 0 else z3.Not(lits[-x]) for x in cl]) if cl else
+              z3.BoolVal(False))
+    t0 = time.perf_counter()
+    s.check()
+    return time.perf_counter() - t0
+
+
+def measure(text: str, timeout: float = 120.0) -> dict[str, float | int | str]:
+    """Figure (h) of one spec text (its only problem)."""
+    from ..check.unsat import check_unsat
+    from ..check.unsat_encode import encode
+    from ..lang.load import load_spec
+    from ..tmp import plan
+    from ..tmp.unsatcert import prove_unsat
+    spec = load_spec(text)
+    problem = spec.problems[0].name
+    t0 = time.perf_counter()
+    res = plan(spec, problem=problem, backend="z3")
+    production = time.perf_counter() - t0
+    unsat = [h for h in res.horizons if str(h.status) == "unsat"]
+    produce = check = z3_alone = 0.0
+    sizes: list[int] = []
+    lemmas = steps = 0
+    failed = 0
+    for h in unsat:
+        t1 = time.perf_counter()
+        q = encode(spec, h.k, problem)
+        got = prove_unsat(q, timeout=timeout)
+        produce += time.perf_counter() - t1
+        z3_alone += _z3_on(q)
+        if got.certificate is None:
+            failed += 1
+            continue
+        t2 = time.perf_counter()
+        ok = check_unsat(got.certificate, encode(spec, h.k, problem)).ok
+        check += time.perf_counter() - t2
+        failed += not ok
+        sizes.append(len(json.dumps(got.certificate)))
+        lemmas += len(got.certificate["lemmas"])
+        steps += len(got.certificate["steps"])
+    solving = sum(h.seconds for h in unsat)
+    f: dict[str, float | int | str] = {
+        "unsat queries": len(unsat), "not certified": failed,
+        "production s": production, "with certificates s": production + produce,
+        "certificates/production": (production + produce) / production if production else 0.0,
+        "checking s": check, "solving s": solving,
+        "checking/solving": check / solving if solving else 0.0,
+        "certificate bytes max": max(sizes, default=0),
+        "certificate bytes mean": sum(sizes) / len(sizes) if sizes else 0.0,
+        "lemmas": lemmas, "steps": steps,
+        "producer s": produce, "z3 on the core query s": z3_alone,
+        "producer/z3": produce / z3_alone if z3_alone else 0.0}
+    return f
+
+
+def limits(instances: Sequence[Any]) -> list[Any]:
+    """Figure (h) as :class:`~.suite.Limits` rows: every zigzag instance of the suite."""
+    from .suite import Limits
+    rows = []
+    for inst in instances:
+        if inst.family not in FAMILIES:
+            continue
+        lim = Limits(inst.name, "unsat certificates")
+        try:
+            lim.figures.update({f"(h) {k}": v for k, v in measure(inst.text).items()})
+        except Exception as e:      # reported in the table, never lost
+            lim.figures["(h) error"] = f"{type(e).__name__}: {e}"[:200]
+        rows.append(lim)
+    return rows
+
+
+def main(argv: list[str]) -> int:
+    root = Path(__file__).resolve().parents[2]
+    texts = [(Path(a).stem, Path(a).read_text(encoding="utf-8")) for a in argv
+             if not a.startswith("zigzag:")]
+    for a in argv:        # zigzag:N is the bench family with N walls
+        if a.startswith("zigzag:"):
+            from .families import zigzag
+            inst = zigzag(int(a.split(":", 1)[1]))
+            texts.append((inst.name, inst.text))
+    if not argv:
+        texts = [("zigzag", (root / "specs" / "zigzag.rimmp").read_text(encoding="utf-8"))]
+    for name, text in texts:
+        f = measure(text)
+        print(name + ": " + ", ".join(f"{k} {v:.3f}" if isinstance(v, float) else f"{k} {v}"
+                                      for k, v in f.items()), flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))
