@@ -88,9 +88,21 @@ def run(args) -> int:
 
 
 def _certify_unsat(spec, res, out_dir) -> list[dict]:
+    """The certificates go to a sibling first and move into ``out_dir`` when complete."""
     from ..certify.unsatcerts import certify_horizons
-    Path(out_dir).mkdir(parents=True, exist_ok=True)
-    return certify_horizons(spec, res, Path(out_dir))
+    from .interrupt import add_cleanup
+    final = Path(out_dir)
+    final.parent.mkdir(parents=True, exist_ok=True)
+    tmp = tempfile.mkdtemp(prefix=f".{final.name}.tmp-", dir=final.parent)
+    remove = add_cleanup(lambda: shutil.rmtree(tmp, ignore_errors=True))
+    try:
+        got = certify_horizons(spec, res, Path(tmp))
+        cancel.check()
+        _move_into(tmp, final)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+        remove()
+    return got
 
 
 def _certified_json(res, certs: list[dict] | None) -> dict:
