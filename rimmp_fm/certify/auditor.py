@@ -400,7 +400,8 @@ class _Audit:
         if not record_ok:
             return False
         got = check_no_plan(self.spec, c.unsat_upto or 0, c.unsat_certificates, c.problem,
-                            self.read, problem=c.problem, limits=self.limits)
+                            self.read, problem=c.problem, limits=self.limits,
+                            usage=self.res.usage)
         if got.ok:
             self.ok(f"{c.id}: '{text}' certified by {len(c.unsat_certificates)} unsat "
                     f"certificate(s); conflicting: {', '.join(got.why)}")
@@ -589,7 +590,8 @@ class _Audit:
             subject = f"pair-{i}"
             mine = [n for n in (cert_file(subject, k) for k in range(upto)) if n in files]
             got = check_no_plan(self.spec, upto, mine, subject, self.read, source=r["source"],
-                                target=r["target"], task=mission.task, limits=self.limits)
+                                target=r["target"], task=mission.task, limits=self.limits,
+                                usage=self.res.usage)
             if got.fallback:
                 self.ok(f"pair {i}: not certified ({got.reason}): the refuted pairs fall back "
                         "to two solvers")

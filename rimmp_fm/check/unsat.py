@@ -81,10 +81,11 @@ def count(cert: Any) -> dict[str, int]:
             "steps": len(rows["steps"]), "literals": lits, "work": work}
 
 
-def check_size(cert: Any, file: str, limits: AuditLimits = LIMITS) -> None:
+def check_size(cert: Any, file: str, limits: AuditLimits = LIMITS,
+               usage: dict[str, int] | None = None) -> None:
     """Refuse (:class:`~.reader.BundleFormatError`) a certificate beyond the audit's
-    limits, before anything of it is checked."""
-    meter = _Meter(limits, None)
+    limits, before anything of it is checked (``usage``: the largest counts seen)."""
+    meter = _Meter(limits, usage)
     for key, n in count(cert).items():
         meter(f"unsat_{key}", file, f"unsat-certificate {key}", n)
 

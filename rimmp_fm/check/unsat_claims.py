@@ -42,7 +42,8 @@ def check_no_plan(spec: Spec, upto: int, files: Sequence[str], subject: str,
                   read: Callable[[str], Any], problem: str | None = None,
                   source: Mapping[str, Any] | None = None,
                   target: Mapping[str, Any] | None = None, task: str | None = None,
-                  limits: AuditLimits = LIMITS) -> NoPlanCheck:
+                  limits: AuditLimits = LIMITS, usage: dict[str, int] | None = None
+                  ) -> NoPlanCheck:
     """Whether ``files`` certify "no plan with K < ``upto``" for the problem (or the
     pair ``source`` → ``target`` of ``task``); ``read`` gives a bundle file's JSON."""
     if not files:
@@ -58,7 +59,7 @@ def check_no_plan(spec: Spec, upto: int, files: Sequence[str], subject: str,
         if cert is None:
             return NoPlanCheck(False, False, name, "the certificate cannot be read")
         try:
-            check_size(cert, name, limits)
+            check_size(cert, name, limits, usage)
         except BundleFormatError as e:
             return NoPlanCheck(False, True, name, f"too large for the limits: {e.reason}")
         try:

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import dataclasses
 import importlib
+import shutil
 
 import pytest
 
@@ -294,9 +295,12 @@ def test_the_limits_are_one_frozen_record():
 
 
 # ------------------------------------------------------------ the solver budget
-def test_an_unsat_claim_not_re_run_within_the_budget_is_not_re_checked_never_confirmed():
-    from bundle_cases import CERTS
-    res = rimmp_fm.audit(CERTS / "zigzag", solver_budget=1e-6)
+def test_an_unsat_claim_not_re_run_within_the_budget_is_not_re_checked_never_confirmed(
+        tmp_path):
+    from bundle_cases import strip_unsat
+    b = copy_bundle("zigzag", tmp_path)
+    strip_unsat(b)       # without its unsat certificates the claim rests on the re-run
+    res = rimmp_fm.audit(b, solver_budget=1e-6)
     assert res.ok, res.lines()
     by = {(v.claim, v.statement): v for v in res.verdicts}
     v = by[("problem reach", "no plan with K < 10")]
@@ -307,16 +311,38 @@ def test_an_unsat_claim_not_re_run_within_the_budget_is_not_re_checked_never_con
         {"certified"}
 
 
-def test_refuted_pairs_not_re_run_within_the_budget_are_not_re_checked(h2_bundle):
-    res = rimmp_fm.audit(h2_bundle, lemmas=False, solver_budget=1e-6)
+def test_refuted_pairs_with_certificates_are_certified_without_solvers(h2_bundle):
+    res = rimmp_fm.audit(h2_bundle, use_solvers=False)
+    assert res.ok, res.lines()
+    part = next(v for v in res.verdicts if v.statement.startswith("no other system move"))
+    assert part.verdict == "certified" and "unsat certificates" in part.detail
+
+
+def test_a_tampered_pair_certificate_fails_the_mission_claim(h2_bundle, tmp_path):
+    b = _copy(h2_bundle, tmp_path)
+    edit_json(b / "unsat/pair-0/k1.json", lambda c: c["steps"][-1][2].pop())
+    rehash(b)
+    res = rimmp_fm.audit(b, use_solvers=False)
+    assert res.exit_code == 1
+    assert any(f.claim == "mission" and f.file == "unsat/pair-0/k1.json" for f in res.failures)
+
+
+def test_refuted_pairs_not_re_run_within_the_budget_are_not_re_checked(h2_bundle, tmp_path):
+    b = _copy(h2_bundle, tmp_path)
+    shutil.rmtree(b / "unsat")       # without certificates the pairs rest on the re-run
+    rehash(b)
+    res = rimmp_fm.audit(b, lemmas=False, solver_budget=1e-6)
     assert res.ok, res.lines()
     part = next(v for v in res.verdicts if v.statement.startswith("no other system move"))
     assert part.verdict == "not re-checked" and "0 of 3 pair(s)" in part.detail \
         and "budget" in part.detail
 
 
-def test_a_generous_budget_confirms_the_refuted_pairs(h2_bundle):
-    res = rimmp_fm.audit(h2_bundle, lemmas=False, solver_budget=600.0, rerun_timeout=300.0)
+def test_a_generous_budget_confirms_the_refuted_pairs(h2_bundle, tmp_path):
+    b = _copy(h2_bundle, tmp_path)
+    shutil.rmtree(b / "unsat")
+    rehash(b)
+    res = rimmp_fm.audit(b, lemmas=False, solver_budget=600.0, rerun_timeout=300.0)
     assert res.ok, res.lines()
     part = next(v for v in res.verdicts if v.statement.startswith("no other system move"))
     assert part.verdict == "confirmed"

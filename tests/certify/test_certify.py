@@ -66,13 +66,14 @@ def test_certifying_twice_gives_the_same_signed_bundle(tmp_path):
         assert committed == a.manifest
 
 
-def test_no_plan_is_claimed_confirmed_never_certified(tmp_path):
+def test_no_plan_is_certified_by_one_unsat_certificate_per_k(tmp_path):
     res = rimmp_fm.certify(NO_PLAN, tmp_path / "far", jobs=2)
     claim = next(c for c in res.claims if c["id"] == "problem cross")
     assert claim["kind"] == "no-plan" and claim["claim"] == "no plan within K_max = 1"
-    assert claim["certified"] is False and "no witness" in claim["reason"]
+    assert claim["certified"] is True and "unsat certificate" in claim["reason"]
+    assert claim["unsat_certificates"] == ["unsat/cross/k0.json", "unsat/cross/k1.json"]
     assert claim["answers"] == {"z3": ["unsat", "unsat"], "cvc5": ["unsat", "unsat"]}
-    assert claim["statement_by"] == "confirmed by z3 and cvc5"
+    assert claim["statement_by"] == "certified by unsat certificates; confirmed by z3 and cvc5"
     assert res.exit_code == 1
     plan = json.loads((res.path / "plans/cross.json").read_text())
     assert plan["status"] == "unsat" and plan["blame"] and plan["blame"][0]["file"] == "spec.rimmp"
@@ -80,15 +81,15 @@ def test_no_plan_is_claimed_confirmed_never_certified(tmp_path):
     assert audit.ok, audit.lines()
 
 
-def test_without_confirmation_an_unsat_claim_rests_on_one_solver(tmp_path):
+def test_without_confirmation_an_unsat_claim_is_certified_by_its_certificates(tmp_path):
     res = rimmp_fm.certify(NO_PLAN, tmp_path / "far", confirm=None, jobs=2)
     claim = next(c for c in res.claims if c["id"] == "problem cross")
     assert claim["evidence"] == "one solver" and claim["confirmed_by"] == ["z3"]
-    # the audit re-runs it on two solvers now, whatever the bundle had
+    # the certificates do not depend on a second solver
     audit = rimmp_fm.audit(res.path, lemmas=False)
-    assert audit.ok and any(v.claim == "problem cross" and v.verdict == "confirmed"
+    assert audit.ok and any(v.claim == "problem cross" and v.verdict == "certified"
                             for v in audit.verdicts)
-    assert "CLAIMED ONLY" in (res.path / "README.txt").read_text()
+    assert "CERTIFIED" in (res.path / "README.txt").read_text()
 
 
 def test_a_foreign_directory_is_never_overwritten(tmp_path):

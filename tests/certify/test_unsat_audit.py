@@ -8,9 +8,8 @@ import shutil
 import pytest
 
 import rimmp_fm
-from bundle_cases import CERTS, copy_bundle, edit_json
+from bundle_cases import CERTS, copy_bundle, edit_json, strip_unsat
 from rimmp_fm.certify.bundle import rehash
-from test_audit_attacks import _rewrite_readme
 
 
 def _verdicts(res, claim="problem reach"):
@@ -70,18 +69,7 @@ def test_the_certificate_of_k_minus_2_for_k_minus_1_fails_the_claim(tmp_path):
 
 def test_a_missing_certificate_list_falls_back_to_two_solvers_and_says_so(tmp_path):
     b = copy_bundle("zigzag", tmp_path)
-
-    def drop(m):
-        claim = m["claims"][0]
-        del claim["unsat_certificates"]
-        claim["files"] = claim["files"][:1]
-        claim["certified"] = True
-        from rimmp_fm.certify.claims import UNSAT_REASON
-        claim["reason"] = UNSAT_REASON
-    edit_json(b / "manifest.json", drop)
-    shutil.rmtree(b / "unsat")
-    _rewrite_readme(b)
-    rehash(b)
+    strip_unsat(b)
     res = rimmp_fm.audit(b, use_solvers=False)
     assert res.ok, res.lines()
     assert _verdicts(res)["no plan with K < 10"][0] == "not re-checked"
