@@ -69,3 +69,35 @@ def test_the_norm_is_exact_when_rational_and_a_lower_bound_otherwise():
     assert norm_lower(F(3), F(4)) == 5
     n = norm_lower(F(1), F(1))
     assert n * n < 2 < (n + F(1, 10 ** 13)) ** 2
+
+
+def _random_world(seed: int) -> str:
+    """A seeded world: two or three obstacles (one with slanted facets, whose norms
+    are irrational), an exit region and a step bound."""
+    import random
+    rnd = random.Random(seed)
+    lines = ["spec rnd", "workspace box(0, 0, 12, 8)"]
+    for i, x in enumerate(rnd.sample([3, 5, 7, 9], rnd.choice([2, 3]))):
+        lo, hi = (0, rnd.choice([4, 5, 6])) if i % 2 == 0 else (rnd.choice([2, 3, 4]), 8)
+        if i == 0:
+            lines.append(f"obstacle o{i} polygon[({x}, {lo}), ({x + 1}, {lo}), "
+                         f"({x + 1.5}, {hi}), ({x - 0.5}, {hi})]")
+        else:
+            lines.append(f"obstacle o{i} box({x}, {lo}, {x + 1}, {hi})")
+    step = rnd.choice([3, 4, 5])
+    lines += ["region exit box(10.5, 0.5, 11.5, 1.5)",
+              "robot R1 controllable {",
+              "  radius 0.25  accel -1.0 .. 0.5  speed 0 .. 1  delay 0.1  start (1, 1, 0)", "}",
+              "task go for R1 { action move { } }",
+              "problem reach for R1 using go {", "  goal inside(exit)", "  horizon 9",
+              f"  require G (px' - px <= {step} & px - px' <= {step} & py' - py <= {step} "
+              f"& py - py' <= {step})", "}"]
+    return "\n".join(lines) + "\n"
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_the_core_query_agrees_with_the_planner_on_seeded_worlds(seed):
+    spec = load_spec(_random_world(seed))
+    answers = _production(spec, problem="reach")
+    for k, status in enumerate(answers):
+        assert z3_status(encode(spec, k, "reach")) == status, f"seed {seed}, K = {k}"
