@@ -38,6 +38,7 @@ class Simplex:
         self.lo: list[tuple[Delta, Any] | None] = []
         self.hi: list[tuple[Delta, Any] | None] = []
         self.trail: list[tuple[int, bool, tuple[Delta, Any] | None]] = []
+        self.dirty: set[int] = set()     # basic variables that may violate a bound
 
     def _new(self) -> int:
         self.beta.append(ZERO)
@@ -92,7 +93,9 @@ class Simplex:
         opp = other[s]
         if opp is not None and (value < opp[0] if upper else value > opp[0]):
             return [(reason, Fraction(1)), (opp[1], Fraction(1))]
-        if s not in self.rows and (self.beta[s] > value if upper else self.beta[s] < value):
+        if s in self.rows:
+            self.dirty.add(s)
+        elif self.beta[s] > value if upper else self.beta[s] < value:
             self._update(s, value)
         return None
 
@@ -102,6 +105,7 @@ class Simplex:
             a = row.get(x)
             if a is not None:
                 self.beta[b] = _add(self.beta[b], _mul(delta, a))
+                self.dirty.add(b)
         self.beta[x] = value
 
     def _pivot(self, b: int, x: int) -> None:
@@ -124,8 +128,10 @@ class Simplex:
     def check(self) -> list[tuple[Any, Fraction]] | None:
         """None if the bounds are satisfiable, else the conflict's Farkas combination."""
         while True:
+            # every basic variable outside ``dirty`` is within its bounds, so the
+            # smallest violated one (Bland's rule) is among the dirty ones
             bad = None
-            for b in sorted(self.rows):
+            for b in sorted(self.dirty):
                 lo, hi = self.lo[b], self.hi[b]
                 if lo is not None and self.beta[b] < lo[0]:
                     bad = (b, True)
@@ -133,6 +139,7 @@ class Simplex:
                 if hi is not None and self.beta[b] > hi[0]:
                     bad = (b, False)
                     break
+                self.dirty.discard(b)
             if bad is None:
                 return None
             b, up = bad
@@ -153,6 +160,8 @@ class Simplex:
             theta = _mul(_add(target, _mul(self.beta[b], Fraction(-1))), 1 / a)
             self._update(enter, _add(self.beta[enter], theta))
             self._pivot(b, enter)
+            self.dirty.discard(b)          # now non-basic, at its bound
+            self.dirty.add(enter)
 
     def _explain(self, b: int, up: bool) -> list[tuple[Any, Fraction]]:
         """The row's bounds: b below its lower bound (``up``) or above its upper."""
