@@ -286,6 +286,10 @@ class _Audit:
         docs = {n: self.read(n) for n in names
                 if n not in self.bad_files and (self.dir / n).is_file()}
         check_bundle(self.spec, docs, self.limits, self.res.usage)
+        from ..check.unsat import check_size
+        for name in manifest["files"]:      # each unsat certificate, before any is checked
+            if name.startswith("unsat/") and name not in self.bad_files:
+                check_size(self.read(name), name, self.limits, self.res.usage)
 
     # ---------------------------------------------------------- 2. spec
     def load_spec(self, manifest) -> bool:
@@ -395,7 +399,7 @@ class _Audit:
     def unsat_certified(self, c: ProblemClaim, text: str, record_ok: bool) -> bool:
         """The "no" of ``c`` decided by its unsat certificates (the core's
         check/unsat_claims.py): True if a verdict was given, False to fall back to
-        two solvers (no certificate, too large, a spec the core cannot encode)."""
+        two solvers (no certificate, a spec the core cannot encode)."""
         from ..check.unsat_claims import check_no_plan
         if not record_ok:
             return False

@@ -3,8 +3,9 @@
 For a claim "no plan with K < n" every K in 0..n-1 gets the certificate the
 certifying producer (:mod:`rimmp_fm.tmp.unsatcert`) finds for the core's own
 query (:mod:`rimmp_fm.check.unsat_encode`).  All or nothing: if one K is not
-refuted within the budget (or the core cannot encode the spec), none is
-written and the claim rests on two solvers, as before.
+refuted within the budget, its certificate is beyond the audit's limits, or
+the core cannot encode the spec, none is written and the claim rests on two
+solvers, as before.
 """
 from __future__ import annotations
 
@@ -17,6 +18,17 @@ from .serialize import write_json
 
 #: seconds the producer may spend on one query
 PRODUCER_TIMEOUT = 120.0
+
+
+def _fits(cert: dict[str, Any]) -> bool:
+    """Within the audit's limits (a larger one would make the bundle malformed)."""
+    from ..check.reader import BundleFormatError
+    from ..check.unsat import check_size
+    try:
+        check_size(cert, "unsat certificate")
+    except BundleFormatError:
+        return False
+    return True
 
 
 def write_unsat_certificates(out: Path, spec, upto: int | None, subject: str,
@@ -35,7 +47,7 @@ def write_unsat_certificates(out: Path, spec, upto: int | None, subject: str,
         except Unsupported:
             return ()
         got = prove_unsat(q, timeout=timeout)
-        if got.status != "unsat" or got.certificate is None:
+        if got.status != "unsat" or got.certificate is None or not _fits(got.certificate):
             return ()
         certs.append(got.certificate)
     names = tuple(cert_file(subject, k) for k in range(upto))

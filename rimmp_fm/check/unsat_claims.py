@@ -4,9 +4,11 @@ One certificate per K (``unsat/<subject>/k<K>.json``, :func:`cert_file`), each
 checked by :func:`.unsat.check_unsat` against the query the core derives now
 (:func:`.unsat_encode.encode`).  The claim is *certified* iff every K in
 0..n-1 has one and every one is accepted.  A claim with no certificates, a
-certificate beyond the limits, or a spec the core cannot encode is *not*
-certified here (``fallback``: the audit falls back to two solvers and says
-why); a certificate that is present and rejected is a failure.
+spec the core cannot encode is *not* certified here (``fallback``: the audit
+falls back to two solvers and says why); a certificate that is present and
+rejected is a failure, and one beyond the limits makes the bundle malformed
+(:class:`~.reader.BundleFormatError`, like every other limit; the producer
+never writes one, so its claim rests on two solvers instead).
 """
 from __future__ import annotations
 
@@ -15,7 +17,6 @@ from typing import Any, Callable, Mapping, Sequence
 
 from ..lang.model import Spec
 from .limits import LIMITS, AuditLimits
-from .reader import BundleFormatError
 from .unsat import check_size, check_unsat, why
 from .unsat_encode import Unsupported, encode
 
@@ -58,10 +59,7 @@ def check_no_plan(spec: Spec, upto: int, files: Sequence[str], subject: str,
         cert = read(name)
         if cert is None:
             return NoPlanCheck(False, False, name, "the certificate cannot be read")
-        try:
-            check_size(cert, name, limits, usage)
-        except BundleFormatError as e:
-            return NoPlanCheck(False, True, name, f"too large for the limits: {e.reason}")
+        check_size(cert, name, limits, usage)     # beyond the limits: malformed (exit 2)
         try:
             q = encode(spec, k, problem, source, target, task)
         except Unsupported as e:

@@ -76,8 +76,21 @@ def test_a_missing_certificate_list_falls_back_to_two_solvers_and_says_so(tmp_pa
     assert any("falls back to two solvers" in line for line in res.checked)
 
 
-def test_a_certificate_beyond_the_limits_is_not_certified(tmp_path):
+def test_a_certificate_beyond_the_limits_makes_the_bundle_malformed():
     from rimmp_fm.check.limits import AuditLimits
     res = rimmp_fm.audit(CERTS / "zigzag", use_solvers=False, limits=AuditLimits(unsat_lemmas=1))
-    assert _verdicts(res)["no plan with K < 10"][0] != "certified"
-    assert any("too large" in line for line in res.checked)
+    assert res.exit_code == 2
+    assert "unsat-certificate lemmas exceeds the audit's limit of 1" in res.failures[0].reason
+
+
+def test_the_producer_writes_no_certificate_beyond_the_limits(tmp_path, monkeypatch):
+    import dataclasses
+    from rimmp_fm import load_spec
+    from rimmp_fm.certify import unsatcerts
+    from rimmp_fm.check import limits, unsat
+    monkeypatch.setattr(unsat, "LIMITS", dataclasses.replace(limits.LIMITS, unsat_steps=1))
+    monkeypatch.setattr(unsat.check_size, "__defaults__",
+                        (dataclasses.replace(limits.LIMITS, unsat_steps=1), None))
+    spec = load_spec(CERTS / "zigzag" / "spec.rimmp")
+    assert unsatcerts.write_unsat_certificates(tmp_path, spec, 8, "reach", problem="reach") == ()
+    assert not (tmp_path / "unsat").exists()
