@@ -328,11 +328,31 @@ class _Solver:
         }
 
 
+RELAXED = ("obstacle ",)   # the groups the first attempt leaves out
+
+
 def prove_unsat(q: Query, timeout: float | None = None,
-                max_conflicts: int = 1_000_000) -> Proved:
-    """Solve the core's query ``q``; with "unsat", the certificate that refutes it."""
+                max_conflicts: int = 1_000_000, relax: bool = False) -> Proved:
+    """Solve the core's query ``q``; with "unsat", the certificate that refutes it.
+
+    With ``relax``, first without the obstacles' clauses (as ITMP's free-space
+    pre-pass does): a refutation of a subset of the query's clauses refutes the
+    query.  Off by default: measured on zigzag8, the first-found refutations are
+    the same, and the relaxed query's *sat* answers at the larger K cost 2.6x."""
     t0 = time.monotonic()
-    s = _Solver(q, None if timeout is None else t0 + timeout, max_conflicts)
+    deadline = None if timeout is None else t0 + timeout
+    keep = [i for i, g in enumerate(q.groups) if not g.startswith(RELAXED)]
+    if relax and len(keep) < len(q.clauses):
+        free = Query(q.nvars, [q.clauses[i] for i in keep], q.atoms, q.names,
+                     [q.groups[i] for i in keep], q.origins, q.digest)
+        got = _run(free, deadline, max_conflicts, t0)
+        if got.status == "unsat":
+            return got
+    return _run(q, deadline, max_conflicts, t0)
+
+
+def _run(q: Query, deadline: float | None, max_conflicts: int, t0: float) -> Proved:
+    s = _Solver(q, deadline, max_conflicts)
     status, final = s.run()
     cert = s.certificate(final) if status == "unsat" and final is not None else None
     lemmas = len(cert["lemmas"]) if cert else 0
