@@ -17,7 +17,7 @@ from rimmp_fm.certify.claims import ProblemClaim
 from rimmp_fm.certify.readme import readme_text
 from rimmp_fm.status import SolverStatus
 
-from bundle_cases import CERTS, ROOT, SPECS, copy_bundle, edit_json, reasons
+from bundle_cases import CERTS, ROOT, SPECS, copy_bundle, edit_json, reasons, strip_unsat
 
 
 def _audit(b, **kw):
@@ -82,8 +82,10 @@ def test_an_extra_claim_for_an_unknown_problem_is_rejected(tmp_path):
     b = copy_bundle("zigzag", tmp_path)
 
     def add(m):
+        certs = [f.replace("/reach/", "/elsewhere/")
+                 for f in m["claims"][0].get("unsat_certificates", [])]
         c = dict(m["claims"][0], id="problem elsewhere", problem="elsewhere",
-                 files=["plans/elsewhere.json"])
+                 files=["plans/elsewhere.json"] + certs, unsat_certificates=certs)
         m["claims"].append(c)
     edit_json(b / "manifest.json", add)
     rehash(b)
@@ -329,7 +331,8 @@ def test_audit_against_the_reviewers_own_spec(tmp_path):
 
 def test_the_cli_prints_the_manifest_sha256_first(tmp_path, capsys):
     from rimmp_fm.cli.main import main
-    b = copy_bundle("zigzag", tmp_path)   # its "no shorter plan" needs a solver re-run
+    b = copy_bundle("zigzag", tmp_path)
+    strip_unsat(b)      # without its unsat certificates "no shorter plan" needs a re-run
     digest = __import__("hashlib").sha256((b / "manifest.json").read_bytes()).hexdigest()
     assert main(["audit", str(b), "--no-solvers"]) == 0
     text = capsys.readouterr().out
@@ -359,7 +362,7 @@ def test_an_honest_unrealizable_bundle_over_computed_moves_passes_its_own_audit(
     refuted_part = next(s for s in verdicts if s.startswith("no other system move: "))
     assert verdicts == {
         "unrealizable: the counter-strategy against the recorded system moves": "certified",
-        refuted_part: "confirmed"}
+        refuted_part: "certified"}      # every pair's unsat certificates (unsat/pair-<i>/)
     used = int(refuted_part.split()[4])
     assert 0 < used <= len(pairs) and refuted_part.endswith(f"(of {len(pairs)} recorded)")
     # drop the refuted pairs: the counter-strategy no longer shows that no move is missing
