@@ -10,7 +10,8 @@ against z3 alone on the same core query.  Targets: with/without <= 3x on
 zigzag with 16 walls, checking/solving <= 1x.  Ratios are within one run.
 
 ``python -m rimmp_fm.bench.unsat_figure [SPEC…]`` measures spec files (default:
-``specs/zigzag.rimmp``); the suites measure the zigzag instances (:func:`limits`).
+``specs/zigzag.rimmp``; ``zigzag:N`` is the family's N-wall instance); the suites
+measure their smallest zigzag instance (:func:`limits`).
 """
 from __future__ import annotations
 
@@ -94,12 +95,12 @@ def measure(text: str, timeout: float = 120.0) -> dict[str, float | int | str]:
 
 
 def limits(instances: Sequence[Any]) -> list[Any]:
-    """Figure (h) as :class:`~.suite.Limits` rows: every zigzag instance of the suite."""
+    """Figure (h) as :class:`~.suite.Limits` rows: the smallest zigzag instance of the
+    suite (zigzag24 would take the producer many minutes; measure zigzag:16 alone)."""
     from .suite import Limits
     rows = []
-    for inst in instances:
-        if inst.family not in FAMILIES:
-            continue
+    mine = [i for i in instances if i.family in FAMILIES]
+    for inst in sorted(mine, key=lambda i: i.size)[:1]:
         lim = Limits(inst.name, "unsat certificates")
         try:
             lim.figures.update({f"(h) {k}": v for k, v in measure(inst.text).items()})
