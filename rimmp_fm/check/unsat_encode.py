@@ -92,11 +92,11 @@ def atom_key(coefs: Mapping[str, Fraction], strict: bool, const: Fraction
     """The canonical atom of Σ coefs·x <= const (< if strict) and whether the
     constraint is that atom (True) or its negation (False); a constant
     constraint is its truth value (a bool, no atom)."""
-    items = sorted((v, Fraction(c)) for v, c in coefs.items() if c != 0)
+    items = sorted((v, _frac(c)) for v, c in coefs.items() if c)
     if not items:
         return (0 < const) if strict else (0 <= const)
     lead = items[0][1]
-    const = Fraction(const)
+    const = _frac(const)
     if abs(lead) != 1:      # (the common case |lead| = 1 needs no division)
         scale = 1 / abs(lead)
         items = [(v, c * scale) for v, c in items]
@@ -105,6 +105,11 @@ def atom_key(coefs: Mapping[str, Fraction], strict: bool, const: Fraction
         return Atom(tuple(items), strict, const), True
     # -e <= -c  is  e >= c  is  ¬(e < c);  -e < -c  is  ¬(e <= c)
     return Atom(tuple((v, -c) for v, c in items), not strict, -const), False
+
+
+def _frac(x: Any) -> Fraction:
+    """``x`` as a Fraction (without a new one when it is one already: they are slow)."""
+    return x if type(x) is Fraction else Fraction(x)
 
 
 def norm_lower(hx: Fraction, hy: Fraction) -> Fraction:
