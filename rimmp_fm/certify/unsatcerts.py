@@ -63,9 +63,10 @@ def certify_horizons(spec, res, out_dir: Path | None = None,
                      timeout: float = PRODUCER_TIMEOUT) -> list[dict[str, Any]]:
     """For every unsat K of the PlanResult ``res``: the producer's certificate of the
     core's query, re-checked by the core now (``rimmp-check plan --certify-unsat``).
-    One record per unsat K: ``{"k", "certified", "file"?, "reason"?}``; with
+    One record per unsat K: ``{"k", "certified", "why"?, "file"?, "reason"?}``
+    (``why``: the constraints the refutation uses, with their spec lines); with
     ``out_dir`` the accepted certificates are written there as ``k<K>.json``."""
-    from ..check.unsat import check_unsat
+    from ..check.unsat import check_unsat, why
     from ..tmp.unsatcert import prove_unsat
     out = []
     for h in res.horizons:
@@ -84,6 +85,7 @@ def certify_horizons(spec, res, out_dir: Path | None = None,
         else:
             check = check_unsat(got.certificate, q)
             rec["certified"] = check.ok
+            rec["why"] = why(check, q.origins)      # the spec lines the refutation uses
             if not check.ok:
                 rec["reason"] = f"the core rejects the certificate: {check.reason}"
             elif out_dir is not None:

@@ -77,7 +77,8 @@ def run(args) -> int:
         print_plan(res)
         for rec in certs or ():
             print(f"K = {rec['k']}: unsat " + ("certified (the trusted core re-checked its "
-                  "certificate)" if rec["certified"] else f"not certified: {rec['reason']}"))
+                  f"certificate); conflicting: {', '.join(rec['why'])}" if rec["certified"]
+                  else f"not certified: {rec['reason']}"))
     for line in res.blame_lines():
         print(line, file=sys.stderr)
     if not decides:
@@ -116,6 +117,7 @@ def _certified_json(res, certs: list[dict] | None) -> dict:
             bool(rec and rec["certified"])
         if rec and rec.get("file"):
             h["certificate"] = rec["file"]
+            h["conflicting"] = rec["why"]
     return d
 
 
