@@ -9,15 +9,34 @@ solvers, as before.
 """
 from __future__ import annotations
 
+import json
 from pathlib import Path
 from typing import Any, Mapping
 
 from ..check.unsat_claims import cert_file
 from ..check.unsat_encode import Unsupported, encode
-from .serialize import write_json
 
 #: seconds the producer may spend on one query
 PRODUCER_TIMEOUT = 120.0
+
+
+def dump_certificate(cert: dict[str, Any]) -> str:
+    """A certificate as JSON with one atom, clause or step per line (compact: a
+    certificate has thousands of short rows)."""
+    parts = []
+    for key, value in cert.items():
+        if isinstance(value, list) and value:
+            rows = ",\n  ".join(json.dumps(r, ensure_ascii=False, separators=(",", ":"))
+                                 for r in value)
+            parts.append(f"{json.dumps(key)}: [\n  {rows}]")
+        else:
+            parts.append(f"{json.dumps(key)}: {json.dumps(value, ensure_ascii=False)}")
+    return "{" + ",\n ".join(parts) + "}\n"
+
+
+def _write(path: Path, cert: dict[str, Any]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(dump_certificate(cert), encoding="utf-8")
 
 
 def _fits(cert: dict[str, Any]) -> bool:
@@ -52,7 +71,7 @@ def write_unsat_certificates(out: Path, spec, upto: int | None, subject: str,
         certs.append(got.certificate)
     names = tuple(cert_file(subject, k) for k in range(upto))
     for name, cert in zip(names, certs):
-        write_json(Path(out) / name, cert)
+        _write(Path(out) / name, cert)
     return names
 
 
@@ -90,7 +109,7 @@ def certify_horizons(spec, res, out_dir: Path | None = None,
                 rec["reason"] = f"the core rejects the certificate: {check.reason}"
             elif out_dir is not None:
                 name = f"k{h.k}.json"
-                write_json(Path(out_dir) / name, got.certificate)
+                _write(Path(out_dir) / name, got.certificate)
                 rec["file"] = name
         out.append(rec)
     return out
