@@ -36,7 +36,7 @@ from typing import Any, Mapping
 
 from .limits import LIMITS, AuditLimits, _Meter
 from .reader import BadNumber, rational
-from .unsat_encode import Atom, Query, atom_key
+from .unsat_cnf import Atom, Query, atom_key
 
 FORMAT = "rimmp-fm unsat certificate"
 VERSION = 1

@@ -1,0 +1,160 @@
+"""Clauses over atoms: the form of the trusted core's queries (:mod:`.unsat_encode`).
+
+An :class:`Atom` is a canonical linear constraint Σ a_i·x_i <= c or < c (the
+variables sorted by name, the first coefficient 1; :func:`atom_key`); a
+:class:`Query` is DIMACS clauses, the atom behind each atom variable, and the
+group (spec line) of every clause; :class:`Cnf` builds one with constant folding
+and shared Tseitin gates; :func:`digest` is the sha256 a certificate names.
+"""
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any, Mapping, Sequence
+
+
+@dataclass(frozen=True)
+class Atom:
+    """The canonical linear constraint Σ coef·var <= const (< const if strict)."""
+
+    coefs: tuple[tuple[str, Fraction], ...]
+    strict: bool
+    const: Fraction
+
+    def text(self) -> str:
+        lhs = " + ".join(f"{c}*{v}" for v, c in self.coefs)
+        return f"{lhs} {'<' if self.strict else '<='} {self.const}"
+
+
+@dataclass
+class Query:
+    """Clauses over integer variables (DIMACS literals), the atom behind each
+    atom variable, a name for every variable and the group of every clause."""
+
+    nvars: int
+    clauses: list[tuple[int, ...]]
+    atoms: dict[int, Atom]
+    names: dict[int, str]
+    groups: list[str]                   # clause i comes from groups[i]
+    origins: dict[str, Any] = field(default_factory=dict)   # group -> SourcePos | None
+    digest: str = ""
+
+
+def atom_key(coefs: Mapping[str, Fraction], strict: bool, const: Fraction
+             ) -> tuple[Atom, bool] | bool:
+    """The canonical atom of Σ coefs·x <= const (< if strict) and whether the
+    constraint is that atom (True) or its negation (False); a constant
+    constraint is its truth value (a bool, no atom)."""
+    items = sorted((v, _frac(c)) for v, c in coefs.items() if c)
+    if not items:
+        return (0 < const) if strict else (0 <= const)
+    lead = items[0][1]
+    const = _frac(const)
+    if abs(lead) != 1:      # (the common case |lead| = 1 needs no division)
+        scale = 1 / abs(lead)
+        items = [(v, c * scale) for v, c in items]
+        const = const * scale
+    if lead > 0:
+        return Atom(tuple(items), strict, const), True
+    # -e <= -c  is  e >= c  is  ¬(e < c);  -e < -c  is  ¬(e <= c)
+    return Atom(tuple((v, -c) for v, c in items), not strict, -const), False
+
+
+def _frac(x: Any) -> Fraction:
+    """``x`` as a Fraction (without a new one when it is one already: they are slow)."""
+    return x if type(x) is Fraction else Fraction(x)
+
+
+TRUE = 1   # variable 1 is true (unit clause 1): constants fold into it
+
+
+class Cnf:
+    """Clauses with constant folding and shared Tseitin gates."""
+
+    def __init__(self) -> None:
+        self.n = 1
+        self.clauses: list[tuple[int, ...]] = [(TRUE,)]
+        self.groups: list[str] = ["true"]
+        self.group = "true"
+        self.names: dict[int, str] = {TRUE: "true"}
+        self.by_name: dict[str, int] = {}
+        self.atoms: dict[int, Atom] = {}
+        self.by_atom: dict[tuple[Any, ...], int] = {}
+        self.gates: dict[tuple[int, ...], int] = {}
+
+    def fresh(self, name: str) -> int:
+        self.n += 1
+        self.names[self.n] = name
+        return self.n
+
+    def var(self, name: str) -> int:
+        v = self.by_name.get(name)
+        if v is None:
+            v = self.by_name[name] = self.fresh(name)
+        return v
+
+    def add(self, lits: Sequence[int]) -> None:
+        if TRUE in lits:
+            return
+        out = tuple(sorted({x for x in lits if x != -TRUE}))
+        if any(-x in out for x in out):
+            return
+        self.clauses.append(out)
+        self.groups.append(self.group)
+
+    def linear(self, coefs: Mapping[str, Fraction], strict: bool, const: Fraction) -> int:
+        got = atom_key(coefs, strict, const)
+        if isinstance(got, bool):
+            return TRUE if got else -TRUE
+        atom, positive = got
+        key = (tuple((n, c.numerator, c.denominator) for n, c in atom.coefs), atom.strict,
+               atom.const.numerator, atom.const.denominator)   # ints hash fast, Fractions not
+        v = self.by_atom.get(key)
+        if v is None:
+            v = self.by_atom[key] = self.fresh(atom.text())
+            self.atoms[v] = atom
+        return v if positive else -v
+
+    def and_(self, lits: Sequence[int]) -> int:
+        s = sorted({x for x in lits if x != TRUE})
+        if -TRUE in s or any(-x in s for x in s):
+            return -TRUE
+        if not s:
+            return TRUE
+        if len(s) == 1:
+            return s[0]
+        key = tuple(s)
+        g = self.gates.get(key)
+        if g is None:
+            g = self.gates[key] = self.fresh("and")
+            for x in s:
+                self.add((-g, x))
+            self.add([g] + [-x for x in s])
+        return g
+
+    def or_(self, lits: Sequence[int]) -> int:
+        return -self.and_([-x for x in lits])
+
+    def iff(self, a: int, b: int) -> int:
+        return self.and_([self.or_([-a, b]), self.or_([a, -b])])
+
+    def exactly_one(self, lits: Sequence[int]) -> None:
+        self.add(lits)
+        for i in range(len(lits)):
+            for j in range(i + 1, len(lits)):
+                self.add((-lits[i], -lits[j]))
+
+
+def digest(q: Query) -> str:
+    """sha256 over the printed query: header, every clause, every atom."""
+    h = hashlib.sha256()
+    h.update(f"p cnf {q.nvars} {len(q.clauses)}\n".encode())
+    for cl in q.clauses:
+        h.update((" ".join(map(str, cl)) + " 0\n").encode())
+    for v in sorted(q.atoms):
+        h.update(f"a {v} {q.atoms[v].text()}\n".encode())
+    return h.hexdigest()
+
+
+__all__ = ["Atom", "Query", "Cnf", "TRUE", "atom_key", "digest"]
