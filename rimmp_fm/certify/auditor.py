@@ -342,6 +342,10 @@ class _Audit:
         docs = {n: self.read(n) for n in names
                 if n not in self.bad_files and (self.dir / n).is_file()}
         check_bundle(self.spec, docs, self.limits, self.res.usage)
+        from ..check.unsat import check_size
+        for name in manifest["files"]:      # each unsat certificate, before any is checked
+            if name.startswith("unsat/") and name not in self.bad_files:
+                check_size(self.read(name), name, self.limits, self.res.usage)
 
     # ---------------------------------------------------------- 2. spec
     def load_spec(self, manifest: dict[str, Any]) -> bool:
@@ -415,7 +419,12 @@ class _Audit:
 
     def needed(self, files: dict[str, str], claims: list[Claim]) -> None:
         have = {c.id for c in claims}
-        found = REC.unneeded(files, REC.needed_files(claims, self.fixed_files()),
+        need = REC.needed_files(claims, self.fixed_files())
+        if any(isinstance(c, MissionClaim) and c.rests_on_refuted for c in claims):
+            # the refuted pairs' unsat certificates: which rows they are for is known only
+            # once refuted.json is read, so each is checked there (pairs_certified)
+            need |= {n for n in files if REC.pair_certificate(n) is not None}
+        found = REC.unneeded(files, need,
                              [cid for cid in self.expected if cid not in have])
         self.report(found)
         for f in found:
@@ -433,8 +442,33 @@ class _Audit:
         if c.unsat_upto:
             text = (f"no plan within K_max = {c.k_max}" if c.status == SolverStatus.UNSAT
                     else f"no plan with K < {c.k}")
-            self.unsat_part(c.id, text, c.file, ok and bool(checked), c.unsat_upto,
-                            problem=c.problem)
+            if not self.unsat_certified(c, text, ok and bool(checked)):
+                self.unsat_part(c.id, text, c.file, ok and bool(checked), c.unsat_upto,
+                                problem=c.problem)
+
+    def unsat_certified(self, c: ProblemClaim, text: str, record_ok: bool) -> bool:
+        """The "no" of ``c`` decided by its unsat certificates (the core's
+        check/unsat_claims.py): True if a verdict was given, False to fall back to
+        two solvers (no certificate, a spec the core cannot encode)."""
+        from ..check.unsat_claims import check_no_plan
+        if not record_ok:
+            return False
+        got = check_no_plan(self.spec, c.unsat_upto or 0, c.unsat_certificates, c.problem,
+                            self.read, problem=c.problem, limits=self.limits,
+                            usage=self.res.usage)
+        if got.ok:
+            self.ok(f"{c.id}: '{text}' certified by {len(c.unsat_certificates)} unsat "
+                    f"certificate(s); conflicting: {', '.join(got.why)}")
+            self.verdict(c.id, text, Verdict.CERTIFIED,
+                         "every K refuted by an unsat certificate the trusted core re-checks")
+            return True
+        if got.fallback:
+            self.ok(f"{c.id}: '{text}' is not certified ({got.reason}): falls back to two "
+                    "solvers")
+            return False
+        self.fail(got.file, f"unsat certificate rejected: {got.reason}", c.id)
+        self.verdict(c.id, text, Verdict.FAILED, got.reason)
+        return True
 
     def problem_record(self, c: ProblemClaim, checked: list[bool]) -> None:
         d = self.read(c.file)
@@ -526,6 +560,8 @@ class _Audit:
             return
         from ..check.limits import check_reruns
         check_reruns(len(used), self.limits, self.res.usage)      # before any pair is re-run
+        if self.pairs_certified(c, used, say):
+            return
         if not self.use_solvers:
             say(Verdict.NOT_RECHECKED, NO_SOLVERS)
             return
@@ -552,6 +588,56 @@ class _Audit:
             say(*pairs_verdict(0, 0, 0, self.budget))
         for n, (i, r) in enumerate(used):
             self.queue.append(_Job(upto * len(SOLVERS), f"{c.id}\0{n:09d}", pair(i, r)))
+
+    def pairs_certified(self, c: MissionClaim, used: list[tuple[int, Any]],
+                        say: Callable[[Verdict, str], None]) -> bool:
+        """Every refuted pair ``c`` relies on decided by its unsat certificates
+        (``unsat/pair-<i>/k<K>.json``, the core's check/unsat_claims.py): True if a
+        verdict was given, False to fall back to two solvers."""
+        from ..check.unsat_claims import cert_file, check_no_plan
+        mission, files = self.spec.mission, self.manifest_data.get("files") or {}
+        upto = mission.horizon + 1
+        for i, r in used:
+            subject = f"pair-{i}"
+            mine = [n for n in (cert_file(subject, k) for k in range(upto)) if n in files]
+            got = check_no_plan(self.spec, upto, mine, subject, self.read, source=r["source"],
+                                target=r["target"], task=mission.task, limits=self.limits,
+                                usage=self.res.usage)
+            if got.fallback:
+                self.ok(f"pair {i}: not certified ({got.reason}): the refuted pairs fall back "
+                        "to two solvers")
+                return False
+            if not got.ok:
+                self.fail(got.file, f"unsat certificate of pair {i} rejected: {got.reason}", c.id)
+                say(Verdict.FAILED, got.reason)
+                return True
+        # every other pair certificate listed is checked too: no listed file goes unread
+        done = {i for i, _ in used}
+        for name in sorted(files):
+            at = REC.pair_certificate(name)
+            if at is None or at[0] in done:
+                continue
+            i, k = at
+            if i >= len(self.refuted_rows) or k >= upto:
+                self.fail(name, f"no refuted pair {i} at K = {k} needs this certificate", c.id)
+                say(Verdict.FAILED, SEE_FAILURES)
+                return True
+            done.add(i)
+            r = self.refuted_rows[i]
+            subject = f"pair-{i}"
+            mine = [n for n in (cert_file(subject, k) for k in range(upto)) if n in files]
+            got = check_no_plan(self.spec, upto, mine, subject, self.read, source=r["source"],
+                                target=r["target"], task=mission.task, limits=self.limits,
+                                usage=self.res.usage)
+            if not got.ok:
+                self.fail(got.file or name, f"unsat certificate of pair {i} rejected: "
+                                            f"{got.reason}", c.id)
+                say(Verdict.FAILED, SEE_FAILURES)
+                return True
+        say(Verdict.CERTIFIED, f"every one of the {len(used)} pair(s) "
+                     f"refuted at every K <= {mission.horizon} by unsat certificates the "
+                     "trusted core re-checks")
+        return True
 
     def strategy(self, c: MissionClaim, checked: list[bool]) -> None:
         file = str(c.file)

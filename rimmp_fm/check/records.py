@@ -308,6 +308,15 @@ def used_pairs(rows: Sequence[Mapping[str, Any]], used: frozenset[Any]
 
 
 # ------------------------------------------------------------ files
+def pair_certificate(name: str) -> tuple[int, int] | None:
+    """(pair, K) of a refuted pair's unsat certificate ``unsat/pair-<i>/k<K>.json``."""
+    m = _PAIR_CERT.fullmatch(name)
+    return (int(m[1]), int(m[2])) if m else None
+
+
+_PAIR_CERT = re.compile(r"unsat/pair-(0|[1-9][0-9]{0,8})/k(0|[1-9][0-9]{0,8})\.json")
+
+
 def needed_files(claims: Iterable[Claim], fixed: Iterable[str]) -> set[str]:
     """The files the claims need (each claim's own, which its facts give), and the
     ``fixed`` ones every bundle of the spec has (spec copy, README, refutation...)."""
