@@ -345,8 +345,9 @@ def test_the_cli_prints_the_manifest_sha256_first(tmp_path, capsys):
 WAREHOUSE_H2 = (SPECS / "warehouse.rimmp").read_text().replace("horizon 12", "horizon 2")
 
 
-def test_an_honest_unrealizable_bundle_over_computed_moves_passes_its_own_audit(tmp_path):
-    res = rimmp_fm.certify(WAREHOUSE_H2, tmp_path / "wh2", jobs=1, lemma_timeout=300.0)
+def test_an_honest_unrealizable_bundle_over_computed_moves_passes_its_own_audit(tmp_path,
+                                                                               built_bundle):
+    res = built_bundle(WAREHOUSE_H2, tmp_path, jobs=1, lemma_timeout=300.0)
     mission = next(c for c in res.claims if c["id"] == "mission")
     assert mission["status"] == "unrealizable" and mission["certified"] is False
     assert mission["refuted_pairs"] > 0 and "refuted.json" in mission["files"]

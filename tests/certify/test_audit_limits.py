@@ -33,11 +33,11 @@ def no_work(monkeypatch):
 
 
 @pytest.fixture(scope="module")
-def h2_bundle(tmp_path_factory):
-    """The honest unrealizable warehouse bundle (horizon 2): refuted pairs recorded."""
-    out = tmp_path_factory.mktemp("h2") / "wh2"
-    rimmp_fm.certify(WAREHOUSE_H2, out, jobs=1, lemma_timeout=300.0)
-    return out
+def h2_bundle(built_bundle, tmp_path_factory):
+    """The honest unrealizable warehouse bundle (horizon 2): refuted pairs recorded
+    (built once per session, tests/conftest.py)."""
+    return built_bundle(WAREHOUSE_H2, tmp_path_factory.mktemp("h2"), jobs=1,
+                        lemma_timeout=300.0).path
 
 
 def _copy(src, tmp_path):

@@ -26,8 +26,8 @@ problem cross for Rb using go {
 """
 
 
-def test_the_zigzag_bundle_layout_and_its_claims(tmp_path):
-    res = rimmp_fm.certify(SPECS / "zigzag.rimmp", tmp_path / "z", jobs=2)
+def test_the_zigzag_bundle_layout_and_its_claims(tmp_path, built_bundle):
+    res = built_bundle(SPECS / "zigzag.rimmp", tmp_path, jobs=2)
     out = res.path
     files = bundle_files(out)
     assert {"spec.rimmp", "plans/reach.json", "README.txt", "lemmas/results.json"} <= set(files)
@@ -56,8 +56,8 @@ def test_the_zigzag_bundle_layout_and_its_claims(tmp_path):
     assert set(results["scopes"].values()) == {"discharged"}
 
 
-def test_certifying_twice_gives_the_same_signed_bundle(tmp_path):
-    a = rimmp_fm.certify(SPECS / "zigzag.rimmp", tmp_path / "a", jobs=2)
+def test_certifying_twice_gives_the_same_signed_bundle(tmp_path, built_bundle):
+    a = built_bundle(SPECS / "zigzag.rimmp", tmp_path, jobs=2)   # built once per session
     b = rimmp_fm.certify(SPECS / "zigzag.rimmp", tmp_path / "b", jobs=2)
     assert a.manifest == b.manifest
     # and the committed bundle is the current one (same tool, same solvers)
