@@ -63,16 +63,119 @@ def _translations(spot, text: str):
     yield lambda: spot.acd_transform(spot.translate(text, "generic", "deterministic"), True)
 
 
+# ------------------------------------------------------------ the split route
+#: above this many acceptance sets a partial product is made parity (ACD) before
+#: the next product, so that the sets never reach Spot's limit
+_FEW_SETS = 8
+#: above this many states a partial product is reduced by simulation
+_SMALL = 64
+
+
+def split_objective(spot, f):
+    """``f`` as a Boolean tree over pieces Spot translates alone: ``("and"|"or", kids)``,
+    ``("iff", (a, b))``, ``("not", (a,))`` or ``("leaf", formula)``.
+
+    Only language-preserving rewrites: ``a -> b`` = ``!a | b``; ``G (a & b)`` =
+    ``G a & G b``; ``G (c | (a & b))`` = ``G (c | a) & G (c | b)``; ``X`` distributes over
+    ``&``, ``|``, ``<->`` and ``!`` (every play is infinite).  This is
+    the decomposition by which Spot's own synthesis (``ltlsynt``) avoids translating a
+    large conjunction of guarantees at once.
+    """
+    F = spot.formula
+
+    def go(g):
+        k = g.kind()
+        if k in (spot.op_And, spot.op_Or):
+            return ("and" if k == spot.op_And else "or", tuple(go(h) for h in g))
+        if k == spot.op_Implies:
+            return ("or", (("not", (go(g[0]),)), go(g[1])))
+        if k == spot.op_Equiv:
+            return ("iff", (go(g[0]), go(g[1])))
+        if k == spot.op_Not and g[0].kind() in (spot.op_And, spot.op_Or, spot.op_Implies,
+                                                 spot.op_Equiv):
+            return ("not", (go(g[0]),))
+        if k == spot.op_X:
+            inner = go(g[0])
+            if inner[0] != "leaf":    # X distributes over every Boolean connective
+                return _map_leaves(inner, lambda h: go(F.X(h)))
+        if k == spot.op_G and g[0].kind() == spot.op_And:
+            return ("and", tuple(go(F.G(h)) for h in g[0]))
+        if k == spot.op_G and g[0].kind() == spot.op_Or:
+            conj = next((h for h in g[0] if h.kind() == spot.op_And), None)
+            if conj is not None:
+                rest = [h for h in g[0] if h != conj]
+                return ("and", tuple(go(F.G(F.Or(rest + [h]))) for h in conj))
+        return ("leaf", g)
+    return go(f)
+
+
+def _map_leaves(tree, fn):
+    if tree[0] == "leaf":
+        return fn(tree[1])
+    return (tree[0], tuple(_map_leaves(t, fn) for t in tree[1]))
+
+
+def _leaves(tree) -> int:
+    return 1 if tree[0] == "leaf" else sum(_leaves(t) for t in tree[1])
+
+
+def _split_automaton(spot, tree):
+    """A deterministic complete automaton (any acceptance) of ``tree``: each leaf
+    translated alone, combined by synchronous products (``product``: and,
+    ``product_or``: or, ``dualize``: not), each exact on deterministic complete
+    automata.  A product with many acceptance sets is made parity by the
+    alternating cycle decomposition before it is used again."""
+    def det(a):
+        if not spot.is_complete(a):
+            a = spot.complete(a)
+        if a.num_sets() > _FEW_SETS:
+            a = spot.acd_transform(a, True)
+        if a.num_states() > _SMALL:   # merge simulation-equivalent states (deterministic)
+            a = spot.postprocess(a, "generic", "deterministic", "complete", "low")
+        return a
+
+    def go(t):
+        op, kids = t
+        if op == "leaf":
+            a = spot.translate(kids, "generic", "deterministic", "complete")
+            if not spot.is_deterministic(a):   # Spot determinises LTL when asked to
+                raise RimmpError("internal error: Spot gave no deterministic automaton")
+            # the minimal automaton of a safety or obligation piece (else a unchanged);
+            # on a leaf only: on the products it costs more than it saves
+            return det(spot.minimize_obligation(a))
+        if op == "not":
+            return det(spot.dualize(go(kids[0])))
+        if op == "iff":
+            a, b = go(kids[0]), go(kids[1])
+            return det(spot.product_or(det(spot.product(a, b)),
+                                       det(spot.product(spot.dualize(a), spot.dualize(b)))))
+        auts = [go(k) for k in kids]
+        out = auts[0]
+        for b in auts[1:]:
+            out = det(spot.product(out, b) if op == "and" else spot.product_or(out, b))
+        return out
+    return go(tree)
+
+
 def parity_automaton(formula: A.Formula):
     """(D, atom table): a deterministic complete parity-max-odd automaton of ``formula``.
 
-    :class:`GameUnknown` when every translation exceeds Spot's 32 acceptance sets.
+    The routes of :func:`_translations` first; if each hits Spot's 32 acceptance
+    sets, a formula that splits into several pieces (:func:`split_objective`) is
+    translated piece by piece and the pieces' automata combined by products, each
+    kept below the limit.  (The split route is a fallback, not the default: its
+    products are often larger than Spot's translation of the whole formula.)
+    :class:`GameUnknown` when every route exceeds the limit.
     """
     spot, _ = _spot()
     table = AtomTable.of(formula)
     text = to_spot(formula, table)
     aut, why = None, None
-    for make in _translations(spot, text):
+    routes = list(_translations(spot, text))
+    tree = split_objective(spot, spot.formula(text))
+    if _leaves(tree) > 1:
+        routes.append(lambda: spot.acd_transform(_split_automaton(spot, tree), True))
+    for make in routes:
         try:
             aut = make()
             if not spot.is_complete(aut):
