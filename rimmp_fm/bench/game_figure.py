@@ -1,6 +1,6 @@
 """Figure (e) over the game set: ``synthesize`` against a direct Spot game, spec by spec.
 
-``python -m rimmp_fm.bench.game_figure [DIR] [--repeat N] [--timeout S] [--csv FILE]``
+``python -m rimmp_fm.bench.game_figure [DIR] [--repeat N] [--timeout S] [--csv FILE] [--processes]``
 runs every ``.rimmp`` mission game of ``DIR`` (default: the shipped set
 ``rimmp_fm/bench/games/``, SYNTCOMP TLSF specs translated by
 :mod:`.tlsf`).  Each spec runs in its own forked process (a spec that
@@ -13,6 +13,11 @@ that process, after one warm-up round, ``repeat`` interleaved rounds of
 * ``direct``: :func:`.suite.direct_spot` on the same arena (built before the
   clock starts) — the parity automaton, ``spot.product``,
   ``solve_parity_game``, no strategy read back, no check;
+* Spot's own synthesis of the untranslated formula (:mod:`.ltlsynt`: the
+  ltlsynt pipeline with its ``--verify`` check), the yardstick, once;
+
+and with ``--processes`` the whole processes, ``rimmp-check synth`` against
+Spot's own synthesis as a script, wall seconds;
 
 are timed in CPU seconds (``time.process_time``) and the medians compared.
 The phases of ``synth`` (arena, automaton, product, solve, strategy, check)
@@ -52,10 +57,46 @@ def tlsf_reference(text: str) -> tuple[str, list[str]] | None:
 
 
 def spot_synthesis(formula: str, outputs: list[str]) -> bool:
-    """Spot's own LTL synthesis (ltlsynt's pipeline: ``ltl_to_game``, ``solve_game``)
-    on the untranslated TLSF formula: a reference for the translation as well."""
-    import spot
-    return bool(spot.solve_game(spot.ltl_to_game(spot.formula(formula), outputs)))
+    """Spot's own LTL synthesis on the untranslated TLSF formula (:mod:`.ltlsynt`:
+    ltlsynt's pipeline with its ``--verify`` check): the yardstick, and a reference
+    for the translation as well."""
+    from .ltlsynt import spot_synthesis as own
+    return own(formula, outputs)
+
+
+def _wall(cmd: list[str], timeout: float) -> tuple[float, str]:
+    """(wall seconds, first word of stdout) of one whole process."""
+    import subprocess
+    t0 = time.perf_counter()
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    return time.perf_counter() - t0, (run.stdout.split() or ["?"])[0]
+
+
+def processes(path: Path, repeat: int = 1, timeout: float = 120.0) -> dict:
+    """Whole processes, wall seconds, medians of ``repeat`` interleaved rounds:
+    ``rimmp-check synth FILE --quiet --jobs 1`` against Spot's own synthesis of the
+    header formula run as a script (:mod:`.ltlsynt`), each from a cold start."""
+    import os
+    import subprocess
+    ref = tlsf_reference(path.read_text())
+    if ref is None:
+        return {}
+    here = os.path.join(os.path.dirname(sys.executable), "rimmp-check")
+    rimmp = [here] if os.access(here, os.X_OK) else \
+        [sys.executable, "-c", "from rimmp_fm.cli.entry import run; run()"]
+    peer = [sys.executable, str(Path(__file__).with_name("ltlsynt.py")), ref[0], *ref[1]]
+    mine, theirs = [], []
+    try:
+        for _ in range(repeat):
+            mine.append(_wall(rimmp + ["synth", str(path), "--quiet", "--jobs", "1"],
+                              timeout)[0])
+            dt, answer = _wall(peer, timeout)
+            theirs.append(dt)
+    except subprocess.TimeoutExpired:
+        return {"proc_error": f"over {timeout:g} s"}
+    s, t = statistics.median(mine), statistics.median(theirs)
+    return {"synth_proc_s": s, "ltlsynt_proc_s": t, "proc_ratio": s / t,
+            "ltlsynt_proc": answer}
 
 
 def measure(text: str, repeat: int = 3) -> dict:
@@ -89,17 +130,23 @@ def measure(text: str, repeat: int = 3) -> dict:
     ref = tlsf_reference(text)
     extra = {}
     if ref is not None:
-        t0 = time.process_time()
-        extra["ltlsynt"] = "realizable" if spot_synthesis(*ref) else "unrealizable"
-        extra["ltlsynt_s"] = time.process_time() - t0
+        own = []
+        for _ in range(repeat):
+            t0 = time.process_time()
+            extra["ltlsynt"] = "realizable" if spot_synthesis(*ref) else "unrealizable"
+            own.append(time.process_time() - t0)
+        extra["ltlsynt_s"] = statistics.median(own)
+        extra["own_ratio"] = s / extra["ltlsynt_s"] if extra["ltlsynt_s"] > 0 else float("inf")
     return {"synth": status, "direct": direct, "synth_s": s, "direct_s": d, **extra,
             "ratio": s / d if d > 0 else float("inf"),
             "states": len(arena.states),
             **{f"{p}_s": statistics.median(v) for p, v in phases.items()}}
 
 
-def run_set(paths, repeat: int = 3, timeout: float = 120.0, on_row=None) -> list[dict]:
-    """``measure`` of every path, each in a forked process stopped after ``timeout`` s."""
+def run_set(paths, repeat: int = 3, timeout: float = 120.0, on_row=None,
+            whole: bool = False) -> list[dict]:
+    """``measure`` of every path, each in a forked process stopped after ``timeout`` s;
+    with ``whole``, also :func:`processes` (whole processes against Spot's own)."""
     from ..mission import synth  # noqa: F401  (imported once, before forking)
     import spot  # noqa: F401
     from .suite import _forked
@@ -112,6 +159,8 @@ def run_set(paths, repeat: int = 3, timeout: float = 120.0, on_row=None) -> list
             row.update(_forked(measure, text, repeat, timeout=timeout)[0])
         except RuntimeError as e:   # the child's error, or over the time limit
             row["error"] = str(e)
+        if whole:
+            row.update(processes(p, repeat, timeout))
         rows.append(row)
         if on_row:
             on_row(row)
@@ -124,7 +173,8 @@ def disagreements(rows) -> list[str]:
     for r in rows:
         if "error" in r:
             continue
-        answers = {r["synth"], r["direct"]} | ({r["ltlsynt"]} if "ltlsynt" in r else set())
+        answers = {r["synth"], r["direct"]} | ({r["ltlsynt"]} if "ltlsynt" in r else set()) \
+            | ({r["ltlsynt_proc"]} if "ltlsynt_proc" in r else set())
         if len(answers) > 1:
             out.append(f"{r['spec']}: synth {r['synth']}, direct {r['direct']}, "
                        f"Spot's synthesis {r.get('ltlsynt')}")
@@ -156,6 +206,19 @@ def families_table(rows, limit: float = 2.0) -> list[dict]:
     return out
 
 
+def against_spot(rows) -> dict[str, dict]:
+    """Median and max of synth / Spot's own synthesis, in process (CPU s) and as whole
+    processes (wall s), over the specs both answered; ``unknown``: specs with a header
+    formula where synth gave no answer (over the time limit or an error)."""
+    out = {}
+    for key in ("own_ratio", "proc_ratio"):
+        xs = [r[key] for r in rows if key in r]
+        out[key] = {"specs": len(xs), "median": statistics.median(xs) if xs else None,
+                    "max": max(xs) if xs else None}
+    out["unknown"] = [r["spec"] for r in rows if "error" in r]
+    return out
+
+
 def shares(rows) -> dict[str, float]:
     """Each phase's share of the summed synth time over the solved specs."""
     ok = [r for r in rows if "ratio" in r]
@@ -171,6 +234,8 @@ def main(argv=None) -> int:
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--timeout", type=float, default=120.0)
     ap.add_argument("--csv")
+    ap.add_argument("--processes", action="store_true",
+                    help="also time whole processes: rimmp-check synth against Spot's own")
     a = ap.parse_args(argv)
     paths = sorted(Path(a.dir).glob("*.rimmp"))
 
@@ -179,9 +244,11 @@ def main(argv=None) -> int:
             print(f"{r['spec']:22} {r['error']}", flush=True)
         else:
             ph = " ".join(f"{p} {r[f'{p}_s']:.3f}" for p in PHASES)
+            own = f" own {r['ltlsynt_s']:.4f} x{r['own_ratio']:.1f}" if "own_ratio" in r else ""
+            proc = f" proc x{r['proc_ratio']:.2f}" if "proc_ratio" in r else ""
             print(f"{r['spec']:22} {r['synth']:12} synth {r['synth_s']:.3f} direct "
-                  f"{r['direct_s']:.3f} ratio {r['ratio']:.2f}  [{ph}]", flush=True)
-    rows = run_set(paths, a.repeat, a.timeout, show)
+                  f"{r['direct_s']:.3f} ratio {r['ratio']:.2f}{own}{proc}  [{ph}]", flush=True)
+    rows = run_set(paths, a.repeat, a.timeout, show, whole=a.processes)
     print()
     for f in families_table(rows):
         med = "-" if f["median"] is None else f"{f['median']:.2f}"
@@ -189,9 +256,17 @@ def main(argv=None) -> int:
         print(f"{f['family']:16} specs {f['specs']:3} solved {f['solved']:3} median {med:>6} "
               f"max {mx:>6} <= 2x {f['within']}")
     print("synth phases:", ", ".join(f"{p} {v:.0%}" for p, v in shares(rows).items()))
+    vs = against_spot(rows)
+    for key, label in (("own_ratio", "in process, CPU"), ("proc_ratio", "whole process, wall")):
+        v = vs[key]
+        if v["specs"]:
+            print(f"synth / Spot's own synthesis ({label}): median {v['median']:.2f}, "
+                  f"max {v['max']:.2f} over {v['specs']} specs")
+    print(f"no answer from synth: {len(vs['unknown'])} {' '.join(vs['unknown'])}")
     if a.csv:
         keys = ["spec", "family", "expected", "synth", "direct", "ltlsynt", "synth_s", "direct_s",
-                "ratio", "ltlsynt_s",
+                "ratio", "ltlsynt_s", "own_ratio", "synth_proc_s", "ltlsynt_proc_s",
+                "proc_ratio", "ltlsynt_proc",
                 "states"] + [f"{p}_s" for p in PHASES] + ["error"]
         with open(a.csv, "w", newline="") as fh:
             wr = csv.DictWriter(fh, keys, extrasaction="ignore")

@@ -16,7 +16,8 @@ After the cells, the *limit figures* of every instance (issue "Performance"):
     process) against the solver binary on its dumped script;
 (e) ``synthesize`` against a direct Spot game on the same arena (the arena as
     a Spot automaton, its product with the mission's parity automaton built
-    and solved by Spot);
+    and solved by Spot) and, on a game translated from TLSF, against Spot's own
+    synthesis of the untranslated formula (:mod:`.ltlsynt`, the yardstick);
 (f) the mission graph: pairs, pruned, ITMP calls, and the speed-up of two
     workers;
 (g) the audit against the production run that wrote the bundle
@@ -182,6 +183,17 @@ def _game_cell(text: str, game: str):
     return {"seconds": time.perf_counter() - t0, "status": res.status}
 
 
+def _own_cell(text: str):
+    """Spot's own synthesis of the untranslated TLSF formula of a game file's header
+    (:mod:`.ltlsynt`, with its verify step): the yardstick of the games."""
+    from .game_figure import spot_synthesis, tlsf_reference
+    formula, outputs = tlsf_reference(text)
+    t0 = time.perf_counter()
+    won = spot_synthesis(formula, outputs)
+    return {"seconds": time.perf_counter() - t0,
+            "status": "realizable" if won else "unrealizable"}
+
+
 def warm_up(backends: Sequence[str]) -> None:
     """Import what the cells use once, before forking, so no cell pays an import."""
     import contextlib
@@ -213,7 +225,8 @@ def _cells_of(inst: Instance, backends: Sequence[str], only=None) -> list[Cell]:
                 if v == "incremental" or fresh_backends is None or b in fresh_backends]
     if inst.kind == "mission":
         return [mk(b, f"jobs={j}") for b in backends[:1] for j in (1, 2)]
-    return [mk(g, "synth") for g in GAME_BACKENDS] + [mk("spot", "direct")]
+    own = [mk("spot", "own")] if "# tlsf (Spot syntax): " in inst.text else []
+    return [mk(g, "synth") for g in GAME_BACKENDS] + [mk("spot", "direct")] + own
 
 
 def _run(cell: Cell, inst: Instance, timeout: float | None) -> dict:
@@ -221,7 +234,10 @@ def _run(cell: Cell, inst: Instance, timeout: float | None) -> dict:
         return _forked(_plan_cell, inst.text, cell.backend, cell.variant, timeout)
     if cell.kind == "mission":
         return _forked(_mission_cell, inst.text, cell.backend, int(cell.variant[5:]))
-    return _forked(_game_cell, inst.text, "direct" if cell.variant == "direct" else cell.backend)
+    if cell.variant == "own":
+        return _forked(_own_cell, inst.text, timeout=timeout)
+    return _forked(_game_cell, inst.text, "direct" if cell.variant == "direct" else cell.backend,
+                   timeout=timeout)
 
 
 # ------------------------------------------------------------ the suite
@@ -344,6 +360,9 @@ def _limits(inst: Instance, cells: list[Cell], backends, timeout) -> Limits:
         synth, direct = _median(cells, "spot", "synth"), _median(cells, "spot", "direct")
         if synth and direct:
             f["synth/direct spot game"] = synth / direct
+        own = _median(cells, "spot", "own")   # Spot's own synthesis of the TLSF formula
+        if synth and own:
+            f["synth/Spot's own synthesis"] = synth / own
     return lim
 
 
