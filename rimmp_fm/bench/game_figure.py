@@ -83,7 +83,7 @@ def processes(path: Path, repeat: int = 1, timeout: float = 120.0) -> dict:
         return {}
     here = os.path.join(os.path.dirname(sys.executable), "rimmp-check")
     rimmp = [here] if os.access(here, os.X_OK) else \
-        [sys.executable, "-c", "from rimmp_fm.cli.entry import run; run()"]
+        [sys.executable, "-m", "rimmp_fm.cli.entry"]
     peer = [sys.executable, str(Path(__file__).with_name("ltlsynt.py")), ref[0], *ref[1]]
     mine, theirs = [], []
     try:

@@ -137,7 +137,7 @@ class AuditResult:
 def audit(bundle_dir, *, solvers=SOLVERS, lemma_timeout: float | None = 60.0, jobs: int = 1,
           lemmas: bool = True, use_solvers: bool = True, spec_file=None,
           rerun_timeout: float | None = 120.0, limits: AuditLimits = LIMITS,
-          solver_budget: float | None = None) -> AuditResult:
+          solver_budget: float | None = None, progress=None) -> AuditResult:
     """Audit the bundle at ``bundle_dir``.
 
     ``lemmas=False`` skips the lemma solver runs; ``use_solvers=False`` runs no
@@ -148,11 +148,12 @@ def audit(bundle_dir, *, solvers=SOLVERS, lemma_timeout: float | None = 60.0, jo
     beyond it the bundle is malformed).  ``solver_budget``: seconds (wall clock)
     that all solver runs together may take, from the first one (the command line
     gives ``limits.solver_seconds``; None: no budget); a claim whose re-run did
-    not fit is *not re-checked*, never confirmed."""
+    not fit is *not re-checked*, never confirmed.  ``progress``: ``progress(done,
+    total, what)`` is called as each step (a claim, the lemmas, the README) starts."""
     res = AuditResult(Path(bundle_dir))
     try:
         _Audit(res, solvers, lemma_timeout, jobs, lemmas and use_solvers, use_solvers,
-               spec_file, rerun_timeout, limits, solver_budget).run()
+               spec_file, rerun_timeout, limits, solver_budget, progress).run()
     except Exception as e:  # a checker returns: an unforeseen defect is a failure too
         res.fail("(bundle)", f"could not be audited: {type(e).__name__}: {e}")
     return res
@@ -161,7 +162,8 @@ def audit(bundle_dir, *, solvers=SOLVERS, lemma_timeout: float | None = 60.0, jo
 class _Audit:
     def __init__(self, res: AuditResult, solvers, timeout, jobs, lemmas: bool,
                  use_solvers: bool = True, spec_file=None, rerun_timeout=120.0,
-                 limits: AuditLimits = LIMITS, solver_budget: float | None = None):
+                 limits: AuditLimits = LIMITS, solver_budget: float | None = None,
+                 progress=None):
         self.res, self.dir = res, res.path
         self.solvers, self.timeout, self.jobs, self.do_lemmas = solvers, timeout, jobs, lemmas
         self.use_solvers, self.spec_file, self.rerun_timeout = use_solvers, spec_file, \
@@ -173,6 +175,7 @@ class _Audit:
         self.bad_files: set[str] = set()
         self.refuted_rows: list[dict] = []
         self.refuted_used: set = set()      # the refuted pairs the strategy check relied on
+        self.progress = progress            # progress(done, total, what), or None
 
     # ---------------------------------------------------------- plumbing
     def fail(self, file, reason, claim=None):
@@ -244,15 +247,29 @@ class _Audit:
             return
         self.work_bounds(manifest)
         claims = self.claim_table(manifest["claims"])
-        for c in claims:
-            if isinstance(c, ProblemClaim):
-                self.problem(c)
+        problems = [c for c in claims if isinstance(c, ProblemClaim)]
         mission = next((c for c in claims if isinstance(c, MissionClaim)), None)
+        steps = len(problems) + (mission is not None) + 2
+        done = 0
+
+        def step(what: str) -> None:
+            nonlocal done
+            if self.progress is not None:
+                self.progress(done, steps, what)
+            done += 1
+        for c in problems:
+            step(f"problem {c.problem}")
+            self.problem(c)
         if mission is not None:
+            step("mission")
             self.mission(mission)
         lemma_claims = [c for c in claims if isinstance(c, LemmaClaim)]
+        step("lemmas")
         self.guard(B.RESULTS, None, self.lemmas, manifest, lemma_claims)
+        step("README")
         self.guard(B.README, None, self.readme, manifest)
+        if self.progress is not None:
+            self.progress(done, steps, "done")
 
     # ---------------------------------------------------------- 1. hashes
     def hashes(self, files: dict) -> None:

@@ -38,9 +38,11 @@ def run(args) -> int:
     from ..certify.auditor import audit
     from ..check.limits import LIMITS
     budget = LIMITS.solver_seconds if args.solver_budget is None else args.solver_budget
-    res = audit(args.dir, lemma_timeout=args.timeout, jobs=resolve_jobs(args.jobs),
-                lemmas=not args.no_lemmas, use_solvers=not args.no_solvers,
-                spec_file=args.spec, solver_budget=budget)
+    from .progress import audit_steps
+    with audit_steps(not args.quiet) as show:
+        res = audit(args.dir, lemma_timeout=args.timeout, jobs=resolve_jobs(args.jobs),
+                    lemmas=not args.no_lemmas, use_solvers=not args.no_solvers,
+                    spec_file=args.spec, solver_budget=budget, progress=show)
     if args.json:
         print_json(res.to_json())
     elif args.quiet:

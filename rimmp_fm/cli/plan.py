@@ -36,6 +36,8 @@ def register(sub) -> None:
     q.add_argument("--timeout", type=positive_float, metavar="S",
                    help="seconds per solver call (one K)")
     q.add_argument("--json", action="store_true", help="print the result as JSON")
+    q.add_argument("--quiet", action="store_true",
+                   help="no progress display (shown on stderr only when it is a terminal)")
     q.add_argument("--smt2", metavar="DIR", type=output_dir,
                    help="also write the SMT-LIB2 queries to DIR (created if missing)")
     q.set_defaults(run=run)
@@ -56,10 +58,12 @@ def run(args) -> int:
         final.parent.mkdir(parents=True, exist_ok=True)
         tmp = tempfile.mkdtemp(prefix=f".{final.name}.tmp-", dir=final.parent)
     remove = add_cleanup(lambda: shutil.rmtree(tmp, ignore_errors=True)) if tmp else None
+    from .progress import deepening
     try:
-        res = plan(spec, problem=args.problem, backend=args.backend, k_max=args.kmax,
-                   incremental=not args.no_incremental, timeout=args.timeout, smt2_dir=tmp,
-                   minimize=decides)
+        with deepening(not args.quiet) as show:
+            res = plan(spec, problem=args.problem, backend=args.backend, k_max=args.kmax,
+                       incremental=not args.no_incremental, timeout=args.timeout,
+                       smt2_dir=tmp, minimize=decides, progress=show)
         cancel.check()
         if tmp:
             _move_into(tmp, Path(args.smt2))

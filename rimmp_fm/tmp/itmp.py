@@ -74,7 +74,7 @@ def plan(spec: Spec | str | os.PathLike[str], problem=None, source: Mapping | No
          target: Mapping | None = None,
          backend: str = "z3", k_max: int | None = None, incremental: bool = True,
          timeout: float | None = None, smt2_dir=None, minimize: bool = False,
-         session: Session | None = None) -> PlanResult:
+         session: Session | None = None, progress=None) -> PlanResult:
     """ITMP (seed Alg. 2): the shortest plan with K <= k_max, or why there is none.
 
     ``spec``: a Spec, a path or spec text (all picklable).  ``problem``: a
@@ -86,6 +86,7 @@ def plan(spec: Spec | str | os.PathLike[str], problem=None, source: Mapping | No
     by deletion (one extra K = 0..k_max deepening per blamed group).
     ``session``: whose caches (loaded specs, task encodings) to use
     (:class:`~rimmp_fm.lang.session.Session`; default: the shared one).
+    ``progress``: ``progress(k, k_max)`` is called before each horizon is solved.
     """
     from ..logic.bmc import BMCSession
     t0 = time.perf_counter()
@@ -100,12 +101,14 @@ def plan(spec: Spec | str | os.PathLike[str], problem=None, source: Mapping | No
     cores: list[list[str] | None] = []   # the unsat core of every K (None: no core)
     # the relaxed pre-pass answers K < k_min itself: not with a backend that only
     # writes scripts, nor when the user asked for the script of every K (--smt2)
-    k_min = _free_space_bound(res, cores, groups, enc, k_max, backend, timeout) \
+    k_min = _free_space_bound(res, cores, groups, enc, k_max, backend, timeout, progress) \
         if incremental and smt2_dir is None and _decides(backend) else 0
     bmc = BMCSession(groups, types=enc.types, semantics="finite", backend=backend,
                      incremental=incremental, timeout=timeout, smt2_dir=smt2_dir)
     try:
         for k in range(k_min, k_max + 1):
+            if progress is not None:
+                progress(k, k_max)
             t1 = time.perf_counter()
             last = bmc.check(k)
             cores.append(last.core if last.status == "unsat" else None)
@@ -151,7 +154,7 @@ RELAXED = "UNSAT without the obstacles (a relaxation of the query)"
 
 
 def _free_space_bound(res: PlanResult, cores: list, groups, enc, k_max: int, backend: str,
-                      timeout) -> int:
+                      timeout, progress=None) -> int:
     """The first K at which the query *without the obstacle groups* is not UNSAT.
 
     Dropping constraints relaxes the query, so UNSAT without the obstacles is UNSAT
@@ -168,6 +171,8 @@ def _free_space_bound(res: PlanResult, cores: list, groups, enc, k_max: int, bac
                          timeout=timeout)
     try:
         for k in range(k_max + 1):
+            if progress is not None:
+                progress(k, k_max)
             t1 = time.perf_counter()
             r = session.check(k)
             if r.status != "unsat":
