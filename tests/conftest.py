@@ -33,9 +33,38 @@ import pytest
 #: full suite (see :func:`pytest_collection_modifyitems`), so the list cannot go
 #: stale silently
 SLOW: tuple[str, ...] = (
+    # whole bundles built, the main job, figures that run the bench (>= 4 s each at
+    # load 10 on 2 cores, about 1 s and more on a quiet machine)
     "tests/bench/test_audit_figure.py::test_the_figure_times_production_and_both_audits*",
+    "tests/bench/test_audit_figure.py::test_the_suite_prints_figure_g_among_the_limit_figures",
+    "tests/bench/test_bench_suite.py::test_a_small_suite_gives_cells_limits_csv_and_plot",
+    "tests/bench/test_sim_figure.py::test_the_figure_runs_the_simulate_command*",
+    "tests/certify/test_audit.py::test_a_certified_lemma_set_whose_certificate_does_not_check*",
+    "tests/certify/test_audit.py::test_a_lemma_replaced_by_a_false_one_is_rejected",
+    "tests/certify/test_audit.py::test_every_committed_bundle_passes_the_audit[[]*",
+    "tests/certify/test_audit_attacks.py::test_an_honest_unrealizable_bundle_over_computed_moves*",
+    "tests/certify/test_audit_limits.py::test_a_generous_budget_confirms_the_refuted_pairs",
+    "tests/certify/test_audit_limits.py::test_a_strategy_with_too_many_*",
+    "tests/certify/test_audit_limits.py::test_an_honest_bundle_exactly_at_every_limit_passes*",
+    "tests/certify/test_audit_limits.py::test_an_unlisted_strategy_file_is_counted_too",
+    "tests/certify/test_audit_limits.py::test_honest_bundles_stay_far_below_the_limits",
+    "tests/certify/test_audit_limits.py::test_more_relied_on_pairs_than_the_limit_are_refused*",
+    "tests/certify/test_audit_limits.py::test_plan_checks_against_too_much_geometry_are_refused",
+    "tests/certify/test_audit_limits.py::test_the_budget_does_not_hide_a_plan_the_rerun_finds",
+    "tests/certify/test_audit_limits.py::test_too_many_atom_evaluations_are_refused",
+    "tests/certify/test_audit_limits.py::test_too_many_recorded_refuted_pairs_are_refused",
+    "tests/certify/test_certify.py::test_audit_exit_codes",
+    "tests/certify/test_certify.py::test_certifying_twice_gives_the_same_signed_bundle",
+    "tests/certify/test_certify.py::test_check_*",
+    "tests/certify/test_certify.py::test_no_plan_is_claimed_confirmed_never_certified",
+    "tests/certify/test_certify.py::test_the_zigzag_bundle_layout_and_its_claims",
+    "tests/certify/test_certify.py::test_undischarged_lemmas_are_reported_as_such",
+    "tests/certify/test_certify.py::test_without_confirmation_an_unsat_claim_rests_on_one_solver",
     # the tally of the tamper property needs every example of it
     "tests/certify/test_audit_tamper.py::test_the_tamper_property_ran_at_least_500_mutations",
+    # mypy over the strict packages; wheels built
+    "tests/test_typing.py::*",
+    "tests/lang/test_grammar_package.py::*",
 )
 
 #: hypothesis examples per property test in the fast tier
