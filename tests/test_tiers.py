@@ -1,0 +1,53 @@
+"""The test tiers of tests/conftest.py: every slow pattern names a test that exists,
+the fast tier is what ``-m "not slow"`` asks for, and it caps hypothesis."""
+import fnmatch
+import re
+from pathlib import Path
+
+import conftest
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.parametrize("pattern", conftest.SLOW)
+def test_every_slow_pattern_names_a_test_function_that_exists(pattern):
+    file, _, name = pattern.partition("::")
+    path = ROOT / file
+    assert path.is_file(), pattern
+    defs = re.findall(r"^def (test_\w+)", path.read_text(), flags=re.M)
+    func = name.split("[")[0]
+    assert any(fnmatch.fnmatchcase(d, func) for d in defs), pattern
+
+
+class _Config:
+    def __init__(self, expr):
+        self.expr = expr
+
+    def getoption(self, name):
+        assert name == "markexpr"
+        return self.expr
+
+
+@pytest.mark.parametrize("expr, fast", [("not slow", True), ("not  slow and not x", True),
+                                        ("", False), ("slow", False), (None, False)])
+def test_the_fast_tier_is_the_one_that_deselects_the_slow_tests(expr, fast):
+    assert conftest._fast_tier(_Config(expr)) is fast
+
+
+def test_the_fast_tier_caps_an_explicit_max_examples():
+    from hypothesis import given, settings, strategies as st
+    seen = []
+
+    @settings(max_examples=500, database=None)
+    @given(st.integers())
+    def prop(x):
+        seen.append(x)
+
+    class Item:
+        pass
+    item = Item()
+    item.obj = prop
+    conftest._cap_examples([item])
+    prop()
+    assert 0 < len(seen) <= conftest.FAST_EXAMPLES
