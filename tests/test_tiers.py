@@ -1,13 +1,17 @@
 """The test tiers of tests/conftest.py: every slow pattern names a test that exists,
 the fast tier is what ``-m "not slow"`` asks for, and it caps hypothesis."""
 import fnmatch
+import importlib.util
 import re
 from pathlib import Path
 
-import conftest
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
+# by path: in a whole-suite run the module name "conftest" may be another directory's
+_spec = importlib.util.spec_from_file_location("_tiers_conftest", ROOT / "tests" / "conftest.py")
+conftest = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(conftest)
 
 
 @pytest.mark.parametrize("pattern", conftest.SLOW)
