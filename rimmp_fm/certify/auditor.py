@@ -137,7 +137,7 @@ def audit(bundle_dir: str | os.PathLike[str], *, solvers: Sequence[str] = SOLVER
           lemmas: bool = True, use_solvers: bool = True,
           spec_file: str | os.PathLike[str] | None = None,
           rerun_timeout: float | None = 120.0, limits: AuditLimits = LIMITS,
-          solver_budget: float | None = None) -> AuditResult:
+          solver_budget: float | None = None, progress=None) -> AuditResult:
     """Audit the bundle at ``bundle_dir``.
 
     ``lemmas=False`` skips the lemma solver runs; ``use_solvers=False`` runs no
@@ -150,11 +150,13 @@ def audit(bundle_dir: str | os.PathLike[str], *, solvers: Sequence[str] = SOLVER
     solver runs together may take, from the first one (the command line gives
     ``limits.solver_seconds``; None: no budget); the audit orders the re-runs
     cheapest first and gives each a fair share of what is left, and a claim
-    whose re-run did not fit is *not re-checked*, never confirmed."""
+    whose re-run did not fit is *not re-checked*, never confirmed.  ``progress``:
+    ``progress(done, total, what)`` is called as each step (a claim, the lemmas,
+    the README) starts."""
     res = AuditResult(Path(bundle_dir))
     try:
         _Audit(res, solvers, lemma_timeout, jobs, lemmas and use_solvers, use_solvers,
-               spec_file, rerun_timeout, limits, solver_budget).run()
+               spec_file, rerun_timeout, limits, solver_budget, progress).run()
     except Exception as e:  # a checker returns: an unforeseen defect is a failure too
         res.fail("(bundle)", f"could not be audited: {type(e).__name__}: {e}")
     return res
@@ -175,7 +177,8 @@ class _Audit:
                  jobs: int, lemmas: bool, use_solvers: bool = True,
                  spec_file: str | os.PathLike[str] | None = None,
                  rerun_timeout: float | None = 120.0,
-                 limits: AuditLimits = LIMITS, solver_budget: float | None = None):
+                 limits: AuditLimits = LIMITS, solver_budget: float | None = None,
+                 progress: Callable[[int, int, str], None] | None = None):
         self.res, self.dir = res, res.path
         self.solvers, self.timeout, self.jobs, self.do_lemmas = solvers, timeout, jobs, lemmas
         self.use_solvers, self.spec_file, self.rerun_timeout = use_solvers, spec_file, \
@@ -193,6 +196,7 @@ class _Audit:
         self.after: list[Callable[[], None]] = []   # verdicts that wait for re-runs
         self.expected: list[str] = []
         self.claim_files: dict[str, list[str]] = {}   # claim id -> the files it rests on
+        self.progress = progress            # progress(done, total, what), or None
 
     # ---------------------------------------------------------- plumbing
     def fail(self, file: str, reason: str, claim: str | None = None) -> None:
@@ -280,24 +284,39 @@ class _Audit:
         self.work_bounds(manifest)
         claims = self.claim_table(manifest["claims"])
         self.needed(manifest["files"], claims)
-        for c in claims:
-            if isinstance(c, ProblemClaim):
-                self.problem(c)
+        problems = [c for c in claims if isinstance(c, ProblemClaim)]
         mission = next((c for c in claims if isinstance(c, MissionClaim)), None)
+        steps = len(problems) + (mission is not None) + 3
+        done = 0
+
+        def step(what: str) -> None:
+            nonlocal done
+            if self.progress is not None:
+                self.progress(done, steps, what)
+            done += 1
+        for c in problems:
+            step(f"problem {c.problem}")
+            self.problem(c)
         if mission is not None:
+            step("mission")
             self.mission(mission)
         lemma_claims = [c for c in claims if isinstance(c, LemmaClaim)]
+        step("README")
         self.guard(B.README, None, self.readme, manifest)
+        step("solver re-runs")
         self.run_jobs()
         results = self.read(B.RESULTS) if (self.dir / B.RESULTS).is_file() else None
         if isinstance(results, dict):
             self.report(REC.duplicate_rows(results.get("lemmas"), B.RESULTS))
         # the lemma step re-runs its lemmas on the solvers: it takes what is left
         self._job_end = None
+        step("lemmas")
         self.guard(B.RESULTS, None, self.lemmas, manifest, lemma_claims)
         self.lemma_rerun_line(lemma_claims)
         for then in self.after:
             then()
+        if self.progress is not None:
+            self.progress(done, steps, "done")
 
     def run_jobs(self) -> None:
         """The queued re-runs, cheapest first, each with a fair share of the budget
