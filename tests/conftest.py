@@ -171,6 +171,19 @@ SLOW: tuple[str, ...] = (
     "tests/tmp/test_oracle.py::test_random_task_languages_against_the_oracle",
     "tests/tmp/test_oracle.py::test_random_worlds_against_the_oracles",
     "tests/tmp/test_random.py::test_random_worlds",
+    # and the fast tier's own slowest (>= 0.8 s at load 2-3)
+    "tests/mission/test_mission_warehouse.py::test_every_planned_strategy_edge_carries_its_*",
+    "tests/mission/test_mission_warehouse.py::test_tulip_agrees_on_the_warehouse_graph",
+    "tests/motion/test_mission_sim.py::test_the_mission_run_is_safe_and_complete",
+    "tests/motion/test_vectorised.py::test_clearance_along_a_trajectory_is_the_per_polygon_*",
+    "tests/test_layers.py::test_the_allow_list_holds_only_edges_that_still_exist",
+    "tests/tmp/test_formulas.py::test_expand_inside_and_stay",
+    "tests/tmp/test_itmp.py::test_warehouse_pick_at_w1_drop_at_w3[[]cvc5[]]",
+    "tests/tmp/test_itmp.py::test_warehouse_two_objects",
+    "tests/tmp/test_itmp.py::test_warehouse_unreachable_target_blames_the_target",
+    "tests/tmp/test_itmp.py::test_zigzag_shortest_plan[[]cvc5[]]",
+    "tests/tmp/test_oracle.py::test_the_checker_accepts_only_valid_task_plans",
+    "tests/tmp/test_templates_itmp.py::test_templated_and_direct_sessions_agree_at_*[[]carry1*",
     # the tally of the tamper property needs every example of it
     "tests/certify/test_audit_tamper.py::test_the_tamper_property_ran_at_least_500_mutations",
     # mypy over the strict packages; wheels built
