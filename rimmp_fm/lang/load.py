@@ -9,13 +9,15 @@ from ..logic.printer import fmt_number
 from ..logic.types import REAL
 from . import syntax as S
 from .model import PX, PY, Action, Area, Clause, Command, Mission, Problem, Spec, Task, Warning_
+from .limits import GROUNDING, GroundingLimits
 from .parser import parse_spec_text
 from .scope import Scope
 from .source import read_source
 from .world import build_robot, check_areas, check_start, shape_polygon, speed_warnings
 
 
-def load_spec(source: "str | bytes | os.PathLike", *, file: str | None = None) -> Spec:
+def load_spec(source: "str | bytes | os.PathLike", *, file: str | None = None,
+              limits: GroundingLimits = GROUNDING) -> Spec:
     """The checked model of a spec given as a path or as spec text.
 
     A ``Path``, or a one-line string that names an existing file or does not
@@ -23,19 +25,22 @@ def load_spec(source: "str | bytes | os.PathLike", *, file: str | None = None) -
     other string is spec text, and bytes are UTF-8 spec text.  ``file`` names
     the source in messages.  Raises :class:`~rimmp_fm.SpecError` (with
     file, line, column and ``context()``) for any error in the spec, and
-    ``SpecError`` without a line for a missing or unreadable file.
+    ``SpecError`` without a line for a missing or unreadable file; a spec whose
+    grounding would pass ``limits`` is a :class:`~.limits.SpecLimitError`,
+    raised before that grounding is built.
     """
     text, file = read_source(source, file)
     try:
         raw = parse_spec_text(text, file)
-        return _Loader(raw, text, file).run()
+        return _Loader(raw, text, file, limits).run()
     except SpecError as e:
         raise e.located(file, text)
 
 
 class _Loader(Scope):
-    def __init__(self, raw: S.RawSpec, text: str, file: str | None):
-        super().__init__(raw.aux_pos)
+    def __init__(self, raw: S.RawSpec, text: str, file: str | None,
+                 limits: GroundingLimits = GROUNDING):
+        super().__init__(raw.aux_pos, limits)
         self.raw, self.text, self.file = raw, text, file
         self.regions: dict[str, Area] = {}
         self.robots = {}
@@ -133,7 +138,8 @@ class _Loader(Scope):
                 raise spec_error_at(a.pos, f"duplicate action '{a.name}' (already declared at "
                                            f"line {schemas[a.name].line})")
             schemas[a.name] = a.pos
-            for binding, args in self.bindings(a.params, types):
+            for binding, args in self.bindings(a.params, types, pos=a.pos,
+                                               what=f"action '{a.name}'"):
                 pre = self.check(a.pre or A.TRUE, types, primes=False, temporal=False,
                                  context="a precondition", binding=binding, motion=True)
                 eff = self.check(a.eff or A.TRUE, types, primes=True, temporal=False,
@@ -253,7 +259,8 @@ class _Loader(Scope):
                 raise spec_error_at(c.pos, f"duplicate command '{c.name}' (already declared at "
                                            f"line {seen[c.name].line})")
             seen[c.name] = c.pos
-            for binding, args in self.bindings(c.params, types):
+            for binding, args in self.bindings(c.params, types, pos=c.pos,
+                                               what=f"command '{c.name}'"):
                 guard = self.check(c.guard, dict(types), primes=False, temporal=False,
                                    context="a guard", binding=binding)
                 effect = self.check(c.effect, dict(types), primes=True, temporal=False,

@@ -17,6 +17,7 @@ from ..logic.printer import fmt_number
 from ..logic.typecheck import TypeEnv, check_formula
 from ..logic.types import BOOL, REAL, EnumType, IntType, Type
 from . import syntax as S
+from .limits import GROUNDING, GroundingLimits, GroundingMeter, product
 from .model import VarDecl
 from .substitute import bind
 
@@ -34,7 +35,8 @@ def _where(pos: SourcePos | None) -> str:
 
 
 class Scope:
-    def __init__(self, aux_pos=None):
+    def __init__(self, aux_pos=None, limits: GroundingLimits = GROUNDING):
+        self.meter = GroundingMeter(limits)  # grounding is counted before it is done
         self.kinds: dict[str, str] = {}  # global name -> kind
         self.decl_pos: dict[str, SourcePos | None] = {}
         self.sets: dict[str, tuple[str, ...]] = {}
@@ -139,8 +141,9 @@ class Scope:
                     out[f"{v.name}[{e}]"] = VarDecl(f"{v.name}[{e}]", ty, pos=v.pos)
         return tuple(out.values())
 
-    def bindings(self, params, variables=()):
-        """Every (binding, argument tuple) of a schema's parameters."""
+    def bindings(self, params, variables=(), *, pos=None, what: str = "a schema"):
+        """Every (binding, argument tuple) of a schema's parameters, counted against the
+        grounding limit (at ``pos``, naming ``what``) before the first is built."""
         names = set()
         doms = []
         for p in params:
@@ -150,6 +153,8 @@ class Scope:
                 raise spec_error_at(p.pos, f"parameter '{p.name}' has the name of a variable")
             names.add(p.name)
             doms.append(self.domain(p.domain)[1])
+        sizes = [len(d) for d in doms]
+        self.meter.bindings(product(sizes, self.meter.limits.actions), pos, what, sizes)
         for combo in itertools.product(*doms):
             yield {p.name: e for p, e in zip(params, combo)}, tuple(combo)
 
@@ -162,6 +167,7 @@ class Scope:
                 what = self.kind_of(n.var) or "a variable"
                 raise spec_error_at(self.aux_pos.get(n.pos, n.pos), f"the quantified name "
                                     f"'{n.var}' is already {what}; pick another")
+        self.meter.formula(f, self.sets, getattr(f, "pos", None), context)
         f = bind(f, binding or {}, self.sets, {n: self.kind_of(n) for n in self.kinds})
         for n in A.walk(f):
             if isinstance(n, A.Inside):
