@@ -42,9 +42,11 @@ ALLOWED_UPWARD: dict[tuple[str, str], str] = {
 CHECK_MAY_IMPORT = ("rimmp_fm.errors", "rimmp_fm.status", "rimmp_fm._version", "rimmp_fm._exact",
                     "rimmp_fm.logic.ast", "rimmp_fm.logic.types", "rimmp_fm.logic.semantics",
                     "rimmp_fm.geometry", "rimmp_fm.check")
-# ... and of lang the loader and the model only (not lang.text_api, which reaches logic.bmc)
+# ... and of lang the loader (with its grounding limits) and the model only (not
+# lang.text_api, which reaches logic.bmc)
 CHECK_MAY_IMPORT_EXACTLY = ("rimmp_fm.lang", "rimmp_fm.lang.load", "rimmp_fm.lang.model",
-                            "rimmp_fm.lang.source", "rimmp_fm.lang.formula")
+                            "rimmp_fm.lang.source", "rimmp_fm.lang.formula",
+                            "rimmp_fm.lang.limits")
 
 
 def check_may_import(mod: str) -> bool:

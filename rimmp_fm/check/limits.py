@@ -24,11 +24,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Iterable, Mapping
 
+from ..errors import SourcePos
+from ..lang.limits import GROUNDING, GroundingLimits
 from ..logic import ast as A
 from ..logic.types import BoolType, EnumType, IntType
+from .automaton import checker_options, translation_size
 from .moves import _key, _primed, holds
 from .reader import BundleFormatError
-from .spot_text import mission_objective
+from .spot_text import mission_objective, spot_text
 
 
 @dataclass(frozen=True)
@@ -52,6 +55,11 @@ class AuditLimits:
     strategy_nodes: int = 100_000
     strategy_edges: int = 200_000
     objective_nodes: int = 1_000        # AST nodes of assume -> guarantee (Spot translates it)
+    objective_states: int = 10_000      # states of Spot's automaton of the objective and of
+    #                                     its negation (the strategy checker builds one)
+    objective_cpu: int = 5              # CPU seconds Spot may take to build each of them
+    grounded_actions: int = GROUNDING.actions       # the spec loader's limits (lang.limits),
+    grounded_nodes: int = GROUNDING.formula_nodes   # the same for production and the audit
     successors: int = 2_000             # edges out of one node
     computed_moves: int = 10_000        # plan records in a strategy over computed moves
     refuted_pairs: int = 10_000         # pairs recorded in refuted.json
@@ -59,7 +67,21 @@ class AuditLimits:
     solver_seconds: float = 15.0        # wall-clock budget of all solver runs together
 
 
+    def grounding(self) -> GroundingLimits:
+        """The spec loader's limits that this record sets (``load_spec(limits=...)``)."""
+        return GroundingLimits(actions=self.grounded_actions, formula_nodes=self.grounded_nodes)
+
+
 LIMITS = AuditLimits()
+
+
+class SpecBeyondLimit(BundleFormatError):
+    """A spec count beyond an :class:`AuditLimits` field; ``pos`` is the spec construct
+    it counts (the pipeline reports it there, ``FILE:LINE:COL``, before any work)."""
+
+    def __init__(self, file: str, reason: str, pos: SourcePos | None = None):
+        super().__init__(file, reason)
+        self.pos = pos
 
 
 class _Meter:
@@ -69,11 +91,15 @@ class _Meter:
     def __init__(self, limits: AuditLimits, usage: dict[str, int] | None):
         self.limits, self.usage = limits, usage if usage is not None else {}
 
-    def __call__(self, key: str, file: str, what: str, n: int) -> None:
+    def __call__(self, key: str, file: str, what: str, n: int,
+                 pos: SourcePos | None = None) -> None:
         self.usage[key] = max(self.usage.get(key, 0), n)
         limit = getattr(self.limits, key)
         if n > limit:
-            raise BundleFormatError(file, f"{n:,} {what} exceeds the audit's limit of {limit:,}")
+            reason = f"{n:,} {what} exceeds the audit's limit of {limit:,}"
+            if pos is not None or file == "spec.rimmp":
+                raise SpecBeyondLimit(file, reason, pos)
+            raise BundleFormatError(file, reason)
 
 
 def _len(x: Any) -> int:
@@ -141,35 +167,80 @@ def _geometry(spec: Any) -> int:
 
 def check_spec(spec: Any, options: Mapping[str, Any], limits: AuditLimits = LIMITS,
                usage: dict[str, int] | None = None) -> None:
-    """The spec's own counts (BundleFormatError naming spec.rimmp)."""
+    """The spec's own counts (:class:`SpecBeyondLimit` naming spec.rimmp and the spec
+    construct counted).  The pipeline calls it on the user's spec before any work, with
+    its own options, so that it never writes a bundle its audit calls malformed."""
     at, f = _Meter(limits, usage), "spec.rimmp"
-    at("problems", f, "problems", len(spec.problems))
-    at("robots", f, "robots", len(spec.robots))
+    at("problems", f, "problems", len(spec.problems),
+       spec.problems[limits.problems].pos if len(spec.problems) > limits.problems else None)
+    at("robots", f, "robots", len(spec.robots),
+       spec.robots[limits.robots].pos if len(spec.robots) > limits.robots else None)
     kmax = options.get("kmax")
     if isinstance(kmax, int) and not isinstance(kmax, bool):
         at("horizon", "manifest.json", "as the option kmax", kmax)
     for p in spec.problems:
         if p.horizon is not None:
-            at("horizon", f, f"as the horizon of problem {p.name}", p.horizon)
+            at("horizon", f, f"as the horizon of problem {p.name}", p.horizon, p.pos)
     m = spec.mission
     if m is None:
         return
     if m.horizon is not None:
         at("horizon", f, "as the mission's horizon (the K range of every refuted pair)",
-           m.horizon)
-    at("objective_nodes", f, "formula nodes in the mission's objective",
-       _nodes(mission_objective(m)))
+           m.horizon, m.pos)
+    objective = mission_objective(m)
+    at("objective_nodes", f, "formula nodes in the mission's objective", _nodes(objective),
+       m.guarantee.pos)
     at("mission_states", f, "mission states (the product of its variables' domains)",
-       _product((domain_size(v.type) for v in m.variables), limits.mission_states))
+       _product((domain_size(v.type) for v in m.variables), limits.mission_states), m.pos)
     for who, cmds in (("environment", m.environment), ("system", m.system or ())):
         at("state_moves", f, f"moves enumerated per state for the {who}",
-           moves_per_state((c.effect for c in cmds), m.variables, limits.state_moves))
+           moves_per_state((c.effect for c in cmds), m.variables, limits.state_moves), m.pos)
     if m.system is None and m.task is not None:
         task = next((t for t in spec.tasks if t.name == m.task), None)
         if task is not None:
             at("state_moves", f, f"moves enumerated per state of task {task.name}",
                moves_per_state((a.eff for a in task.actions), task.variables,
-                               limits.state_moves))
+                               limits.state_moves), task.pos)
+
+
+#: the formula the strategy checker translates for a strategy of each owner
+CHECKED_FORMULA = {"sys": "the negation of the mission's objective",
+                   "env": "the mission's objective"}
+
+
+def objective_reason(objective: Any, owner: str, limits: AuditLimits = LIMITS,
+                     usage: dict[str, int] | None = None, edges: int = 0) -> str | None:
+    """Why Spot's automaton of what the strategy checker translates for a strategy of
+    ``owner`` (``sys``: the objective's negation, ``env``: the objective) is beyond the
+    audit's limits, or None.  Built as the checker builds it (its options for a graph of
+    ``edges`` edges), under ``objective_cpu`` seconds of CPU, against
+    ``objective_states``."""
+    try:
+        text, _ = spot_text(objective)
+    except ValueError:       # an atom Spot cannot take: the strategy check reports it
+        return None
+    what = CHECKED_FORMULA[owner]
+    t = translation_size(f"!({text})" if owner == "sys" else text, limits.objective_cpu,
+                         options=checker_options(edges))
+    if t.exhausted:
+        return (f"Spot's automaton of {what} was not built within {t.reason} (the audit's "
+                f"limits: {limits.objective_cpu} s of CPU and {limits.objective_states:,} "
+                "states)")
+    if usage is not None:
+        usage["objective_states"] = max(usage.get("objective_states", 0), t.states)
+    if t.states > limits.objective_states:
+        return (f"{t.states:,} states in Spot's automaton of {what} exceeds the audit's "
+                f"limit of {limits.objective_states:,}")
+    return None
+
+
+def check_objective(objective: Any, owner: str, pos: SourcePos | None,
+                    limits: AuditLimits = LIMITS, usage: dict[str, int] | None = None,
+                    edges: int = 0, file: str = "spec.rimmp") -> None:
+    """:func:`objective_reason` as a :class:`SpecBeyondLimit` (malformed)."""
+    reason = objective_reason(objective, owner, limits, usage, edges)
+    if reason is not None:
+        raise SpecBeyondLimit(file, reason, pos)
 
 
 def _plan_record(at: _Meter, file: str, d: Any, vertices: int, formula_nodes: int) -> int:
@@ -241,6 +312,9 @@ def check_bundle(spec: Any, docs: Mapping[str, Any], limits: AuditLimits = LIMIT
         evaluations = _enumerations(cmds, m.variables, seen.values(), limits.move_work)
         at("move_work", name, "move evaluations (opponent states x the moves of each command "
            "enabled there)", evaluations)
+        if owner in CHECKED_FORMULA:
+            check_objective(mission_objective(m), owner, None, limits, usage,
+                            _len(edges), name)
         atoms = sum(1 for a in A.walk(mission_objective(m))
                     if isinstance(a, (A.Cmp, A.Prop, A.In)))
         at("move_work", name, "atom evaluations (nodes x the objective's atoms)", n * atoms)
@@ -282,5 +356,6 @@ def check_reruns(used: int, limits: AuditLimits = LIMITS,
                           "refuted pairs relied on (each re-run on two solvers)", used)
 
 
-__all__ = ["AuditLimits", "LIMITS", "check_spec", "check_bundle", "check_reruns",
+__all__ = ["AuditLimits", "LIMITS", "SpecBeyondLimit", "check_spec", "check_objective",
+           "objective_reason", "CHECKED_FORMULA", "check_bundle", "check_reruns",
            "domain_size", "moves_per_state"]

@@ -37,6 +37,7 @@ from typing import Any
 
 from ..logic import ast as A
 from ..status import CheckFailure
+from .automaton import checker_options
 from .moves import Key, Moves, State, _key, compile_holds, holds, reachable, replay
 from .spot_text import mission_objective, spot_text
 
@@ -242,11 +243,10 @@ def _check_ltl(graph: dict[str, Any], nodes: dict[Any, Any], formula: Any, owner
     import spot  # untyped: pyproject.toml [tool.mypy] ignores missing imports of spot.*
     import buddy  # type: ignore[import-not-found]  # noqa: I001 (Spot's BDD library, after spot)
     text, atoms = spot_text(formula)
-    # any automaton of the language will do for an emptiness check: Spot's cheapest
-    # translation, unless the outcome graph is large enough for a smaller automaton to
-    # pay (the product is about |edges| x |automaton|)
-    cheap = ("any", "low") if len(graph["edges"]) < 20_000 else ("low",)
-    bad = spot.translate(f"!({text})" if owner == "sys" else text, *cheap)
+    # any automaton of the language will do for an emptiness check (the options are the
+    # ones the audit's limits count the automaton with, check.limits.objective_reason)
+    bad = spot.translate(f"!({text})" if owner == "sys" else text,
+                         *checker_options(len(graph["edges"])))
     d = bad.get_dict()
     aut = spot.make_twa_graph(d)
     vars_ = {t: aut.register_ap(t) for t in sorted(atoms)}

@@ -16,6 +16,7 @@ import time
 from pathlib import Path
 
 from .. import cancel
+from ..errors import RimmpError, spec_error_at
 from .common import load, print_json, warn
 from .options import (add_backend, add_game, add_jobs, add_spec, epilog, nonneg_int,
                       output_file, positive_float, refuse_non_deciding, resolve_jobs)
@@ -53,6 +54,51 @@ def _problem_lines(name: str, res) -> list[str]:
     return [f"problem {name}: unknown ({res.reason})"]
 
 
+def refuse_beyond_audit(spec, kmax: int | None) -> dict[str, str]:
+    """Refuse (exit 2, before any work) a spec whose bundle the audit would call malformed:
+    the audit's own counts of the spec (:func:`rimmp_fm.check.limits.check_spec`, the same
+    :class:`~rimmp_fm.check.limits.AuditLimits` record), at the construct they count.
+
+    The objective's automaton is counted for both outcomes (the checker translates the
+    objective's negation for a strategy, the objective for a counter-strategy): both
+    beyond the limits is refused here; the reasons of the others are returned by owner,
+    for :func:`refuse_outcome` once the outcome is known."""
+    from ..check.limits import CHECKED_FORMULA, SpecBeyondLimit, check_spec, objective_reason
+    from ..check.reader import BundleFormatError
+    from ..check.spot_text import mission_objective
+    try:
+        check_spec(spec, {"kmax": kmax})
+    except SpecBeyondLimit as e:
+        raise _at(spec, e.pos, e.reason) from None
+    except BundleFormatError as e:          # an option's count (--kmax)
+        raise RimmpError(f"--kmax {kmax}: {e.reason}, so the certificate bundle could not "
+                         "be audited") from None
+    m = spec.mission
+    if m is None:
+        return {}
+    reasons = {o: r for o in CHECKED_FORMULA
+               if (r := objective_reason(mission_objective(m), o)) is not None}
+    if len(reasons) == len(CHECKED_FORMULA):
+        raise _at(spec, m.guarantee.pos, reasons["sys"])
+    return reasons
+
+
+def refuse_outcome(spec, reasons: dict[str, str], cert) -> None:
+    """The objective's automaton that the audit needs for this outcome, beyond its limits:
+    refused (exit 2) before the bundle is put in place."""
+    status = getattr(cert.synthesis, "status", None)
+    owner = {"realizable": "sys", "unrealizable": "env"}.get(str(status))
+    if owner in reasons:
+        raise _at(spec, spec.mission.guarantee.pos, reasons[owner])
+
+
+def _at(spec, pos, reason: str) -> RimmpError:
+    why = f"{reason}, so its certificate bundle could not be audited"
+    if pos is None:
+        return RimmpError(f"{spec.file or '<string>'}: {why}")
+    return spec_error_at(pos, why).located(spec.file, spec.text)
+
+
 def run(args) -> int:
     from ..certify import certify
     from .output import USER_ERRNOS, BundleWriter, atomic_path, io_error
@@ -62,6 +108,7 @@ def run(args) -> int:
 
     t0 = time.perf_counter()
     spec = load(args)
+    beyond = refuse_beyond_audit(spec, args.kmax)
     refused = refuse_non_deciding(args, "the pipeline")
     if refused is not None:
         return refused
@@ -78,6 +125,7 @@ def run(args) -> int:
                 raise
             raise io_error(out_dir, e, "cannot write the bundle") from None
         cancel.check()  # an answer computed while interrupted is no answer
+        refuse_outcome(spec, beyond, cert)
         cert.path = bundle.commit()
     if args.kyx:
         from ..certify.kyx import write_kyx
