@@ -17,7 +17,7 @@ from pathlib import Path
 
 from .. import cancel
 from ..errors import RimmpError, spec_error_at
-from .common import load, print_json, warn
+from .common import load, print_json, refuse_vacuous, warn
 from .options import (add_backend, add_game, add_jobs, add_spec, epilog, nonneg_int,
                       output_file, positive_float, refuse_non_deciding, resolve_jobs)
 
@@ -113,6 +113,7 @@ def run(args) -> int:
     if refused is not None:
         return refused
     warn(spec, args.quiet)
+    refuse_vacuous(spec, args.quiet)
     out_dir = Path(args.out) if args.out else Path("out") / spec.name
     with BundleWriter(out_dir) as bundle:
         args.bundle = bundle  # the interrupt message says the bundle was left alone

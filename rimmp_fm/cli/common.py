@@ -18,9 +18,25 @@ def warn(spec, quiet: bool = False) -> None:
         print(f"{where}: warning: {w.message}", file=sys.stderr)
 
 
+def refuse_vacuous(spec, quiet: bool = False) -> None:
+    """The core's vacuity rule (:mod:`rimmp_fm.check.vacuity`): a vacuous mission is a
+    spec error (``FILE:LINE:COL``, exit 2); a stuck environment is a warning."""
+    from ..check.vacuity import refuse
+    from ..errors import SpecError
+    try:
+        found = refuse(spec.mission)
+    except SpecError as e:
+        raise e.located(spec.file, spec.text) from None
+    if quiet:
+        return
+    for f in found:
+        where = f"{spec.file or '<string>'}:{f.pos.line}:{f.pos.column}" if f.pos else spec.file
+        print(f"{where}: warning: {f.message}", file=sys.stderr)
+
+
 def print_json(data) -> None:
     json.dump(data, sys.stdout, indent=2)
     sys.stdout.write("\n")
 
 
-__all__ = ["load", "warn", "print_json"]
+__all__ = ["load", "warn", "refuse_vacuous", "print_json"]

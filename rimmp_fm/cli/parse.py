@@ -1,7 +1,7 @@
 """``rimmp-check parse SPEC``: parse and check a spec, print a summary."""
 from __future__ import annotations
 
-from .common import load, print_json, warn
+from .common import load, print_json, refuse_vacuous, warn
 from .options import add_spec, epilog
 
 
@@ -17,6 +17,7 @@ def run(args) -> int:
     from .summary import summary, summary_lines
     spec = load(args)
     warn(spec)
+    refuse_vacuous(spec)
     s = summary(spec)
     if args.json:
         print_json(s)

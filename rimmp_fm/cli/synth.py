@@ -10,7 +10,7 @@ import sys
 
 from .. import cancel
 from ..status import ExitCode
-from .common import load, print_json, warn
+from .common import load, print_json, refuse_vacuous, warn
 from .options import (refuse_non_deciding, add_backend, add_game, add_jobs, add_spec, epilog, output_file,
                       resolve_jobs, scheduler_address)
 
@@ -71,6 +71,7 @@ def run(args) -> int:
     if refused is not None:
         return refused
     warn(spec, args.quiet)
+    refuse_vacuous(spec, args.quiet)
     res = synthesize(spec, game=args.game, backend=args.backend, jobs=resolve_jobs(args.jobs),
                      scheduler=args.scheduler, progress=pair_bar(not args.quiet))
     cancel.check()

@@ -8,7 +8,7 @@ from ..logic import ast as A
 from ..logic.printer import fmt_number
 from ..logic.types import REAL
 from . import syntax as S
-from .model import PX, PY, Action, Area, Clause, Command, Mission, Problem, Spec, Task, Warning_
+from .model import PX, PY, Action, Area, Clause, Command, Mission, Problem, Spec, Task
 from .limits import GROUNDING, GroundingLimits
 from .parser import parse_spec_text
 from .scope import Scope
@@ -77,12 +77,6 @@ class _Loader(Scope):
                                                  f"second one; the first is at line "
                                                  f"{missions[0].pos.line})")
         mission = self._mission(missions[0], task_by_name) if missions else None
-        if mission is not None and not mission.environment:
-            # DESIGN: a player with no enabled move loses, so the system wins vacuously
-            warnings = list(warnings) + [Warning_(
-                "the mission has no environment moves: the environment is stuck from the start, "
-                "so the system wins whatever the guarantee says (add 'idle: true -> true' to "
-                "let it stand still)", mission.pos)]
         return Spec(self.raw.name, self.file, workspace, obstacles,
                     tuple(a for k, a, _ in areas if k == "region"), tuple(self.robots.values()),
                     moving, dict(self.sets), tasks, tuple(problems), mission, tuple(warnings),

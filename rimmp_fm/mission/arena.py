@@ -1,8 +1,10 @@
 """The mission graph G_m (seed Sec. V-A, Alg. 1) as an explicit turn-based arena.
 
 Nodes are (mission state, turn).  Play starts at every state allowed by
-``init`` with the environment to move (an ``init`` that allows no state is
-a :class:`~rimmp_fm.SpecError`: the mission would hold vacuously); the
+``init`` with the environment to move (an ``init`` that allows no state is a
+:class:`~rimmp_fm.SpecError`: the core's rule, :mod:`rimmp_fm.check.vacuity`; the
+commands and the audit also refuse an ``assume`` that no environment run
+satisfies, while the game itself answers it as stated); the
 environment moves by its guarded commands, the system by its declared
 commands or by computed moves (ITMP plans, :mod:`.computed`).  Only nodes
 reachable from the initial ones are built.  A node whose owner has no move
@@ -17,6 +19,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
+from ..check.vacuity import INIT as VACUOUS_INIT
+from ..check.vacuity import refuse as refuse_vacuous
 from ..errors import RimmpError, spec_error_at
 from ..lang.model import Mission
 from .states import StateSpace, compile_commands, initial_states, moves
@@ -97,13 +101,9 @@ def build_arena(mission: Mission, space: StateSpace | None = None,
         sys_moves = declared_moves(mission, space)
     env_cmds = compile_commands(mission.environment, space)
     init = initial_states(space, mission.init.formula if mission.init else None)
-    if not init:
-        # "the system must win from every initial state" would hold vacuously; an
-        # unsatisfiable init is a mistake in the spec, so it is refused (exit 2)
-        # rather than reported as a realizable mission with an empty strategy
-        raise spec_error_at(mission.init.pos if mission.init else mission.pos,
-                            "no mission state satisfies init: the game has no initial "
-                            "state (a vacuous mission is refused, not reported realizable)")
+    if not init:   # the core's rule (check.vacuity) says why and where: refused
+        refuse_vacuous(mission)
+        raise spec_error_at(mission.init.pos if mission.init else mission.pos, VACUOUS_INIT)
     env_edges: dict[tuple, list] = {}
     sys_edges: dict[tuple, list] = {}
     frontier = sorted(init, key=space.key)

@@ -155,6 +155,8 @@ def test_parse_prints_a_text_summary(capsys):
 
 
 def test_a_mission_without_environment_moves_is_warned_about():
+    from rimmp_fm.check.vacuity import findings  # the core's rule (check/vacuity.py)
     spec = load_spec("spec e\nmission {\n  var s : 0..1\n  system { a: true -> true }\n"
                               "  guarantee false\n}\n")
-    assert any("no environment moves" in w.message and w.pos.line == 2 for w in spec.warnings)
+    assert [(f.kind, f.severity, f.pos.line) for f in findings(spec.mission)] == \
+        [("environment", "warning", 2)]

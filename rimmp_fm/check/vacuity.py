@@ -1,0 +1,184 @@
+"""Vacuity: a mission that the system wins for no reason of its own.
+
+One rule, in the core, used by ``parse``, ``synth``, the pipeline (through
+the CLI's spec warnings and :func:`mission.arena.build_arena`) and the audit:
+
+- **an init with no state** (error): "the system wins from every initial
+  state" holds of an empty set, so any strategy, the empty one included,
+  would be certified;
+- **an assume that no run of the environment satisfies** (error): the
+  objective ``assume -> guarantee`` then holds on every run, whatever the
+  system does.  Decided by Spot's emptiness check of the assumption over the
+  runs that start in an initial state and alternate an environment move with
+  *any* system move (the system's moves over-approximated by every state, so
+  an empty answer is a proof for the real game too);
+- **an environment with no move from any initial state** (warning): the game
+  is well defined (a player with no move loses, DESIGN.md "Mission game"), so
+  "realizable" is the right answer, but it says nothing about the guarantee;
+  the warning names it and says how to let the environment stand still.
+
+The first two are :class:`~rimmp_fm.SpecError` at the clause (``FILE:LINE:COL``,
+exit 2): a vacuous mission is refused, never reported realizable.  Stdlib and
+Spot only; the state space is enumerated with :class:`.moves.Moves`, up to
+``max_work`` evaluations (beyond that nothing is claimed: the question is left
+undecided rather than answered by a sample).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from ..errors import SourcePos, SpecError, spec_error_at
+from ..lang.model import Mission
+from ..logic import ast as A
+from .moves import Key, Moves, State, _key, compile_holds
+from .spot_text import spot_text
+
+ERROR, WARNING = "error", "warning"
+
+
+@dataclass(frozen=True)
+class Finding:
+    """One vacuity of a mission: ``kind`` is ``init``, ``assume`` or ``environment``."""
+
+    kind: str
+    severity: str
+    message: str
+    pos: SourcePos | None
+
+
+INIT = ("no mission state satisfies init: the game has no initial state (a vacuous "
+        "mission is refused, not reported realizable)")
+ASSUME = ("no run of the environment satisfies the assume (Spot finds it empty over the "
+          "environment's moves from the initial states, with any system move): the "
+          "objective assume -> guarantee would hold on every run, so the mission is vacuous")
+STUCK = ("the environment has no move from any initial state: it is stuck from the start, "
+         "so the system wins whatever the guarantee says (add 'idle: true -> true' to let it "
+         "stand still)")
+
+
+def _product(sizes: list[int], cap: int) -> int:
+    out = 1
+    for s in sizes:
+        out *= s
+        if out > cap:
+            return cap + 1
+    return out
+
+
+def findings(mission: Mission | None, max_work: int = 1_000_000) -> list[Finding]:
+    """Every vacuity of ``mission`` (errors first), or [] when there is none or the
+    state space is beyond ``max_work`` (then nothing is claimed)."""
+    if mission is None:
+        return []
+    try:
+        mv = Moves(mission.variables)
+    except ValueError:       # a variable of infinite type: the state space reports it
+        return []
+    if _product([len(d) for d in mv.domains.values()], max_work) > max_work:
+        return []
+    init_f = mission.init.formula if mission.init is not None else A.TRUE
+    init_fn = compile_holds(init_f)
+    states = mv.all
+    init = [s for s in states if init_fn(s) is True]
+    if not init:
+        return [Finding("init", ERROR, INIT,
+                        mission.init.pos if mission.init is not None else mission.pos)]
+    env = tuple(mission.environment)
+    work = 0
+    succ: dict[Key, set[Key]] = {}
+    for s in init:
+        succ[_key(s)] = mv.successors(env, s)
+        work += len(succ[_key(s)])
+    if not any(succ.values()):
+        return [Finding("environment", WARNING, STUCK, mission.pos)]
+    if mission.assume is None:
+        return []
+    for s in states:
+        if _key(s) not in succ:
+            succ[_key(s)] = mv.successors(env, s)
+            work += len(succ[_key(s)]) + 1
+            if work > max_work:
+                return []
+    if _runs_exist(mission.assume.formula, states, init, succ) is False \
+            and _runs_exist(A.TRUE, states, init, succ) is True:
+        return [Finding("assume", ERROR, ASSUME, mission.assume.pos)]
+    return []
+
+
+def _runs_exist(formula: Any, states: list[State], init: list[State],
+                succ: dict[Key, set[Key]]) -> bool | None:
+    """Does some infinite run (an initial state, then environment move, any state,
+    environment move, ...) satisfy ``formula``?  Spot's emptiness check of the product
+    of the run automaton (edges labelled with the state they enter) with ``formula``;
+    None when an atom has no value in some state (a primed or unknown name: the game
+    refuses the formula with its own message)."""
+    import spot  # untyped: pyproject.toml [tool.mypy] ignores missing imports of spot.*
+    import buddy  # type: ignore[import-not-found]  # noqa: I001 (Spot's BDD library, after spot)
+    try:
+        text, atoms = spot_text(formula)
+    except ValueError:
+        return None
+    if any(isinstance(n, (A.Var, A.Prop)) and n.primes for a in atoms.values()
+           for n in A.walk(a)):
+        return None
+    want = spot.translate(text, "any", "low")
+    aut = spot.make_twa_graph(want.get_dict())
+    props = {t: aut.register_ap(t) for t in sorted(atoms)}
+    fns = {t: compile_holds(atoms[t]) for t in props}
+    letters: dict[Key, Any] = {}
+
+    def letter(k: Key) -> Any:
+        if k not in letters:
+            s = dict(k)
+            m = buddy.bddtrue
+            for t, v in props.items():
+                value = fns[t](s)
+                if value is None:
+                    raise _Unknown
+                m &= buddy.bdd_ithvar(v) if value else buddy.bdd_nithvar(v)
+            letters[k] = m
+        return letters[k]
+    try:
+        return _nonempty(aut, want, letter, states, init, succ)
+    except _Unknown:
+        return None
+
+
+class _Unknown(Exception):
+    """An atom without a value in some state."""
+
+
+def _nonempty(aut: Any, want: Any, letter: Any, states: list[State], init: list[State],
+              succ: dict[Key, set[Key]]) -> bool:
+    import spot
+    import buddy  # noqa: I001 (Spot's BDD library, after spot; untyped, see above)
+    env_node = {_key(s): aut.new_state() for s in states}
+    any_sys = aut.new_state()          # every system-turn node: it may move anywhere
+    start = aut.new_state()
+    aut.set_init_state(start)
+    aut.set_acceptance(0, spot.acc_code("t"))
+    for s in init:
+        aut.new_edge(start, env_node[_key(s)], letter(_key(s)))
+    for k, nxt in succ.items():
+        labels = buddy.bddfalse
+        for k2 in nxt:
+            labels |= letter(k2)
+        if labels != buddy.bddfalse:
+            aut.new_edge(env_node[k], any_sys, labels)
+    for s in states:
+        aut.new_edge(any_sys, env_node[_key(s)], letter(_key(s)))
+    return bool(aut.intersects(want))
+
+
+def refuse(mission: Mission | None, max_work: int = 1_000_000) -> list[Finding]:
+    """Raise the first error of :func:`findings` as a :class:`SpecError` at its clause;
+    return the warnings."""
+    found = findings(mission, max_work)
+    for f in found:
+        if f.severity == ERROR:
+            raise spec_error_at(f.pos, f.message)
+    return found
+
+
+__all__ = ["Finding", "findings", "refuse", "ERROR", "WARNING", "SpecError"]
