@@ -290,6 +290,7 @@ class _Audit:
     # ---------------------------------------------------------- 2. spec
     def load_spec(self, manifest) -> bool:
         from ..errors import RimmpError
+        from ..lang.limits import SpecLimitError
         from ..lang.load import load_spec
         name = manifest.get("spec_file")
         if name != B.SPEC_FILE or name in self.bad_files or name not in manifest["files"] \
@@ -313,7 +314,10 @@ class _Audit:
                 return False
             self.ok(f"{name} is byte-identical to {self.spec_file}")
         try:
-            self.spec = load_spec(R.read_text(self.dir, name), file=name)
+            self.spec = load_spec(R.read_text(self.dir, name), file=name,
+                                  limits=self.limits.grounding())
+        except SpecLimitError as e:       # the loader's limits are the audit's: malformed
+            raise R.BundleFormatError(name, f"line {e.line}:{e.column}: {e.message}") from None
         except RimmpError as e:
             self.fail(name, f"the spec copy does not load: {e}")
             return False
@@ -325,7 +329,16 @@ class _Audit:
             self.fail(name, f"spec '{self.spec.name}', but the manifest says "
                             f"'{manifest['spec']}'")
         self.ok(f"spec '{self.spec.name}' re-loaded from the bundle's {name}")
+        self.vacuity(name)
         return True
+
+    def vacuity(self, name: str) -> None:
+        """The core's vacuity rule: a vacuous mission's claims are refused."""
+        from ..check.vacuity import ERROR, findings
+        for v in findings(self.spec.mission):
+            if v.severity == ERROR:
+                at = f"line {v.pos.line}: " if v.pos is not None else ""
+                self.fail(name, f"{at}{v.message}")
 
     # ---------------------------------------------------------- 3. claims
     def expected_ids(self) -> list[str]:
