@@ -13,7 +13,8 @@ from .limits import GROUNDING, GroundingLimits
 from .parser import parse_spec_text
 from .scope import Scope
 from .source import read_source
-from .world import build_robot, check_areas, check_start, shape_polygon, speed_warnings
+from .world import (build_robot, check_areas, check_moving, check_start, shape_polygon,
+                    speed_warnings)
 
 
 def load_spec(source: "str | bytes | os.PathLike", *, file: str | None = None,
@@ -57,6 +58,7 @@ class _Loader(Scope):
             check_start(robot, r, workspace, obstacles)
             self.robots[r.name], raw_robots[r.name] = robot, r
         moving = self._moving(items)
+        check_moving(self.robots.values(), raw_robots, moving)
         warnings += speed_warnings(self.robots.values(), raw_robots, moving)
         for s in (i for i in items if isinstance(i, S.RawSet)):
             self.declare_set(s)

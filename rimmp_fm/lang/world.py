@@ -151,6 +151,24 @@ def start_pos(raw: S.RawRobot) -> SourcePos | None:
     return next((a.at(0) for a in raw.attrs if a.name == "start"), raw.pos)
 
 
+def check_moving(robots, raws, moving) -> None:
+    """An environment robot that moves (``speed lo .. hi`` with hi > 0) needs a
+    ``moving_obstacles speed V`` line: without one the braking margin would take V = 0
+    and certify a supervisor that ignores the robot (refused at its speed, exit 2,
+    rather than V taken from the robot behind the user's back)."""
+    if moving is not None:
+        return
+    for r in robots:
+        if r.controllable or r.speed is None or r.speed[1] <= 0:
+            continue
+        a = next(a for a in raws[r.name].attrs if a.name == "speed")
+        raise spec_error_at(a.at(1), f"environment robot '{r.name}' moves (speed up to "
+                                     f"{fmt_number(r.speed[1])}), but the spec has no "
+                                     "moving_obstacles line, so the braking margin would "
+                                     "assume V = 0; declare 'moving_obstacles speed V' with "
+                                     f"V >= {fmt_number(r.speed[1])}")
+
+
 def speed_warnings(robots, raws, moving) -> list[Warning_]:
     """An environment robot faster than ``moving_obstacles speed`` V breaks the
     braking margin's assumption (DESIGN: no obstacle moves faster than V)."""
