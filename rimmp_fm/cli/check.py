@@ -11,6 +11,7 @@ interrupted run leaves a previous bundle in DIR byte for byte as it was.
 """
 from __future__ import annotations
 
+import os
 import sys
 import time
 from pathlib import Path
@@ -101,12 +102,14 @@ def _at(spec, pos, reason: str) -> RimmpError:
 
 def run(args) -> int:
     from ..certify import certify
-    from .output import USER_ERRNOS, BundleWriter, atomic_path, io_error
+    from .output import USER_ERRNOS, BundleWriter, atomic_path, check_bundle_dir, io_error
     from .progress import pair_bar
     from .summary import summary, summary_lines
     from .synth import result_lines
 
     t0 = time.perf_counter()
+    if args.out:   # every output path is checked before anything else
+        check_bundle_dir(args.out)
     spec = load(args)
     beyond = refuse_beyond_audit(spec, args.kmax)
     refused = refuse_non_deciding(args, "the pipeline")
@@ -114,8 +117,11 @@ def run(args) -> int:
         return refused
     warn(spec, args.quiet)
     refuse_vacuous(spec, args.quiet)
+    if args.kyx:   # the archive's own refusal (no robot to state it for) comes before any work
+        from ..certify.kyx import write_kyx
+        write_kyx(spec, Path(os.devnull))
     out_dir = Path(args.out) if args.out else Path("out") / spec.name
-    with BundleWriter(out_dir) as bundle:
+    with BundleWriter(out_dir, create_parent=not args.out) as bundle:
         args.bundle = bundle  # the interrupt message says the bundle was left alone
         try:
             cert = certify(spec, bundle.tmp, backend=args.backend, game=args.game,

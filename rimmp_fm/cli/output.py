@@ -132,11 +132,13 @@ def _rmtree(path) -> None:
     shutil.rmtree(path, ignore_errors=True)
 
 
-def check_bundle_dir(path) -> Path:
+def check_bundle_dir(path, create_parent: bool = False) -> Path:
     """``path`` may receive a bundle: missing, empty, or holding a previous bundle.
 
-    Its parent directories are created; a file, or a directory with other
-    content, is refused (never replace what rimmp-check did not write)."""
+    Its parent directory must exist, as for every output (README "Options shared by
+    the commands"); only the default ``out/SPEC_NAME`` creates its ``out/``
+    (``create_parent``).  A file, or a directory with other content, is refused
+    (never replace what rimmp-check did not write)."""
     out = Path(path)
     if out.exists() and not out.is_dir():
         raise RimmpError(f"{out} exists and is not a directory")
@@ -148,10 +150,14 @@ def check_bundle_dir(path) -> Path:
         if entries and MANIFEST not in entries:
             raise RimmpError(f"{out} is not empty and holds no certificate bundle "
                              f"({MANIFEST}): refusing to overwrite it")
-    try:
-        out.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as e:
-        raise io_error(out.parent, e, "cannot create") from None
+    if create_parent:
+        try:
+            out.parent.mkdir(exist_ok=True)
+        except OSError as e:
+            raise io_error(out.parent, e, "cannot create") from None
+    elif not out.parent.is_dir():
+        raise RimmpError(f"cannot write the bundle {out}: the directory {out.parent} does not "
+                         "exist")
     _probe(out.parent, out)
     return out
 
@@ -162,8 +168,8 @@ class BundleWriter:
     Use as a context manager: leaving it without :meth:`commit` (an error, an
     interrupt) deletes the temporary directory and leaves ``out`` as it was."""
 
-    def __init__(self, out):
-        self.out = check_bundle_dir(out)
+    def __init__(self, out, create_parent: bool = False):
+        self.out = check_bundle_dir(out, create_parent)
         self.tmp: Path | None = None
         self.committed = False      # the new bundle is in place (an interrupt now changes nothing)
         self._lock_fd: int | None = None
