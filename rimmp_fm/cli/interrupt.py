@@ -16,8 +16,9 @@
   the registered emergency clean-ups (temporary bundle directories), kills the
   remaining children and ends the process with the same exit code.
 
-Either way one line says what was interrupted and the exit code is 130 (SIGINT)
-or 143 (SIGTERM).  z3's own Ctrl-C handler (``ctrl_c``), which would turn the
+Either way, before the process exits every child process is ended and reaped
+(:func:`end_children`, repeated until none is left), one line says what was
+interrupted and the exit code is 130 (SIGINT) or 143 (SIGTERM).  z3's own Ctrl-C handler (``ctrl_c``), which would turn the
 signal into a silent "unknown" answer, is switched off.
 """
 from __future__ import annotations
@@ -109,6 +110,17 @@ def kill_children(grace: float = 0.3) -> None:
         except psutil.Error:
             pass
     psutil.wait_procs(alive, timeout=grace)
+
+
+def end_children(grace: float = 0.3, rounds: int = 20) -> None:
+    """Before the CLI exits on a signal: every descendant ended *and reaped*, again until
+    none is left.  A process may be started while the first ones die (a lemma solver the
+    main thread had already launched, a pool's replacement worker), so one sweep is not
+    enough; waiting on them (``psutil.wait_procs``) reaps them, so none is left for init."""
+    for _ in range(rounds):
+        if not children():
+            return
+        kill_children(grace)
 
 
 def quiet_z3() -> None:
@@ -211,7 +223,7 @@ class SignalGuard:
             return
         # the main thread is stuck in native code: clean up and leave from here
         run_cleanups()
-        kill_children(grace=0.1)
+        end_children(grace=0.1)
         say_interrupted(signum, self.what)
         os._exit(exit_code(signum))
 
@@ -232,4 +244,5 @@ class SignalGuard:
 
 
 __all__ = ["SignalGuard", "add_cleanup", "run_cleanups", "say_interrupted", "kill_children",
+           "end_children",
            "exit_code", "quiet_z3"]

@@ -85,51 +85,60 @@ def _main(argv: list[str]) -> int:
 
 
 def _run(args) -> int:
-    from .interrupt import SignalGuard, quiet_z3, reset, say_interrupted
+    from .interrupt import SignalGuard, end_children, quiet_z3, reset, say_interrupted
     cancel.reset()
     reset()
     if args.command != "parse":
         quiet_z3()
     with SignalGuard(lambda: _what(args)):
         try:
-            cancel.check()  # a signal while starting up: the command does not run at all
-            code = args.run(args)
-            cancel.check()  # whatever it computed after an interrupt is no answer
-            return code
-        except cancel.Interrupted as e:
-            say_interrupted(e.signum, lambda: _what(args))
-            return 128 + e.signum
-        except KeyboardInterrupt:  # raised before the guard took over the signal
-            say_interrupted(2, _what(args))
-            return ExitCode.SIGINT
-        except RimmpError as e:
-            if cancel.cancelled():  # an error caused by the interrupt itself
-                say_interrupted(cancel.cancelled(), _what(args))
-                return 128 + cancel.cancelled()
-            report_error(e)
-            if args.debug:
-                raise
+            return _guarded(args, say_interrupted)
+        finally:
+            if cancel.cancelled():   # no process of the run outlives it
+                end_children()
+
+
+def _guarded(args, say_interrupted) -> int:
+    """The command, with every way it can end turned into an exit code."""
+    try:
+        cancel.check()  # a signal while starting up: the command does not run at all
+        code = args.run(args)
+        cancel.check()  # whatever it computed after an interrupt is no answer
+        return code
+    except cancel.Interrupted as e:
+        say_interrupted(e.signum, lambda: _what(args))
+        return 128 + e.signum
+    except KeyboardInterrupt:  # raised before the guard took over the signal
+        say_interrupted(2, _what(args))
+        return ExitCode.SIGINT
+    except RimmpError as e:
+        if cancel.cancelled():  # an error caused by the interrupt itself
+            say_interrupted(cancel.cancelled(), _what(args))
+            return 128 + cancel.cancelled()
+        report_error(e)
+        if args.debug:
+            raise
+        return ExitCode.USAGE
+    except BrokenPipeError:  # `rimmp-check … | head`: handled by Streams; never a bug
+        return ExitCode.OK
+    except OSError as e:
+        if cancel.cancelled():
+            say_interrupted(cancel.cancelled(), _what(args))
+            return 128 + cancel.cancelled()
+        if args.debug:
+            raise
+        if e.errno in USER_ERRNOS:
+            where = f"{e.filename}: " if e.filename else ""
+            print(f"rimmp-check: error: {where}{e.strerror or e}", file=sys.stderr)
             return ExitCode.USAGE
-        except BrokenPipeError:  # `rimmp-check … | head`: handled by Streams; never a bug
-            return ExitCode.OK
-        except OSError as e:
-            if cancel.cancelled():
-                say_interrupted(cancel.cancelled(), _what(args))
-                return 128 + cancel.cancelled()
-            if args.debug:
-                raise
-            if e.errno in USER_ERRNOS:
-                where = f"{e.filename}: " if e.filename else ""
-                print(f"rimmp-check: error: {where}{e.strerror or e}", file=sys.stderr)
-                return ExitCode.USAGE
-            return _internal(e)
-        except Exception as e:  # an internal error, not the user's: say so plainly
-            if cancel.cancelled():  # e.g. a pool broken because its workers were stopped
-                say_interrupted(cancel.cancelled(), _what(args))
-                return 128 + cancel.cancelled()
-            if args.debug:
-                raise
-            return _internal(e)
+        return _internal(e)
+    except Exception as e:  # an internal error, not the user's: say so plainly
+        if cancel.cancelled():  # e.g. a pool broken because its workers were stopped
+            say_interrupted(cancel.cancelled(), _what(args))
+            return 128 + cancel.cancelled()
+        if args.debug:
+            raise
+        return _internal(e)
 
 
 def _internal(e: Exception) -> int:
