@@ -28,6 +28,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Sequence
 
+from .. import cancel
+
 SOLVE = Path(__file__).with_name("_solve.py")
 SOLVERS = ("z3", "cvc5")
 #: the configurations of each solver, tried in order until every check is answered
@@ -67,6 +69,7 @@ def _run_batch(solver: str, paths: Sequence[Path], options: dict, timeout: float
     todo = list(range(len(paths)))
     opts = [f"{k}={v}" for k, v in options.items()]
     while todo:
+        cancel.check()   # an interrupt killed the solver: never start another one
         if deadline is not None and time.monotonic() >= deadline:
             for i in todo:
                 runs[i].error, runs[i].budget = BUDGET_SPENT, True
