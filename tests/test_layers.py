@@ -32,8 +32,8 @@ LAYERS: tuple[tuple[str, ...], ...] = (
 RANK = {name: i for i, layer in enumerate(LAYERS) for name in layer}
 TOP = len(LAYERS)  # the package root rimmp_fm/__init__.py re-exports every layer
 
-# Upward edges that other branches of this session remove; empty it as they land.
-# (importing module, imported module): why it is still here
+# Upward edges allowed for a stated reason (none today): (importing module,
+# imported module): why it is still here
 ALLOWED_UPWARD: dict[tuple[str, str], str] = {
 }
 

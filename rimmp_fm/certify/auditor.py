@@ -6,7 +6,8 @@ module runs it over a bundle and gives every claim a verdict:
 (an unsat claim regenerated and answered unsat by two solvers now, see
 :mod:`.rerun`), *not re-checked* (``use_solvers=False``, or a claim that
 claims nothing) or *failed*.  Checked, every failure with its file, claim and
-reason (a checker returns, it does not raise — STYLE item 11):
+reason (a checker returns, it does not raise, so one failure does not hide the
+others):
 
 1. the manifest, read strictly (:mod:`rimmp_fm.check.reader`; else the bundle
    is *malformed*, exit 2); its sha256 is printed first, for comparison with a

@@ -1,7 +1,7 @@
 """A small SMT-LIB2 term AST for the certificate lemmas: build, print, evaluate.
 
-The lemmas of :mod:`.lemmas` are built as terms (not strings, STYLE
-"Formulas as strings") and printed only here, at the edge, as the ``.smt2``
+The lemmas of :mod:`.lemmas` are built as terms (not strings, which cannot be
+evaluated, substituted or compared) and printed only here, at the edge, as the ``.smt2``
 text that the solvers of :mod:`.discharge` read.  Terms are real-valued
 polynomials with comparisons and the boolean connectives of QF_NRA, plus
 ``ite`` (for |x|).  :func:`evaluate` computes a term exactly with Fractions; it

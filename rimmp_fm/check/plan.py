@@ -18,7 +18,8 @@ from every obstacle by one of its half-planes with a margin >= r; consecutive
 tunnels share p^(k+1); each step's action exists, its pre and eff hold and the
 frame rule holds; init, goal, source, target (with the return to the start
 pose) and every ``require`` hold under the finite semantics; values are in
-their variables' domains.  A checker returns, it never raises (STYLE item 11).
+their variables' domains.  A checker returns, it never raises, so every failure
+of a plan is reported, not only the first.
 """
 from __future__ import annotations
 

@@ -6,7 +6,8 @@ a bare :class:`~rimmp_fm.lang.model.Mission`).  :func:`as_spec` is the one
 function that coerces it.  What is cached — loaded specs, and what later
 stages derive from a spec (the task encoding of ITMP) — belongs to a
 :class:`Session`, an object the caller may create and pass, rather than to
-module globals (pySMT's ``Environment``, STYLE "Hidden global environment").
+module globals, so that two callers (or two tests) never share a cache by
+accident (as pySMT's global ``Environment`` makes them do).
 Without one, calls share :func:`default_session`.
 """
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Convert propositional LTL_K formulas to Spot and back (STYLE item 6: ``convert``/``back``).
+"""Convert propositional LTL_K formulas to Spot and back, at this one seam (``convert``/``back``).
 
 :func:`to_spot` prints our AST in Spot's syntax (fully parenthesised, atomic
 propositions double-quoted); :func:`from_spot` walks a ``spot.formula`` and

@@ -1,6 +1,6 @@
 """The SMT backend interface: a Protocol, capabilities as data, results with reasons.
 
-STYLE items 1-5: a backend declares what it can do in a frozen
+A backend declares what it can do in a frozen
 :class:`Capabilities`; a session is a :class:`SolverSession` (a
 ``typing.Protocol``); :class:`BaseSession` implements the public methods once
 (validation, timing, error capture, running inside the session's own pySMT

@@ -1,4 +1,5 @@
-"""The backend registry: names -> capabilities and a loader (STYLE items 1, 2, 4).
+"""The backend registry: names -> capabilities and a loader, so that a backend is
+listed, chosen and described without importing its solver.
 
 A loader imports the backend's package or finds its binary and returns the
 session class; a missing one raises :class:`~rimmp_fm.SolverNotAvailable`

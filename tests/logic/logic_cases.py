@@ -1,7 +1,7 @@
 """Shared material of the logic and solver tests: random formulas and traces, a ground-truth table.
 
-``EXAMPLES`` (STYLE item 10) lists formulas with their status at a bound
-under each semantics and, where useful, traces that must (good) or must not
+``EXAMPLES`` (one table the tests share, so they agree on the ground truth) lists
+formulas with their status at a bound under each semantics and, where useful, traces that must (good) or must not
 (bad) satisfy them; the evaluator tests and the backend conformance suite
 both read it.
 """

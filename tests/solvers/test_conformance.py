@@ -1,4 +1,5 @@
-"""One conformance suite, rerun per SMT backend (STYLE item 5; dd ``tests/common.py``).
+"""One conformance suite, rerun per SMT backend, so every backend meets the same contract
+(as dd's ``tests/common.py`` does for its BDD backends).
 
 Arithmetic temporal terms (reals and ints, strict and non-strict, primes,
 ``x''`` clamping at K), enumerations, bounded integers, booleans: known

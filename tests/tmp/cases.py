@@ -1,4 +1,5 @@
-"""Shared ground truth for the tmp tests: small specs, good and bad plans (STYLE item 10)."""
+"""Shared ground truth for the tmp tests: small specs, good and bad plans (one table, so
+every test agrees on what a good plan is)."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace

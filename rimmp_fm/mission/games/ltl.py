@@ -4,8 +4,8 @@ Each distinct atom (a boolean variable or a comparison over mission
 variables; equal up to source positions) becomes one proposition, in order of
 first occurrence.  A mission state's *letter* is the truth value of every
 atom in it.  This is the one seam where formulas leave our AST for the Spot
-backend (STYLE.md 6): :func:`to_spot` converts, :attr:`AtomTable.atoms` maps
-back.
+backend, so a printing change is made in one place: :func:`to_spot` converts,
+:attr:`AtomTable.atoms` maps back.
 """
 from __future__ import annotations
 
