@@ -50,7 +50,7 @@ def _audit(out: str, use_solvers: bool) -> dict:
 def measure(text: str) -> dict[str, float | str]:
     """Figure (g) of one spec text: production, audit and audit --no-solvers, CPU and
     wall seconds, and the audit/production ratios."""
-    from .suite import _forked
+    from .common import forked as _forked
     with tempfile.TemporaryDirectory(prefix="rimmp-audit-fig-") as tmp:
         out = str(Path(tmp) / "bundle")
         prod, prod_wall, _ = _forked(_produce, text, out)
@@ -79,8 +79,8 @@ def chosen(instances: Sequence) -> list:
 
 
 def limits(instances: Sequence) -> list:
-    """Figure (g) as :class:`~.suite.Limits` rows for the suite's report and CSV."""
-    from .suite import Limits
+    """Figure (g) as :class:`~.common.Limits` rows for the suite's report and CSV."""
+    from .common import Limits
     rows = []
     for inst in chosen(instances):
         lim = Limits(inst.name, "audit")

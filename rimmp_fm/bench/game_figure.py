@@ -102,7 +102,7 @@ def run_set(paths, repeat: int = 3, timeout: float = 120.0, on_row=None) -> list
     """``measure`` of every path, each in a forked process stopped after ``timeout`` s."""
     from ..mission import synth  # noqa: F401  (imported once, before forking)
     import spot  # noqa: F401
-    from .suite import _forked
+    from .common import forked as _forked
     rows = []
     for p in paths:
         p = Path(p)

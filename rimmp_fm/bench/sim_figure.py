@@ -82,8 +82,8 @@ def simulate_command(inst: Instance, timeout: float = 600.0) -> dict:
 
 
 def figures(instances) -> list:
-    """One :class:`~.suite.Limits` (kind ``simulate``) per instance."""
-    from .suite import Limits
+    """One :class:`~.common.Limits` (kind ``simulate``) per instance."""
+    from .common import Limits
     out = []
     for inst in instances:
         lim = Limits(inst.name, "simulate")

@@ -37,6 +37,8 @@ import time
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
+from .common import Limits
+from .common import forked as _forked
 from .families import Instance
 
 PLAN_VARIANTS = ("incremental", "fresh")
@@ -77,15 +79,6 @@ class Cell:
 
 
 @dataclass
-class Limits:
-    """The limit figures of one instance (see the module doc); None where not measured."""
-
-    instance: str
-    kind: str
-    figures: dict = field(default_factory=dict)
-
-
-@dataclass
 class SuiteResult:
     cells: list[Cell]
     limits: list[Limits]
@@ -99,47 +92,6 @@ class SuiteResult:
 
 
 # ------------------------------------------------------------ running one cell
-def _forked(fn: Callable, *args, timeout: float | None = None):
-    """``fn(*args)`` in a forked child: (value, seconds, peak MB) or raises its error
-    (RuntimeError; also when ``timeout`` seconds pass first: the child is killed).
-    ``fn`` returns a dict; its ``"seconds"``, if any, is the time reported."""
-    import multiprocessing as mp
-    import pickle
-    ctx = mp.get_context("fork")
-    r, w = ctx.Pipe(duplex=False)
-
-    def child():
-        import resource
-        try:
-            out = fn(*args)
-            dt = out.pop("seconds", 0.0)
-            peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-            w.send(("ok", out, dt, peak))
-        except BaseException as e:  # reported to the parent, never lost
-            try:
-                w.send(("error", f"{type(e).__name__}: {e}", 0.0, None))
-            except (pickle.PicklingError, OSError):
-                pass
-        finally:
-            w.close()
-            os._exit(0)
-    p = ctx.Process(target=child)
-    p.start()
-    w.close()
-    try:
-        if r.poll(timeout):
-            kind, out, dt, peak = r.recv()
-        else:
-            kind, out, dt, peak = "error", f"over {timeout:g} s", 0.0, None
-            p.kill()
-    except EOFError:
-        kind, out, dt, peak = "error", f"the cell's process died (exit {p.exitcode})", 0.0, None
-    p.join()
-    if kind == "error":
-        raise RuntimeError(out)
-    return out, dt, peak
-
-
 # Each cell function loads the spec first and times only the work itself (the
 # parser's start-up is the same for every cell and is not what is compared).
 def _plan_cell(text: str, backend: str, variant: str, timeout: float | None):

@@ -10,14 +10,21 @@ from __future__ import annotations
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import cached_property
-from typing import TYPE_CHECKING, Iterable, Sequence
+from typing import Iterable, Protocol, Sequence
 
 from ._num import Point, cross, fmt_num, fmt_point, orient, sign, sub, to_fraction, to_point
 from .errors import GeometryError
 from .halfplane import HalfPlane
 
-if TYPE_CHECKING:
-    from .hpolytope import HPolytope
+
+class Region(Protocol):
+    """What :meth:`ConvexPolygon.contains_polygon` needs of an H-polytope (its closure's
+    vertices, when bounded); a protocol, so polygon.py need not import hpolytope.py,
+    which builds on it."""
+
+    def is_bounded(self) -> bool: ...
+
+    def vertices(self) -> tuple[Point, ...]: ...
 
 
 def _half(d: Point) -> int:
@@ -86,7 +93,7 @@ class ConvexPolygon:
                 return False
         return True
 
-    def contains_polygon(self, other: ConvexPolygon | HPolytope, strict: bool = False) -> bool:
+    def contains_polygon(self, other: ConvexPolygon | Region, strict: bool = False) -> bool:
         """Whether ``other`` (a ConvexPolygon or HPolytope) is a subset of this polygon.
 
         With ``strict``, whether the closure of ``other`` lies in the interior.

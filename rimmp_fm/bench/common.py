@@ -1,0 +1,64 @@
+"""What the bench suite and its figures share: a measurement run in a forked child,
+and the record of one instance's limit figures.
+
+Its own module so that the figures (:mod:`.audit_figure`, :mod:`.game_figure`,
+:mod:`.sim_figure`) need not import :mod:`.suite`, which imports them.
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from typing import Callable
+
+
+@dataclass
+class Limits:
+    """The limit figures of one instance (see the module doc); None where not measured."""
+
+    instance: str
+    kind: str
+    figures: dict = field(default_factory=dict)
+
+
+def forked(fn: Callable, *args, timeout: float | None = None):
+    """``fn(*args)`` in a forked child: (value, seconds, peak MB) or raises its error
+    (RuntimeError; also when ``timeout`` seconds pass first: the child is killed).
+    ``fn`` returns a dict; its ``"seconds"``, if any, is the time reported."""
+    import multiprocessing as mp
+    import pickle
+    ctx = mp.get_context("fork")
+    r, w = ctx.Pipe(duplex=False)
+
+    def child():
+        import resource
+        try:
+            out = fn(*args)
+            dt = out.pop("seconds", 0.0)
+            peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+            w.send(("ok", out, dt, peak))
+        except BaseException as e:  # reported to the parent, never lost
+            try:
+                w.send(("error", f"{type(e).__name__}: {e}", 0.0, None))
+            except (pickle.PicklingError, OSError):
+                pass
+        finally:
+            w.close()
+            os._exit(0)
+    p = ctx.Process(target=child)
+    p.start()
+    w.close()
+    try:
+        if r.poll(timeout):
+            kind, out, dt, peak = r.recv()
+        else:
+            kind, out, dt, peak = "error", f"over {timeout:g} s", 0.0, None
+            p.kill()
+    except EOFError:
+        kind, out, dt, peak = "error", f"the cell's process died (exit {p.exitcode})", 0.0, None
+    p.join()
+    if kind == "error":
+        raise RuntimeError(out)
+    return out, dt, peak
+
+
+__all__ = ["Limits", "forked"]
