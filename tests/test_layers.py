@@ -37,6 +37,21 @@ TOP = len(LAYERS)  # the package root rimmp_fm/__init__.py re-exports every laye
 ALLOWED_UPWARD: dict[tuple[str, str], str] = {
 }
 
+# Import cycles between modules of one layer that are still allowed, each with the
+# edit that removes it (the modules are being reshaped by the certify/ split of
+# issue 16 item 8; only import lines of theirs were to be touched meanwhile):
+ALLOWED_CYCLES: dict[frozenset[str], str] = {
+    frozenset({"rimmp_fm.certify.certs", "rimmp_fm.certify.margin"}):
+        "certs.certificate_for dispatches to margin.margin_certificate, which uses certs: "
+        "move certificate_for to obligations (its only caller)",
+    frozenset({"rimmp_fm.certify.kyx", "rimmp_fm.certify.obligations"}):
+        "kyx.write_kyx calls obligations.lemma_set, and obligations.write_lemmas calls "
+        "kyx.archive: the CLI builds the archive from lemma_set itself, and write_kyx goes",
+    frozenset({"rimmp_fm.certify.audit_lemmas", "rimmp_fm.certify.auditor"}):
+        "audit_lemmas takes Verdict from auditor, which calls audit_lemmas: Verdict moves "
+        "to a module both import (claims, or the core)",
+}
+
 # the trusted checking core imports only these (PLAN: "check" sits right after lang):
 # these packages and what is below them ...
 CHECK_MAY_IMPORT = ("rimmp_fm.errors", "rimmp_fm.status", "rimmp_fm._version", "rimmp_fm._exact",
@@ -134,7 +149,7 @@ def upward_edges(g: dict[str, set[str]]) -> list[tuple[str, str]]:
 
 
 def layer_cycles(g: dict[str, set[str]]) -> list[list[str]]:
-    """The strongly connected sets of two or more layers (Tarjan, iteratively)."""
+    """The strongly connected sets of two or more layers."""
     edges: dict[str, set[str]] = {}
     for a, targets in g.items():
         for b in targets:
@@ -142,6 +157,23 @@ def layer_cycles(g: dict[str, set[str]]) -> list[list[str]]:
             if la != lb:
                 edges.setdefault(la, set()).add(lb)
             edges.setdefault(lb, set())
+    return strongly_connected(edges)
+
+
+def module_cycles(g: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected sets of two or more modules of one layer (lazy imports
+    included, ``if TYPE_CHECKING:`` ones not)."""
+    edges: dict[str, set[str]] = {}
+    for a, targets in g.items():
+        edges.setdefault(a, set())
+        for b in targets:
+            if b in g and b != a and layer_of(a) == layer_of(b):
+                edges[a].add(b)
+    return strongly_connected(edges)
+
+
+def strongly_connected(edges: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected sets of two or more nodes (Tarjan, iteratively)."""
     index: dict[str, int] = {}
     low: dict[str, int] = {}
     on, stack, out = set(), [], []
@@ -193,6 +225,23 @@ def test_the_allow_list_holds_only_edges_that_still_exist():
 def test_no_cycle_across_layers_besides_the_allowed_edges():
     g = {a: {b for b in targets if (a, b) not in ALLOWED_UPWARD} for a, targets in graph().items()}
     assert layer_cycles(g) == []
+
+
+def test_no_cycle_inside_a_layer_besides_the_allowed_ones():
+    found = [c for c in module_cycles(graph()) if frozenset(c) not in ALLOWED_CYCLES]
+    assert not found, "import cycles inside a layer:\n" + "\n".join(
+        "  " + " <-> ".join(c) for c in found)
+
+
+def test_the_allowed_cycles_still_exist():
+    stale = set(ALLOWED_CYCLES) - {frozenset(c) for c in module_cycles(graph())}
+    assert not stale, f"remove from ALLOWED_CYCLES: {sorted(sorted(c) for c in stale)}"
+
+
+def test_the_cycle_finder_finds_a_cycle_inside_a_layer():
+    g = {"rimmp_fm.bench.a": {"rimmp_fm.bench.b"}, "rimmp_fm.bench.b": {"rimmp_fm.bench.a"},
+         "rimmp_fm.bench.c": {"rimmp_fm.bench.a"}, "rimmp_fm.cli.x": {"rimmp_fm.bench.c"}}
+    assert module_cycles(g) == [["rimmp_fm.bench.a", "rimmp_fm.bench.b"]]
 
 
 def test_the_leaf_modules_import_nothing_of_the_package():
