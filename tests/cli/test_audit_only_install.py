@@ -72,3 +72,15 @@ def test_a_tampered_bundle_still_fails_there(audit_env, tmp_path):
     r = subprocess.run([str(audit_env / "bin" / "rimmp-check"), "audit", str(b),
                         "--no-solvers"], capture_output=True, text=True, cwd="/", timeout=600)
     assert r.returncode == 1 and "strategy.json" in r.stdout, r.stdout + r.stderr
+
+
+def test_the_audit_distribution_ships_the_same_packages_as_the_full_one():
+    import tomllib
+    full = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    small = tomllib.loads((ROOT / "audit-dist" / "pyproject.toml").read_text())
+    assert small["tool"]["setuptools"]["packages"] == full["tool"]["setuptools"]["packages"]
+    assert small["tool"]["setuptools"]["package-data"] == \
+        full["tool"]["setuptools"]["package-data"]
+    assert small["project"]["scripts"] == full["project"]["scripts"]
+    core = {d.split(">")[0].split("=")[0].split("<")[0] for d in small["project"]["dependencies"]}
+    assert core == {"lark", "spottl"}
