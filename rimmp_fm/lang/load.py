@@ -2,13 +2,16 @@
 from __future__ import annotations
 
 import os
+from fractions import Fraction
+from typing import Any, Iterable, Iterator, Sequence
 
-from ..errors import SpecError, spec_error_at
+from ..errors import SourcePos, SpecError, spec_error_at
 from ..logic import ast as A
 from ..logic.printer import fmt_number
-from ..logic.types import REAL
+from ..logic.types import REAL, Type
 from . import syntax as S
-from .model import PX, PY, Action, Area, Clause, Command, Mission, Problem, Spec, Task
+from .model import (PX, PY, Action, Area, Clause, Command, Mission, Problem, Robot, Spec, Task,
+                    Warning_)
 from .limits import GROUNDING, GroundingLimits
 from .parser import parse_spec_text
 from .scope import Scope
@@ -17,7 +20,7 @@ from .world import (build_robot, check_areas, check_moving, check_start, shape_p
                     speed_warnings)
 
 
-def load_spec(source: "str | bytes | os.PathLike", *, file: str | None = None,
+def load_spec(source: "str | bytes | os.PathLike[str]", *, file: str | None = None,
               limits: GroundingLimits = GROUNDING) -> Spec:
     """The checked model of a spec given as a path or as spec text.
 
@@ -40,18 +43,18 @@ def load_spec(source: "str | bytes | os.PathLike", *, file: str | None = None,
 
 class _Loader(Scope):
     def __init__(self, raw: S.RawSpec, text: str, file: str | None,
-                 limits: GroundingLimits = GROUNDING):
+                 limits: GroundingLimits = GROUNDING) -> None:
         super().__init__(raw.aux_pos, limits)
         self.raw, self.text, self.file = raw, text, file
         self.regions: dict[str, Area] = {}
-        self.robots = {}
+        self.robots: dict[str, Robot] = {}
 
     # --------------------------------------------------------------- run
     def run(self) -> Spec:
         items = self.raw.items
         workspace, areas, warnings = self._geometry(items)
         obstacles = tuple(a for k, a, _ in areas if k == "obstacle")
-        raw_robots = {}
+        raw_robots: dict[str, S.RawRobot] = {}
         for r in (i for i in items if isinstance(i, S.RawRobot)):
             self.declare(r.name, "robot", r.name_pos or r.pos)
             robot = build_robot(r)
@@ -77,15 +80,17 @@ class _Loader(Scope):
         if len(missions) > 1:
             raise spec_error_at(missions[1].pos, "a spec has at most one mission (found a "
                                                  f"second one; the first is at line "
-                                                 f"{missions[0].pos.line})")
+                                                 f"{_line(missions[0].pos)})")
         mission = self._mission(missions[0], task_by_name) if missions else None
         return Spec(self.raw.name, self.file, workspace, obstacles,
                     tuple(a for k, a, _ in areas if k == "region"), tuple(self.robots.values()),
                     moving, dict(self.sets), tasks, tuple(problems), mission, tuple(warnings),
                     text=self.text)
 
-    def _geometry(self, items):
-        workspace = None
+    def _geometry(self, items: Sequence[Any]
+                  ) -> tuple[Area | None, list[tuple[str, Area, S.RawNamedShape]],
+                             list[Warning_]]:
+        workspace: Area | None = None
         areas: list[tuple[str, Area, S.RawNamedShape]] = []
         for i in items:
             if not isinstance(i, S.RawNamedShape):
@@ -94,9 +99,10 @@ class _Loader(Scope):
             if i.keyword == "workspace":
                 if workspace is not None:
                     raise spec_error_at(i.pos, "a spec has one workspace; this is the second "
-                                               f"(the first is at line {workspace.pos.line})")
+                                               f"(the first is at line {_line(workspace.pos)})")
                 workspace = Area(None, poly, pos=i.pos)
                 continue
+            assert i.name is not None          # only the workspace has no name
             self.declare(i.name, i.keyword, i.name_pos or i.pos)
             area = Area(i.name, poly, pos=i.shape.pos)
             areas.append((i.keyword, area, i))
@@ -109,7 +115,7 @@ class _Loader(Scope):
         return workspace, areas, check_areas(workspace, areas)
 
     @staticmethod
-    def _moving(items):
+    def _moving(items: Sequence[Any]) -> Fraction | None:
         moves = [i for i in items if isinstance(i, S.RawMoving)]
         if len(moves) > 1:
             raise spec_error_at(moves[1].pos, "moving_obstacles declared twice")
@@ -128,11 +134,11 @@ class _Loader(Scope):
         decls = self.variables(t.variables, reserved=(PX, PY))
         types = {PX: REAL, PY: REAL, **{d.name: d.type for d in decls}}
         actions: dict[str, Action] = {}
-        schemas = {}
+        schemas: dict[str, SourcePos | None] = {}
         for a in t.actions:
             if a.name in schemas:
                 raise spec_error_at(a.pos, f"duplicate action '{a.name}' (already declared at "
-                                           f"line {schemas[a.name].line})")
+                                           f"line {_line(schemas[a.name])})")
             schemas[a.name] = a.pos
             for binding, args in self.bindings(a.params, types, pos=a.pos,
                                                what=f"action '{a.name}'"):
@@ -145,7 +151,8 @@ class _Loader(Scope):
         return Task(t.name, t.robot, decls, tuple(actions.values()), pos=t.pos)
 
     # --------------------------------------------------------------- problems
-    def clauses(self, raw_clauses, allowed, owner):
+    def clauses(self, raw_clauses: Iterable[S.RawClause], allowed: tuple[str, ...],
+                owner: str) -> dict[str, list[S.RawClause]]:
         out: dict[str, list[S.RawClause]] = {}
         for c in raw_clauses:
             if c.keyword not in allowed:
@@ -156,16 +163,18 @@ class _Loader(Scope):
         return out
 
     @staticmethod
-    def horizon(cl) -> int | None:
+    def horizon(cl: dict[str, list[S.RawClause]]) -> int | None:
         if "horizon" not in cl:
             return None
         c = cl["horizon"][0]
+        assert c.number is not None             # the grammar gives a horizon its number
         if c.number.denominator != 1 or c.number < 0:
             raise spec_error_at(c.value_pos, "horizon must be a non-negative integer "
                                              f"(found {fmt_number(c.number)})")
         return int(c.number)
 
-    def _for_task(self, robot, robot_pos, task, task_pos, tasks) -> Task:
+    def _for_task(self, robot: str, robot_pos: SourcePos | None, task: str,
+                  task_pos: SourcePos | None, tasks: dict[str, Task]) -> Task:
         self.want(robot, "robot", robot_pos)
         self.want(task, "task", task_pos)
         t = tasks[task]
@@ -173,7 +182,7 @@ class _Loader(Scope):
             raise spec_error_at(task_pos, f"task '{task}' is for robot '{t.robot}', not '{robot}'")
         return t
 
-    def _problem(self, p: S.RawProblem, tasks) -> Problem:
+    def _problem(self, p: S.RawProblem, tasks: dict[str, Task]) -> Problem:
         task = self._for_task(p.robot, p.robot_pos, p.task, p.task_pos, tasks)
         cl = self.clauses(p.clauses, ("init", "goal", "horizon", "require"), f"problem '{p.name}'")
         if "goal" not in cl:
@@ -181,7 +190,7 @@ class _Loader(Scope):
                                                      "(add 'goal φ')")
         types = {PX: REAL, PY: REAL, **task.var_types()}
 
-        def state(kw):
+        def state(kw: str) -> Clause | None:
             if kw not in cl:
                 return None
             c = cl[kw][0]
@@ -194,9 +203,10 @@ class _Loader(Scope):
                        req, pos=p.pos)
 
     # --------------------------------------------------------------- mission
-    def _mission(self, m: S.RawMission, tasks) -> Mission:
+    def _mission(self, m: S.RawMission, tasks: dict[str, Task]) -> Mission:
         owner = "the mission"
         if m.task is not None:
+            assert m.robot is not None           # 'mission for ROBOT using TASK'
             task = self._for_task(m.robot, m.robot_pos, m.task, m.task_pos, tasks)
             if m.variables:
                 raise spec_error_at(m.variables[0].pos, "a mission over a task has the task's "
@@ -212,7 +222,7 @@ class _Loader(Scope):
         system = None
         env: list[Command] = []
         env_robot = None
-        env_seen: dict = {}  # command names over every environment block
+        env_seen: dict[str, SourcePos | None] = {}  # command names over every environment block
         for b in m.blocks:
             if b.player == "system":
                 if m.task is not None:
@@ -239,21 +249,23 @@ class _Loader(Scope):
         if "guarantee" not in cl:
             raise spec_error_at(m.pos, "the mission has no guarantee (add 'guarantee φ')")
 
-        def clause(kw, temporal):
+        def clause(kw: str, temporal: bool) -> Clause | None:
             if kw not in cl:
                 return None
             c = cl[kw][0]
             return Clause(self.check(c.formula, dict(types), primes=False, temporal=temporal,
                                      context=f"the {kw}"), pos=c.value_pos)
+        guarantee = clause("guarantee", True)
+        assert guarantee is not None             # refused above when missing
         return Mission(m.robot, m.task, decls, clause("init", False), self.horizon(cl), system,
-                       tuple(env), env_robot, clause("assume", True), clause("guarantee", True),
-                       pos=m.pos)
+                       tuple(env), env_robot, clause("assume", True), guarantee, pos=m.pos)
 
-    def commands(self, block: S.RawBlock, types, seen: dict):
+    def commands(self, block: S.RawBlock, types: dict[str, Type],
+                 seen: dict[str, SourcePos | None]) -> Iterator[Command]:
         for c in block.commands:
             if c.name in seen:
                 raise spec_error_at(c.pos, f"duplicate command '{c.name}' (already declared at "
-                                           f"line {seen[c.name].line})")
+                                           f"line {_line(seen[c.name])})")
             seen[c.name] = c.pos
             for binding, args in self.bindings(c.params, types, pos=c.pos,
                                                what=f"command '{c.name}'"):
@@ -263,6 +275,10 @@ class _Loader(Scope):
                                     context="an effect", binding=binding, max_primes=1)
                 name = f"{c.name}({','.join(args)})" if args else c.name
                 yield Command(name, guard, effect, pos=c.pos)
+
+
+def _line(pos: SourcePos | None) -> str:
+    return str(pos.line) if pos is not None else "?"
 
 
 __all__ = ["load_spec"]

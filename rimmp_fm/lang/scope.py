@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import difflib
 import itertools
+from typing import Any, Iterable, Iterator, Sequence
 
 from ..errors import SourcePos, spec_error_at
 from ..logic import ast as A
@@ -25,7 +26,7 @@ KIND_NAMES = {"obstacle": "an obstacle", "region": "a region", "robot": "a robot
               "set": "a set", "task": "a task", "problem": "a problem"}
 
 
-def did_you_mean(name: str, candidates) -> str:
+def did_you_mean(name: str, candidates: Iterable[str]) -> str:
     close = difflib.get_close_matches(name, list(candidates), n=1, cutoff=0.75)
     return f" (did you mean '{close[0]}'?)" if close else ""
 
@@ -35,7 +36,8 @@ def _where(pos: SourcePos | None) -> str:
 
 
 class Scope:
-    def __init__(self, aux_pos=None, limits: GroundingLimits = GROUNDING):
+    def __init__(self, aux_pos: dict[Any, SourcePos] | None = None,
+                 limits: GroundingLimits = GROUNDING) -> None:
         self.meter = GroundingMeter(limits)  # grounding is counted before it is done
         self.kinds: dict[str, str] = {}  # global name -> kind
         self.decl_pos: dict[str, SourcePos | None] = {}
@@ -44,7 +46,7 @@ class Scope:
         self.aux_pos = aux_pos or {}
 
     # --------------------------------------------------------------- names
-    def declare(self, name: str, kind: str, pos) -> None:
+    def declare(self, name: str, kind: str, pos: SourcePos | None) -> None:
         if name in self.kinds:
             k, where = self.kinds[name], _where(self.decl_pos[name])
             if k == kind:
@@ -61,7 +63,7 @@ class Scope:
     def names_of(self, kind: str) -> list[str]:
         return [n for n, k in self.kinds.items() if k == kind]
 
-    def want(self, name: str, kind: str, pos) -> None:
+    def want(self, name: str, kind: str, pos: SourcePos | None) -> None:
         k = self.kinds.get(name)
         if k is None:
             raise spec_error_at(pos, f"undefined {kind} '{name}'"
@@ -108,6 +110,7 @@ class Scope:
         if t.kind == "real":
             return REAL
         if t.kind == "int":
+            assert t.lo is not None and t.hi is not None   # the grammar gives both
             for v, p in ((t.lo, t.lo_pos), (t.hi, t.hi_pos)):
                 if v.denominator != 1:
                     raise spec_error_at(p or t.pos, "integer range bounds must be integers "
@@ -116,10 +119,12 @@ class Scope:
                 raise spec_error_at(t.pos, f"empty integer range {t.lo}..{t.hi}: the upper "
                                            "bound is below the lower bound")
             return IntType(int(t.lo), int(t.hi))
+        assert t.domain is not None        # the grammar's only other kind: an enum
         name, elems = self.domain(t.domain)
         return EnumType(name, elems)
 
-    def variables(self, raws, reserved=()) -> tuple[VarDecl, ...]:
+    def variables(self, raws: Iterable[S.RawVar],
+                  reserved: tuple[str, ...] = ()) -> tuple[VarDecl, ...]:
         out: dict[str, VarDecl] = {}
         first: dict[str, SourcePos | None] = {}
         for v in raws:
@@ -141,7 +146,9 @@ class Scope:
                     out[f"{v.name}[{e}]"] = VarDecl(f"{v.name}[{e}]", ty, pos=v.pos)
         return tuple(out.values())
 
-    def bindings(self, params, variables=(), *, pos=None, what: str = "a schema"):
+    def bindings(self, params: Sequence[S.RawParam], variables: Iterable[str] = (), *,
+                 pos: SourcePos | None = None, what: str = "a schema"
+                 ) -> Iterator[tuple[dict[str, str], tuple[str, ...]]]:
         """Every (binding, argument tuple) of a schema's parameters, counted against the
         grounding limit (at ``pos``, naming ``what``) before the first is built."""
         names = set()
@@ -159,8 +166,9 @@ class Scope:
             yield {p.name: e for p, e in zip(params, combo)}, tuple(combo)
 
     # --------------------------------------------------------------- formulas
-    def check(self, f, variables: dict[str, Type], *, primes: bool, temporal: bool, context: str,
-              binding=None, motion: bool = False, max_primes: int | None = None):
+    def check(self, f: Any, variables: dict[str, Type], *, primes: bool, temporal: bool,
+              context: str, binding: dict[str, str] | None = None, motion: bool = False,
+              max_primes: int | None = None) -> Any:
         """Bind parameters, expand sugar, resolve and type check ``f``."""
         for n in A.walk(f):
             if isinstance(n, A.Quant) and (n.var in variables or n.var in self.kinds):
@@ -186,10 +194,10 @@ class Scope:
                 self._bad_index(n, variables)
         env = TypeEnv(variables=variables, symbols=self.symbols, allow_primes=primes,
                       max_primes=max_primes, allow_temporal=temporal, infer=False, context=context,
-                      names={k: self.kind_of(k) for k in self.kinds})
+                      names={k: KIND_NAMES.get(v, v) for k, v in self.kinds.items()})
         return check_formula(f, env)
 
-    def _bad_index(self, n, variables) -> None:
+    def _bad_index(self, n: Any, variables: dict[str, Type]) -> None:
         base, index = n.key[:-1].split("[", 1)
         where = self.aux_pos.get(n.pos, n.pos)
         elems = [v[len(base) + 1:-1] for v in variables if v.startswith(base + "[")]

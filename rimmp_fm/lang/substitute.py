@@ -13,24 +13,25 @@ binding.  It recurses, which is safe because spec formulas are at most
 """
 from __future__ import annotations
 
-from typing import Mapping
+from typing import Any, Mapping
 
 from ..errors import spec_error_at
 from ..logic import ast as A
 
 
-def bind(f, binding: Mapping[str, str], sets: Mapping[str, tuple[str, ...]],
-         set_kinds: Mapping[str, str] | None = None):
+def bind(f: Any, binding: Mapping[str, str], sets: Mapping[str, tuple[str, ...]],
+         set_kinds: Mapping[str, str | None] | None = None) -> Any:
     """``f`` with parameters bound and quantifiers expanded (see module doc)."""
     return _Binder(sets, set_kinds or {}).run(f, dict(binding))
 
 
 class _Binder:
-    def __init__(self, sets, set_kinds):
+    def __init__(self, sets: Mapping[str, tuple[str, ...]],
+                 set_kinds: Mapping[str, str | None]) -> None:
         self.sets = sets
         self.kinds = set_kinds  # name -> what it is, for "is a region, not a set"
 
-    def run(self, f, b):
+    def run(self, f: Any, b: dict[str, str]) -> Any:
         if isinstance(f, A.Var):
             if f.index is not None:
                 return A.Var(f"{f.name}[{b.get(f.index, f.index)}]", f.primes, None, pos=f.pos)

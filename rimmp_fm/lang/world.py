@@ -7,6 +7,7 @@ usable).
 from __future__ import annotations
 
 from fractions import Fraction
+from typing import Any, Iterable, Mapping, Sequence
 
 from ..errors import SourcePos, spec_error_at
 from ..geometry import ConvexPolygon, GeometryError, box, grow, intersects, polygon, shrink
@@ -15,7 +16,7 @@ from . import syntax as S
 from .model import Area, Robot, Warning_
 
 
-def _pt(p) -> str:
+def _pt(p: Sequence[Fraction]) -> str:
     return f"({fmt_number(p[0])}, {fmt_number(p[1])})"
 
 
@@ -39,7 +40,7 @@ def shape_polygon(shape: S.RawShape) -> ConvexPolygon:
         raise spec_error_at(pos, str(e)) from None
 
 
-def _corners(shape: S.RawShape):
+def _corners(shape: S.RawShape) -> list[tuple[Any, Any]]:
     """(corner, position of the number or vertex to blame) of a raw shape, in input order."""
     if shape.kind == "polygon":
         return list(zip(shape.points, shape.point_pos or (None,) * len(shape.points)))
@@ -49,7 +50,7 @@ def _corners(shape: S.RawShape):
             ((x1, y1), (pp[2], pp[3])), ((x0, y1), (pp[0], pp[3]))]
 
 
-def _outside(workspace: ConvexPolygon, shape: S.RawShape):
+def _outside(workspace: ConvexPolygon, shape: S.RawShape) -> tuple[Any, Any] | None:
     """(corner, position) of the first corner of ``shape`` outside ``workspace``, else None."""
     wx0, wy0, wx1, wy1 = workspace.bbox
     for corner, where in _corners(shape):
@@ -99,15 +100,15 @@ def build_robot(raw: S.RawRobot) -> Robot:
             raise spec_error_at(a.pos, f"robot '{raw.name}': '{a.name}' given twice")
         seen[a.name] = a
 
-    def one(name):
+    def one(name: str) -> Any:
         a = seen.get(name)
         return None if a is None else a.values[0]
 
-    def pair(name):
+    def pair(name: str) -> Any:
         a = seen.get(name)
         return None if a is None else (a.values[0], a.values[1])
 
-    def must(cond, name, i, msg):
+    def must(cond: bool, name: str, i: int, msg: str) -> None:
         if not cond:
             raise spec_error_at(seen[name].at(i), f"robot '{raw.name}': {msg}")
 
@@ -151,7 +152,8 @@ def start_pos(raw: S.RawRobot) -> SourcePos | None:
     return next((a.at(0) for a in raw.attrs if a.name == "start"), raw.pos)
 
 
-def check_moving(robots, raws, moving) -> None:
+def check_moving(robots: Iterable[Robot], raws: Mapping[str, S.RawRobot],
+                 moving: Fraction | None) -> None:
     """An environment robot that moves (``speed lo .. hi`` with hi > 0) needs a
     ``moving_obstacles speed V`` line: without one the braking margin would take V = 0
     and certify a supervisor that ignores the robot (refused at its speed, exit 2,
@@ -169,7 +171,8 @@ def check_moving(robots, raws, moving) -> None:
                                      f"V >= {fmt_number(r.speed[1])}")
 
 
-def speed_warnings(robots, raws, moving) -> list[Warning_]:
+def speed_warnings(robots: Iterable[Robot], raws: Mapping[str, S.RawRobot],
+                   moving: Fraction | None) -> list[Warning_]:
     """An environment robot faster than ``moving_obstacles speed`` V breaks the
     braking margin's assumption (DESIGN: no obstacle moves faster than V)."""
     out = []
@@ -183,11 +186,12 @@ def speed_warnings(robots, raws, moving) -> list[Warning_]:
     return out
 
 
-def check_start(robot: Robot, raw: S.RawRobot, workspace: Area | None, obstacles) -> None:
+def check_start(robot: Robot, raw: S.RawRobot, workspace: Area | None,
+                obstacles: Iterable[Area]) -> None:
     """The start position lies in the workspace shrunk by the radius and in no C-obstacle."""
     if robot.start is None:
         return
-    radius = robot.radius or 0  # an environment robot may leave its radius out
+    radius = robot.radius or Fraction(0)  # an environment robot may leave its radius out
     p = robot.start[:2]
     where = start_pos(raw)
     r = fmt_number(radius)
