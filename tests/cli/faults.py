@@ -105,8 +105,11 @@ def wait_for(pred, timeout: float = 120.0, step: float = 0.05) -> bool:
 
 
 def interrupt(proc: subprocess.Popen, sig: int, group: bool = False,
-              timeout: float = 60.0) -> tuple[int, str, str, list]:
-    """Send ``sig`` (to the process group if ``group``); (rc, stdout, stderr, orphans)."""
+              timeout: float = 60.0, settle: float | None = None) -> tuple[int, str, str, list]:
+    """Send ``sig`` (to the process group if ``group``); (rc, stdout, stderr, orphans).
+
+    ``orphans``: the processes of the run still alive ``settle`` s after it exited (with
+    None, the ones that do not end within 10 s)."""
     kids = descendants(proc.pid)
     try:
         if proc.poll() is None:  # a command that has finished is not signalled
@@ -122,7 +125,11 @@ def interrupt(proc: subprocess.Popen, sig: int, group: bool = False,
         proc.kill()
         out, err = proc.communicate()
         raise AssertionError(f"still running {timeout} s after {signal.Signals(sig).name}")
-    orphans = wait_gone(kids + descendants(proc.pid))
+    if settle is not None:
+        time.sleep(settle)
+        orphans = alive(kids)
+    else:
+        orphans = wait_gone(kids + descendants(proc.pid))
     for p in orphans:  # do not leave them to the rest of the suite
         with contextlib.suppress(Exception):
             p.kill()

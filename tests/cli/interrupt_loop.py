@@ -7,7 +7,7 @@ B, waits a seeded random time and sends SIGINT to its process group (as Ctrl-C
 does) or SIGTERM to the main process, alternately.  Each run must exit 130/143
 (or 0 if it finished first) with one line and no traceback, leave B
 byte-identical (its signed files, if the run finished), leave no temporary
-sibling and no process.  Prints one line per run and a summary; exit 1 on any
+sibling and no process alive 0.1 s after it exited (psutil).  Prints one line per run and a summary; exit 1 on any
 failure.  (Not collected by pytest: it takes several minutes.)
 """
 from __future__ import annotations
@@ -46,7 +46,9 @@ def main() -> int:
         faults.wait_for(lambda: proc.poll() is not None or faults.guarded(proc.pid))
         faults.wait_for(lambda: proc.poll() is not None, timeout=delay)
         t0 = time.monotonic()
-        rc, out, err, orphans = faults.interrupt(proc, sig, group=sig == signal.SIGINT)
+        # no process of the run may be alive 0.1 s after it exited
+        rc, out, err, orphans = faults.interrupt(proc, sig, group=sig == signal.SIGINT,
+                                                 settle=0.1)
         took = time.monotonic() - t0
         now = faults.digest(b)
         lines = faults.message_lines(err)
