@@ -20,8 +20,8 @@ the CLI's spec warnings and :func:`mission.arena.build_arena`) and the audit:
 The first two are :class:`~rimmp_fm.SpecError` at the clause (``FILE:LINE:COL``,
 exit 2): a vacuous mission is refused, never reported realizable.  Stdlib and
 Spot only; the state space is enumerated with :class:`.moves.Moves`, up to
-``max_work`` evaluations (beyond that nothing is claimed: the question is left
-undecided rather than answered by a sample).
+``max_work`` move evaluations, counted before any is made (beyond that nothing is
+claimed: the question is left undecided rather than answered by a sample).
 """
 from __future__ import annotations
 
@@ -66,7 +66,7 @@ def _product(sizes: list[int], cap: int) -> int:
     return out
 
 
-def findings(mission: Mission | None, max_work: int = 1_000_000) -> list[Finding]:
+def findings(mission: Mission | None, max_work: int = 200_000) -> list[Finding]:
     """Every vacuity of ``mission`` (errors first), or [] when there is none or the
     state space is beyond ``max_work`` (then nothing is claimed)."""
     if mission is None:
@@ -77,6 +77,10 @@ def findings(mission: Mission | None, max_work: int = 1_000_000) -> list[Finding
         return []
     if _product([len(d) for d in mv.domains.values()], max_work) > max_work:
         return []
+    # the moves enumerated per state (the product of the domains each command primes),
+    # bounded before any is enumerated: a hostile effect may prime every variable
+    per_state = sum(_product([len(mv.domains[n]) for n in mv.primed(c)], max_work)
+                    for c in mission.environment)
     init_f = mission.init.formula if mission.init is not None else A.TRUE
     init_fn = compile_holds(init_f)
     states = mv.all
@@ -85,6 +89,8 @@ def findings(mission: Mission | None, max_work: int = 1_000_000) -> list[Finding
         return [Finding("init", ERROR, INIT,
                         mission.init.pos if mission.init is not None else mission.pos)]
     env = tuple(mission.environment)
+    if len(init) * max(per_state, 1) > max_work:
+        return []
     work = 0
     succ: dict[Key, set[Key]] = {}
     for s in init:
@@ -92,7 +98,7 @@ def findings(mission: Mission | None, max_work: int = 1_000_000) -> list[Finding
         work += len(succ[_key(s)])
     if not any(succ.values()):
         return [Finding("environment", WARNING, STUCK, mission.pos)]
-    if mission.assume is None:
+    if mission.assume is None or len(states) * max(per_state, 1) > max_work:
         return []
     for s in states:
         if _key(s) not in succ:
@@ -171,7 +177,7 @@ def _nonempty(aut: Any, want: Any, letter: Any, states: list[State], init: list[
     return bool(aut.intersects(want))
 
 
-def refuse(mission: Mission | None, max_work: int = 1_000_000) -> list[Finding]:
+def refuse(mission: Mission | None, max_work: int = 200_000) -> list[Finding]:
     """Raise the first error of :func:`findings` as a :class:`SpecError` at its clause;
     return the warnings."""
     found = findings(mission, max_work)

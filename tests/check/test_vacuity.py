@@ -123,3 +123,17 @@ def test_the_arena_refuses_an_empty_init_by_the_cores_rule():
     with pytest.raises(SpecError, match="no mission state satisfies init") as info:
         synthesize(load_spec(EMPTY_INIT), jobs=1)
     assert info.value.line == 4
+
+
+def test_a_state_space_beyond_the_work_bound_is_left_undecided_before_enumeration():
+    import time
+    # 2^17 states (within the bound), but the environment primes every variable: 2^17
+    # moves per state are counted, not enumerated
+    decls = "\n".join(f"  var b{i} : bool" for i in range(17))
+    primes = " & ".join(f"(b{i}' | !b{i}')" for i in range(17))
+    text = (f"spec big\nmission {{\n{decls}\n  init !b0\n  system {{\n    go: true -> true\n"
+            f"  }}\n  environment {{\n    any: true -> {primes}\n  }}\n"
+            "  assume G false\n  guarantee G b0\n}\n")
+    t0 = time.process_time()
+    assert findings(load_spec(text).mission) == []
+    assert time.process_time() - t0 < 5
