@@ -149,7 +149,7 @@ def run_set(paths, repeat: int = 3, timeout: float = 120.0, on_row=None,
     with ``whole``, also :func:`processes` (whole processes against Spot's own)."""
     from ..mission import synth  # noqa: F401  (imported once, before forking)
     import spot  # noqa: F401
-    from .suite import _forked
+    from .common import forked as _forked
     rows = []
     for p in paths:
         p = Path(p)

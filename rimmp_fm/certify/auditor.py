@@ -369,6 +369,7 @@ class _Audit:
     # ---------------------------------------------------------- 2. spec
     def load_spec(self, manifest: dict[str, Any]) -> bool:
         from ..errors import RimmpError
+        from ..lang.limits import SpecLimitError
         from ..lang.load import load_spec
         name = manifest.get("spec_file")
         if name != B.SPEC_FILE or name in self.bad_files or name not in manifest["files"] \
@@ -393,7 +394,9 @@ class _Audit:
                 return False
             self.ok(f"{name} is the text of {self.spec_file}")
         try:   # bytes: always spec text, never a path to follow
-            self.spec = load_spec(data, file=name)
+            self.spec = load_spec(data, file=name, limits=self.limits.grounding())
+        except SpecLimitError as e:       # the loader's limits are the audit's: malformed
+            raise R.BundleFormatError(name, f"line {e.line}:{e.column}: {e.message}") from None
         except RimmpError as e:
             self.fail(name, f"the spec copy does not load: {e}")
             return False
@@ -403,7 +406,16 @@ class _Audit:
             return False
         self.report(REC.spec_name(self.spec, manifest))
         self.ok(f"spec '{self.spec.name}' re-loaded from the bundle's {name}")
+        self.vacuity(name)
         return True
+
+    def vacuity(self, name: str) -> None:
+        """The core's vacuity rule: a vacuous mission's claims are refused."""
+        from ..check.vacuity import ERROR, findings
+        for v in findings(self.spec.mission):
+            if v.severity == ERROR:
+                at = f"line {v.pos.line}: " if v.pos is not None else ""
+                self.fail(name, f"{at}{v.message}")
 
     # ---------------------------------------------------------- 3. claims, files
     def lemma_scopes(self) -> list[str]:

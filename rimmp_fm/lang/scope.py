@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import difflib
 import itertools
+from typing import Any, Iterable, Iterator, Sequence
 
 from ..errors import SourcePos, spec_error_at
 from ..logic import ast as A
@@ -17,6 +18,7 @@ from ..logic.printer import fmt_number
 from ..logic.typecheck import TypeEnv, check_formula
 from ..logic.types import BOOL, REAL, EnumType, IntType, Type
 from . import syntax as S
+from .limits import GROUNDING, GroundingLimits, GroundingMeter, product
 from .model import VarDecl
 from .substitute import bind
 
@@ -24,7 +26,7 @@ KIND_NAMES = {"obstacle": "an obstacle", "region": "a region", "robot": "a robot
               "set": "a set", "task": "a task", "problem": "a problem"}
 
 
-def did_you_mean(name: str, candidates) -> str:
+def did_you_mean(name: str, candidates: Iterable[str]) -> str:
     close = difflib.get_close_matches(name, list(candidates), n=1, cutoff=0.75)
     return f" (did you mean '{close[0]}'?)" if close else ""
 
@@ -34,7 +36,9 @@ def _where(pos: SourcePos | None) -> str:
 
 
 class Scope:
-    def __init__(self, aux_pos=None):
+    def __init__(self, aux_pos: dict[Any, SourcePos] | None = None,
+                 limits: GroundingLimits = GROUNDING) -> None:
+        self.meter = GroundingMeter(limits)  # grounding is counted before it is done
         self.kinds: dict[str, str] = {}  # global name -> kind
         self.decl_pos: dict[str, SourcePos | None] = {}
         self.sets: dict[str, tuple[str, ...]] = {}
@@ -42,7 +46,7 @@ class Scope:
         self.aux_pos = aux_pos or {}
 
     # --------------------------------------------------------------- names
-    def declare(self, name: str, kind: str, pos) -> None:
+    def declare(self, name: str, kind: str, pos: SourcePos | None) -> None:
         if name in self.kinds:
             k, where = self.kinds[name], _where(self.decl_pos[name])
             if k == kind:
@@ -59,7 +63,7 @@ class Scope:
     def names_of(self, kind: str) -> list[str]:
         return [n for n, k in self.kinds.items() if k == kind]
 
-    def want(self, name: str, kind: str, pos) -> None:
+    def want(self, name: str, kind: str, pos: SourcePos | None) -> None:
         k = self.kinds.get(name)
         if k is None:
             raise spec_error_at(pos, f"undefined {kind} '{name}'"
@@ -106,6 +110,7 @@ class Scope:
         if t.kind == "real":
             return REAL
         if t.kind == "int":
+            assert t.lo is not None and t.hi is not None   # the grammar gives both
             for v, p in ((t.lo, t.lo_pos), (t.hi, t.hi_pos)):
                 if v.denominator != 1:
                     raise spec_error_at(p or t.pos, "integer range bounds must be integers "
@@ -114,10 +119,12 @@ class Scope:
                 raise spec_error_at(t.pos, f"empty integer range {t.lo}..{t.hi}: the upper "
                                            "bound is below the lower bound")
             return IntType(int(t.lo), int(t.hi))
+        assert t.domain is not None        # the grammar's only other kind: an enum
         name, elems = self.domain(t.domain)
         return EnumType(name, elems)
 
-    def variables(self, raws, reserved=()) -> tuple[VarDecl, ...]:
+    def variables(self, raws: Iterable[S.RawVar],
+                  reserved: tuple[str, ...] = ()) -> tuple[VarDecl, ...]:
         out: dict[str, VarDecl] = {}
         first: dict[str, SourcePos | None] = {}
         for v in raws:
@@ -139,8 +146,11 @@ class Scope:
                     out[f"{v.name}[{e}]"] = VarDecl(f"{v.name}[{e}]", ty, pos=v.pos)
         return tuple(out.values())
 
-    def bindings(self, params, variables=()):
-        """Every (binding, argument tuple) of a schema's parameters."""
+    def bindings(self, params: Sequence[S.RawParam], variables: Iterable[str] = (), *,
+                 pos: SourcePos | None = None, what: str = "a schema"
+                 ) -> Iterator[tuple[dict[str, str], tuple[str, ...]]]:
+        """Every (binding, argument tuple) of a schema's parameters, counted against the
+        grounding limit (at ``pos``, naming ``what``) before the first is built."""
         names = set()
         doms = []
         for p in params:
@@ -150,18 +160,22 @@ class Scope:
                 raise spec_error_at(p.pos, f"parameter '{p.name}' has the name of a variable")
             names.add(p.name)
             doms.append(self.domain(p.domain)[1])
+        sizes = [len(d) for d in doms]
+        self.meter.bindings(product(sizes, self.meter.limits.actions), pos, what, sizes)
         for combo in itertools.product(*doms):
             yield {p.name: e for p, e in zip(params, combo)}, tuple(combo)
 
     # --------------------------------------------------------------- formulas
-    def check(self, f, variables: dict[str, Type], *, primes: bool, temporal: bool, context: str,
-              binding=None, motion: bool = False, max_primes: int | None = None):
+    def check(self, f: Any, variables: dict[str, Type], *, primes: bool, temporal: bool,
+              context: str, binding: dict[str, str] | None = None, motion: bool = False,
+              max_primes: int | None = None) -> Any:
         """Bind parameters, expand sugar, resolve and type check ``f``."""
         for n in A.walk(f):
             if isinstance(n, A.Quant) and (n.var in variables or n.var in self.kinds):
                 what = self.kind_of(n.var) or "a variable"
                 raise spec_error_at(self.aux_pos.get(n.pos, n.pos), f"the quantified name "
                                     f"'{n.var}' is already {what}; pick another")
+        self.meter.formula(f, self.sets, getattr(f, "pos", None), context)
         f = bind(f, binding or {}, self.sets, {n: self.kind_of(n) for n in self.kinds})
         for n in A.walk(f):
             if isinstance(n, A.Inside):
@@ -180,10 +194,10 @@ class Scope:
                 self._bad_index(n, variables)
         env = TypeEnv(variables=variables, symbols=self.symbols, allow_primes=primes,
                       max_primes=max_primes, allow_temporal=temporal, infer=False, context=context,
-                      names={k: self.kind_of(k) for k in self.kinds})
+                      names={k: KIND_NAMES.get(v, v) for k, v in self.kinds.items()})
         return check_formula(f, env)
 
-    def _bad_index(self, n, variables) -> None:
+    def _bad_index(self, n: Any, variables: dict[str, Type]) -> None:
         base, index = n.key[:-1].split("[", 1)
         where = self.aux_pos.get(n.pos, n.pos)
         elems = [v[len(base) + 1:-1] for v in variables if v.startswith(base + "[")]
