@@ -39,18 +39,8 @@ ALLOWED_UPWARD: dict[tuple[str, str], str] = {
 }
 
 # Import cycles between modules of one layer that are still allowed, each with the
-# edit that removes it (the modules are being reshaped by the certify/ split of
-# issue 16 item 8; only import lines of theirs were to be touched meanwhile):
+# edit that removes it (none today)
 ALLOWED_CYCLES: dict[frozenset[str], str] = {
-    frozenset({"rimmp_fm.certify.certs", "rimmp_fm.certify.margin"}):
-        "certs.certificate_for dispatches to margin.margin_certificate, which uses certs: "
-        "move certificate_for to obligations (its only caller)",
-    frozenset({"rimmp_fm.certify.kyx", "rimmp_fm.certify.obligations"}):
-        "kyx.write_kyx calls obligations.lemma_set, and obligations.write_lemmas calls "
-        "kyx.archive: the CLI builds the archive from lemma_set itself, and write_kyx goes",
-    frozenset({"rimmp_fm.certify.audit_lemmas", "rimmp_fm.certify.auditor"}):
-        "audit_lemmas takes Verdict from auditor, which calls audit_lemmas: Verdict moves "
-        "to a module both import (claims, or the core)",
 }
 
 # the trusted checking core imports only these (PLAN: "check" sits right after lang):

@@ -7,6 +7,8 @@ Its own module so that the figures (:mod:`.audit_figure`, :mod:`.game_figure`,
 from __future__ import annotations
 
 import os
+import shutil
+import sys
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -62,3 +64,19 @@ def forked(fn: Callable, *args, timeout: float | None = None):
 
 
 __all__ = ["Limits", "forked"]
+
+
+#: the solver binaries figures (a), (b') and (d) run, per backend
+BINARIES = {"z3": ("z3",), "yices": ("yices-smt2",), "cvc5": ("cvc5",)}
+
+
+def binary(backend: str) -> str | None:
+    """The path of ``backend``'s solver binary (the venv's first, then PATH), or None."""
+    for name in BINARIES.get(backend, ()):
+        here = os.path.join(os.path.dirname(sys.executable), name)
+        if os.path.isfile(here) and os.access(here, os.X_OK):
+            return here
+        found = shutil.which(name)
+        if found:
+            return found
+    return None

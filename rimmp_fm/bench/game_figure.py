@@ -10,7 +10,7 @@ that process, after one warm-up round, ``repeat`` interleaved rounds of
 * ``synth``: :func:`rimmp_fm.mission.synthesize` — the arena from the
   guarded commands, the game (parity automaton, product, Zielonka, the
   strategy's outcome graph) and the independent strategy check;
-* ``direct``: :func:`.suite.direct_spot` on the same arena (built before the
+* ``direct``: :func:`.direct.direct_spot` on the same arena (built before the
   clock starts) — the parity automaton, ``spot.product``,
   ``solve_parity_game``, no strategy read back, no check;
 * Spot's own synthesis of the untranslated formula (:mod:`.ltlsynt`: the
@@ -104,7 +104,7 @@ def measure(text: str, repeat: int = 3) -> dict:
     from ..lang.load import load_spec
     from ..mission.games import mission_formula
     from ..mission.synth import mission_arena, synthesize
-    from .suite import direct_spot
+    from .direct import direct_spot
     spec = load_spec(text)
     arena = mission_arena(spec)
     formula = mission_formula(spec.mission)

@@ -52,8 +52,8 @@ def whole_plan(text: str, backend: str = "z3", binary: str | None = None,
     ``process/deciding`` (wall) and ``process/deciding cpu``.  None when the solver
     binary is missing, the plan is not sat, or a deciding query answers otherwise."""
     if binary is None:
-        from .suite import _binary
-        binary = _binary(backend)
+        from .common import binary as find_binary
+        binary = find_binary(backend)
     if binary is None:
         return None
     limit = None if timeout is None else 4 * timeout

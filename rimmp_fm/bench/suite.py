@@ -32,7 +32,6 @@ command fails loudly on it.
 from __future__ import annotations
 
 import os
-import shutil
 import statistics
 import subprocess
 import tempfile
@@ -41,12 +40,13 @@ from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
 from .common import Limits
+from .common import binary as _binary
 from .common import forked as _forked
+from .direct import direct_spot
 from .families import Instance
 
 PLAN_VARIANTS = ("incremental", "fresh")
 GAME_BACKENDS = ("spot", "tulip")
-BINARIES = {"z3": ("z3",), "yices": ("yices-smt2",), "cvc5": ("cvc5",)}
 
 
 @dataclass
@@ -343,17 +343,6 @@ def _growth(limits: list[Limits], cells: Sequence[Cell]) -> None:
                 (one[(cell.family, cell.size)] / one[(cell.family, n)]) ** (1 / (cell.size - n))
 
 
-def _binary(backend: str) -> str | None:
-    for name in BINARIES.get(backend, ()):
-        here = os.path.join(os.path.dirname(os.sys.executable), name)
-        if os.path.isfile(here) and os.access(here, os.X_OK):
-            return here
-        found = shutil.which(name)
-        if found:
-            return found
-    return None
-
-
 def deciding_queries(text: str, k: int, backend: str, timeout) -> dict | None:
     """(a) and (d): the final-K and K−1 queries, dumped and run by the solver binary in
     a fresh process each, and rimmp-fm's own in-process call for the final K."""
@@ -398,59 +387,6 @@ def deciding_queries(text: str, k: int, backend: str, timeout) -> dict | None:
         s.check(k)
     out["rimmp_call_s"] = time.perf_counter() - t0
     return out
-
-
-# ------------------------------------------------------------ a direct Spot game
-def direct_spot(arena, formula) -> bool:
-    """Realizability by Spot alone: the arena as a Spot automaton (an edge reads the
-    letter of the state it enters), ``spot.product`` with the mission's parity
-    automaton, and ``solve_parity_game`` on that product.  Arenas with dead ends
-    are refused (ValueError): the product would need explicit sinks."""
-    import spot
-    import buddy  # spottl ships buddy inside spot/ and puts it on the path
-
-    from ..mission.arena import ENV, SYS
-    from ..mission.games.spot_game import parity_automaton
-    dpa, table = parity_automaton(formula)
-    d = dpa.get_dict()
-    a = spot.make_twa_graph(d)
-    names = [f"p{i}" for i in range(len(table.atoms))]
-    var = {n: a.register_ap(n) for n in names}
-
-    def letter(vals):
-        m = buddy.bddtrue
-        for n, v in zip(names, vals):
-            m &= buddy.bdd_ithvar(var[n]) if v else buddy.bdd_nithvar(var[n])
-        return m
-    letters = [letter(v) for v in table.letters(arena)]
-    node = {}
-    owner = []
-    root = a.new_state()
-    owner.append(False)
-    for turn, table_ in ((ENV, arena.env), (SYS, arena.sys)):
-        for i in table_:
-            node[(turn, i)] = a.new_state()
-            owner.append(turn == SYS)
-    a.set_init_state(root)
-    a.set_acceptance(0, spot.acc_code("t"))
-    for i in arena.initial:
-        a.new_edge(root, node[(ENV, i)], letters[i])
-    for (turn, i), v in node.items():
-        ms = arena.moves(turn, i)
-        if not ms:
-            raise ValueError("arena with a dead end")
-        other = SYS if turn == ENV else ENV
-        for j, _ in ms:
-            a.new_edge(v, node[(other, j)], letters[j])
-    prod = spot.product(a, dpa)
-    pairs = [(left, right) for left, right in prod.get_product_states()]
-    is_par, is_max, is_odd = prod.acc().is_parity(True)
-    if not (is_par and is_max and is_odd):
-        prod = spot.change_parity(prod, spot.parity_kind_max, spot.parity_style_odd)
-    prod = spot.colorize_parity(prod, True)
-    spot.set_state_players(prod, [owner[left] for left, _ in pairs])
-    spot.solve_parity_game(prod)
-    return bool(spot.get_state_winners(prod)[prod.get_init_state_number()])
 
 
 def limit_rows(res: SuiteResult) -> list[tuple[str, str, str]]:

@@ -97,7 +97,7 @@ def measure(text: str, timeout: float = 120.0) -> dict[str, float | int | str]:
 def limits(instances: Sequence[Any]) -> list[Any]:
     """Figure (h) as :class:`~.suite.Limits` rows: the smallest zigzag instance of the
     suite (zigzag24 would take the producer many minutes; measure zigzag:16 alone)."""
-    from .suite import Limits
+    from .common import Limits
     rows = []
     mine = [i for i in instances if i.family in FAMILIES]
     for inst in sorted(mine, key=lambda i: i.size)[:1]:

@@ -18,13 +18,14 @@ from ..check import reader as R
 from ..check.brakingaudit import KYX, audit_lemmas
 from ..check.brakingkyx import archive
 from ..check.lemmatext import check_lemma_texts
+from ..check.verdict import SKIPPED
 from . import bundle as B
 
 
 def check_lemmas(a, manifest: dict, claims: list) -> None:
     """``a``: the running audit (its spec, directory, fail/ok/verdict, solver options);
     ``claims``: the typed lemma claims (:class:`.claims.LemmaClaim`)."""
-    from .auditor import Verdict
+    from ..check.verdict import Verdict
     from .obligations import EXPECT, lemma_set, results_json, scope_status
     n0 = len(a.res.failures)
     results = a.read(B.RESULTS)
@@ -98,8 +99,13 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
         if c.status == "not instantiated" or not c.certified:
             continue
         got = core.scopes.get(c.scope)
+        # the core skips a file that failed an earlier check (its hash): the set rests on it
+        skipped = sorted(set(c.files) & set(a.bad_files))
         if everyone or c.scope in bad_scopes:
             a.verdict(c.id, _statement(c), Verdict.FAILED, "see the failures")
+        elif skipped and got == "failed":
+            a.verdict(c.id, _statement(c), Verdict.FAILED,
+                      f"{SKIPPED.removeprefix('not checked: ')}: {', '.join(skipped)}")
         elif got == "certified" and not c.refuted_by:
             a.verdict(c.id, _statement(c), Verdict.CERTIFIED,
                       "every lemma re-checked exactly by the trusted core")
@@ -107,7 +113,7 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
             a.verdict(c.id, _statement(c), Verdict.CERTIFIED,
                       "refuted: the exact counterexample re-checked by the trusted core")
         else:
-            a.fail(B.MANIFEST, f"claim '{c.id}' is certified {'refuted' if c.refuted_by else ''}"
+            a.fail(B.MANIFEST, f"claim '{c.id}' is certified{' refuted' if c.refuted_by else ''}"
                                f", but the trusted core finds the scope {got}", c.id)
             a.verdict(c.id, _statement(c), Verdict.FAILED, "see the failures")
     claims = [c for c in claims if not c.certified and c.status != "not instantiated"]

@@ -190,7 +190,7 @@ def _margin_html(spec, lem, row: dict) -> str:
            f'<strong>{escape(str(row.get("status", "not recorded")))}</strong>')
     cex = (row.get("certificate") or {}).get("counterexample")
     if isinstance(cex, dict):
-        from ..certify.smt import evaluate
+        from ..check.brakingterm import evaluate
         from ..check.reader import rational
         try:
             point = {k: rational(v) for k, v in cex.items()}
@@ -224,8 +224,8 @@ def _cert_text(doc: Any, file: str, limit: int = 4000) -> str:
 
 def _typo() -> str:
     from ..certify.certs import brake_with_A_counterexample
-    from ..certify.lemmas import false_brake_with_A
-    from ..certify.smt import evaluate
+    from ..check.braking import false_brake_with_A
+    from ..check.brakingterm import evaluate
     from .mathtext import term
     lem = false_brake_with_A()
     point = brake_with_A_counterexample()

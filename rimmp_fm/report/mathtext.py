@@ -1,7 +1,7 @@
 """The braking lemmas' terms in mathematical notation (HTML: ·, ², ≥, ∧, ⇒).
 
 Printed from the lemma terms rimmp-fm derives for the spec
-(:mod:`rimmp_fm.certify.lemmas`), not from the bundle's files.
+(:mod:`rimmp_fm.check.braking`), not from the bundle's files.
 """
 from __future__ import annotations
 
@@ -18,7 +18,7 @@ _SUM, _PROD, _ATOM = 1, 2, 3
 
 
 def Term_num(v: Fraction):
-    from ..certify.smt import num
+    from ..check.brakingterm import num
     return num(v)
 
 

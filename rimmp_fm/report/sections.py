@@ -87,7 +87,7 @@ def provenance(ev: Evidence) -> str:
 
 # ------------------------------------------------------------------ claims
 def _typed_claims(ev: Evidence) -> dict[str, Any]:
-    from ..certify.claims import claim_from_json
+    from ..check.claims import claim_from_json
     out = {}
     for d in (ev.manifest or {}).get("claims") or []:
         try:
@@ -306,7 +306,7 @@ def rests_on(ev: Evidence) -> str:
     total = sum(lines.values())
     v = ev.versions
     used = {x["verdict"] for x in ev.audit.get("verdicts") or []}
-    from ..certify.lemmas import RECORDED_STEPS
+    from ..check.braking import RECORDED_STEPS
     steps = "".join(f"<li><strong>{escape(s['step'])}</strong>: {escape(s['text'])}</li>"
                     for s in RECORDED_STEPS)
     kyx = "lemmas/passive-safety.kyx"

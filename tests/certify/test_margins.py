@@ -211,7 +211,7 @@ def test_a_refuted_robot_scope_leaves_the_universal_claim_certified(tmp_path):
 
 
 def test_a_disputed_lemma_set_never_prints_as_holding():
-    from rimmp_fm.certify.claims import LemmaClaim, LemmaStatus, claim_from_json
+    from rimmp_fm.check.claims import LemmaClaim, LemmaStatus, claim_from_json
     c = LemmaClaim("robot Rb", LemmaStatus.REFUTED, ("lemmas/results.json",), (),
                    confirmed="now")
     d = c.to_json()

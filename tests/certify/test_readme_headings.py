@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import re
 
-from rimmp_fm.certify.claims import MissionClaim, ProblemClaim
+from rimmp_fm.check.claims import MissionClaim, ProblemClaim
 from rimmp_fm.certify.readme import readme_text
 from rimmp_fm.status import GameStatus, SolverStatus
 

@@ -21,7 +21,8 @@ HELP_MODULES = {
     "rimmp_fm.status", "rimmp_fm.cli", "rimmp_fm.cli.audit", "rimmp_fm.cli.bench",
     "rimmp_fm.cli.check", "rimmp_fm.cli.commands", "rimmp_fm.cli.common",
     "rimmp_fm.cli.interrupt", "rimmp_fm.cli.main", "rimmp_fm.cli.options",
-    "rimmp_fm.cli.output", "rimmp_fm.cli.parse", "rimmp_fm.cli.plan", "rimmp_fm.cli.simulate",
+    "rimmp_fm.cli.output", "rimmp_fm.cli.parse", "rimmp_fm.cli.plan", "rimmp_fm.cli.report",
+    "rimmp_fm.cli.simulate",
     "rimmp_fm.cli.streams", "rimmp_fm.cli.synth", "rimmp_fm.cli.version",
     "rimmp_fm.mission", "rimmp_fm.mission.games", "rimmp_fm.mission.games.base",
     "rimmp_fm.solvers", "rimmp_fm.solvers.base", "rimmp_fm.solvers.registry",
@@ -78,7 +79,12 @@ def test_parse_loads_the_spec_but_no_solver_planner_or_game():
     assert got["code"] == 0 and "spec zigzag" in got["out"]
     ours = _ours(got["modules"])
     assert "rimmp_fm.lang.load" in ours
-    assert not {m for m in ours if m.split(".")[1:2] in (["tmp"], ["certify"], ["check"], ["motion"])
+    # of the core only the vacuity rule (which parse applies) and what it evaluates with
+    vacuity = {"rimmp_fm.check", "rimmp_fm.check.vacuity", "rimmp_fm.check.moves",
+               "rimmp_fm.check.spot_text"}
+    assert "rimmp_fm.check.vacuity" in ours
+    assert not {m for m in ours - vacuity
+                if m.split(".")[1:2] in (["tmp"], ["certify"], ["check"], ["motion"])
                 or m.startswith(("rimmp_fm.mission.synth", "rimmp_fm.mission.arena",
                                  "rimmp_fm.logic.bmc"))}
     assert _heavy(got["modules"]) == {m for m in got["modules"] if m.split(".")[0] == "lark"}
