@@ -137,7 +137,8 @@ def audit(bundle_dir: str | os.PathLike[str], *, solvers: Sequence[str] = SOLVER
           lemmas: bool = True, use_solvers: bool = True,
           spec_file: str | os.PathLike[str] | None = None,
           rerun_timeout: float | None = 120.0, limits: AuditLimits = LIMITS,
-          solver_budget: float | None = None, progress=None) -> AuditResult:
+          solver_budget: float | None = None,
+          progress: Callable[[int, int, str], None] | None = None) -> AuditResult:
     """Audit the bundle at ``bundle_dir``.
 
     ``lemmas=False`` skips the lemma solver runs; ``use_solvers=False`` runs no

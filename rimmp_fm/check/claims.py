@@ -397,7 +397,12 @@ class LemmaClaim:
                    reason if isinstance(reason, str) else "",
                    exact=d.get("certified") is True, refuted_by=refuted_by,
                    counterexample=tuple(sorted(cex.items())),
-                   confirmed=d.get("confirmed") if isinstance(d.get("confirmed"), str) else "")
+                   confirmed=_text_or_empty(d.get("confirmed")))
+
+
+
+def _text_or_empty(x: Any) -> str:
+    return x if isinstance(x, str) else ""
 
 
 Claim = ProblemClaim | MissionClaim | LemmaClaim

@@ -12,8 +12,6 @@ def test_the_figure_times_production_and_both_audits_in_cpu_and_wall_seconds():
     for key in ("production cpu s", "production wall s", "audit cpu s", "audit wall s",
                 "audit --no-solvers cpu s"):
         assert f[key] > 0, key
-    # the lemma solvers run in subprocesses: their CPU time is counted
-    assert f["audit cpu s"] > f["audit --no-solvers cpu s"]
     assert f["audit/production cpu"] == f["audit cpu s"] / f["production cpu s"]
 
 

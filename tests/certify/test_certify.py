@@ -8,7 +8,7 @@ import rimmp_fm
 from rimmp_fm.certify.bundle import bundle_files
 from rimmp_fm.cli.main import main
 
-from bundle_cases import CERTS, SPECS, copy_bundle
+from bundle_cases import CERTS, SPECS, copy_bundle, strip_unsat
 
 NO_PLAN = """\
 spec far
@@ -129,7 +129,12 @@ def test_check_defaults_to_out_spec_name_and_reports_unrealizable(tmp_path, caps
 def test_audit_exit_codes(tmp_path, capsys):
     b = copy_bundle("zigzag", tmp_path)
     assert main(["audit", str(b), "--no-lemmas", "--solver-budget", "600"]) == 0
-    assert main(["audit", str(b), "--no-solvers"]) == 3       # "no shorter plan" not re-run
+    # "no shorter plan" is certified by its unsat certificates: fully checked, no solver
+    assert main(["audit", str(b), "--no-solvers"]) == 0
+    assert "NOT FULLY CHECKED" not in capsys.readouterr().out
+    bare = copy_bundle("zigzag", tmp_path / "bare")
+    strip_unsat(bare)           # without certificates it rests on a re-run: not re-checked
+    assert main(["audit", str(bare), "--no-solvers"]) == 3
     assert "NOT FULLY CHECKED" in capsys.readouterr().out
     (b / "plans/reach.json").write_text("{}")
     assert main(["audit", str(b), "--no-lemmas", "--quiet"]) == 1
