@@ -336,7 +336,8 @@ class _Audit:
         finish: that is said, never left out)."""
         if not self.do_lemmas or not claims:
             return
-        if not any("lemmas re-run on" in c for c in self.res.checked) \
+        said = ("lemmas re-run on", "no lemma set needs a solver")
+        if not any(w in c for c in self.res.checked for w in said) \
                 and not any(f.file.endswith(".smt2") for f in self.res.failures):
             self.ok("lemma re-runs on the solvers: not every lemma was re-run as recorded "
                     "within the solver budget (not re-checked; a certified lemma set rests on "
