@@ -319,7 +319,7 @@ def check_bundle(spec: Any, docs: Mapping[str, Any], limits: AuditLimits = LIMIT
         evaluations = _enumerations(cmds, m.variables, seen.values(), limits.move_work)
         at("move_work", name, "move evaluations (opponent states x the moves of each command "
            "enabled there)", evaluations)
-        if owner in CHECKED_FORMULA:
+        if isinstance(owner, str) and owner in CHECKED_FORMULA:   # else the shape check refuses it
             check_objective(mission_objective(m), owner, None, limits, usage,
                             _len(edges), name)
         atoms = sum(1 for a in A.walk(mission_objective(m))

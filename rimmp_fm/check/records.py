@@ -334,8 +334,10 @@ def could_need(missing_ids: Iterable[str]) -> tuple[set[str], tuple[str, ...]]:
     for cid in missing_ids:
         if cid.startswith("problem "):
             names.add(f"plans/{cid.removeprefix('problem ')}.json")
+            prefixes.append(f"unsat/{cid.removeprefix('problem ')}/")   # its "no" certificates
         elif cid == "mission":
             names |= {"strategy.json", "counter_strategy.json", REFUTED_FILE}
+            prefixes.append("unsat/pair-")          # the refuted pairs' certificates
         else:
             prefixes.append("lemmas/")
     return names, tuple(prefixes)

@@ -19,7 +19,7 @@ from rimmp_fm.check.claims import ProblemClaim
 from rimmp_fm.check.verdict import Rerun
 from rimmp_fm.status import SolverStatus
 
-from bundle_cases import CERTS, ROOT, SPECS, copy_bundle, edit_json
+from bundle_cases import CERTS, ROOT, SPECS, copy_bundle, edit_json, strip_unsat
 
 WAREHOUSE_H2 = (SPECS / "warehouse.rimmp").read_text().replace("horizon 12", "horizon 2")
 
@@ -47,9 +47,13 @@ def _cli(*args):
 
 # ------------------------------------------------------------ exit 3: not fully checked
 def test_an_audit_without_solvers_of_an_unsat_claim_exits_3_and_says_so(tmp_path):
-    res = rimmp_fm.audit(CERTS / "zigzag", use_solvers=False)
-    assert res.ok and not res.fully_checked and res.exit_code == 3
+    """Without its unsat certificates a "no shorter plan" waits for the solvers."""
+    b = copy_bundle("zigzag", tmp_path)
+    strip_unsat(b)
+    res = rimmp_fm.audit(b, use_solvers=False)
+    assert res.ok and not res.fully_checked and res.exit_code == 3, res.lines()
     assert "NOT FULLY CHECKED" in res.lines()[1]
+    assert [v.statement for v in res.not_rechecked] == ["no plan with K < 10"]
     data = res.to_json()
     assert data["fully_checked"] is False and data["exit_code"] == 3 and data["status"] == \
         "passed"
@@ -60,14 +64,25 @@ def test_a_fully_certified_bundle_exits_0_without_solvers():
     assert res.fully_checked and res.exit_code == 0, res.lines()
 
 
-def test_quiet_still_prints_the_manifest_sha256_and_the_verdict_line():
-    run = _cli("audit", CERTS / "zigzag", "--no-solvers", "--quiet")
+def test_an_unsat_claim_with_its_certificates_is_certified_without_solvers():
+    res = rimmp_fm.audit(CERTS / "zigzag", use_solvers=False)
+    assert res.fully_checked and res.exit_code == 0, res.lines()
+    shorter = [v for v in res.verdicts if v.statement == "no plan with K < 10"]
+    assert [str(v.verdict) for v in shorter] == ["certified"], res.lines()
+    assert "unsat certificate" in shorter[0].detail
+
+
+def test_quiet_still_prints_the_manifest_sha256_and_the_verdict_line(tmp_path):
+    b = copy_bundle("zigzag", tmp_path)
+    strip_unsat(b)                          # "no shorter plan" waits for the solvers
+    run = _cli("audit", b, "--no-solvers", "--quiet")
     assert run.returncode == 3, run.stdout + run.stderr
     first, second = run.stdout.splitlines()[:2]
     assert first.startswith("manifest sha256 ") and "NOT FULLY CHECKED" in second
-    ok = _cli("audit", CERTS / "relay", "--no-solvers", "--quiet")
-    assert ok.returncode == 0 and ok.stdout.splitlines()[1].endswith(
-        "passed (every claim certified or confirmed)")
+    for name in ("relay", "zigzag"):
+        ok = _cli("audit", CERTS / name, "--no-solvers", "--quiet")
+        assert ok.returncode == 0 and ok.stdout.splitlines()[1].endswith(
+            "passed (every claim certified or confirmed)"), ok.stdout + ok.stderr
 
 
 def test_the_help_documents_exit_3():
@@ -99,8 +114,10 @@ def test_a_strategy_that_failed_its_hash_is_not_certified(tmp_path):
 # ------------------------------------------------------------ the audit's own schedule
 def _two_problem_bundle(tmp_path):
     """zigzag with a second, expensive problem (horizon 256, truly without a plan) whose
-    claim comes first, and a forged "no plan within 20" for reach (a plan exists)."""
+    claim comes first, and a forged "no plan within 20" for reach (a plan exists); the
+    claims carry no unsat certificates, so the solvers decide them."""
     b = copy_bundle("zigzag", tmp_path)
+    strip_unsat(b)
     spec = b / "spec.rimmp"
     text = spec.read_text()
     head, sep, rest = text.partition("problem reach")
@@ -171,12 +188,24 @@ def h2_bundle(tmp_path_factory):
     return out
 
 
-def test_a_counter_strategy_over_unchecked_refuted_pairs_is_not_certified(h2_bundle):
-    res = rimmp_fm.audit(h2_bundle, use_solvers=False)
+def test_a_counter_strategy_over_unchecked_refuted_pairs_is_not_certified(h2_bundle,
+                                                                          tmp_path):
+    import shutil
+    b = tmp_path / "wh2"
+    shutil.copytree(h2_bundle, b)
+    strip_unsat(b)                          # the refuted pairs without their certificates
+    res = rimmp_fm.audit(b, use_solvers=False)
     mission = {v.statement: str(v.verdict) for v in res.verdicts if v.claim == "mission"}
     assert set(mission.values()) == {"not re-checked"}, mission
-    assert res.exit_code == 3
+    assert res.exit_code == 3, res.lines()
     assert "CERTIFIED       mission" not in "\n".join(res.lines())
+
+
+def test_a_counter_strategy_over_certified_refuted_pairs_is_certified(h2_bundle):
+    res = rimmp_fm.audit(h2_bundle, use_solvers=False)
+    mission = {v.statement: str(v.verdict) for v in res.verdicts if v.claim == "mission"}
+    assert len(mission) == 2 and set(mission.values()) == {"certified"}, mission
+    assert res.exit_code == 0, res.lines()
 
 
 # ------------------------------------------------------------ every listed file is needed
@@ -354,6 +383,9 @@ def test_a_bundle_of_long_numbers_from_a_crlf_bom_spec_passes_its_own_audit(tmp_
     out = tmp_path / "bundle"
     rimmp_fm.certify(rimmp_fm.load_spec(mine), out, jobs=1, lemma_timeout=300.0)
     res = rimmp_fm.audit(out, use_solvers=False, spec_file=mine)
+    assert res.fully_checked and res.exit_code == 0, res.lines()   # the "no" certified too
+    strip_unsat(out)
+    res = rimmp_fm.audit(out, use_solvers=False, spec_file=mine)
     assert res.ok and res.exit_code == 3, res.lines()      # only "no shorter plan" waits
     assert [v.statement for v in res.not_rechecked] == ["no plan with K < 10"]
 
@@ -370,10 +402,13 @@ def test_refuted_pairs_are_re_run_in_the_audits_order_not_the_files(h2_bundle, t
         return Rerun(upto, (("z3", (SolverStatus.UNSAT,) * upto),
                             ("cvc5", (SolverStatus.UNSAT,) * upto)))
     monkeypatch.setattr(rerun_mod, "rerun", fake)
-    first = rimmp_fm.audit(h2_bundle, lemmas=False, solver_budget=600.0)
+    plain = tmp_path / "plain"
+    shutil.copytree(h2_bundle, plain)
+    strip_unsat(plain)                      # the pairs without certificates: re-run
+    first = rimmp_fm.audit(plain, lemmas=False, solver_budget=600.0)
     order, seen[:] = list(seen), []
     b = tmp_path / "wh2"
-    shutil.copytree(h2_bundle, b)
+    shutil.copytree(plain, b)
     edit_json(b / "refuted.json", lambda d: d["pairs"].reverse())
     rehash(b)
     again = rimmp_fm.audit(b, lemmas=False, solver_budget=600.0)

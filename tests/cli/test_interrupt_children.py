@@ -41,8 +41,9 @@ def test_no_process_of_the_run_outlives_twenty_interrupts_during_lemma_solving(t
     reached = 0
     for i in range(20):
         sig = (signal.SIGTERM, signal.SIGINT)[i % 2]
+        # --confirm-lemmas: without it the core certifies the lemmas and no solver runs
         proc = faults.start(spec, "--out", tmp_path / f"b{i}", "--quiet", "--jobs", "1",
-                            start_new_session=True)
+                            "--confirm-lemmas", start_new_session=True)
         seen: dict[int, object] = {}
 
         def solving() -> bool:

@@ -15,7 +15,7 @@ def pages():
 
 
 def test_every_committed_bundle_is_reported(pages):
-    assert set(BUNDLES) == {"relay", "tug", "warehouse", "zigzag"}
+    assert set(BUNDLES) == {"crowded", "relay", "tug", "warehouse", "zigzag"}
 
 
 @pytest.mark.parametrize("name", BUNDLES)
@@ -112,10 +112,17 @@ def test_a_tampered_bundle_reports_the_failure_first(tmp_path):
     assert sections(html)[0] == "failures"
     from rimmp_fm.certify.auditor import audit
     res = audit(tmp_path / "zigzag", use_solvers=False)
-    terminal = [line.removeprefix("  FAIL  ") for line in res.lines() if "FAIL" in line]
+    # the failure lines ("  FAIL  file: reason"), not the verdict lines ("  FAILED  claim"),
+    # which the page shows as claim rows
+    terminal = [line.removeprefix("  FAIL  ") for line in res.lines()
+                if line.startswith("  FAIL  ")]
+    assert terminal and len(terminal) == len(res.failures)
     from html import escape
     for line in terminal:
         assert escape(line) in html
+    failed = [v.claim for v in res.verdicts if v.verdict == "failed"]
+    rows = Tags(html).find("tr", class_="claim-row")
+    assert failed and failed == [r["data-claim"] for r in rows if r["data-verdict"] == "failed"]
 
 
 def test_a_large_graph_gets_a_summary_and_a_search_box_instead_of_a_picture():
@@ -194,15 +201,16 @@ def test_a_refuted_custom_margin_shows_its_counterexample_evaluated_now():
     from pathlib import Path
     sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "certify"))
     from test_margins import SPEC, UNSOUND
-    from rimmp_fm.certify.margin import counterexample
+    from rimmp_fm.check.brakingmargin import coeffs, counterexample, decide, difference
     from rimmp_fm.certify.obligations import lemma_set
     from rimmp_fm.lang.load import load_spec
     from rimmp_fm.report import drawings
     from rimmp_fm.report.collect import AuditOptions, Evidence
     spec = load_spec(SPEC.format(margin=UNSOUND["ignoring V"]))
     rel, lem = next((r, m) for r, m in lemma_set(spec)[0] if m.margin is not None)
-    cex = counterexample(lem)
-    assert cex is not None
+    found = decide(coeffs(difference(lem)))
+    assert not found.holds and found.v is not None
+    cex = counterexample(lem, found.v)
     row = {"file": rel, "status": "refuted",
            "certificate": {"counterexample": {k: str(v) for k, v in cex.items()}}}
     ev = Evidence(CERTS, {"verdicts": [], "failures": []}, 0, 0.0, AuditOptions(), [], "")
