@@ -20,8 +20,8 @@ import rimmp_fm
 ROOT = Path(__file__).resolve().parents[2]
 CERTS = ROOT / "certificates"
 READER = (ROOT / "rimmp_fm/check/reader.py").resolve()
-# lemmas/*.cert.json are read with json.loads in obligations.check_certificates
-NOT_YET_ROUTED = {"rimmp_fm/certify/obligations.py"}
+# none today: the lemma certificates are read through the reader too (check/brakingaudit)
+NOT_YET_ROUTED: set[str] = set()
 
 
 def _caller() -> str:
