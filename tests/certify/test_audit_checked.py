@@ -341,10 +341,13 @@ def test_the_reader_takes_the_numbers_the_spec_language_writes():
 
 # ------------------------------------------------------------ every line, under any load
 def test_the_lemma_re_runs_get_a_line_even_when_the_budget_runs_out():
-    """At load the lemma re-runs may not finish: that is said, never left out, and a
-    lemma set certified by its certificates stays certified."""
+    """At load the lemma re-runs may not finish: the lemma step still says what it did
+    (here: nothing needed a solver, the core decided every lemma set), and a lemma set
+    certified by its certificates stays certified."""
     res = rimmp_fm.audit(CERTS / "relay", solver_budget=1e-6)
-    assert any("lemma re-runs on the solvers: not every lemma" in c for c in res.checked), \
+    said = [c for c in res.checked if "lemma set needs a solver" in c
+            or "lemma re-runs on the solvers" in c]
+    assert said == ["no lemma set needs a solver: each is decided by the trusted core"], \
         res.lines()
     assert {v.claim: str(v.verdict) for v in res.verdicts} == {
         "mission": "certified", "braking invariant (universal)": "certified"}
