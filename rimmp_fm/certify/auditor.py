@@ -66,6 +66,8 @@ class AuditResult:
     verdicts: list[ClaimVerdict] = field(default_factory=list)
     manifest_sha256: str | None = None
     usage: dict[str, int] = field(default_factory=dict)   # counts against the AuditLimits
+    # one per solver re-run job that ran: claim, statement, k_range, solvers, wall seconds
+    reruns: list[dict[str, Any]] = field(default_factory=list)
 
     @property
     def ok(self) -> bool:
@@ -129,7 +131,8 @@ class AuditResult:
                              for f in self.failures],
                 "checked": list(self.checked),
                 "fully_checked": self.fully_checked, "exit_code": self.exit_code,
-                "not_rechecked": len(self.not_rechecked), "summary": self.summary()}
+                "not_rechecked": len(self.not_rechecked), "summary": self.summary(),
+                "reruns": [dict(r) for r in self.reruns]}
 
 
 def audit(bundle_dir: str | os.PathLike[str], *, solvers: Sequence[str] = SOLVERS,
@@ -166,11 +169,13 @@ def audit(bundle_dir: str | os.PathLike[str], *, solvers: Sequence[str] = SOLVER
 @dataclass(order=True)
 class _Job:
     """One solver re-run the audit schedules: ``cost`` (K values times solvers) orders
-    them, ``tie`` makes the order independent of the manifest's."""
+    them, ``tie`` makes the order independent of the manifest's; ``what`` (claim,
+    statement, k_range, solvers) is what the audit's ``reruns`` say it ran."""
 
     cost: int
     tie: str
     run: Callable[[], None] = field(compare=False)
+    what: dict[str, Any] = field(compare=False, default_factory=dict)
 
 
 class _Audit:
@@ -328,7 +333,10 @@ class _Audit:
             if end is not None:
                 shares = len(jobs) - i + (1 if self.do_lemmas else 0)
                 self._job_end = time.monotonic() + max(0.0, end - time.monotonic()) / shares
+            t0 = time.monotonic()
             job.run()
+            # informational wall time (unsigned, not part of any verdict)
+            self.res.reruns.append({**job.what, "seconds": time.monotonic() - t0})
         self._job_end = None
 
     def lemma_rerun_line(self, claims: list[LemmaClaim]) -> None:
@@ -530,7 +538,8 @@ class _Audit:
             if verdict == Verdict.FAILED:
                 self.fail(file, f"'{text}' is not confirmed on re-run: {detail}", cid)
             self.verdict(cid, text, verdict, detail)
-        self.queue.append(_Job(upto * len(SOLVERS), f"{cid}\0{text}", job))
+        self.queue.append(_Job(upto * len(SOLVERS), f"{cid}\0{text}", job, dict(
+            claim=cid, statement=text, k_range=[0, upto - 1], solvers=list(SOLVERS))))
 
     # ---------------------------------------------------------- 5. mission
     def mission(self, c: MissionClaim) -> None:
@@ -620,7 +629,9 @@ class _Audit:
         if not used:
             say(*pairs_verdict(0, 0, 0, self.budget))
         for n, (i, r) in enumerate(used):
-            self.queue.append(_Job(upto * len(SOLVERS), f"{c.id}\0{n:09d}", pair(i, r)))
+            self.queue.append(_Job(upto * len(SOLVERS), f"{c.id}\0{n:09d}", pair(i, r), dict(
+                claim=c.id, statement=text, pair=i, k_range=[0, upto - 1],
+                solvers=list(SOLVERS))))
 
     def pairs_certified(self, c: MissionClaim, used: list[tuple[int, Any]],
                         say: Callable[[Verdict, str], None]) -> bool:

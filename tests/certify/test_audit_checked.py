@@ -72,6 +72,27 @@ def test_an_unsat_claim_with_its_certificates_is_certified_without_solvers():
     assert "unsat certificate" in shorter[0].detail
 
 
+def test_a_confirmed_claim_records_its_k_range_solvers_and_time(tmp_path):
+    """Each solver re-run is in to_json()'s "reruns": what was asked of which
+    solvers, and its wall time (informational: present, a number, never negative)."""
+    b = copy_bundle("zigzag", tmp_path)
+    strip_unsat(b)                          # "no plan with K < 10" falls back to solvers
+    data = rimmp_fm.audit(b, lemmas=False, solver_budget=600.0).to_json()
+    assert data["exit_code"] == 0, data["summary"]
+    [r] = [r for r in data["reruns"] if r["statement"] == "no plan with K < 10"]
+    assert r["claim"] == "problem reach" and r["k_range"] == [0, 9]
+    assert r["solvers"] == ["z3", "cvc5"]
+    assert isinstance(r["seconds"], float) and r["seconds"] >= 0
+    assert "verdicts" in data and "checked" in data     # keys only added, none renamed
+
+
+def test_no_rerun_is_recorded_when_no_solver_runs_or_every_claim_is_certified(tmp_path):
+    assert rimmp_fm.audit(CERTS / "zigzag", lemmas=False).to_json()["reruns"] == []
+    b = copy_bundle("zigzag", tmp_path)
+    strip_unsat(b)
+    assert rimmp_fm.audit(b, use_solvers=False).to_json()["reruns"] == []
+
+
 def test_quiet_still_prints_the_manifest_sha256_and_the_verdict_line(tmp_path):
     b = copy_bundle("zigzag", tmp_path)
     strip_unsat(b)                          # "no shorter plan" waits for the solvers
@@ -414,6 +435,10 @@ def test_refuted_pairs_are_re_run_in_the_audits_order_not_the_files(h2_bundle, t
     again = rimmp_fm.audit(b, lemmas=False, solver_budget=600.0)
     assert order and seen == order and all(d for _, _, d in order)
     assert first.exit_code == again.exit_code == 0, again.lines()
+    pairs = [r for r in first.to_json()["reruns"] if r["claim"] == "mission"]
+    assert len(pairs) == len(order) and len({r["pair"] for r in pairs}) == len(pairs)
+    assert all(r["k_range"] == [0, 2] and r["solvers"] == ["z3", "cvc5"] for r in pairs)
+    assert all(r["statement"].startswith("no other system move") for r in pairs)
 
 
 def test_a_refused_claims_own_file_is_not_reported_a_second_time(tmp_path):
