@@ -10,6 +10,7 @@ from html import escape
 from pathlib import Path
 from typing import Any
 
+from . import reruns as RR
 from .collect import Evidence
 
 SYMBOL = {"certified": "✔", "confirmed": "◐", "not re-checked": "○", "failed": "✘"}
@@ -82,7 +83,8 @@ def provenance(ev: Evidence) -> str:
         rows.append(("bundle's run options",
                      escape(", ".join(f"{k}={v}" for k, v in opts.items()))))
     body = "".join(f"<tr><th>{k}</th><td>{v}</td></tr>" for k, v in rows)
-    return f'<section id="provenance"><h2>Provenance</h2><table class="kv">{body}</table></section>'
+    return (f'<section id="provenance"><h2>Provenance</h2><table class="kv">{body}</table>'
+            f'{RR.table(ev)}</section>')
 
 
 # ------------------------------------------------------------------ claims
@@ -172,7 +174,7 @@ def claims(ev: Evidence) -> str:
                     f'data-verdict="{escape(v["verdict"])}"><td>{escape(v["claim"])}</td>'
                     f'<td>{escape(v["statement"])}</td><td>{verdict_html(v["verdict"])}</td>'
                     f'<td>{escape(v.get("detail") or "")}</td>'
-                    f'<td>{escape(rests)}</td>'
+                    f'<td>{escape(rests)}{RR.cell(ev, v["claim"], v["statement"])}</td>'
                     f'<td>{escape(bounds)}</td><td>{lines}</td></tr>')
     if not rows:
         rows.append('<tr><td colspan="7">no claim was audited (see the failures)</td></tr>')

@@ -196,6 +196,40 @@ def test_audit_html_writes_the_same_page(tmp_path):
     assert a[a.index(cut):] == b[b.index(cut):]
 
 
+def test_a_confirmed_claims_row_shows_its_k_range_solvers_and_time(tmp_path, monkeypatch):
+    """`audit --json --html` on a bundle whose "no shorter plan" is re-run on two
+    solvers: the JSON has the re-run with its time, the page shows the K range,
+    the solvers' versions and the seconds in that claim's row and the provenance."""
+    import json
+    import re
+    import shutil
+    monkeypatch.syspath_prepend(str(CERTS.parent / "tests" / "certify"))
+    from bundle_cases import strip_unsat
+    b = tmp_path / "zigzag"
+    shutil.copytree(CERTS / "zigzag", b)
+    strip_unsat(b)
+    r = _run("audit", str(b), "--json", "--no-lemmas", "--solver-budget", "600", "--html",
+             str(tmp_path / "p.html"), cwd=tmp_path)
+    assert r.returncode == 0, r.stdout + r.stderr
+    [rr] = json.loads(r.stdout)["reruns"]
+    assert rr["k_range"] == [0, 9] and rr["solvers"] == ["z3", "cvc5"] and rr["seconds"] >= 0
+    html = (tmp_path / "p.html").read_text()
+    row = re.search(r'<tr class="claim-row" data-claim="problem reach" data-verdict="confirmed">'
+                    r'.*?</tr>', html, re.S)
+    assert row, "no confirmed row for problem reach"
+    cell = re.search(r'<div class="rerun" data-seconds="([0-9.]+)">([^<]*)</div>', row.group(0))
+    assert cell and float(cell.group(1)) >= 0
+    assert re.search(r"K = 0\.\.9 on z3 \S+ and cvc5 \S+: [0-9.]+ s wall", cell.group(2))
+    rows = Tags(html).find("tr", class_="rerun-row")
+    assert [x["data-claim"] for x in rows] == ["problem reach"]
+    assert float(rows[0]["data-seconds"]) >= 0
+
+
+def test_a_page_without_solver_runs_has_no_rerun_lines(pages):
+    html, ev = pages["zigzag"]
+    assert ev.audit["reruns"] == [] and 'class="rerun' not in html
+
+
 def test_a_refuted_custom_margin_shows_its_counterexample_evaluated_now():
     import sys
     from pathlib import Path
