@@ -9,14 +9,19 @@ numbers (what the certificate checker needs).
 """
 from __future__ import annotations
 
-from typing import Any, Callable
+from fractions import Fraction
+from typing import Any, Callable, Iterator, Mapping
 
 from ..errors import spec_error_at
 
 NAMES = ("v", "A", "B", "eps", "V", "D_s")
 
+#: a node of the margin tree: a tagged tuple (tag first, position last) whose
+#: middle holds a number, a name or the child nodes, depending on the tag
+MarginTree = tuple[Any, ...]
 
-def nodes(tree):
+
+def nodes(tree: MarginTree) -> Iterator[MarginTree]:
     """Every node of ``tree`` (iteratively)."""
     stack = [tree]
     while stack:
@@ -26,7 +31,7 @@ def nodes(tree):
             stack.extend(n[1:-1])
 
 
-def check_margin(tree, robot: str) -> None:
+def check_margin(tree: MarginTree, robot: str) -> None:
     """Unknown names and divisors containing v are errors at their position."""
     for n in nodes(tree):
         if n[0] == "name" and n[1] not in NAMES:
@@ -37,7 +42,8 @@ def check_margin(tree, robot: str) -> None:
                                        "expression in v; only the parameters may divide")
 
 
-def fold(tree: Any, leaf: Callable[[Any], Any], node: Callable[[Any, list[Any]], Any]) -> Any:
+def fold(tree: MarginTree, leaf: Callable[[Any], Any],
+         node: Callable[[Any, list[Any]], Any]) -> Any:
     """Post-order fold without recursion: ``leaf(n)`` at numbers and names,
     ``node(n, values of the children)`` elsewhere."""
     done: dict[int, object] = {}
@@ -53,7 +59,7 @@ def fold(tree: Any, leaf: Callable[[Any], Any], node: Callable[[Any, list[Any]],
     return done[id(tree)]
 
 
-def value(tree, env):
+def value(tree: MarginTree, env: Mapping[str, Any]) -> Any:
     """M at ``env`` (name -> number; Fractions stay exact, floats stay floats)."""
     ops = {"+": lambda x, y: x + y, "-": lambda x, y: x - y, "*": lambda x, y: x * y,
            "/": lambda x, y: x / y}
@@ -61,17 +67,19 @@ def value(tree, env):
                  lambda n, xs: -xs[0] if n[0] == "neg" else ops[n[0]](*xs))
 
 
-def _leaf_text(n) -> str:
+def _leaf_text(n: MarginTree) -> str:
     if n[0] == "name":
-        return n[1]
-    q = n[1]
+        name: str = n[1]
+        return name
+    q: Fraction = n[1]
     return str(q.numerator) if q.denominator == 1 else f"{q.numerator}/{q.denominator}"
 
 
-def text(tree) -> str:
+def text(tree: MarginTree) -> str:
     """The margin as written (fully parenthesised where it nests)."""
-    return fold(tree, _leaf_text, lambda n, xs: f"-({xs[0]})" if n[0] == "neg"
-                 else f"({xs[0]} {n[0]} {xs[1]})")
+    written: str = fold(tree, _leaf_text, lambda n, xs: f"-({xs[0]})" if n[0] == "neg"
+                        else f"({xs[0]} {n[0]} {xs[1]})")
+    return written
 
 
 __all__ = ["check_margin", "nodes", "text", "value", "NAMES"]
