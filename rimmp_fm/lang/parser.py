@@ -10,13 +10,15 @@ what the grammar accepts there.
 from __future__ import annotations
 
 import functools
+from typing import Iterable, Iterator, Literal, cast, overload
 
-from lark import Lark, Token
+from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, VisitError
 
 from ..errors import SpecError
+from ..logic import ast as A
 from . import syntax as S
-from .build_formula import as_formula, check_nesting
+from .build_formula import Expr, as_formula, check_nesting
 from .build_spec import SpecBuilder
 
 _GRAMMAR = "rimmp.lark"   # package data of rimmp_fm.grammar
@@ -50,9 +52,9 @@ _SPECIAL = {"NAME": "a name", "NUMBER": "a number", "CMPOP": "a comparison",
 _CLOSE = {"(": ")", "[": "]", "{": "}"}
 
 
-def _describe(names) -> str:
+def _describe(names: Iterable[str]) -> str:
     terms = {t.name: t for t in _parser().terminals}
-    out = set()
+    out: set[str] = set()
     for n in names:
         t = terms.get(n)
         if n in _SPECIAL:
@@ -62,8 +64,8 @@ def _describe(names) -> str:
         else:
             out.add(n.lower())
     # "a name", "a number" first, then punctuation, then keywords
-    out = sorted(out, key=lambda s: (s[0] != "a" or s[1] != " ", s[1:2].isalpha(), s))
-    return ", ".join(out[:10]) + (", …" if len(out) > 10 else "")
+    ordered = sorted(out, key=lambda s: (s[0] != "a" or s[1] != " ", s[1:2].isalpha(), s))
+    return ", ".join(ordered[:10]) + (", …" if len(ordered) > 10 else "")
 
 
 def _open_brackets(text: str) -> list[tuple[str, int, int]]:
@@ -85,7 +87,7 @@ def _open_brackets(text: str) -> list[tuple[str, int, int]]:
     return stack
 
 
-def _accepts(e: UnexpectedInput, fallback) -> set:
+def _accepts(e: UnexpectedInput, fallback: Iterable[str] | None) -> set[str]:
     """The terminals acceptable at the error (exact, by trying each), else ``fallback``."""
     ip = getattr(e, "interactive_parser", None)
     if ip is not None:
@@ -98,7 +100,9 @@ def _accepts(e: UnexpectedInput, fallback) -> set:
 
 def _syntax_error(e: UnexpectedInput, text: str) -> SpecError:
     if isinstance(e, UnexpectedCharacters):
-        ch = text[e.pos_in_stream] if 0 <= e.pos_in_stream < len(text) else "?"
+        # lark declares pos_in_stream None on the base class; this one has the lexer's index
+        where = cast(int, e.pos_in_stream)
+        ch = text[where] if 0 <= where < len(text) else "?"
         return SpecError(f"unexpected character {ch!r}", e.line, e.column)
     tok = getattr(e, "token", None)
     expected = _accepts(e, getattr(e, "expected", ()))
@@ -124,10 +128,11 @@ def _syntax_error(e: UnexpectedInput, text: str) -> SpecError:
     return SpecError(msg, tok.line, tok.column)
 
 
-def _check_reserved(tree) -> None:
+def _check_reserved(tree: Tree[Token]) -> None:
     """A name must not be a keyword (the contextual lexer lets ``region X`` through)."""
     words = reserved_words()
-    bad, stack = [], [tree]
+    bad: list[Token] = []
+    stack = [tree]
     while stack:  # iteratively: lark's scan_values recurses
         for c in stack.pop().children:
             if isinstance(c, Token):
@@ -141,7 +146,11 @@ def _check_reserved(tree) -> None:
                         t.line, t.column)
 
 
-def _parse(text: str, start: str):
+@overload
+def _parse(text: str, start: Literal["start"]) -> S.RawSpec: ...
+@overload
+def _parse(text: str, start: Literal["formula"]) -> Expr: ...
+def _parse(text: str, start: str) -> S.RawSpec | Expr:
     try:
         tree = _parser().parse(text, start=start)
     except UnexpectedInput as e:
@@ -155,7 +164,7 @@ def _parse(text: str, start: str):
         raise
 
 
-def spec_formulas(raw: S.RawSpec):
+def spec_formulas(raw: S.RawSpec) -> Iterator[A.Formula]:
     """Every formula written in a spec."""
     for item in raw.items:
         if isinstance(item, S.RawTask):
@@ -180,7 +189,7 @@ def parse_spec_text(text: str, file: str | None = None) -> S.RawSpec:
         raise e.located(file, text)
 
 
-def parse_formula_text(text: str, file: str | None = None):
+def parse_formula_text(text: str, file: str | None = None) -> A.Formula:
     """A formula AST (not yet type checked); raises SpecError on syntax errors."""
     try:
         f = as_formula(_parse(text, "formula"))
