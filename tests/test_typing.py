@@ -1,5 +1,5 @@
-"""The formula core, the trusted core and the audit type check under ``mypy --strict``
-(pyproject.toml [tool.mypy])."""
+"""The formula core, the spec language, the trusted core and the audit type check under
+``mypy --strict`` (pyproject.toml [tool.mypy])."""
 from __future__ import annotations
 
 import subprocess
@@ -9,14 +9,12 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-# the formula core, the geometry, the spec loader and the parts of lang the core reads
-STRICT = ["rimmp_fm/logic", "rimmp_fm/geometry", "rimmp_fm/lang/model.py",
-          "rimmp_fm/lang/session.py", "rimmp_fm/lang/formula.py", "rimmp_fm/lang/text_api.py",
-          "rimmp_fm/status.py", "rimmp_fm/_exact.py",
-          # the spec loader: names, grounding and its limits, geometry of the world (the
-          # lark parse-tree builders parser.py, build_spec.py, build_formula.py not yet)
-          "rimmp_fm/lang/load.py", "rimmp_fm/lang/scope.py", "rimmp_fm/lang/limits.py",
-          "rimmp_fm/lang/world.py", "rimmp_fm/lang/substitute.py", "rimmp_fm/lang/source.py"]
+# the formula core, the geometry, the exact-number helpers
+STRICT = ["rimmp_fm/logic", "rimmp_fm/geometry", "rimmp_fm/status.py", "rimmp_fm/_exact.py",
+          # the whole spec language: the model and its sessions, the loader (names, grounding
+          # and its limits, geometry of the world, the supervisor margin) and the lark
+          # parse-tree builders with their raw syntax
+          "rimmp_fm/lang"]
 if (ROOT / "rimmp_fm" / "check").is_dir():
     STRICT.append("rimmp_fm/check")
 # the audit: its orchestration, its solver re-runs and its command
