@@ -46,7 +46,8 @@ class SpecError(RimmpError, ValueError):
         self.file = file
         self.text = text
 
-    def __reduce__(self):  # keep the position across pickling (process pools)
+    def __reduce__(self) -> tuple[type[SpecError], tuple[object, ...]]:
+        # keep the position across pickling (process pools)
         return (type(self), (self.message, self.line, self.column, self.file, self.text))
 
     def located(self, file: str | None, text: str | None) -> "SpecError":
