@@ -230,6 +230,46 @@ def test_the_allowed_cycles_still_exist():
     assert not stale, f"remove from ALLOWED_CYCLES: {sorted(sorted(c) for c in stale)}"
 
 
+# certify/ is split by job in pipeline order (README "Layout"); inside the layer its
+# subpackages also only import down this list
+CERTIFY_ORDER = ("braking", "bundle", "auditing")
+
+
+def certify_upward_edges(g: dict[str, set[str]]) -> list[tuple[str, str]]:
+    """Edges from a certify subpackage to a later one (or to the package root's names)."""
+    def sub(mod: str) -> int | None:
+        parts = mod.split(".")
+        if parts[:2] != ["rimmp_fm", "certify"]:
+            return None
+        if len(parts) == 2:
+            return len(CERTIFY_ORDER)       # the package root re-exports the public names
+        if parts[2] not in CERTIFY_ORDER:
+            raise AssertionError(f"{mod}: certify/{parts[2]} is not in CERTIFY_ORDER")
+        return CERTIFY_ORDER.index(parts[2])
+    out = []
+    for a, targets in g.items():
+        for b in targets:
+            ra, rb = sub(a), sub(b)
+            if ra is not None and rb is not None and rb > ra:
+                out.append((a, b))
+    return sorted(out)
+
+
+def test_the_certify_subpackages_import_only_down_the_pipeline():
+    found = certify_upward_edges(graph())
+    assert not found, "upward imports in certify/:\n" + "\n".join(
+        f"  {a} -> {b}" for a, b in found)
+
+
+def test_an_upward_edge_inside_certify_is_found():
+    g = {"rimmp_fm.certify.braking.certs": {"rimmp_fm.certify.bundle.serialize"},
+         "rimmp_fm.certify.auditing.auditor": {"rimmp_fm.certify.braking.certs"},
+         "rimmp_fm.certify.bundle.build": {"rimmp_fm.certify"}}
+    assert certify_upward_edges(g) == [
+        ("rimmp_fm.certify.braking.certs", "rimmp_fm.certify.bundle.serialize"),
+        ("rimmp_fm.certify.bundle.build", "rimmp_fm.certify")]
+
+
 def test_the_cycle_finder_finds_a_cycle_inside_a_layer():
     g = {"rimmp_fm.bench.a": {"rimmp_fm.bench.b"}, "rimmp_fm.bench.b": {"rimmp_fm.bench.a"},
          "rimmp_fm.bench.c": {"rimmp_fm.bench.a"}, "rimmp_fm.cli.x": {"rimmp_fm.bench.c"}}

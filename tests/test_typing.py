@@ -20,7 +20,7 @@ STRICT = ["rimmp_fm/logic", "rimmp_fm/geometry", "rimmp_fm/lang/model.py",
 if (ROOT / "rimmp_fm" / "check").is_dir():
     STRICT.append("rimmp_fm/check")
 # the audit: its orchestration, its solver re-runs and its command
-STRICT += ["rimmp_fm/certify/auditor.py", "rimmp_fm/certify/rerun.py", "rimmp_fm/cli/audit.py"]
+STRICT += ["rimmp_fm/certify/auditing/auditor.py", "rimmp_fm/certify/auditing/rerun.py", "rimmp_fm/cli/audit.py"]
 
 
 def test_the_strict_packages_pass_mypy_strict(request):

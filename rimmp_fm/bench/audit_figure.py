@@ -41,7 +41,7 @@ def _produce(text: str, out: str) -> dict:
 
 
 def _audit(out: str, use_solvers: bool) -> dict:
-    from ..certify.auditor import audit
+    from ..certify.auditing.auditor import audit
     t0, c0 = time.perf_counter(), _cpu()
     res = audit(out, jobs=1, use_solvers=use_solvers)
     return {"seconds": time.perf_counter() - t0, "cpu": _cpu() - c0, "status": str(res.status)}

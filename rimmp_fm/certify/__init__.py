@@ -1,15 +1,24 @@
-"""Certificates and audit (DESIGN.md pipeline step 4).
+"""Certificates and audit (DESIGN.md pipeline step 4), one subpackage per job.
 
-:func:`certify` runs the pipeline on a spec and writes a certificate bundle
-(:mod:`.bundle` has the layout): the plans, the strategy with the plan of
-every computed move, the braking-invariant lemmas (stated by the trusted core,
-:mod:`rimmp_fm.check.braking`) with their certificates (:mod:`.certs`) and, on
-request, two solvers' answers (:mod:`.confirm`), and a manifest of claims
-(:mod:`.claims`) signed by sha256.  :func:`audit` re-verifies a bundle
-without trusting the encoder (:mod:`.auditor`).
+- :mod:`.braking`: the braking-invariant lemmas' files and evidence outside the
+  core: their polynomial certificates (:mod:`.braking.certs`, found by
+  :mod:`.braking.certfind`), the solver runs (:mod:`.braking.discharge`,
+  :mod:`.braking.confirm`) and what a bundle records of them
+  (:mod:`.braking.obligations`).  The lemmas themselves are stated by the
+  trusted core, :mod:`rimmp_fm.check.braking`.
+- :mod:`.bundle`: writing a bundle.  :func:`certify` (:mod:`.bundle.build`) runs
+  the pipeline on a spec and writes the plans, the strategy with the plan of
+  every computed move, the lemmas with their certificates, the unsat
+  certificates, the README and a manifest of claims signed by sha256
+  (:mod:`.bundle.bundle` has the layout).
+- :mod:`.auditing`: :func:`audit` (:mod:`.auditing.auditor`) re-verifies a
+  bundle without trusting the encoder: I/O orchestration around the core's
+  verdicts, and the solver re-runs.
+
+Imports go down this list (braking, then bundle, then auditing).
 """
-from .auditor import AuditFailure, AuditResult, audit
-from .build import CertifyResult, certify
+from .auditing.auditor import AuditFailure, AuditResult, audit
+from .bundle.build import CertifyResult, certify
 from ..check.braking import Lemma, braking_lemmas, false_brake_with_A
 
 __all__ = ["certify", "CertifyResult", "audit", "AuditResult", "AuditFailure", "Lemma",

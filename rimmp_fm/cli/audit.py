@@ -45,7 +45,7 @@ def register(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..certify.auditor import audit
+    from ..certify.auditing.auditor import audit
     from ..check.limits import LIMITS
     budget = LIMITS.solver_seconds if args.solver_budget is None else args.solver_budget
     from .progress import audit_steps

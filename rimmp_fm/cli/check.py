@@ -122,7 +122,7 @@ def run(args) -> int:
     warn(spec, args.quiet)
     refuse_vacuous(spec, args.quiet)
     if args.kyx:   # the archive's own refusal (no robot to state it for) comes before any work
-        from ..certify.kyx import write_kyx
+        from ..certify.bundle.kyx import write_kyx
         write_kyx(spec, Path(os.devnull))
     out_dir = Path(args.out) if args.out else Path("out") / spec.name
     with BundleWriter(out_dir, create_parent=not args.out) as bundle:
@@ -140,7 +140,7 @@ def run(args) -> int:
         refuse_outcome(spec, beyond, cert)
         cert.path = bundle.commit()
     if args.kyx:
-        from ..certify.kyx import write_kyx
+        from ..certify.bundle.kyx import write_kyx
         with atomic_path(args.kyx) as tmp:
             write_kyx(spec, tmp)
     out = {"spec": spec.name, "summary": summary(spec), "problems": {}, "mission": None}

@@ -94,7 +94,7 @@ def run(args) -> int:
 
 def _certify_unsat(spec, res, out_dir) -> list[dict]:
     """The certificates go to a sibling first and move into ``out_dir`` when complete."""
-    from ..certify.unsatcerts import certify_horizons
+    from ..certify.bundle.unsatcerts import certify_horizons
     from .interrupt import add_cleanup
     final = Path(out_dir)
     final.parent.mkdir(parents=True, exist_ok=True)

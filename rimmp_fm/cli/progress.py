@@ -75,7 +75,7 @@ def deepening(enabled: bool):
 @contextlib.contextmanager
 def audit_steps(enabled: bool):
     """``with audit_steps(on) as show``: ``show(done, total, what)`` (the ``progress``
-    argument of :func:`rimmp_fm.certify.auditor.audit`) draws the claims audited so far
+    argument of :func:`rimmp_fm.certify.auditing.auditor.audit`) draws the claims audited so far
     and the one under way, or None off a terminal."""
     if not _on_terminal(enabled):
         yield None

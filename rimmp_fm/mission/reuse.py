@@ -47,7 +47,7 @@ rejects is not used (the pair is asked directly, and the rejection counted).
 A carried UNSAT rests on the argument above, as an ITMP UNSAT rests on the
 solver: neither is re-checked at production time, and the audit re-runs,
 on two solvers, every refuted pair a counter-strategy relies on
-(``certify.auditor``), carried or not.  An "unknown" is never carried.
+(``certify.auditing.auditor``), carried or not.  An "unknown" is never carried.
 
 What the reuse does not assume: that the objects are symmetric for the
 mission (only the task's grounded actions are compared), that the robot's

@@ -1,6 +1,6 @@
 """The reviewer's report: one self-contained HTML page per certificate bundle.
 
-Made by running the audit (:mod:`rimmp_fm.certify.auditor`) and drawing what
+Made by running the audit (:mod:`rimmp_fm.certify.auditing.auditor`) and drawing what
 it checked: the verdicts, what they rest on, every plan and the strategy.  It
 never copies the bundle's own words (README, claim sentences) as authority.
 """

@@ -115,12 +115,12 @@ def _commit() -> str | None:
 def collect(bundle_dir, *, options: AuditOptions = AuditOptions(), argv: list[str] | None = None,
             result=None, seconds: float | None = None) -> Evidence:
     """Run the audit on ``bundle_dir`` (or take its ``result``, an
-    :class:`~rimmp_fm.certify.auditor.AuditResult` that took ``seconds``) and read
+    :class:`~rimmp_fm.certify.auditing.auditor.AuditResult` that took ``seconds``) and read
     what the page draws."""
     from ..check.limits import LIMITS
     budget = options.solver_budget if options.solver_budget is not None else LIMITS.solver_seconds
     if result is None:
-        from ..certify.auditor import audit
+        from ..certify.auditing.auditor import audit
         t0 = time.monotonic()
         result = audit(bundle_dir, lemma_timeout=options.timeout, jobs=options.jobs,
                        lemmas=options.lemmas, use_solvers=options.use_solvers,

@@ -142,7 +142,7 @@ def lemmas(ev: Evidence) -> str:
     spec = ev.spec
     if spec is None:
         return ""
-    from ..certify.obligations import cert_file, lemma_set
+    from ..certify.braking.obligations import cert_file, lemma_set
     try:
         entries, robots = lemma_set(spec)
     except Exception as e:
@@ -223,7 +223,7 @@ def _cert_text(doc: Any, file: str, limit: int = 4000) -> str:
 
 
 def _typo() -> str:
-    from ..certify.certs import brake_with_A_counterexample
+    from ..certify.braking.certs import brake_with_A_counterexample
     from ..check.braking import false_brake_with_A
     from ..check.brakingterm import evaluate
     from .mathtext import term

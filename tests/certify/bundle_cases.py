@@ -31,9 +31,9 @@ def reasons(res, file: str | None = None) -> list[str]:
 def strip_unsat(b: Path) -> None:
     """A copy of bundle ``b`` as it was before unsat certificates: no ``unsat/``
     files, claims without them (README regenerated, manifest re-hashed)."""
-    from rimmp_fm.certify.bundle import rehash
+    from rimmp_fm.certify.bundle.bundle import rehash
     from rimmp_fm.check.claims import claim_from_json
-    from rimmp_fm.certify.readme import readme_text
+    from rimmp_fm.certify.bundle.readme import readme_text
     import dataclasses
     shutil.rmtree(b / "unsat", ignore_errors=True)
 

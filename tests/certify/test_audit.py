@@ -5,7 +5,7 @@ import json
 import pytest
 
 import rimmp_fm
-from rimmp_fm.certify.bundle import rehash
+from rimmp_fm.certify.bundle.bundle import rehash
 from rimmp_fm.check.braking import false_brake_with_A
 
 from bundle_cases import BUNDLES, CERTS, copy_bundle, edit_json, reasons

@@ -12,9 +12,9 @@ from fractions import Fraction
 import pytest
 
 import rimmp_fm
-from rimmp_fm.certify.bundle import rehash
+from rimmp_fm.certify.bundle.bundle import rehash
 from rimmp_fm.check.claims import ProblemClaim
-from rimmp_fm.certify.readme import readme_text
+from rimmp_fm.certify.bundle.readme import readme_text
 from rimmp_fm.status import SolverStatus
 
 from bundle_cases import CERTS, ROOT, SPECS, copy_bundle, edit_json, reasons, strip_unsat

@@ -14,7 +14,7 @@ import sys
 import pytest
 
 import rimmp_fm
-from rimmp_fm.certify.bundle import rehash
+from rimmp_fm.certify.bundle.bundle import rehash
 from rimmp_fm.check.claims import ProblemClaim
 from rimmp_fm.check.verdict import Rerun
 from rimmp_fm.status import SolverStatus
@@ -29,7 +29,7 @@ def _failed_on(res, file, claim=None):
 
 
 def _rewrite_readme(b):
-    from rimmp_fm.certify.readme import readme_text
+    from rimmp_fm.certify.bundle.readme import readme_text
     m = json.loads((b / "manifest.json").read_text())
     head = {k: v for k, v in m.items() if k not in ("format", "format_version", "unsigned",
                                                      "files")}
@@ -146,7 +146,7 @@ def test_re_runs_go_cheapest_first_with_a_fair_share_whatever_the_manifest_order
     """Hostile case 1: a true, expensive claim placed first cannot spend the budget of
     the false one after it."""
     import time
-    from rimmp_fm.certify import rerun as rerun_mod
+    from rimmp_fm.certify.auditing import rerun as rerun_mod
     b = _two_problem_bundle(tmp_path)
     calls = []
 
@@ -393,7 +393,7 @@ def test_a_bundle_of_long_numbers_from_a_crlf_bom_spec_passes_its_own_audit(tmp_
 def test_refuted_pairs_are_re_run_in_the_audits_order_not_the_files(h2_bundle, tmp_path,
                                                                     monkeypatch):
     import shutil
-    from rimmp_fm.certify import rerun as rerun_mod
+    from rimmp_fm.certify.auditing import rerun as rerun_mod
     seen: list = []
 
     def fake(spec, upto, *, source=None, target=None, deadline=None, **kw):

@@ -11,7 +11,7 @@ import shutil
 import pytest
 
 import rimmp_fm
-from rimmp_fm.certify.bundle import rehash
+from rimmp_fm.certify.bundle.bundle import rehash
 from rimmp_fm.check.limits import LIMITS, AuditLimits
 
 from bundle_cases import SPECS, copy_bundle, edit_json
@@ -28,8 +28,8 @@ def no_work(monkeypatch):
         return boom
     for mod, name in (("rimmp_fm.check.plan", "check_plan"),
                       ("rimmp_fm.check.strategy", "check_outcome"),
-                      ("rimmp_fm.certify.rerun", "rerun"),
-                      ("rimmp_fm.certify.discharge", "discharge")):
+                      ("rimmp_fm.certify.auditing.rerun", "rerun"),
+                      ("rimmp_fm.certify.braking.discharge", "discharge")):
         monkeypatch.setattr(importlib.import_module(mod), name, started(f"{mod}.{name}"))
 
 
@@ -167,8 +167,8 @@ def test_more_relied_on_pairs_than_the_limit_are_refused_before_any_rerun(h2_bun
                                                                        monkeypatch):
     def boom(*a, **k):
         raise AssertionError("a pair was re-run")
-    monkeypatch.setattr(importlib.import_module("rimmp_fm.certify.rerun"), "rerun", boom)
-    monkeypatch.setattr(importlib.import_module("rimmp_fm.certify.discharge"), "discharge",
+    monkeypatch.setattr(importlib.import_module("rimmp_fm.certify.auditing.rerun"), "rerun", boom)
+    monkeypatch.setattr(importlib.import_module("rimmp_fm.certify.braking.discharge"), "discharge",
                         boom)
     honest = rimmp_fm.audit(h2_bundle, use_solvers=False)
     used = honest.usage["rerun_pairs"]
@@ -373,7 +373,7 @@ def test_the_budget_does_not_hide_a_plan_the_rerun_finds(tmp_path):
 
 def test_the_command_line_gives_the_default_budget_and_takes_another(monkeypatch):
     from bundle_cases import CERTS
-    from rimmp_fm.certify import auditor
+    from rimmp_fm.certify.auditing import auditor
     from rimmp_fm.cli.main import main
     seen = []
     real = auditor.audit

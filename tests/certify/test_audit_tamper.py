@@ -17,7 +17,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import rimmp_fm
-from rimmp_fm.certify.bundle import rehash
+from rimmp_fm.certify.bundle.bundle import rehash
 
 from bundle_cases import BUNDLES, CERTS
 
@@ -152,7 +152,7 @@ _BASE: dict = {}
 
 
 def _regenerate_readme(b: Path) -> None:
-    from rimmp_fm.certify.readme import readme_text
+    from rimmp_fm.certify.bundle.readme import readme_text
     m = json.loads((b / "manifest.json").read_text())
     head = {k: v for k, v in m.items() if k not in ("format", "format_version", "unsigned",
                                                      "files")}

@@ -4,7 +4,7 @@ spec file named); a spec copy that grounds beyond the limits is malformed (exit 
 from __future__ import annotations
 
 import rimmp_fm
-from rimmp_fm.certify.bundle import rehash
+from rimmp_fm.certify.bundle.bundle import rehash
 from rimmp_fm.cli.main import main
 
 from bundle_cases import copy_bundle, reasons

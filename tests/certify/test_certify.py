@@ -5,7 +5,7 @@ import json
 import pytest
 
 import rimmp_fm
-from rimmp_fm.certify.bundle import bundle_files
+from rimmp_fm.certify.bundle.bundle import bundle_files
 from rimmp_fm.cli.main import main
 
 from bundle_cases import CERTS, SPECS, copy_bundle, strip_unsat

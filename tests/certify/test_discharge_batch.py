@@ -10,7 +10,7 @@ import time
 
 import pytest
 
-from rimmp_fm.certify import discharge as D
+from rimmp_fm.certify.braking import discharge as D
 
 from bundle_cases import CERTS
 

@@ -5,9 +5,9 @@ import pytest
 from lark.exceptions import LarkError
 
 import rimmp_fm
-from rimmp_fm.certify.kyx import archive, definitions, parse_kyx
+from rimmp_fm.certify.bundle.kyx import archive, definitions, parse_kyx
 from rimmp_fm.check.braking import robot_params
-from rimmp_fm.certify.obligations import lemma_set
+from rimmp_fm.certify.braking.obligations import lemma_set
 from rimmp_fm.cli.main import main
 
 from bundle_cases import CERTS, SPECS
@@ -73,7 +73,7 @@ def test_the_archive_has_the_stopped_branch():
 ])
 def test_a_tampered_archive_is_rejected_naming_the_file(tmp_path, tamper):
     from bundle_cases import copy_bundle, reasons
-    from rimmp_fm.certify.bundle import rehash
+    from rimmp_fm.certify.bundle.bundle import rehash
     out = copy_bundle("warehouse", tmp_path)
     kyx = out / "lemmas/passive-safety.kyx"
     text = kyx.read_text()

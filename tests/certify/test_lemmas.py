@@ -7,7 +7,7 @@ import pytest
 
 import rimmp_fm
 from rimmp_fm.certify import braking_lemmas, false_brake_with_A
-from rimmp_fm.certify.discharge import SolverRun, run_solver, verdict
+from rimmp_fm.certify.braking.discharge import SolverRun, run_solver, verdict
 from rimmp_fm.check.braking import Lemma, robot_params, stopping_distances
 from rimmp_fm.check.brakingterm import evaluate, gt, sym
 
@@ -103,7 +103,7 @@ def test_accelerating_on_the_stopping_distance_alone_is_false(tmp_path):
 
 
 def test_every_true_lemma_is_discharged_by_z3_and_cvc5(tmp_path):
-    from rimmp_fm.certify.discharge import discharge
+    from rimmp_fm.certify.braking.discharge import discharge
     lems = braking_lemmas() + braking_lemmas(R1, "robot R1")
     paths = []
     for i, lem in enumerate(lems):

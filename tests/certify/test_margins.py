@@ -8,9 +8,9 @@ import pytest
 
 import rimmp_fm
 import rimmp_fm.lang.margin
-from rimmp_fm.certify import certs
+from rimmp_fm.certify.braking import certs
 from rimmp_fm.check.brakingmargin import MARGIN_ID
-from rimmp_fm.certify.obligations import lemma_set
+from rimmp_fm.certify.braking.obligations import lemma_set
 from rimmp_fm.cli.main import main
 from rimmp_fm.errors import SpecError
 

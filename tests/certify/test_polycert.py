@@ -9,7 +9,7 @@ import pytest
 
 import rimmp_fm
 from rimmp_fm.certify import braking_lemmas, false_brake_with_A
-from rimmp_fm.certify import certs
+from rimmp_fm.certify.braking import certs
 from rimmp_fm.check.braking import robot_params
 
 from rimmp_fm.check.brakingterm import evaluate
@@ -220,7 +220,7 @@ def test_every_perturbation_of_every_certificate_is_rejected():
 # ------------------------------------------------------------ in the bundle, without solvers
 def test_the_audit_re_checks_the_certificates_without_solvers(tmp_path):
     from bundle_cases import copy_bundle, edit_json
-    from rimmp_fm.certify.bundle import rehash
+    from rimmp_fm.certify.bundle.bundle import rehash
     out = copy_bundle("zigzag", tmp_path)
     res = rimmp_fm.audit(out, lemmas=False, solvers=())
     assert res.ok, res.lines()
@@ -246,7 +246,7 @@ def test_the_audit_re_checks_the_certificates_without_solvers(tmp_path):
 
 def test_a_counterexample_that_misses_a_hypothesis_fails_the_audit(tmp_path):
     from bundle_cases import copy_bundle, edit_json
-    from rimmp_fm.certify.bundle import rehash
+    from rimmp_fm.certify.bundle.bundle import rehash
     out = copy_bundle("relay", tmp_path)
     edit_json(out / "lemmas/universal-F3_brake_with_A.refutation.json",
               lambda d: d["refutation"]["values"].update(A="2"))      # A < B no longer holds
@@ -336,7 +336,7 @@ def test_a_certificate_with_a_duplicate_key_or_a_float_is_malformed(tmp_path, ed
     """The certificate goes through the strict reader: the bundle is malformed (exit 2),
     naming the file, as for every other file the reader refuses."""
     from bundle_cases import copy_bundle
-    from rimmp_fm.certify.bundle import rehash
+    from rimmp_fm.certify.bundle.bundle import rehash
     out = copy_bundle("zigzag", tmp_path)
     cert = out / "lemmas/R1-L3_brake_step.cert.json"
     text = cert.read_text()
@@ -354,7 +354,7 @@ def test_a_certificate_with_a_duplicate_key_or_a_float_is_malformed(tmp_path, ed
 def test_an_oversized_certificate_is_refused_before_it_is_checked(tmp_path):
     import time
     from bundle_cases import copy_bundle, edit_json
-    from rimmp_fm.certify.bundle import rehash
+    from rimmp_fm.certify.bundle.bundle import rehash
     out = copy_bundle("zigzag", tmp_path)
     cert = out / "lemmas/R1-L3_brake_step.cert.json"
 

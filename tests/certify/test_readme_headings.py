@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 
 from rimmp_fm.check.claims import MissionClaim, ProblemClaim
-from rimmp_fm.certify.readme import readme_text
+from rimmp_fm.certify.bundle.readme import readme_text
 from rimmp_fm.status import GameStatus, SolverStatus
 
 RESULTS = {"robots": [], "lemmas": [], "recorded_steps": []}
@@ -55,7 +55,7 @@ def test_the_suggested_solver_commands_are_ones_pip_installs():
     text = readme_text({"spec": "t", "tool_version": "0", "claims": []}, RESULTS)
     assert "cvc5 --incremental" not in text
     assert "`z3 lemmas/FILE.smt2`" in text
-    assert "python -m rimmp_fm.certify._solve cvc5 lemmas/FILE.smt2 nl-cov=false" in text
+    assert "python -m rimmp_fm.certify.braking._solve cvc5 lemmas/FILE.smt2 nl-cov=false" in text
 
 
 def test_the_suggested_cvc5_command_runs_a_lemma_file():
@@ -63,7 +63,7 @@ def test_the_suggested_cvc5_command_runs_a_lemma_file():
     import sys
     from pathlib import Path
     bundle = Path(__file__).resolve().parents[2] / "certificates" / "relay"
-    r = subprocess.run([sys.executable, "-m", "rimmp_fm.certify._solve", "cvc5",
+    r = subprocess.run([sys.executable, "-m", "rimmp_fm.certify.braking._solve", "cvc5",
                         "lemmas/universal-L1_margin.smt2", "nl-cov=false"], cwd=bundle,
                        capture_output=True, text=True, timeout=600)
     answers = [line for line in r.stdout.splitlines() if line.startswith("answer: ")]

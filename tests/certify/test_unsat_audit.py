@@ -9,7 +9,7 @@ import pytest
 
 import rimmp_fm
 from bundle_cases import CERTS, copy_bundle, edit_json, strip_unsat
-from rimmp_fm.certify.bundle import rehash
+from rimmp_fm.certify.bundle.bundle import rehash
 
 
 def _verdicts(res, claim="problem reach"):
@@ -86,7 +86,7 @@ def test_a_certificate_beyond_the_limits_makes_the_bundle_malformed():
 def test_the_producer_writes_no_certificate_beyond_the_limits(tmp_path, monkeypatch):
     import dataclasses
     from rimmp_fm import load_spec
-    from rimmp_fm.certify import unsatcerts
+    from rimmp_fm.certify.bundle import unsatcerts
     from rimmp_fm.check import limits, unsat
     monkeypatch.setattr(unsat, "LIMITS", dataclasses.replace(limits.LIMITS, unsat_steps=1))
     monkeypatch.setattr(unsat.check_size, "__defaults__",

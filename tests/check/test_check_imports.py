@@ -128,7 +128,7 @@ import json, sys
 from pathlib import Path
 import rimmp_fm.check.plan, rimmp_fm.check.strategy, rimmp_fm.check.reader
 import rimmp_fm.check.decode, rimmp_fm.check.lemmatext, rimmp_fm.check.spot_text
-from rimmp_fm.certify.auditor import audit
+from rimmp_fm.certify.auditing.auditor import audit
 after_import = sorted(sys.modules)
 results = {}
 for name in sys.argv[1:]:

@@ -21,7 +21,7 @@ ROOT = Path(__file__).resolve().parents[2]
 CERTS = ROOT / "certificates"
 READER = (ROOT / "rimmp_fm/check/reader.py").resolve()
 # lemmas/*.cert.json are read with json.loads in obligations.check_certificates
-NOT_YET_ROUTED = {"rimmp_fm/certify/obligations.py"}
+NOT_YET_ROUTED = {"rimmp_fm/certify/braking/obligations.py"}
 
 
 def _caller() -> str:
@@ -112,6 +112,6 @@ def test_the_audit_reads_every_bundle_file_through_the_reader(guarded, tmp_path)
 def test_the_guard_catches_a_read_outside_the_reader(guarded):
     roots, _ = guarded
     roots.append(CERTS.resolve())
-    from rimmp_fm.certify import serialize
+    from rimmp_fm.certify.bundle import serialize
     with pytest.raises(AssertionError, match="outside check/reader.py"):
         serialize.read_json(CERTS / "relay" / "manifest.json")

@@ -1,6 +1,6 @@
 """A loop of 20 signals (SIGTERM to the command, SIGINT to its process group, as
 Ctrl-C sends it) during lemma solving: each run exits 143/130 and no process of the
-run (lemma solvers ``certify/_solve.py`` included) is alive 0.1 s after it exited."""
+run (lemma solvers ``certify/braking/_solve.py`` included) is alive 0.1 s after it exited."""
 from __future__ import annotations
 
 import random

@@ -40,8 +40,8 @@ def test_the_wheel_holds_the_grammar_and_the_typing_marker(wheel):
     assert "rimmp_fm/grammar/rimmp.lark" in names
     assert "rimmp_fm/py.typed" in names
     # the braking lemmas' stored certificates and the .kyx grammar are package data too
-    assert "rimmp_fm/certify/data/braking_certificates.json" in names
-    assert "rimmp_fm/certify/data/kyx.lark" in names
+    assert "rimmp_fm/certify/braking/data/braking_certificates.json" in names
+    assert "rimmp_fm/certify/bundle/data/kyx.lark" in names
 
 
 def test_the_grammar_in_the_wheel_is_the_one_in_the_sources(wheel):

@@ -3,9 +3,9 @@ lets the robot run into a head-on obstacle while it moves; the seed's margin,
 written as a custom margin, keeps it passively safe."""
 
 import rimmp_fm
-from rimmp_fm.certify import certs
+from rimmp_fm.certify.braking import certs
 from rimmp_fm.check.brakingmargin import MARGIN_ID
-from rimmp_fm.certify.obligations import lemma_set
+from rimmp_fm.certify.braking.obligations import lemma_set
 from rimmp_fm.motion import head_on, simulate
 
 from motion_cases import CORRIDOR

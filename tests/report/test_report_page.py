@@ -79,7 +79,7 @@ def test_the_counter_strategy_is_drawn_with_a_losing_lasso(pages):
 
 
 def test_the_braking_lemmas_are_one_row_each_and_the_typo_is_refuted(pages):
-    from rimmp_fm.certify.obligations import lemma_set
+    from rimmp_fm.certify.braking.obligations import lemma_set
     html, ev = pages["warehouse"]
     rows = Tags(html).find("tr", class_="lemma-row")
     assert len(rows) == len(lemma_set(ev.spec)[0])
@@ -110,7 +110,7 @@ def test_a_tampered_bundle_reports_the_failure_first(tmp_path):
     html, ev = page(tampered(tmp_path))
     assert ev.exit_code == 1 and ev.audit["failures"]
     assert sections(html)[0] == "failures"
-    from rimmp_fm.certify.auditor import audit
+    from rimmp_fm.certify.auditing.auditor import audit
     res = audit(tmp_path / "zigzag", use_solvers=False)
     # the failure lines ("  FAIL  file: reason"), not the verdict lines ("  FAILED  claim"),
     # which the page shows as claim rows
@@ -202,7 +202,7 @@ def test_a_refuted_custom_margin_shows_its_counterexample_evaluated_now():
     sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "certify"))
     from test_margins import SPEC, UNSOUND
     from rimmp_fm.check.brakingmargin import coeffs, counterexample, decide, difference
-    from rimmp_fm.certify.obligations import lemma_set
+    from rimmp_fm.certify.braking.obligations import lemma_set
     from rimmp_fm.lang.load import load_spec
     from rimmp_fm.report import drawings
     from rimmp_fm.report.collect import AuditOptions, Evidence

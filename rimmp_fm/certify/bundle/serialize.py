@@ -15,7 +15,7 @@ from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
-from ..tmp.result import strip_timings
+from ...tmp.result import strip_timings
 
 
 

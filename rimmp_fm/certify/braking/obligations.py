@@ -23,12 +23,12 @@ from pathlib import Path
 import json
 
 from . import certs
-from ..check.braking import RECORDED_STEPS, Lemma, false_brake_with_A
-from ..check.brakingmargin import MARGIN_ID
-from ..check.brakingaudit import (CHECKER, KYX, REFUTATION, RESULTS_FILE as RESULTS, cert_file,
+from ...check.braking import RECORDED_STEPS, Lemma, false_brake_with_A
+from ...check.brakingmargin import MARGIN_ID
+from ...check.brakingaudit import (CHECKER, KYX, REFUTATION, RESULTS_FILE as RESULTS, cert_file,
                                   certificate_verdict, has_certificate_file, identity_failures,
                                   identity_row, lemma_entries, refutation_doc)
-from ..check.brakingkyx import archive
+from ...check.brakingkyx import archive
 from . import confirm
 from .discharge import CONFIGS, SOLVERS, verdict
 
@@ -81,8 +81,8 @@ def _verdict(out: Path, rel: str, lem, file: str | None = None) -> dict:
     file = file or cert_file(rel)
     doc = json.loads((out / file).read_text(encoding="utf-8"))   # written just now
     if file == REFUTATION:
-        from ..check.brakingform import goals
-        from ..check.polycert import check_certificate
+        from ...check.brakingform import goals
+        from ...check.polycert import check_certificate
         v = check_certificate(doc, goals(lem), f"refutation of {lem.id}")
     else:
         v = certificate_verdict(lem, doc, f"certificate of {lem.id} ({lem.scope})")
@@ -129,7 +129,7 @@ def lemma_rows(out: Path, entries, runs=None) -> tuple[list[dict], dict, dict]:
                 status, reason = "not confirmed", "no solver was run"
                 confirmed = confirm.NOT_CONFIRMED
         if checked[rel]["status"] == "refuted":     # an exact counterexample outranks solvers
-            from ..check.brakingmargin import describe
+            from ...check.brakingmargin import describe
             cex = {k: Fraction(x) for k, x in checked[rel]["counterexample"].items()}
             status, reason = "refuted", "exact counterexample: " + describe(cex)
         rows.append({"id": lem.id, "scope": lem.scope, "file": rel, "title": lem.title,

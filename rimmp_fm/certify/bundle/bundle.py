@@ -24,8 +24,8 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
-from ..check.reader import FORMAT, FORMAT_VERSION, MANIFEST, UNSIGNED
-from ..errors import RimmpError
+from ...check.reader import FORMAT, FORMAT_VERSION, MANIFEST, UNSIGNED
+from ...errors import RimmpError
 from .serialize import sha256, write_json
 SPEC_FILE = "spec.rimmp"
 README = "README.txt"

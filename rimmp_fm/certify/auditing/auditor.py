@@ -36,16 +36,16 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
 
-from ..check import reader as R
-from ..check import records as REC
-from ..check.claims import Claim, LemmaClaim, MissionClaim, ProblemClaim
-from ..check.limits import LIMITS, AuditLimits
-from ..check.verdict import (NO_SOLVERS, NOTHING_CLAIMED, SEE_FAILURES, AuditFailure,
+from ...check import reader as R
+from ...check import records as REC
+from ...check.claims import Claim, LemmaClaim, MissionClaim, ProblemClaim
+from ...check.limits import LIMITS, AuditLimits
+from ...check.verdict import (NO_SOLVERS, NOTHING_CLAIMED, SEE_FAILURES, AuditFailure,
                              ClaimVerdict, Verdict, budget_note, exit_code, fully_checked,
                              missing, on_bad_files, pairs_verdict, rerun_verdict, resting_on,
                              shown, witness)
-from ..status import CheckStatus, GameStatus, SolverStatus
-from . import bundle as B
+from ...status import CheckStatus, GameStatus, SolverStatus
+from ..bundle import bundle as B
 
 SOLVERS = ("z3", "cvc5")
 
@@ -354,7 +354,7 @@ class _Audit:
     def work_bounds(self, manifest: dict[str, Any]) -> None:
         """Every count the audit's work grows with, against ``self.limits``, before any
         plan, strategy or solver is run (BundleFormatError: the bundle is malformed)."""
-        from ..check.limits import check_bundle, check_spec
+        from ...check.limits import check_bundle, check_spec
         check_spec(self.spec, manifest.get("options") or {}, self.limits, self.res.usage)
         names = [f"plans/{p.name}.json" for p in self.spec.problems]
         names += ["strategy.json", "counter_strategy.json", REC.REFUTED_FILE]
@@ -363,16 +363,16 @@ class _Audit:
         docs = {n: self.read(n) for n in names
                 if n not in self.bad_files and (self.dir / n).is_file()}
         check_bundle(self.spec, docs, self.limits, self.res.usage)
-        from ..check.unsat import check_size
+        from ...check.unsat import check_size
         for name in manifest["files"]:      # each unsat certificate, before any is checked
             if name.startswith("unsat/") and name not in self.bad_files:
                 check_size(self.read(name), name, self.limits, self.res.usage)
 
     # ---------------------------------------------------------- 2. spec
     def load_spec(self, manifest: dict[str, Any]) -> bool:
-        from ..errors import RimmpError
-        from ..lang.limits import SpecLimitError
-        from ..lang.load import load_spec
+        from ...errors import RimmpError
+        from ...lang.limits import SpecLimitError
+        from ...lang.load import load_spec
         name = manifest.get("spec_file")
         if name != B.SPEC_FILE or name in self.bad_files or name not in manifest["files"] \
                 or not (self.dir / name).is_file():
@@ -413,7 +413,7 @@ class _Audit:
 
     def vacuity(self, name: str) -> None:
         """The core's vacuity rule: a vacuous mission's claims are refused."""
-        from ..check.vacuity import ERROR, findings
+        from ...check.vacuity import ERROR, findings
         for v in findings(self.spec.mission):
             if v.severity == ERROR:
                 at = f"line {v.pos.line}: " if v.pos is not None else ""
@@ -421,7 +421,7 @@ class _Audit:
 
     # ---------------------------------------------------------- 3. claims, files
     def lemma_scopes(self) -> list[str]:
-        from .obligations import lemma_set
+        from ..braking.obligations import lemma_set
         entries, robots = lemma_set(self.spec)
         scopes = list(dict.fromkeys(lem.scope for _, lem in entries))
         return scopes + [f"robot {r['robot']}" for r in robots if r["status"] != "instantiated"]
@@ -439,14 +439,14 @@ class _Audit:
 
     def fixed_files(self) -> list[str]:
         """The files every bundle of this spec has besides its claims' own."""
-        from .obligations import REFUTATION
+        from ..braking.obligations import REFUTATION
         return [B.SPEC_FILE, B.README, REFUTATION, *self.kyx_files()]
 
     def kyx_files(self) -> list[str]:
         """The KeYmaera X archive, when the spec has a robot whose lemmas are
         instantiated (the hook for its byte-for-byte regeneration check)."""
-        from .kyx import archive
-        from .obligations import KYX, lemma_set
+        from ..bundle.kyx import archive
+        from ..braking.obligations import KYX, lemma_set
         entries, _ = lemma_set(self.spec)
         return [KYX] if archive(None, entries) else []
 
@@ -483,7 +483,7 @@ class _Audit:
         """The "no" of ``c`` decided by its unsat certificates (the core's
         check/unsat_claims.py): True if a verdict was given, False to fall back to
         two solvers (no certificate, a spec the core cannot encode)."""
-        from ..check.unsat_claims import check_no_plan
+        from ...check.unsat_claims import check_no_plan
         if not record_ok:
             return False
         got = check_no_plan(self.spec, c.unsat_upto or 0, c.unsat_certificates, c.problem,
@@ -591,7 +591,7 @@ class _Audit:
         if not ok:
             say(Verdict.FAILED, SEE_FAILURES)
             return
-        from ..check.limits import check_reruns
+        from ...check.limits import check_reruns
         check_reruns(len(used), self.limits, self.res.usage)      # before any pair is re-run
         if self.pairs_certified(c, used, say):
             return
@@ -627,7 +627,7 @@ class _Audit:
         """Every refuted pair ``c`` relies on decided by its unsat certificates
         (``unsat/pair-<i>/k<K>.json``, the core's check/unsat_claims.py): True if a
         verdict was given, False to fall back to two solvers."""
-        from ..check.unsat_claims import cert_file, check_no_plan
+        from ...check.unsat_claims import cert_file, check_no_plan
         mission, files = self.spec.mission, self.manifest_data.get("files") or {}
         upto = mission.horizon + 1
         for i, r in used:
@@ -695,7 +695,7 @@ class _Audit:
         check_lemmas(self, manifest, claims)
 
     def readme(self, manifest: dict[str, Any]) -> None:
-        from .readme import readme_text
+        from ..bundle.readme import readme_text
         if B.README in self.bad_files:
             return
         results = self.read(B.RESULTS) if B.RESULTS not in self.bad_files else None

@@ -3,8 +3,8 @@ from __future__ import annotations
 
 from textwrap import wrap
 
-from ..check.verdict import shown
-from .obligations import DEFINITIONS, INVARIANT
+from ...check.verdict import shown
+from ..braking.obligations import DEFINITIONS, INVARIANT
 
 GROUPS = [
     ("CERTIFIED: an independent checker re-verifies a witness in this bundle",
@@ -63,8 +63,8 @@ def readme_text(manifest_head: dict, results: dict) -> str:
              "    rimmp-check audit THIS_DIRECTORY",
              "The lemma files also run on the solvers directly, e.g. `z3 lemmas/FILE.smt2`",
              "(pip's z3-solver installs `z3`; pip's cvc5 has no binary, so cvc5 runs as",
-             "`python -m rimmp_fm.certify._solve cvc5 lemmas/FILE.smt2 nl-cov=false`): two",
-             "check-sat, the witness of the hypotheses (expect sat), then the negated",
+             "`python -m rimmp_fm.certify.braking._solve cvc5 lemmas/FILE.smt2 nl-cov=false`):",
+             "two check-sat, the witness of the hypotheses (expect sat), then the negated",
              "conclusion (expect unsat).",
              ""]
     claims = manifest_head["claims"]

@@ -13,8 +13,8 @@ import json
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..check.unsat_claims import cert_file
-from ..check.unsat_encode import Unsupported, encode
+from ...check.unsat_claims import cert_file
+from ...check.unsat_encode import Unsupported, encode
 
 #: seconds the producer may spend on one query
 PRODUCER_TIMEOUT = 120.0
@@ -41,8 +41,8 @@ def _write(path: Path, cert: dict[str, Any]) -> None:
 
 def _fits(cert: dict[str, Any]) -> bool:
     """Within the audit's limits (a larger one would make the bundle malformed)."""
-    from ..check.reader import BundleFormatError
-    from ..check.unsat import check_size
+    from ...check.reader import BundleFormatError
+    from ...check.unsat import check_size
     try:
         check_size(cert, "unsat certificate")
     except BundleFormatError:
@@ -56,7 +56,7 @@ def write_unsat_certificates(out: Path, spec, upto: int | None, subject: str,
                              timeout: float = PRODUCER_TIMEOUT) -> tuple[str, ...]:
     """The bundle files of the certificates of K = 0..upto-1 (written), or () if one
     of them cannot be produced."""
-    from ..tmp.unsatcert import prove_unsat
+    from ...tmp.unsatcert import prove_unsat
     if not upto:
         return ()
     certs = []
@@ -85,8 +85,8 @@ def certify_horizons(spec, res, out_dir: Path | None = None,
     One record per unsat K: ``{"k", "certified", "why"?, "file"?, "reason"?}``
     (``why``: the constraints the refutation uses, with their spec lines); with
     ``out_dir`` the accepted certificates are written there as ``k<K>.json``."""
-    from ..check.unsat import check_unsat, why
-    from ..tmp.unsatcert import prove_unsat
+    from ...check.unsat import check_unsat, why
+    from ...tmp.unsatcert import prove_unsat
     out = []
     for h in res.horizons:
         if str(h.status) != "unsat":

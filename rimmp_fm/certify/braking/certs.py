@@ -3,7 +3,7 @@
 The universal certificates (parameters A, B, eps, V, Ds symbolic) were found
 once with :mod:`.certfind` (an LP over products of hypotheses, rationalised,
 verified exactly) and are stored as data in ``data/braking_certificates.json``;
-``python -m rimmp_fm.certify.certs`` finds them again and rewrites the file.
+``python -m rimmp_fm.certify.braking.certs`` finds them again and rewrites the file.
 A robot's lemma is certified by substituting its numbers into the universal
 certificate (statement and proof) and re-checking the substituted identity.
 The seed's typo (braking with a = −A, :func:`.lemmas.false_brake_with_A`) is
@@ -21,12 +21,12 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..check.poly import Poly
-from ..status import CheckFailure
-from ..check.polycert import (FORMAT, Atom, EqTerm, Leaf, Product, Split, Statement, Sum,
+from ...check.poly import Poly
+from ...status import CheckFailure
+from ...check.polycert import (FORMAT, Atom, EqTerm, Leaf, Product, Split, Statement, Sum,
                               Verdict, check_certificate, proof_from_json, proof_to_json,
                               statement_from_json)
-from ..check.brakingform import goals
+from ...check.brakingform import goals
 
 DATA = Path(__file__).with_name("data") / "braking_certificates.json"
 
@@ -107,8 +107,8 @@ def manual_certificate(lemma) -> dict:
 
 def generate(path: Path = DATA) -> dict:
     """Find the universal certificates again and write them to ``path``."""
-    from ..check.braking import braking_lemmas
-    from ..check.brakingaudit import is_identity
+    from ...check.braking import braking_lemmas
+    from ...check.brakingaudit import is_identity
     docs = {}
     for lem in braking_lemmas():
         if is_identity(lem):          # decided by the core, no certificate
@@ -168,7 +168,7 @@ def certificate_for(lemma) -> dict:
     """The certificate document of one braking lemma (universal or instantiated; a
     custom margin's lemma is certified or refuted at run time)."""
     if lemma.margin is not None:
-        from ..check.brakingaudit import margin_document
+        from ...check.brakingaudit import margin_document
         return margin_document(lemma)
     doc = universal_certificates()[lemma.id]
     return doc if lemma.params is None else instantiate(doc, lemma.params, lemma.scope)
@@ -176,7 +176,7 @@ def certificate_for(lemma) -> dict:
 
 def check(lemma, doc) -> Verdict:
     """The trusted core's verdict on ``doc`` for ``lemma`` (its goals derived by the core)."""
-    from ..check.brakingaudit import certificate_verdict
+    from ...check.brakingaudit import certificate_verdict
     return certificate_verdict(lemma, doc, f"certificate of {lemma.id} ({lemma.scope})")
 
 
@@ -184,7 +184,7 @@ def check(lemma, doc) -> Verdict:
 def brake_with_A_counterexample() -> dict[str, Fraction]:
     """Exact values where braking with −A breaks the invariant: every hypothesis of
     :func:`.lemmas.false_brake_with_A` holds, its conclusion does not."""
-    from ..check.braking import UNIVERSAL_POINT
+    from ...check.braking import UNIVERSAL_POINT
     p = dict(UNIVERSAL_POINT)                      # A = 1/2 < B = 1
     v, t = Fraction(1), Fraction(1, 10)
     s1 = (v * v + 2 * p["V"] * v + 2 * p["B"] * p["Ds"]) / (2 * p["B"])
@@ -195,7 +195,7 @@ def brake_with_A_counterexample() -> dict[str, Fraction]:
 
 def refutation_doc(lemma, values: Mapping[str, Fraction]) -> dict:
     """A refutation certificate (:func:`rimmp_fm.check.brakingaudit.refutation_doc`)."""
-    from ..check.brakingaudit import refutation_doc as doc
+    from ...check.brakingaudit import refutation_doc as doc
     return doc(lemma, values)
 
 

@@ -7,7 +7,7 @@ the same text in every bundle, so their confirmation is a fact of the release:
 of its SMT-LIB2 text and each solver's answers, with the solvers' versions.
 Produce it (after changing a lemma) with::
 
-    python -m rimmp_fm.certify.confirm
+    python -m rimmp_fm.certify.braking.confirm
 
 A bundle's universal rows then say "confirmed by z3 and cvc5 at release" when
 the text's hash matches the record (a changed lemma is "not confirmed" until
@@ -25,7 +25,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any, Sequence
 
-from .._version import __version__
+from ..._version import __version__
 from .discharge import SOLVERS, SolverRun, discharge, verdict
 
 DATA = Path(__file__).with_name("data") / "lemma_confirmation.json"
@@ -41,7 +41,7 @@ def text_sha256(text: str) -> str:
 def release_record() -> dict[str, Any]:
     """The recorded confirmation ({} when the package has none), read like a bundle file
     by the strict reader (the audit compares a bundle's rows with it)."""
-    from ..check.reader import read_json
+    from ...check.reader import read_json
     if not DATA.is_file():
         return {}
     data: dict[str, Any] = read_json(DATA.parent, DATA.name)
@@ -98,7 +98,7 @@ def make_record(solvers: Sequence[str] = SOLVERS, timeout: float | None = 120.0,
                 jobs: int = 2, path: Path = DATA) -> dict[str, Any]:
     """Run every universal lemma on ``solvers`` and write the release record; refuses to
     record a lemma that is not discharged by every solver."""
-    from ..check.braking import braking_lemmas
+    from ...check.braking import braking_lemmas
     lemmas = braking_lemmas()
     with tempfile.TemporaryDirectory() as tmp:
         files = []

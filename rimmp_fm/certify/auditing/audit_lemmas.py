@@ -13,20 +13,20 @@ discharged again.
 """
 from __future__ import annotations
 
-from .._version import __version__
-from ..check import reader as R
-from ..check.brakingaudit import KYX, audit_lemmas
-from ..check.brakingkyx import archive
-from ..check.lemmatext import check_lemma_texts
-from ..check.verdict import SKIPPED
-from . import bundle as B
+from ..._version import __version__
+from ...check import reader as R
+from ...check.brakingaudit import KYX, audit_lemmas
+from ...check.brakingkyx import archive
+from ...check.lemmatext import check_lemma_texts
+from ...check.verdict import SKIPPED
+from ..bundle import bundle as B
 
 
 def check_lemmas(a, manifest: dict, claims: list) -> None:
     """``a``: the running audit (its spec, directory, fail/ok/verdict, solver options);
     ``claims``: the typed lemma claims (:class:`.claims.LemmaClaim`)."""
-    from ..check.verdict import Verdict
-    from .obligations import EXPECT, lemma_set, results_json, scope_status
+    from ...check.verdict import Verdict
+    from ..braking.obligations import EXPECT, lemma_set, results_json, scope_status
     n0 = len(a.res.failures)
     results = a.read(B.RESULTS)
     if results is None:
@@ -122,7 +122,7 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
         _verdicts(a, claims, Verdict.NOT_RECHECKED if static_ok else Verdict.FAILED,
                   "no solvers were run" if static_ok else "see the failures")
         return
-    from .discharge import discharge, verdict
+    from ..braking.discharge import discharge, verdict
     asked = {c.scope for c in claims}        # a certified set needs no solver
     files = [rel for rel in sorted(set(want) & set(rows))
              if want[rel].scope in asked and (a.dir / rel).is_file()]
@@ -161,7 +161,7 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
 def _check_confirmation(a, want: dict, rows: dict) -> None:
     """A row confirmed "at release" carries exactly the release record's answers for
     its text; a row confirmed "now" names the solvers whose answers it holds."""
-    from .confirm import AT_RELEASE, NOT_CONFIRMED, NOW, at_release
+    from ..braking.confirm import AT_RELEASE, NOT_CONFIRMED, NOW, at_release
     for rel, lem in want.items():
         row = rows.get(rel)
         if row is None:

@@ -4,7 +4,7 @@ Plans for every ``problem`` (ITMP, seed Alg. 2), the mission strategy or
 counter-strategy (seed Sec. V), the braking-invariant lemmas (DESIGN.md
 "Braking invariant") certified by the trusted core (confirmed by two
 solvers on request, beside the mission work), then the bundle of
-:mod:`.bundle` with a manifest of claims (:mod:`.claims`).  UNSAT claims
+:mod:`.bundle` with a manifest of claims (:mod:`rimmp_fm.check.claims`).  UNSAT claims
 ("no plan within K_max", "no shorter plan") are re-derived by a second SMT
 backend (``confirm``) when one is given, and each K of them carries an
 unsat certificate of the core's own query when the certifying producer finds
@@ -21,17 +21,17 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from .._version import __version__
+from ..._version import __version__
 from . import bundle as B
-from ..check.claims import REFUTED_FILE, lemma_claims, mission_claim, problem_claim
-from .discharge import SOLVERS
-from .obligations import lemma_rows, lemma_set, results_json, write_lemmas
+from ...check.claims import REFUTED_FILE, lemma_claims, mission_claim, problem_claim
+from ..braking.discharge import SOLVERS
+from ..braking.obligations import lemma_rows, lemma_set, results_json, write_lemmas
 from .readme import readme_text
 from .serialize import move_plan_json, plan_json, write_json
 from .unsatcerts import write_unsat_certificates
 
 if TYPE_CHECKING:
-    from ..lang.model import Spec
+    from ...lang.model import Spec
 
 EXIT_OK, EXIT_FAILS, EXIT_UNKNOWN = 0, 1, 3
 
@@ -104,10 +104,10 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
     more) solvers that confirm the lemmas when ``confirm_lemmas`` (then in parallel
     with the plans and the mission; otherwise the lemmas are certified by the trusted
     core alone, and the universal ones carry the release's confirmation,
-    :mod:`.confirm`).
+    :mod:`..braking.confirm`).
     """
-    from ..lang.session import as_spec
-    from ..tmp import plan
+    from ...lang.session import as_spec
+    from ...tmp import plan
     t0 = time.perf_counter()
     if kmax is not None:
         warnings.warn("certify(kmax=) is deprecated: use k_max=", DeprecationWarning, stacklevel=2)
@@ -117,7 +117,7 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
     kmax = k_max
     spec = as_spec(spec)
     if not spec.text:
-        from ..errors import RimmpError
+        from ...errors import RimmpError
         raise RimmpError("certify needs the spec text (load it with rimmp_fm.load_spec)")
     confirm = _other_backend(backend) if confirm == "auto" else confirm
     _auditable(spec, kmax)
@@ -130,7 +130,7 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
     t1 = time.perf_counter()        # the lemmas first: their confirmation runs beside the rest
     entries, robots = lemma_set(spec)
     write_lemmas(out, entries)
-    from .confirm import start as start_confirmation
+    from ..braking.confirm import start as start_confirmation
     confirming = (start_confirmation(out, [rel for rel, _ in entries], solvers, lemma_timeout,
                                      jobs if jobs and jobs > 0 else (os.cpu_count() or 1))
                   if confirm_lemmas else None)
@@ -197,9 +197,9 @@ def _auditable(spec, kmax) -> None:
     """Refuse up front (RimmpError: exit 2, the limit named) a spec whose bundle its own
     audit would call malformed: the audit's limits on the spec (horizons, problems,
     robots, mission size) are the pipeline's too."""
-    from ..check.limits import LIMITS, check_spec
-    from ..check.reader import BundleFormatError
-    from ..errors import RimmpError
+    from ...check.limits import LIMITS, check_spec
+    from ...check.reader import BundleFormatError
+    from ...errors import RimmpError
     try:
         check_spec(spec, {"kmax": kmax}, LIMITS)
     except BundleFormatError as e:
@@ -211,8 +211,8 @@ def _readable(out: Path, manifest: dict) -> None:
     """Every file of the written bundle through the audit's strict reader (numbers
     within its caps, strict JSON): a bundle the audit would call malformed is refused
     (RimmpError, exit 2, the file and the cap named), never left as an answer."""
-    from ..check import reader as R
-    from ..errors import RimmpError
+    from ...check import reader as R
+    from ...errors import RimmpError
     try:
         for name in manifest["files"]:
             if name.endswith(".json"):
@@ -228,7 +228,7 @@ def _numbers(doc, name: str) -> None:
     """No string in ``doc`` holds a run of more digits than the reader's cap (BadNumber);
     the reader's own checks of every number the audit uses come with the audit."""
     import re
-    from ..check.reader import MAX_DIGITS, BadNumber
+    from ...check.reader import MAX_DIGITS, BadNumber
     long_run = re.compile(r"\d{%d,}" % (MAX_DIGITS + 1))
     stack = [doc]
     while stack:
@@ -245,8 +245,8 @@ def _synthesize(spec, game, backend, jobs, timeout, progress):
     """The mission through synth's own planner (batched sessions, symmetry reuse, carried
     plans re-checked): the arena keeps each plan's states (``Arena.witnesses``), which is
     all the bundle needs, so no move is planned twice."""
-    from ..mission import synthesize
-    from ..mission.planners import ItmpPlanner
+    from ...mission import synthesize
+    from ...mission.planners import ItmpPlanner
     planner = None
     if spec.mission.system is None:
         planner = ItmpPlanner(backend, spec.mission.horizon, timeout=timeout)

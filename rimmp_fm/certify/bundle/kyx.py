@@ -9,15 +9,15 @@ from __future__ import annotations
 
 from fractions import Fraction
 from pathlib import Path
-from ..check.brakingkyx import archive, entry
+from ...check.brakingkyx import archive, entry
 
 GRAMMAR = Path(__file__).with_name("data") / "kyx.lark"
 
 
 def write_kyx(spec, path: Path) -> None:
     """``rimmp-check SPEC --kyx FILE``: the archive of every instantiated robot."""
-    from ..errors import RimmpError
-    from .obligations import lemma_set
+    from ...errors import RimmpError
+    from ..braking.obligations import lemma_set
     text = archive(spec.name, lemma_set(spec)[0])
     if not text:
         raise RimmpError("--kyx: no controllable robot declares accel and delay, so there is "

@@ -17,9 +17,9 @@ from __future__ import annotations
 
 from typing import Any, Mapping, Sequence
 
-from ..check.verdict import Rerun
-from ..status import SolverStatus
-from .discharge import BUDGET_SPENT
+from ...check.verdict import Rerun
+from ...status import SolverStatus
+from ..braking.discharge import BUDGET_SPENT
 
 RERUN_SOLVERS = ("z3", "cvc5")
 
@@ -30,7 +30,7 @@ def rerun(spec: Any, upto: int, *, problem: str | None = None,
           deadline: float | None = None) -> Rerun:
     """Re-ask "is there a plan with K < ``upto``?" on every backend (ITMP from K = 0);
     ``deadline`` (``time.monotonic()``): no run goes beyond it."""
-    from ..tmp import plan
+    from ...tmp import plan
     answers: list[tuple[str, tuple[SolverStatus, ...]]] = []
     errors: list[tuple[str, str]] = []
     budget = False
@@ -67,8 +67,8 @@ def rerun(spec: Any, upto: int, *, problem: str | None = None,
 def _warm(spec: Any, problem: Any, source: Any, target: Any) -> Any:
     """The loaded spec with its task encoding cached, built here once: every forked
     re-run inherits it instead of building it again for each backend."""
-    from ..tmp.formulas import task_encoding
-    from ..tmp.itmp import as_spec, resolve
+    from ...tmp.formulas import task_encoding
+    from ...tmp.itmp import as_spec, resolve
     try:
         spec = as_spec(spec)
         task_encoding(spec, resolve(spec, problem, source, target)[1])

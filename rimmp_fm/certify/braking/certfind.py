@@ -18,8 +18,8 @@ from fractions import Fraction
 from itertools import combinations_with_replacement
 from typing import Sequence
 
-from ..check.poly import Poly
-from ..check.polycert import Atom, EqTerm, Leaf, Product, Split, Statement, Sum, _check, check_proof
+from ...check.poly import Poly
+from ...check.polycert import Atom, EqTerm, Leaf, Product, Split, Statement, Sum, _check, check_proof
 
 DENOMINATORS = (1000, 10 ** 6)
 
@@ -45,7 +45,7 @@ def lp_sum(atoms: list[tuple[tuple[int, int], Atom]], target: Poly, strict: bool
         from scipy.optimize import linprog
         from scipy.sparse import lil_matrix
     except ImportError:
-        from ..errors import RimmpError
+        from ...errors import RimmpError
         raise RimmpError("finding a polynomial certificate needs scipy (HiGHS): "
                          "pip install scipy") from None
     deg = target.degree() if degree is None else degree

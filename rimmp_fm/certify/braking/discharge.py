@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Sequence
 
-from .. import cancel
+from ... import cancel
 
 SOLVE = Path(__file__).with_name("_solve.py")
 SOLVERS = ("z3", "cvc5")
