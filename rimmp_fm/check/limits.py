@@ -26,6 +26,7 @@ from typing import Any, Iterable, Mapping
 
 from ..errors import SourcePos
 from ..lang.limits import GROUNDING, GroundingLimits
+from ..lang.limits import product as _product   # stops past the cap: domains may be 0..10^200
 from ..logic import ast as A
 from ..logic.types import BoolType, EnumType, IntType
 from .automaton import checker_options, translation_size
@@ -122,16 +123,6 @@ def domain_size(t: Any) -> int:
     if isinstance(t, IntType) and t.lo is not None and t.hi is not None:
         return max(1, t.hi - t.lo + 1)
     return 1
-
-
-def _product(sizes: Iterable[int], cap: int) -> int:
-    """The product, stopping once it passes ``cap`` (domains may be 0..10^200)."""
-    out = 1
-    for s in sizes:
-        out *= s
-        if out > cap:
-            return cap + 1
-    return out
 
 
 def moves_per_state(effects: Iterable[Any], variables: Iterable[Any], cap: int) -> int:

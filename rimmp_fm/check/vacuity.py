@@ -29,6 +29,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ..errors import SourcePos, SpecError, spec_error_at
+from ..lang.limits import product as _product
 from ..lang.model import Mission
 from ..logic import ast as A
 from .moves import Key, Moves, State, _key, compile_holds
@@ -55,15 +56,6 @@ ASSUME = ("no run of the environment satisfies the assume (Spot finds it empty o
 STUCK = ("the environment has no move from any initial state: it is stuck from the start, "
          "so the system wins whatever the guarantee says (add 'idle: true -> true' to let it "
          "stand still)")
-
-
-def _product(sizes: list[int], cap: int) -> int:
-    out = 1
-    for s in sizes:
-        out *= s
-        if out > cap:
-            return cap + 1
-    return out
 
 
 def findings(mission: Mission | None, max_work: int = 200_000) -> list[Finding]:

@@ -21,13 +21,25 @@ def register(sub: Any) -> None:
     p = sub.add_parser("audit", help="re-verify a certificate bundle (hashes, plans, strategy, "
                                      "lemmas on two solvers)", epilog=epilog("audit"))
     p.add_argument("dir", metavar="DIR", help="the certificate bundle directory")
+    add_audit_options(p)
+    p.add_argument("--json", action="store_true", help="print the audit as JSON")
+    p.add_argument("--quiet", action="store_true",
+                   help="print only the manifest sha256, the verdict line and the failures")
+    p.add_argument("--html", type=output_file(".html", ".htm"), default=None, metavar="FILE",
+                   help="also write the reviewer's page (as 'rimmp-check report' does)")
+    p.set_defaults(run=run)
+
+
+def add_audit_options(p: argparse.ArgumentParser) -> None:
+    """The options of an audit, shared by ``audit`` and ``report`` (which runs one)."""
     add_jobs(p)
     p.add_argument("--timeout", type=positive_float, default=60.0, metavar="S",
                    help="seconds per lemma and solver (default 60)")
     p.add_argument("--no-lemmas", action="store_true",
                    help="skip re-running the lemmas on the solvers")
     p.add_argument("--no-solvers", action="store_true",
-                   help="run no solver: no lemma re-runs, and unsat claims are reported as "
+                   help="run no solver: no lemma re-runs, and unsat claims without an unsat "
+                        "certificate are reported as "
                         "not re-checked (exit 3: not fully checked)")
     p.add_argument("--solver-budget", type=positive_float, default=None, metavar="S",
                    help="seconds (wall clock) all solver runs of the audit may take together "
@@ -36,12 +48,6 @@ def register(sub: Any) -> None:
     p.add_argument("--spec", metavar="FILE", default=None,
                    help="your own copy of the spec: the audit fails unless the bundle's "
                         "copy is the same text (line endings and a byte-order mark aside)")
-    p.add_argument("--json", action="store_true", help="print the audit as JSON")
-    p.add_argument("--quiet", action="store_true",
-                   help="print only the manifest sha256, the verdict line and the failures")
-    p.add_argument("--html", type=output_file(".html", ".htm"), default=None, metavar="FILE",
-                   help="also write the reviewer's page (as 'rimmp-check report' does)")
-    p.set_defaults(run=run)
 
 
 def run(args: argparse.Namespace) -> int:

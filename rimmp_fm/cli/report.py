@@ -11,7 +11,8 @@ import sys
 from pathlib import Path
 
 from ..errors import RimmpError
-from .options import add_jobs, epilog, output_file, positive_float, resolve_jobs
+from .audit import add_audit_options
+from .options import epilog, output_file, resolve_jobs
 
 
 def register(sub) -> None:
@@ -22,18 +23,7 @@ def register(sub) -> None:
     p.add_argument("--out", type=output_file(".html", ".htm"), default=None, metavar="FILE",
                    help="the page to write (default ./NAME-report.html; never inside the "
                         "bundle)")
-    add_jobs(p)
-    p.add_argument("--timeout", type=positive_float, default=60.0, metavar="S",
-                   help="seconds per lemma and solver (default 60)")
-    p.add_argument("--no-lemmas", action="store_true",
-                   help="skip re-running the lemmas on the solvers")
-    p.add_argument("--no-solvers", action="store_true",
-                   help="run no solver: unsat claims are reported as not re-checked")
-    p.add_argument("--solver-budget", type=positive_float, default=None, metavar="S",
-                   help="seconds (wall clock) all solver runs may take together (default 15)")
-    p.add_argument("--spec", metavar="FILE", default=None,
-                   help="your own copy of the spec: the audit fails unless the bundle's "
-                        "copy is byte-identical")
+    add_audit_options(p)
     p.add_argument("--quiet", action="store_true", help="print only failures")
     p.set_defaults(run=run)
 
