@@ -13,7 +13,6 @@ from typing import NamedTuple
 
 REPO = Path(__file__).resolve().parents[2]
 SPECS = REPO / "specs"
-SHARED_EXAMPLES = Path("/work/shared/examples")
 EXAMPLES = ("relay", "tug", "warehouse", "zigzag")
 
 

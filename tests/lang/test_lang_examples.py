@@ -14,7 +14,7 @@ from rimmp_fm.cli.main import main
 from rimmp_fm.cli.summary import summary, summary_lines
 from rimmp_fm.logic import ast as A
 from rimmp_fm.logic.types import BOOL, EnumType, IntType
-from lang_cases import EXAMPLES, SHARED_EXAMPLES, SPECS, WAREHOUSE_SCHEMAS
+from lang_cases import EXAMPLES, SPECS, WAREHOUSE_SCHEMAS
 
 CLI = Path(sys.executable).with_name("rimmp-check")
 
@@ -31,12 +31,21 @@ def test_example_loads_without_warnings(name):
     assert spec.file == str(SPECS / f"{name}.rimmp")
 
 
+#: the four examples are the spec language's reference texts, which the grammar must
+#: accept unchanged: pinned by their sha256, so an edit that makes them parse is seen
+REFERENCE_SHA256 = {
+    "relay": "a0034ef0c43c20a0b3b33e66aa5210b9fad132dfc4dce925ecd41cfb6e6369a8",
+    "tug": "a5c045cc472af3fc4dff19c158f60ebccdfd420ccda193639ecc826bc764a1d1",
+    "warehouse": "1e6138bd53a412807fc0cbb6f429fb3ed5aaf35eb81d2ce4b85a4ff313ced017",
+    "zigzag": "cf1a7fb2f5bed4dcd06fdc253443b93d334ee08d1e1ba79e13961587eab853e5",
+}
+
+
 @pytest.mark.parametrize("name", EXAMPLES)
-def test_specs_copy_is_byte_identical_to_the_shared_example(name):
-    if not SHARED_EXAMPLES.is_dir():
-        pytest.skip("no /work/shared/examples on this machine")
-    ours, shared = SPECS / f"{name}.rimmp", SHARED_EXAMPLES / f"{name}.rimmp"
-    assert ours.read_bytes() == shared.read_bytes()
+def test_the_examples_are_the_unchanged_reference_texts(name):
+    import hashlib
+    assert hashlib.sha256((SPECS / f"{name}.rimmp").read_bytes()).hexdigest() == \
+        REFERENCE_SHA256[name]
 
 
 # ------------------------------------------------------------------ warehouse
