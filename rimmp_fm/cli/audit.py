@@ -14,7 +14,7 @@ import argparse
 from typing import Any
 
 from .common import print_json
-from .options import add_jobs, epilog, output_file, positive_float, resolve_jobs
+from .options import add_audit_options, epilog, output_file, resolve_jobs
 
 
 def register(sub: Any) -> None:
@@ -28,26 +28,6 @@ def register(sub: Any) -> None:
     p.add_argument("--html", type=output_file(".html", ".htm"), default=None, metavar="FILE",
                    help="also write the reviewer's page (as 'rimmp-check report' does)")
     p.set_defaults(run=run)
-
-
-def add_audit_options(p: argparse.ArgumentParser) -> None:
-    """The options of an audit, shared by ``audit`` and ``report`` (which runs one)."""
-    add_jobs(p)
-    p.add_argument("--timeout", type=positive_float, default=60.0, metavar="S",
-                   help="seconds per lemma and solver (default 60)")
-    p.add_argument("--no-lemmas", action="store_true",
-                   help="skip re-running the lemmas on the solvers")
-    p.add_argument("--no-solvers", action="store_true",
-                   help="run no solver: no lemma re-runs, and unsat claims without an unsat "
-                        "certificate are reported as "
-                        "not re-checked (exit 3: not fully checked)")
-    p.add_argument("--solver-budget", type=positive_float, default=None, metavar="S",
-                   help="seconds (wall clock) all solver runs of the audit may take together "
-                        "(default: the audit's limit, 15); claims not re-run in time are "
-                        "reported as not re-checked (exit 3)")
-    p.add_argument("--spec", metavar="FILE", default=None,
-                   help="your own copy of the spec: the audit fails unless the bundle's "
-                        "copy is the same text (line endings and a byte-order mark aside)")
 
 
 def run(args: argparse.Namespace) -> int:

@@ -11,8 +11,7 @@ import sys
 from pathlib import Path
 
 from ..errors import RimmpError
-from .audit import add_audit_options
-from .options import epilog, output_file, resolve_jobs
+from .options import add_audit_options, epilog, output_file, resolve_jobs
 
 
 def register(sub) -> None:

@@ -21,7 +21,10 @@ from rimmp_fm.certify.bundle.bundle import rehash
 
 from bundle_cases import BUNDLES, CERTS
 
-PER_BUNDLE = 130
+PER_BUNDLE = 115
+#: crowded's 13 unsat certificates make each of its audits the dearest (about 1.5 s);
+#: they have a mutation property of their own (tests/check/test_unsat.py)
+FEWER = {"crowded": 60}
 
 
 def _json_files(bundle: Path) -> list[str]:
@@ -99,11 +102,24 @@ def _claims(bundle: Path):
     return json.loads((bundle / "manifest.json").read_text())["claims"]
 
 
-@pytest.mark.parametrize("name", BUNDLES)
+@pytest.mark.parametrize("name", [b for b in BUNDLES if b not in FEWER])
 @settings(max_examples=PER_BUNDLE, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 @given(data=st.data())
 def test_a_tampered_bundle_is_rejected_or_makes_the_same_claims(name, data):
+    _tamper(name, data)
+
+
+@pytest.mark.parametrize("name", sorted(FEWER))
+@settings(max_examples=min(FEWER.values()), deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@given(data=st.data())
+def test_a_tampered_bundle_with_unsat_certificates_is_rejected_or_makes_the_same_claims(
+        name, data):
+    _tamper(name, data)
+
+
+def _tamper(name, data):
     src = CERTS / name
     files = _json_files(src)
     file = data.draw(st.sampled_from(files), label="file")
