@@ -28,12 +28,26 @@ def reasons(res, file: str | None = None) -> list[str]:
     return [f.reason for f in res.failures if file is None or f.file == file]
 
 
+def failed_on(res, file, claim=None):
+    """The failures of audit ``res`` on ``file`` (and ``claim``, if given)."""
+    return [f for f in res.failures if f.file == file and (claim is None or f.claim == claim)]
+
+
+def rewrite_readme(b: Path) -> None:
+    """What a careful forger does after editing claims: regenerate README.txt."""
+    from rimmp_fm.certify.bundle.readme import readme_text
+    m = json.loads((b / "manifest.json").read_text())
+    head = {k: v for k, v in m.items() if k not in ("format", "format_version", "unsigned",
+                                                     "files")}
+    results = json.loads((b / "lemmas/results.json").read_text())
+    (b / "README.txt").write_text(readme_text(head, results))
+
+
 def strip_unsat(b: Path) -> None:
     """A copy of bundle ``b`` as it was before unsat certificates: no ``unsat/``
     files, claims without them (README regenerated, manifest re-hashed)."""
     from rimmp_fm.certify.bundle.bundle import rehash
     from rimmp_fm.check.claims import claim_from_json
-    from rimmp_fm.certify.bundle.readme import readme_text
     import dataclasses
     shutil.rmtree(b / "unsat", ignore_errors=True)
 
@@ -41,9 +55,5 @@ def strip_unsat(b: Path) -> None:
         m["claims"] = [dataclasses.replace(claim_from_json(c), unsat_certificates=()).to_json()
                        if c.get("unsat_certificates") else c for c in m["claims"]]
     edit_json(b / "manifest.json", drop)
-    m = json.loads((b / "manifest.json").read_text())
-    head = {k: v for k, v in m.items() if k not in ("format", "format_version", "unsigned",
-                                                     "files")}
-    results = json.loads((b / "lemmas/results.json").read_text())
-    (b / "README.txt").write_text(readme_text(head, results))
+    rewrite_readme(b)
     rehash(b)

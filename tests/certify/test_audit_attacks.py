@@ -14,28 +14,16 @@ import pytest
 import rimmp_fm
 from rimmp_fm.certify.bundle.bundle import rehash
 from rimmp_fm.check.claims import ProblemClaim
-from rimmp_fm.certify.bundle.readme import readme_text
 from rimmp_fm.status import SolverStatus
 
 from bundle_cases import CERTS, ROOT, SPECS, copy_bundle, edit_json, reasons, strip_unsat
+from bundle_cases import failed_on as _failed_on
+from bundle_cases import rewrite_readme as _rewrite_readme
 
 
 def _audit(b, **kw):
     kw.setdefault("use_solvers", False)
     return rimmp_fm.audit(b, **kw)
-
-
-def _failed_on(res, file, claim=None):
-    return [f for f in res.failures if f.file == file and (claim is None or f.claim == claim)]
-
-
-def _rewrite_readme(b):
-    """What a careful forger does after editing claims: regenerate README.txt."""
-    m = json.loads((b / "manifest.json").read_text())
-    head = {k: v for k, v in m.items() if k not in ("format", "format_version", "unsigned",
-                                                     "files")}
-    results = json.loads((b / "lemmas/results.json").read_text())
-    (b / "README.txt").write_text(readme_text(head, results))
 
 
 # ------------------------------------------------------------ claims

@@ -20,21 +20,10 @@ from rimmp_fm.check.verdict import Rerun
 from rimmp_fm.status import SolverStatus
 
 from bundle_cases import CERTS, ROOT, SPECS, copy_bundle, edit_json, strip_unsat
+from bundle_cases import failed_on as _failed_on
+from bundle_cases import rewrite_readme as _rewrite_readme
 
 WAREHOUSE_H2 = (SPECS / "warehouse.rimmp").read_text().replace("horizon 12", "horizon 2")
-
-
-def _failed_on(res, file, claim=None):
-    return [f for f in res.failures if f.file == file and (claim is None or f.claim == claim)]
-
-
-def _rewrite_readme(b):
-    from rimmp_fm.certify.bundle.readme import readme_text
-    m = json.loads((b / "manifest.json").read_text())
-    head = {k: v for k, v in m.items() if k not in ("format", "format_version", "unsigned",
-                                                     "files")}
-    results = json.loads((b / "lemmas/results.json").read_text())
-    (b / "README.txt").write_text(readme_text(head, results))
 
 
 def _cli(*args):
