@@ -30,13 +30,21 @@ def _parser() -> Lark:
 
     Loaded as package data (``open_from_package``: an installation without
     the grammar fails here, loudly, instead of finding a copy elsewhere), with
-    Lark's table cache (``cache=True``: the LALR tables are pickled in the
-    temporary directory, keyed by the grammar text, the options and Lark's
-    version), which takes building the parser from about 0.1 s to 0.01 s.
+    Lark's table cache in the user's cache directory (:mod:`.grammar_cache`:
+    keyed by the grammar text and the versions, and left out where that
+    directory is missing or not safe), which takes building the parser from
+    about 0.1 s to 0.01 s.
     """
+    import pkgutil
+
+    import lark
+
+    from .grammar_cache import cache_file
+    text = pkgutil.get_data("rimmp_fm.grammar", _GRAMMAR)
+    cache = cache_file(text, lark.__version__) if text is not None else None
     return Lark.open_from_package("rimmp_fm.grammar", _GRAMMAR, parser="lalr",
                                   start=["start", "formula"], propagate_positions=True,
-                                  maybe_placeholders=False, cache=True)
+                                  maybe_placeholders=False, cache=cache or False)
 
 
 @functools.lru_cache(maxsize=1)
