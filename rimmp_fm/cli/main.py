@@ -91,7 +91,7 @@ def _run(args) -> int:
     from .interrupt import SignalGuard, end_children, quiet_z3, reset, say_interrupted
     cancel.reset()
     reset()
-    if args.command != "parse":
+    if _solves(args):
         quiet_z3()
     with SignalGuard(lambda: _what(args)):
         try:
@@ -99,6 +99,13 @@ def _run(args) -> int:
         finally:
             if cancel.cancelled():   # no process of the run outlives it
                 end_children()
+
+
+def _solves(args) -> bool:
+    """Whether the command may run z3 in this process (or in a process forked from it):
+    only then is z3 imported here, to keep it from catching Ctrl-C itself.  ``parse``
+    solves nothing, nor do ``audit`` and ``report`` with ``--no-solvers``."""
+    return args.command != "parse" and not getattr(args, "no_solvers", False)
 
 
 def _guarded(args, say_interrupted) -> int:

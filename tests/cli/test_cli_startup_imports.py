@@ -88,3 +88,19 @@ def test_parse_loads_the_spec_but_no_solver_planner_or_game():
                 or m.startswith(("rimmp_fm.mission.synth", "rimmp_fm.mission.arena",
                                  "rimmp_fm.logic.bmc"))}
     assert _heavy(got["modules"]) == {m for m in got["modules"] if m.split(".")[0] == "lark"}
+
+
+def test_audit_without_solvers_imports_no_solver():
+    """z3 is imported (to keep it from catching Ctrl-C) only by commands that may solve."""
+    got = _run(["audit", str(ROOT / "certificates/zigzag"), "--no-solvers", "--quiet"])
+    assert got["code"] == 0, got["out"]
+    assert not {m for m in got["modules"] if m.split(".")[0] in ("z3", "cvc5", "yices")}
+
+
+def test_a_command_that_solves_keeps_z3_from_catching_ctrl_c():
+    probe = PROBE.replace("json.dump(", "import z3\nassert z3.get_param('ctrl_c') == 'false'\njson.dump(")
+    argv = ["plan", str(ROOT / "specs/zigzag.rimmp"), "--kmax", "0", "--json"]
+    r = subprocess.run([sys.executable, "-c", probe.replace("ARGV", repr(argv))],
+                       capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["code"] == 1   # no plan with K <= 0: it did solve
