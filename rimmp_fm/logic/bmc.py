@@ -157,13 +157,16 @@ class BMCSession:
 
     # ------------------------------------------------------------ public
     def check(self, k: int, only: Iterable[int] | None = None,
-              any_of: Iterable[int] | None = None) -> BMCResult:
+              any_of: Iterable[int] | None = None, model: bool = True) -> BMCResult:
         """Is there a trace s0 … sk satisfying every group at instant 0?
 
         ``only``: the indices of the groups that must hold (default: all); the
         other groups are simply not assumed.  ``any_of``: indices of groups of
         which at least one must hold as well (one query for "some target": the
         mission graph's per-source sessions).  Both reuse the session's encoding.
+        ``model=False``: a "sat" answer comes without its trace (reading the model
+        costs as much as a short check; a caller that wants the status alone
+        skips it).
         """
         if isinstance(k, bool) or not isinstance(k, int) or k < 0:
             raise RimmpError(f"the bound k must be an integer >= 0, not {k!r}")
@@ -226,7 +229,7 @@ class BMCSession:
         if self.recorder is not None:
             stats["smt2_file"] = self.recorder.check(assumptions, label=label).stats.get("file")
         trace, reason, core, origins = None, res.reason, None, None
-        if res.status == "sat" and self.capabilities.models:
+        if res.status == "sat" and self.capabilities.models and model:
             try:
                 values = self.solver.values(enc.state_symbols(k).values())
                 trace = enc.trace(values, k)

@@ -16,6 +16,7 @@ from __future__ import annotations
 import os
 import time
 from fractions import Fraction
+from math import lcm
 from typing import Any, Mapping
 
 from ..errors import RimmpError
@@ -99,13 +100,13 @@ def plan(spec: Spec | str | os.PathLike[str], problem=None, source: Mapping | No
                      prob.name if prob else None, spec.file)
     res.build_seconds = time.perf_counter() - t0
     cores: list[list[str] | None] = []   # the unsat core of every K (None: no core)
-    # the relaxed pre-pass answers K < k_min itself: not with a backend that only
-    # writes scripts, nor when the user asked for the script of every K (--smt2)
-    k_min = _free_space_bound(res, cores, groups, enc, k_max, backend, timeout, progress) \
-        if incremental and smt2_dir is None and _decides(backend) else 0
     bmc = BMCSession(groups, types=enc.types, semantics="finite", backend=backend,
                      incremental=incremental, timeout=timeout, smt2_dir=smt2_dir)
     try:
+        # the relaxed pre-pass answers K < k_min itself: not with a backend that only
+        # writes scripts, nor when the user asked for the script of every K (--smt2)
+        k_min = _free_space_bound(bmc, res, cores, groups, k_max, progress) \
+            if incremental and smt2_dir is None and _decides(backend) else 0
         for k in range(k_min, k_max + 1):
             if progress is not None:
                 progress(k, k_max)
@@ -153,35 +154,31 @@ def _decides(backend: str) -> bool:
 RELAXED = "UNSAT without the obstacles (a relaxation of the query)"
 
 
-def _free_space_bound(res: PlanResult, cores: list, groups, enc, k_max: int, backend: str,
-                      timeout, progress=None) -> int:
+def _free_space_bound(session, res: PlanResult, cores: list, groups, k_max: int,
+                      progress=None) -> int:
     """The first K at which the query *without the obstacle groups* is not UNSAT.
 
     Dropping constraints relaxes the query, so UNSAT without the obstacles is UNSAT
     with them (and its core, a set of the remaining groups, explains it): those
-    horizons need no full query.  The free-space query is much smaller (no
-    separating facets), so its deepening is cheap; the full session then starts at
-    this K.  Horizons below it are recorded UNSAT with the reason and core.
+    horizons need no full query.  The relaxed query is asked in the planner's own
+    incremental ``session`` with the obstacle groups left out of the assumptions
+    (``only``), so it costs no second pySMT environment, solver context or encoding,
+    and the full query then starts at this K on the instances already asserted.
+    Horizons below it are recorded UNSAT with the reason and core.
     """
-    from ..logic.bmc import BMCSession
-    free = [g for g in groups if not g[0].startswith("obstacle ")]
+    free = [i for i, g in enumerate(groups) if not g[0].startswith("obstacle ")]
     if len(free) == len(groups) or k_max < 1:
         return 0
-    session = BMCSession(free, types=enc.types, semantics="finite", backend=backend,
-                         timeout=timeout)
-    try:
-        for k in range(k_max + 1):
-            if progress is not None:
-                progress(k, k_max)
-            t1 = time.perf_counter()
-            r = session.check(k)
-            if r.status != "unsat":
-                return k
-            res.horizons.append(HorizonResult(k, "unsat", time.perf_counter() - t1, RELAXED,
-                                              float(r.stats.get("seconds", 0.0))))
-            cores.append(r.core)
-    finally:
-        _close(session)
+    for k in range(k_max + 1):
+        if progress is not None:
+            progress(k, k_max)
+        t1 = time.perf_counter()
+        r = session.check(k, only=free, model=False)   # its status alone is used
+        if r.status != "unsat":
+            return k
+        res.horizons.append(HorizonResult(k, "unsat", time.perf_counter() - t1, RELAXED,
+                                          float(r.stats.get("seconds", 0.0))))
+        cores.append(r.core)
     return k_max + 1
 
 
@@ -378,15 +375,28 @@ def tunnel(enc: TaskEncoding, p, q) -> HPolytope:
     """P^[k] (seed Eq. (2)): the shrunk workspace cut, for every C-obstacle, by the
     strict outer side of the first facet that has p and q strictly outside."""
     hps: list[HalfPlane] = list(enc.workspace.halfplanes)
+    p, q = (Fraction(p[0]), Fraction(p[1])), (Fraction(q[0]), Fraction(q[1]))
     for name, cb in enc.cobstacles:
         for hp in cb.halfplanes:
-            out = hp.negate()
-            if out.contains(p) and out.contains(q):
-                hps.append(out)
+            if _beyond(hp, p) and _beyond(hp, q):
+                hps.append(hp.negate())
                 break
         else:
             raise PlanCheckError(f"no facet of C-obstacle {name} has {p} and {q} outside")
     return HPolytope(tuple(hps))
+
+
+def _beyond(hp: HalfPlane, p: tuple[Fraction, Fraction]) -> bool:
+    """Whether p is in the complement of hp (``hp.negate().contains(p)``): h·p > c, or
+    h·p >= c when hp is strict.  The sign of h·p - c in integers over a positive
+    common denominator: the waypoints' long denominators make Fraction arithmetic,
+    with a gcd per operation, the bulk of decoding a plan."""
+    (hx, hy), c = hp.h, hp.c
+    dx, dy = hx.denominator * p[0].denominator, hy.denominator * p[1].denominator
+    m = lcm(dx, dy, c.denominator)
+    v = hx.numerator * p[0].numerator * (m // dx) + hy.numerator * p[1].numerator * (m // dy) \
+        - c.numerator * (m // c.denominator)
+    return v >= 0 if hp.strict else v > 0
 
 
 __all__ = ["plan", "plan_targets", "PlanResult", "PlanCheckError", "as_spec", "resolve", "horizon", "tunnel"]

@@ -161,11 +161,11 @@ class _FakeSession:
     def __init__(self, groups, **kw):
         self.real = BMCSession(groups, **kw)
 
-    def check(self, k):
+    def check(self, k, **kw):   # only=, any_of=: the relaxed and the per-target queries
         status = self.script.get(k)
         if status == "unknown":
             return BMCResult("unknown", k, "finite", "z3", reason="timeout (scripted)")
-        return self.real.check(k)
+        return self.real.check(k, **kw)
 
     def close(self):
         self.real.close()
