@@ -100,13 +100,13 @@ def plan(spec: Spec | str | os.PathLike[str], problem=None, source: Mapping | No
                      prob.name if prob else None, spec.file)
     res.build_seconds = time.perf_counter() - t0
     cores: list[list[str] | None] = []   # the unsat core of every K (None: no core)
+    # the relaxed pre-pass answers K < k_min itself: not with a backend that only
+    # writes scripts, nor when the user asked for the script of every K (--smt2)
+    k_min = _free_space_bound(res, cores, groups, enc, k_max, backend, timeout, progress) \
+        if incremental and smt2_dir is None and _decides(backend) else 0
     bmc = BMCSession(groups, types=enc.types, semantics="finite", backend=backend,
                      incremental=incremental, timeout=timeout, smt2_dir=smt2_dir)
     try:
-        # the relaxed pre-pass answers K < k_min itself: not with a backend that only
-        # writes scripts, nor when the user asked for the script of every K (--smt2)
-        k_min = _free_space_bound(bmc, res, cores, groups, k_max, progress) \
-            if incremental and smt2_dir is None and _decides(backend) else 0
         for k in range(k_min, k_max + 1):
             if progress is not None:
                 progress(k, k_max)
@@ -154,31 +154,41 @@ def _decides(backend: str) -> bool:
 RELAXED = "UNSAT without the obstacles (a relaxation of the query)"
 
 
-def _free_space_bound(session, res: PlanResult, cores: list, groups, k_max: int,
-                      progress=None) -> int:
+def _free_space_bound(res: PlanResult, cores: list, groups, enc, k_max: int, backend: str,
+                      timeout, progress=None) -> int:
     """The first K at which the query *without the obstacle groups* is not UNSAT.
 
     Dropping constraints relaxes the query, so UNSAT without the obstacles is UNSAT
     with them (and its core, a set of the remaining groups, explains it): those
-    horizons need no full query.  The relaxed query is asked in the planner's own
-    incremental ``session`` with the obstacle groups left out of the assumptions
-    (``only``), so it costs no second pySMT environment, solver context or encoding,
-    and the full query then starts at this K on the instances already asserted.
-    Horizons below it are recorded UNSAT with the reason and core.
+    horizons need no full query.  The free-space query is much smaller (no
+    separating facets), so its deepening is cheap; the full session then starts at
+    this K.  Horizons below it are recorded UNSAT with the reason and core.
+
+    Its own session on purpose: asked in the planner's session instead (the obstacle
+    groups left out of the assumptions), z3 still carries the obstacles' constraints
+    and the relaxed checks cost several times more (zigzag 24: 0.02 -> 0.1-0.2 s),
+    which the second session's set-up (a few ms) does not.  Only the status of each
+    answer is used, so no model is read.
     """
-    free = [i for i, g in enumerate(groups) if not g[0].startswith("obstacle ")]
+    from ..logic.bmc import BMCSession
+    free = [g for g in groups if not g[0].startswith("obstacle ")]
     if len(free) == len(groups) or k_max < 1:
         return 0
-    for k in range(k_max + 1):
-        if progress is not None:
-            progress(k, k_max)
-        t1 = time.perf_counter()
-        r = session.check(k, only=free, model=False)   # its status alone is used
-        if r.status != "unsat":
-            return k
-        res.horizons.append(HorizonResult(k, "unsat", time.perf_counter() - t1, RELAXED,
-                                          float(r.stats.get("seconds", 0.0))))
-        cores.append(r.core)
+    session = BMCSession(free, types=enc.types, semantics="finite", backend=backend,
+                         timeout=timeout)
+    try:
+        for k in range(k_max + 1):
+            if progress is not None:
+                progress(k, k_max)
+            t1 = time.perf_counter()
+            r = session.check(k, model=False)
+            if r.status != "unsat":
+                return k
+            res.horizons.append(HorizonResult(k, "unsat", time.perf_counter() - t1, RELAXED,
+                                              float(r.stats.get("seconds", 0.0))))
+            cores.append(r.core)
+    finally:
+        _close(session)
     return k_max + 1
 
 

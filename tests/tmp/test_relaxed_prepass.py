@@ -1,5 +1,5 @@
-"""ITMP's relaxed pre-pass: horizons UNSAT even without the obstacles are answered in the
-planner's own session, recorded UNSAT with that reason, and change no answer."""
+"""ITMP's relaxed pre-pass: horizons UNSAT even without the obstacles are answered by the
+obstacle-free query alone, recorded UNSAT with that reason, and change no answer."""
 from __future__ import annotations
 
 import rimmp_fm
