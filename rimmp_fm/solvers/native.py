@@ -65,8 +65,12 @@ class _PysmtNative(BaseSession):
         from pysmt.logics import get_closer_logic
         cls = pysmt_solver_class(self.solver_name)
         with env:   # what env.factory.Solver(name=..., logic=...) builds
-            self.solver = cls(environment=env, logic=get_closer_logic(cls.LOGICS, _logic(logic)),
-                              solver_options=opts)
+            self.solver = self._build(cls, env, get_closer_logic(cls.LOGICS, _logic(logic)),
+                                      opts)
+
+    def _build(self, cls: type, env, logic, opts: dict):
+        """The pySMT solver of class ``cls`` over ``env`` in ``logic``."""
+        return cls(environment=env, logic=logic, solver_options=opts)
 
     def _default_options(self) -> dict:
         return {}
@@ -89,22 +93,37 @@ class Z3Session(_PysmtNative):
 
     def __init__(self, env, logic: str, timeout: float | None = None,
                  private_context: bool = True, statistics: bool = False, **solver_options):
-        super().__init__(env, logic, timeout, **solver_options)
         self.statistics = bool(statistics)
         self.context = None
-        if not private_context:  # z3's global context: a few ms faster, not reproducible
-            return
+        self._z3_logic = logic   # the name z3's SolverFor is asked with, as before
+        if private_context:   # else z3's global context: a few ms faster, not reproducible
+            import z3
+            self.context = z3.Context()
+        super().__init__(env, logic, timeout, **solver_options)
+        if self.context is not None:
+            from .. import cancel
+            cancel.track(self.context)  # an interrupt stops a running check (Context.interrupt)
+
+    def _build(self, cls: type, env, logic, opts: dict):
+        if self.context is None:
+            return super()._build(cls, env, logic, opts)
+        # pySMT's Z3Solver.__init__ (pysmt 0.9.6) with its z3 solver and converter in our
+        # own context: through __init__ itself they would first be made in z3's global
+        # context (created on first use, about 10 ms) and then thrown away
         import z3
-        from pysmt.solvers.z3 import Z3Converter, Z3Solver
-        s = self.solver
-        self.context = z3.Context()
-        # the same choice of solver as pySMT's Z3Solver.__init__, in our own context
-        s.z3 = (z3.SolverFor(logic, ctx=self.context)
-                if logic in Z3Solver.SOLVERFOR_LOGIC_NAMES else z3.Solver(ctx=self.context))
+        from pysmt.solvers.solver import IncrementalTrackingSolver
+        s = cls.__new__(cls)
+        IncrementalTrackingSolver.__init__(s, environment=env, logic=logic, solver_options=opts)
+        name = self._z3_logic
+        s.z3 = (z3.SolverFor(name, ctx=self.context)
+                if name in cls.SOLVERFOR_LOGIC_NAMES else z3.Solver(ctx=self.context))
         s.options(s)  # model generation, random seed, timeout, user options
+        s.declarations = set()
+        from pysmt.solvers.z3 import Z3Converter
         s.converter = Z3Converter(env, z3_ctx=self.context)
-        from .. import cancel
-        cancel.track(self.context)  # an interrupt stops a running check (Context.interrupt)
+        s.mgr = env.formula_manager
+        s._name_cnt = 0
+        return s
 
     def _default_options(self) -> dict:
         # z3's legacy simplex (arith.solver=2) instead of its newer lp core: in a
