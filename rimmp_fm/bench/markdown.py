@@ -28,6 +28,7 @@ PLAN_COLUMNS = (("(c) fresh / incremental", "fresh/incremental"),
                 ("(b) deepening / deciding", "deepening/deciding"),
                 ("(b') plan process / deciding", "process/deciding"),
                 ("(b') CPU", "process/deciding cpu"),
+                ("(b') start-up / deciding CPU", "start-up/deciding cpu"),
                 ("rimmp call s", "rimmp_call_s"),
                 ("(d) rimmp call / binary", "rimmp call/binary"))
 BACKENDS = ("z3", "cvc5", "yices")

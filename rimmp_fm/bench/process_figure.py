@@ -12,6 +12,14 @@ a solver's own processes count) are the minimum over ``repeat`` runs; the
 ratio is within one run.  Target (issue "one planner"): <= 1.5 on z3 at 16
 and 24 walls.
 
+Where the process's time goes, in the same run: ``start-up`` is a process
+that imports what ``plan`` imports before it plans (the command line, the
+spec language, ITMP, pySMT and the backend) and exits, the floor no planning
+can go below; ``deepening in process`` is the sum of the horizons' seconds the
+command reports itself (every K, incremental, solving and encoding); the rest
+(``other``) is reading and parsing the spec, the relaxed pre-pass's set-up,
+decoding and checking the plan, the output and the exit.
+
 ``python -m rimmp_fm.bench.process_figure [N …]`` prints the figure for
 ``zigzag(N)`` (default 16 and 24).
 """
@@ -27,6 +35,11 @@ import time
 
 #: the command line as the console script runs it (:mod:`rimmp_fm.cli.entry`)
 COMMAND = (sys.executable, "-m", "rimmp_fm.cli.entry")
+
+#: a process that imports what ``plan`` imports before it plans, then exits
+STARTUP = ("import rimmp_fm.cli.main, rimmp_fm.lang.load, rimmp_fm.tmp.itmp\n"
+           "from rimmp_fm.solvers import registry\n"
+           "registry.load({backend!r})\n")
 
 
 def _timed(argv: list[str], timeout: float | None) -> tuple[float, float, subprocess.CompletedProcess]:
@@ -62,14 +75,23 @@ def whole_plan(text: str, backend: str = "z3", binary: str | None = None,
         with open(spec, "w", encoding="utf-8") as fh:
             fh.write(text)
         proc: list[tuple[float, float]] = []
+        start: list[tuple[float, float]] = []
+        inside: list[float] = []
         k = None
         for _ in range(max(1, repeat)):
             wall, cpu, run = _timed([*COMMAND, "plan", spec, "--backend", backend, "--json"],
                                     limit)
             if run.returncode != 0:
                 return None
-            k = json.loads(run.stdout)["k"]
+            out = json.loads(run.stdout)
+            k = out["k"]
             proc.append((wall, cpu))
+            inside.append(sum(h["seconds"] for h in out["horizons"]))
+            wall, cpu, run = _timed([sys.executable, "-c", STARTUP.format(backend=backend)],
+                                    limit)
+            if run.returncode != 0:
+                return None
+            start.append((wall, cpu))
         if not k:
             return None
         dump = os.path.join(d, "smt2")
@@ -89,9 +111,16 @@ def whole_plan(text: str, backend: str = "z3", binary: str | None = None,
             alone.append((wall, cpu))
     pw, pc = min(w for w, _ in proc), min(c for _, c in proc)
     dw, dc = min(w for w, _ in alone), min(c for _, c in alone)
+    sw, sc = min(w for w, _ in start), min(c for _, c in start)
+    deep = min(inside)
     return {"plan process s": pw, "plan process cpu s": pc, "deciding binary s": dw,
             "deciding binary cpu s": dc, "process/deciding": pw / dw if dw else None,
-            "process/deciding cpu": pc / dc if dc else None}
+            "process/deciding cpu": pc / dc if dc else None,
+            "start-up s": sw, "start-up cpu s": sc,
+            "start-up/deciding cpu": sc / dc if dc else None,
+            "deepening in process s": deep,
+            "deepening in process/deciding": deep / dw if dw else None,
+            "other s": max(0.0, pw - sw - deep)}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -107,6 +136,11 @@ def main(argv: list[str] | None = None) -> int:
               f"{fig['deciding binary s']:.3f} s wall {fig['deciding binary cpu s']:.3f} s CPU; "
               f"process/deciding {fig['process/deciding']:.2f} wall, "
               f"{fig['process/deciding cpu']:.2f} CPU")
+        print(f"  where it goes (wall): start-up {fig['start-up s']:.3f} s "
+              f"({fig['start-up cpu s']:.3f} s CPU, {fig['start-up/deciding cpu']:.2f} x the "
+              f"deciding CPU), deepening in process {fig['deepening in process s']:.3f} s "
+              f"({fig['deepening in process/deciding']:.2f} x), other "
+              f"{fig['other s']:.3f} s; load {os.getloadavg()[0]:.1f}")
     return 0
 
 

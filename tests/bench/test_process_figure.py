@@ -20,6 +20,12 @@ def test_the_whole_plan_process_is_set_against_the_two_deciding_queries():
                                                     / fig["deciding binary s"])
     assert fig["process/deciding cpu"] == pytest.approx(fig["plan process cpu s"]
                                                         / fig["deciding binary cpu s"])
+    # where the time goes: the import floor, the deepening the command reports, the rest
+    assert 0 < fig["start-up s"] and 0 < fig["start-up cpu s"]
+    assert fig["start-up/deciding cpu"] == pytest.approx(fig["start-up cpu s"]
+                                                         / fig["deciding binary cpu s"])
+    assert 0 < fig["deepening in process s"] < fig["plan process s"]
+    assert fig["other s"] >= 0
 
 
 def test_a_plan_that_is_not_sat_has_no_process_figure():
