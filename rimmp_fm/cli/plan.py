@@ -62,6 +62,7 @@ def run(args) -> int:
         tmp = tempfile.mkdtemp(prefix=f".{final.name}.tmp-", dir=final.parent)
     remove = add_cleanup(lambda: shutil.rmtree(tmp, ignore_errors=True)) if tmp else None
     from .progress import deepening
+    _settle(args.backend)
     try:
         with deepening(not args.quiet) as show:
             res = plan(spec, problem=args.problem, backend=args.backend, k_max=args.kmax,
@@ -90,6 +91,23 @@ def run(args) -> int:
               f"{args.smt2}; no answer (unknown)", file=sys.stderr)
         return EXIT["unknown"]
     return EXIT[res.status]
+
+
+def _settle(backend: str) -> None:
+    """Load the backend, then move everything made so far (the modules, the spec) out of
+    the cyclic garbage collector's sight: the deepening allocates terms by the hundred
+    thousand, and each full collection would walk all of it again (at 24 walls 0.05 s
+    of the command's 0.5 s CPU, 0.01 s after).  Nothing made later is affected; a
+    missing backend is left for the planner to report."""
+    import gc
+
+    from ..errors import SolverNotAvailable
+    from ..solvers import registry
+    try:
+        registry.load(backend)
+    except (SolverNotAvailable, RimmpError):
+        pass
+    gc.freeze()
 
 
 def _certify_unsat(spec, res, out_dir) -> list[dict]:

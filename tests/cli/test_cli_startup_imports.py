@@ -104,3 +104,18 @@ def test_a_command_that_solves_keeps_z3_from_catching_ctrl_c():
                        capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout)["code"] == 1   # no plan with K <= 0: it did solve
+
+
+def test_plan_moves_its_start_up_out_of_the_collectors_sight_before_deepening():
+    """The modules and the spec are frozen (gc.freeze) before the deepening; the plan is
+    the same as without (the collector never decides an answer)."""
+    probe = PROBE.replace("json.dump(", "import gc\nfrozen = gc.get_freeze_count()\njson.dump(")
+    probe = probe.replace('"code": code,', '"code": code, "frozen": frozen,')
+    argv = ["plan", str(ROOT / "specs/zigzag.rimmp"), "--json"]
+    r = subprocess.run([sys.executable, "-c", probe.replace("ARGV", repr(argv))],
+                       capture_output=True, text=True, cwd=ROOT, check=True)
+    got = json.loads(r.stdout)
+    assert got["code"] == 0 and got["frozen"] > 10_000
+    from rimmp_fm.tmp.itmp import plan
+    want = plan(str(ROOT / "specs/zigzag.rimmp"))
+    assert json.loads(got["out"])["waypoints"] == [[str(x), str(y)] for x, y in want.waypoints]
