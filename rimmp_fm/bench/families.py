@@ -224,7 +224,7 @@ FAMILIES = {"zigzag": zigzag, "random": random_world, "carry": carry,
 
 #: (family, sizes) of each suite; ``quick`` runs in about two minutes on two busy cores
 SUITES = {
-    "quick": [("zigzag", (4, 12, 24)), ("random", (5, 20)), ("carry", (1, 2)),
+    "quick": [("zigzag", (4, 16, 24)), ("random", (5, 20)), ("carry", (1, 2)),
               ("warehouse", (1, 2)), ("game", (10, 100))],
     "full": [("zigzag", (4, 8, 12, 16, 24, 32)), ("random", (5, 20, 50, 100)),
              ("carry", (1, 2)), ("warehouse", (1, 2, 3)), ("game", (10, 100, 300, 1000))],

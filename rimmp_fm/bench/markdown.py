@@ -92,7 +92,7 @@ def render(res: SuiteResult, suite: str, *, load: tuple[float, float, float] | N
         grouped: dict[str, list[str]] = {}
         for inst, fig, val in other:
             grouped.setdefault(inst, []).append(f"{fig} {val}")
-        out += ["", "The other figures (missions, games, audit, simulation), per instance:", ""]
+        out += ["", "The other figures (missions, games, audit, unsat certificates, simulation, whole commands), per instance:", ""]
         out += _table(["instance", "figures"], [[i, " · ".join(fs)] for i, fs in grouped.items()])
     return "\n".join(out) + "\n"
 

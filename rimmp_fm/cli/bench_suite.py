@@ -39,12 +39,19 @@ def suite_command(args) -> int:
         from ..bench.sim_figure import sim_suite
         res = run_suite(instances, backends, repeat=repeat, timeout=args.timeout or 60.0,
                         fresh_backends=fresh, on_cell=on_cell, simulations=sim_suite(args.suite))
+        if args.suite in ("quick", "full"):   # figure (i): the commands users run, whole
+            import time
+            from ..bench.command_figure import figures as command_figures
+            t0 = time.perf_counter()
+            res.limits += command_figures(args.suite)
+            res.seconds += time.perf_counter() - t0
     con.print(cells_table(res, f"bench --suite {args.suite}: {len(instances)} instances, "
                                f"{repeat} interleaved round(s), {res.seconds:.0f} s in all "
                                f"(variants {', '.join(PLAN_VARIANTS)})"))
     con.print(limits_table(res, "limit figures: (a) deciding queries alone, (b) deepening / "
                                 "deciding, (c) fresh / incremental, (d) rimmp-fm call / solver "
-                                "binary, (e) synth / direct Spot game, (f) mission graph"))
+                                "binary, (e) synth / direct Spot game, (f) mission graph, (g) audit / "
+                                "production, (h) unsat certificates, (i) whole commands"))
     if args.csv:
         write_csv(res, args.csv)
         con.print(f"wrote {args.csv}")
