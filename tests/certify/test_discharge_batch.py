@@ -120,3 +120,25 @@ def test_the_solve_script_marks_each_file_and_keeps_going_after_a_broken_one(tmp
     assert lines[:4] == ["file: 0", "answer: sat", "answer: unsat", "done: 0"]
     assert lines[4] == "file: 1" and lines[5].startswith("error: FileNotFoundError")
     assert lines[6:] == ["done: 1", "file: 2", "answer: sat", "answer: unsat", "done: 2"]
+
+
+def test_a_stop_kills_the_solver_and_marks_what_it_had_not_answered(fake_solver):
+    import threading
+    stop = threading.Event()
+    threading.Timer(3.0, stop.set).start()      # while the fake solver hangs on s1
+    t0 = time.monotonic()
+    runs = D.run_batch("fake", fake_solver, [2] * 4, timeout=600.0, stop=stop)
+    assert time.monotonic() - t0 < 300          # far below the 600 s timeout
+    assert runs[0].answers == EXPECT and not runs[0].error
+    for r in runs[1:]:
+        assert r.error == D.STOPPED and "unsat" not in r.answers
+    assert D.verdict(EXPECT, {"fake": runs[1]})[0] == "unknown"
+
+
+def test_a_stop_set_before_the_start_runs_nothing(fake_solver, count_processes):
+    import threading
+    stop = threading.Event()
+    stop.set()
+    runs = D.discharge(fake_solver, [EXPECT] * 4, ["fake"], timeout=600.0, stop=stop)
+    assert count_processes == []
+    assert all(by["fake"].error == D.STOPPED for by in runs)

@@ -70,15 +70,23 @@ class Confirmation:
                  jobs: int):
         self._runs: list[dict[str, SolverRun]] | None = None
         self._error: BaseException | None = None
+        self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, args=(paths, solvers, timeout, jobs),
                                         name="lemma-confirmation", daemon=True)
         self._thread.start()
 
     def _run(self, paths, solvers, timeout, jobs) -> None:
         try:
-            self._runs = discharge(paths, [EXPECT] * len(paths), solvers, timeout, jobs)
+            self._runs = discharge(paths, [EXPECT] * len(paths), solvers, timeout, jobs,
+                                   stop=self._stop)
         except BaseException as e:        # re-raised in the caller's thread
             self._error = e
+
+    def stop(self) -> None:
+        """Give up: kill the solvers (within :data:`.discharge.POLL` s) and wait for the
+        thread, so that a run that failed leaves no solver process behind."""
+        self._stop.set()
+        self._thread.join()
 
     def result(self) -> list[dict[str, SolverRun]]:
         self._thread.join()

@@ -37,6 +37,8 @@ CONFIGS: dict[str, list[dict[str, str]]] = {"z3": [{}], "cvc5": [{"nl-cov": "fal
 DEFINITE = ("sat", "unsat")
 FIRST_TRY = 15.0  # under load the process start alone can take seconds
 BUDGET_SPENT = "the audit's solver budget ran out"
+STOPPED = "stopped: the run that asked for it gave up"
+POLL = 0.2        # seconds between two looks at a ``stop`` event while a solver works
 
 
 @dataclass
@@ -59,17 +61,28 @@ def _reader(stream, q: "queue.Queue[str | None]") -> None:
     q.put(None)
 
 
+def _stopped(runs: list[SolverRun], todo: Sequence[int]) -> list[SolverRun]:
+    for i in todo:
+        runs[i].error = runs[i].error or STOPPED
+    return runs
+
+
 def _run_batch(solver: str, paths: Sequence[Path], options: dict, timeout: float | None,
-               deadline: float | None = None) -> list[SolverRun]:
+               deadline: float | None = None,
+               stop: threading.Event | None = None) -> list[SolverRun]:
     """Run every script of ``paths`` on ``solver`` in one process (as few as possible):
     each script gets ``timeout`` seconds from its ``file:`` line; a script that
     takes longer is killed, and the process is started again on the scripts after
-    it.  ``deadline`` (``time.monotonic()``): no script runs beyond it."""
+    it.  ``deadline`` (``time.monotonic()``): no script runs beyond it.  ``stop``:
+    once set, the solver is killed within :data:`POLL` seconds and the scripts not
+    answered are marked :data:`STOPPED` (the caller gave up on them)."""
     runs = [SolverRun(solver) for _ in paths]
     todo = list(range(len(paths)))
     opts = [f"{k}={v}" for k, v in options.items()]
     while todo:
         cancel.check()   # an interrupt killed the solver: never start another one
+        if stop is not None and stop.is_set():
+            return _stopped(runs, todo)
         if deadline is not None and time.monotonic() >= deadline:
             for i in todo:
                 runs[i].error, runs[i].budget = BUDGET_SPENT, True
@@ -83,9 +96,18 @@ def _run_batch(solver: str, paths: Sequence[Path], options: dict, timeout: float
         while True:
             ends = [t for t in (t0 + timeout if timeout is not None else None, deadline)
                     if t is not None]
+            wait = max(0.0, min(ends) - time.monotonic()) if ends else None
+            if stop is not None:   # wake up to look at it
+                wait = POLL if wait is None else min(wait, POLL)
             try:
-                line = q.get(timeout=max(0.0, min(ends) - time.monotonic()) if ends else None)
+                line = q.get(timeout=wait)
             except queue.Empty:
+                if stop is not None and stop.is_set():
+                    proc.kill()
+                    proc.wait()
+                    return _stopped(runs, todo[done if cur is None else cur:])
+                if not ends or time.monotonic() < min(ends):
+                    continue        # only a look at ``stop``: the script still has time
                 proc.kill()
                 proc.wait()
                 pos = done if cur is None else cur
@@ -134,7 +156,8 @@ def _run_batch(solver: str, paths: Sequence[Path], options: dict, timeout: float
 
 
 def run_batch(solver: str, paths: Sequence[Path], checks: Sequence[int],
-              timeout: float | None = 60.0, deadline: float | None = None) -> list[SolverRun]:
+              timeout: float | None = 60.0, deadline: float | None = None,
+              stop: threading.Event | None = None) -> list[SolverRun]:
     """``solver``'s answers to the ``checks[i]`` check-sat of each ``paths[i]`` (the
     portfolio of CONFIGS: a configuration runs, in one process, every script the
     previous ones left with an answer missing)."""
@@ -144,7 +167,7 @@ def run_batch(solver: str, paths: Sequence[Path], checks: Sequence[int],
     configs = CONFIGS.get(solver, [{}])
     for j, options in enumerate(configs):
         limit = timeout if j == len(configs) - 1 or timeout is None else min(timeout, FIRST_TRY)
-        runs = _run_batch(solver, [paths[i] for i in pending], options, limit, deadline)
+        runs = _run_batch(solver, [paths[i] for i in pending], options, limit, deadline, stop)
         for i, run in zip(pending, runs):
             b = best[i]
             b.version = b.version or run.version
@@ -155,7 +178,8 @@ def run_batch(solver: str, paths: Sequence[Path], checks: Sequence[int],
             for k, ans in enumerate(run.answers[:checks[i]]):
                 if b.answers[k] not in DEFINITE:
                     b.answers[k] = ans
-        if any(r.error and "not installed" in r.error for r in runs):
+        if any(r.error and "not installed" in r.error for r in runs) or \
+                (stop is not None and stop.is_set()):
             break
         pending = [i for i in pending if not all(x in DEFINITE for x in best[i].answers)
                    and not best[i].budget]
@@ -200,18 +224,20 @@ def verdict(expect: Sequence[str], runs: dict[str, SolverRun]) -> tuple[str, str
 
 def discharge(paths: Iterable[Path], expects: Sequence[Sequence[str]],
               solvers: Sequence[str] = SOLVERS, timeout: float | None = 60.0,
-              jobs: int = 1, deadline: float | None = None) -> list[dict[str, SolverRun]]:
+              jobs: int = 1, deadline: float | None = None,
+              stop: threading.Event | None = None) -> list[dict[str, SolverRun]]:
     """Run every script on every solver: one process per solver for all the scripts
     (``jobs`` >= 2: the solvers side by side); ``timeout`` per script and
     configuration; ``deadline`` (``time.monotonic()``): nothing runs beyond it, and
-    what did not fit is marked ``budget``."""
+    what did not fit is marked ``budget``; ``stop`` (an event): once set, every
+    solver is killed and what it had not answered is marked :data:`STOPPED`."""
     paths = list(paths)
     checks = [len(e) for e in expects]
     with ThreadPoolExecutor(max_workers=max(1, min(jobs, len(solvers)))) as pool:
-        by_solver = list(pool.map(lambda s: run_batch(s, paths, checks, timeout, deadline),
+        by_solver = list(pool.map(lambda s: run_batch(s, paths, checks, timeout, deadline, stop),
                                   solvers))
     return [{s: runs[i] for s, runs in zip(solvers, by_solver)} for i in range(len(paths))]
 
 
 __all__ = ["SolverRun", "run_solver", "run_batch", "verdict", "discharge", "SOLVERS", "CONFIGS",
-           "BUDGET_SPENT"]
+           "BUDGET_SPENT", "STOPPED"]

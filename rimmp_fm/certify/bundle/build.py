@@ -136,36 +136,41 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
                   if confirm_lemmas else None)
     timings["lemmas"] = {"seconds": round(time.perf_counter() - t1, 3)}
 
-    for p in spec.problems:
-        t1 = time.perf_counter()
-        res = plan(spec, problem=p.name, backend=backend, k_max=kmax, timeout=timeout,
-                   minimize=True)
-        result.plans[p.name] = res
-        write_json(out / "plans" / f"{p.name}.json", plan_json(res))
-        second = None
-        if confirm and (res.status == "unsat" or (res.status == "sat" and res.k and res.shortest)):
-            upto = res.k_max if res.status == "unsat" else res.k - 1
-            second = plan(spec, problem=p.name, backend=confirm, k_max=upto, timeout=timeout)
-        claim = problem_claim(p.name, res, second, confirm)
-        certs = write_unsat_certificates(out, spec, claim.unsat_upto, p.name, problem=p.name)
-        claims.append(dataclasses.replace(claim, unsat_certificates=certs).to_json())
-        timings["problems"][p.name] = {"seconds": round(time.perf_counter() - t1, 3),
-                                       "per_k": [round(h.seconds, 4) for h in res.horizons]}
+    try:   # the confirmation's solvers must not outlive a run that fails here
+        for p in spec.problems:
+            t1 = time.perf_counter()
+            res = plan(spec, problem=p.name, backend=backend, k_max=kmax, timeout=timeout,
+                       minimize=True)
+            result.plans[p.name] = res
+            write_json(out / "plans" / f"{p.name}.json", plan_json(res))
+            second = None
+            if confirm and (res.status == "unsat" or (res.status == "sat" and res.k and res.shortest)):
+                upto = res.k_max if res.status == "unsat" else res.k - 1
+                second = plan(spec, problem=p.name, backend=confirm, k_max=upto, timeout=timeout)
+            claim = problem_claim(p.name, res, second, confirm)
+            certs = write_unsat_certificates(out, spec, claim.unsat_upto, p.name, problem=p.name)
+            claims.append(dataclasses.replace(claim, unsat_certificates=certs).to_json())
+            timings["problems"][p.name] = {"seconds": round(time.perf_counter() - t1, 3),
+                                           "per_k": [round(h.seconds, 4) for h in res.horizons]}
 
-    if spec.mission is not None:
-        t1 = time.perf_counter()
-        result.synthesis = syn = _synthesize(spec, game, backend, jobs, timeout, progress)
-        _write_strategy(out, syn, spec)
-        claim = mission_claim(syn)
-        if claim.rests_on_refuted:
-            refuted = refuted_json(spec, syn, backend)
-            write_json(out / REFUTED_FILE, refuted)
-            for i, r in enumerate(refuted["pairs"]):
-                write_unsat_certificates(out, spec, r["k_max"] + 1, f"pair-{i}",
-                                         source=r["source"], target=r["target"],
-                                         task=spec.mission.task)
-        claims.append(claim.to_json())
-        timings["mission"] = {"seconds": round(time.perf_counter() - t1, 3)}
+        if spec.mission is not None:
+            t1 = time.perf_counter()
+            result.synthesis = syn = _synthesize(spec, game, backend, jobs, timeout, progress)
+            _write_strategy(out, syn, spec)
+            claim = mission_claim(syn)
+            if claim.rests_on_refuted:
+                refuted = refuted_json(spec, syn, backend)
+                write_json(out / REFUTED_FILE, refuted)
+                for i, r in enumerate(refuted["pairs"]):
+                    write_unsat_certificates(out, spec, r["k_max"] + 1, f"pair-{i}",
+                                             source=r["source"], target=r["target"],
+                                             task=spec.mission.task)
+            claims.append(claim.to_json())
+            timings["mission"] = {"seconds": round(time.perf_counter() - t1, 3)}
+    except BaseException:
+        if confirming is not None:
+            confirming.stop()
+        raise
 
     t1 = time.perf_counter()
     runs = confirming.result() if confirming is not None else None
