@@ -26,6 +26,10 @@ system (owner "sys") and dually for a counter-strategy (owner "env"):
    the graph with a Büchi automaton of ¬φ is empty; dually, for a
    counter-strategy the product with an automaton of φ is empty.  Finite
    paths end where the opponent has no move, which that opponent loses.
+   Under the round reading (``reads rounds``) the word of a path is the
+   sequence of the states its system moves enter, one letter per round
+   (environment move, then system move): the graph is read round by round,
+   from environment node to environment node.
 
 Returns a :class:`CheckResult` listing every failure (unified-planning's
 ``ValidationResult`` habit) instead of raising.
@@ -161,7 +165,8 @@ def check_outcome(mission: Any, graph: dict[str, Any], formula: Any = None,
             if turn == "sys" and sys_cmds is None:
                 _check_unplanned(i, s, want, moves, evidence, reach, res)
     if res.ok:
-        _check_ltl(graph, nodes, formula, owner, res)
+        _check_ltl(graph, nodes, formula, owner, res,
+                   rounds=getattr(mission, "reads", "states") == "rounds")
     res.checked = {"owner": owner, "nodes": len(nodes), "edges": len(graph["edges"])}
     return res
 
@@ -239,7 +244,7 @@ def _legal_move(turn: str, name: str, s: State, s2: State, env_cmds: Any, sys_cm
 
 # ------------------------------------------------------------ LTL via Spot
 def _check_ltl(graph: dict[str, Any], nodes: dict[Any, Any], formula: Any, owner: str,
-               res: CheckResult) -> None:
+               res: CheckResult, rounds: bool = False) -> None:
     import spot  # untyped: pyproject.toml [tool.mypy] ignores missing imports of spot.*
     import buddy  # type: ignore[import-not-found]  # noqa: I001 (Spot's BDD library, after spot)
     text, atoms = spot_text(formula)
@@ -269,14 +274,38 @@ def _check_ltl(graph: dict[str, Any], nodes: dict[Any, Any], formula: Any, owner
         if k not in by_state:
             by_state[k] = letter(i)
         labels[i] = by_state[k]
-    for i in graph["initial"]:
-        aut.new_edge(start, state[i], labels[i])
-    for a, b, _ in graph["edges"]:
-        aut.new_edge(state[a], state[b], labels[b])
+    if rounds:
+        for a, c in _rounds(graph, nodes):
+            aut.new_edge(start if a is _START else state[a], state[c], labels[c])
+    else:
+        for i in graph["initial"]:
+            aut.new_edge(start, state[i], labels[i])
+        for a, b, _ in graph["edges"]:
+            aut.new_edge(state[a], state[b], labels[b])
     if aut.intersects(bad):
         run = aut.intersecting_word(bad)
         what = "violates" if owner == "sys" else "satisfies"
         res.fail("objective", f"an outcome {what} the mission: {run}")
+
+
+_START = object()   # the rounds' source before the first round (no node's id)
+
+
+def _rounds(graph: dict[str, Any], nodes: dict[Any, Any]) -> list[tuple[Any, Any]]:
+    """The rounds of the graph as (from, to) pairs of environment-turn nodes: ``a ->
+    b -> c``, an environment move then a system move (turns alternate and initial
+    nodes are environment nodes: checked before); ``from`` is ``_START`` for the rounds
+    of an initial node, whose own state no letter reads."""
+    succ: dict[Any, list[Any]] = {}
+    for a, b, _ in graph["edges"]:
+        succ.setdefault(a, []).append(b)
+    out: dict[tuple[Any, Any], None] = {}    # a set in a fixed order (the graph's)
+    for a in graph["initial"]:
+        out.update(((_START, c), None) for b in succ.get(a, ()) for c in succ.get(b, ()))
+    for a, b, _ in graph["edges"]:
+        if nodes[a]["turn"] == "env":
+            out.update(((a, c), None) for c in succ.get(b, ()))
+    return list(out)
 
 
 __all__ = ["check_outcome", "CheckResult", "Evidence", "holds", "replay", "reachable"]

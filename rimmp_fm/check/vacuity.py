@@ -11,7 +11,8 @@ the CLI's spec warnings and :func:`mission.arena.build_arena`) and the audit:
   system does.  Decided by Spot's emptiness check of the assumption over the
   runs that start in an initial state and alternate an environment move with
   *any* system move (the system's moves over-approximated by every state, so
-  an empty answer is a proof for the real game too);
+  an empty answer is a proof for the real game too); under the round reading
+  (``reads rounds``) such a run reads only the states its system moves enter;
 - **an environment with no move from any initial state** (warning): the game
   is well defined (a player with no move loses, DESIGN.md "Mission game"), so
   "realizable" is the right answer, but it says nothing about the guarantee;
@@ -98,14 +99,15 @@ def findings(mission: Mission | None, max_work: int = 200_000) -> list[Finding]:
             work += len(succ[_key(s)]) + 1
             if work > max_work:
                 return []
-    if _runs_exist(mission.assume.formula, states, init, succ) is False \
-            and _runs_exist(A.TRUE, states, init, succ) is True:
+    rounds = getattr(mission, "reads", "states") == "rounds"
+    if _runs_exist(mission.assume.formula, states, init, succ, rounds) is False \
+            and _runs_exist(A.TRUE, states, init, succ, rounds) is True:
         return [Finding("assume", ERROR, ASSUME, mission.assume.pos)]
     return []
 
 
 def _runs_exist(formula: Any, states: list[State], init: list[State],
-                succ: dict[Key, set[Key]]) -> bool | None:
+                succ: dict[Key, set[Key]], rounds: bool = False) -> bool | None:
     """Does some infinite run (an initial state, then environment move, any state,
     environment move, ...) satisfy ``formula``?  Spot's emptiness check of the product
     of the run automaton (edges labelled with the state they enter) with ``formula``;
@@ -138,6 +140,8 @@ def _runs_exist(formula: Any, states: list[State], init: list[State],
             letters[k] = m
         return letters[k]
     try:
+        if rounds:
+            return _nonempty_rounds(aut, want, letter, states, init, succ)
         return _nonempty(aut, want, letter, states, init, succ)
     except _Unknown:
         return None
@@ -166,6 +170,27 @@ def _nonempty(aut: Any, want: Any, letter: Any, states: list[State], init: list[
             aut.new_edge(env_node[k], any_sys, labels)
     for s in states:
         aut.new_edge(any_sys, env_node[_key(s)], letter(_key(s)))
+    return bool(aut.intersects(want))
+
+
+def _nonempty_rounds(aut: Any, want: Any, letter: Any, states: list[State],
+                     init: list[State], succ: dict[Key, set[Key]]) -> bool:
+    """:func:`_nonempty` under the round reading: a run reads one letter per round,
+    the state the (any) system move enters; the environment must have a move from
+    the initial state and from every state a round enters (else the run ends)."""
+    import spot
+    import buddy  # noqa: I001 (Spot's BDD library, after spot; untyped, see above)
+    live = buddy.bddfalse              # the letters of the states the environment leaves
+    for s in states:
+        if succ[_key(s)]:
+            live |= letter(_key(s))
+    loop = aut.new_state()             # between rounds, at a state the environment leaves
+    start = aut.new_state()
+    aut.set_init_state(start)
+    aut.set_acceptance(0, spot.acc_code("t"))
+    if any(succ[_key(s)] for s in init) and live != buddy.bddfalse:
+        aut.new_edge(start, loop, live)
+        aut.new_edge(loop, loop, live)
     return bool(aut.intersects(want))
 
 

@@ -199,6 +199,9 @@ class SpecBuilder(FormulaBuilder["S.RawSpec | Expr"]):
     def horizon(self, meta: Meta, n: Number) -> S.RawClause:
         return S.RawClause("horizon", number=n[0], pos=at(meta), value_pos=n[1])
 
+    def reads(self, meta: Meta, word: Token) -> S.RawClause:
+        return S.RawClause("reads", word=str(word), pos=at(meta), value_pos=pos_of(word))
+
     def problem(self, meta: Meta, name: Token, robot: Token, task: Token,
                 *clauses: S.RawClause) -> S.RawProblem:
         return S.RawProblem(str(name), str(robot), str(task), tuple(clauses),

@@ -10,8 +10,8 @@ from ..logic import ast as A
 from ..logic.printer import fmt_number
 from ..logic.types import REAL, Type
 from . import syntax as S
-from .model import (PX, PY, Action, Area, Clause, Command, Mission, Problem, Robot, Spec, Task,
-                    Warning_)
+from .model import (PX, PY, READS_ROUNDS, READS_STATES, Action, Area, Clause, Command, Mission,
+                    Problem, Robot, Spec, Task, Warning_)
 from .limits import GROUNDING, GroundingLimits
 from .parser import parse_spec_text
 from .scope import Scope
@@ -215,7 +215,18 @@ class _Loader(Scope):
         else:
             decls = self.variables(m.variables)
         types = {d.name: d.type for d in decls}
-        cl = self.clauses(m.clauses, ("init", "horizon", "assume", "guarantee"), owner)
+        cl = self.clauses(m.clauses, ("init", "horizon", "assume", "guarantee", "reads"), owner)
+        reads = READS_STATES
+        if "reads" in cl:
+            c = cl["reads"][0]
+            if c.word not in (READS_STATES, READS_ROUNDS):
+                raise spec_error_at(c.value_pos, f"a mission reads '{READS_STATES}' (every "
+                                    f"visited state) or '{READS_ROUNDS}' (one letter per "
+                                    f"round), not '{c.word}'")
+            if m.task is not None and c.word == READS_ROUNDS:
+                raise spec_error_at(c.pos, "'reads rounds' is for missions that declare their "
+                                           "system moves (not over a task)")
+            reads = c.word
         if "horizon" in cl and m.task is None:
             raise spec_error_at(cl["horizon"][0].pos, "horizon is for missions over a task "
                                                       "(this mission declares its system moves)")
@@ -258,7 +269,8 @@ class _Loader(Scope):
         guarantee = clause("guarantee", True)
         assert guarantee is not None             # refused above when missing
         return Mission(m.robot, m.task, decls, clause("init", False), self.horizon(cl), system,
-                       tuple(env), env_robot, clause("assume", True), guarantee, pos=m.pos)
+                       tuple(env), env_robot, clause("assume", True), guarantee, reads,
+                       pos=m.pos)
 
     def commands(self, block: S.RawBlock, types: dict[str, Type],
                  seen: dict[str, SourcePos | None]) -> Iterator[Command]:

@@ -133,12 +133,19 @@ class Command:
     pos: SourcePos | None = pos_field()
 
 
+#: the mission readings (``reads WORD``): every visited state, or one letter per round
+READS_STATES, READS_ROUNDS = "states", "rounds"
+
+
 @dataclass(frozen=True)
 class Mission:
     """The reactive mission (seed Sec. V): a two-player game over mission variables.
 
     With ``task`` set, system moves are computed by ITMP over that task
-    language; with ``system`` commands, the game is abstract.
+    language; with ``system`` commands, the game is abstract.  ``reads``: which
+    states the objective reads (DESIGN.md "Mission game"): ``"states"`` (the
+    default) every visited state; ``"rounds"`` (``reads rounds``) one letter per
+    round, the state the system's move of the round enters.
     """
 
     robot: str | None
@@ -151,6 +158,7 @@ class Mission:
     environment_robot: str | None
     assume: Clause | None
     guarantee: Clause
+    reads: str = "states"
     pos: SourcePos | None = pos_field()
 
     def var_types(self) -> dict[str, Type]:
@@ -160,6 +168,11 @@ class Mission:
         """The mission objective ``assume -> guarantee`` (just ``guarantee`` without assume)."""
         g = self.guarantee.formula
         return g if self.assume is None else Implies(self.assume.formula, g)
+
+    @property
+    def reads_rounds(self) -> bool:
+        """Whether the objective reads one letter per round (``reads rounds``)."""
+        return self.reads == READS_ROUNDS
 
     def valuation_count(self) -> int | None:
         """Number of valuations of the mission variables (None if infinite)."""

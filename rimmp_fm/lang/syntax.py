@@ -130,11 +130,13 @@ class RawTask:
 
 @dataclass(frozen=True)
 class RawClause:
-    """``init φ``, ``goal φ``, ``require φ``, ``assume φ``, ``guarantee φ``, ``horizon n``."""
+    """``init φ``, ``goal φ``, ``require φ``, ``assume φ``, ``guarantee φ``, ``horizon n``,
+    ``reads WORD``."""
 
     keyword: str
     formula: Formula | None = None
     number: Fraction | None = None
+    word: str | None = None
     pos: SourcePos | None = pos_field()
     value_pos: SourcePos | None = pos_field()
 

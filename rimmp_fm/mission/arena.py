@@ -49,6 +49,8 @@ class Arena:
     ``witnesses[(i, j)]`` are the K+1 states (px, py and the task variables)
     of the plan of ``plans[(i, j)]``, kept so that a certificate bundle can
     store a plan the trusted core re-checks without planning it again.
+    ``rounds``: the mission reads one letter per round (``reads rounds``): the
+    objective reads the states system moves enter, not every visited state.
     """
 
     space: StateSpace
@@ -63,6 +65,7 @@ class Arena:
     refuted: tuple[tuple[tuple, tuple], ...] = field(default=(), compare=False)
     work: dict = field(default_factory=dict, compare=False)
     witnesses: dict[tuple[int, int], list[dict]] = field(default_factory=dict, compare=False)
+    rounds: bool = False
 
     def moves(self, turn: str, i: int) -> tuple[Move, ...]:
         return (self.env if turn == ENV else self.sys).get(i, ())
@@ -141,4 +144,4 @@ def build_arena(mission: Mission, space: StateSpace | None = None,
         return tuple(sorted(ps, key=lambda ab: (space.key(ab[0]), space.key(ab[1]))))
     return Arena(space, states, tuple(sorted(num[s] for s in init)), renum(env_edges),
                  renum(sys_edges), computed, plans, pairs(unknown), dict(stats),
-                 pairs(refuted), dict(work), witnesses)
+                 pairs(refuted), dict(work), witnesses, mission.reads_rounds)

@@ -33,7 +33,7 @@ from ..lang.model import Mission, Spec
 from ..lang.session import Session, as_spec
 from ..status import GameStatus
 from .arena import Arena, build_arena
-from .games import GameUnknown, get_game, mission_formula
+from .games import GameUnknown, get_game, mission_formula, refuse_reading
 from .strategy import OutcomeGraph, describe_lasso
 from ..check.strategy import CheckResult, Evidence, check_outcome
 
@@ -170,6 +170,7 @@ def _synthesize(spec: Spec, game, backend, jobs, scheduler, planner, progress):
     if spec.mission is None:
         raise RimmpError(f"spec '{spec.name}' has no mission")
     formula = mission_formula(spec.mission)
+    refuse_reading(solver, spec.mission.reads_rounds)   # before any ITMP call
     if solver.capabilities.get("gr1_only"):
         from .games.gr1 import gr1_objective
         gr1_objective(formula)  # refuse before any ITMP call

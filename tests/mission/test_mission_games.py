@@ -64,7 +64,7 @@ def test_backends_conform_to_the_protocol_and_declare_capabilities(game):
     assert available_games()[game] is None
     b = get_game(game)
     assert isinstance(b, GameBackend) and b.name == game
-    assert {"ltl", "gr1_only", "strategy", "counter_strategy"} <= set(b.capabilities)
+    assert {"ltl", "gr1_only", "strategy", "counter_strategy", "rounds"} <= set(b.capabilities)
     assert b.capabilities["ltl"] != b.capabilities["gr1_only"]
 
 

@@ -1,6 +1,6 @@
 """Game backends for the mission game (see :mod:`.base` for the interface)."""
 from .base import (GameBackend, GameSolution, GameUnknown, available_games, game_names, get_game,
-                   mission_formula, register_game)
+                   mission_formula, refuse_reading, register_game)
 
 
 def _load_spot():
@@ -17,4 +17,4 @@ register_game("spot", _load_spot)
 register_game("tulip", _load_tulip)
 
 __all__ = ["GameBackend", "GameSolution", "GameUnknown", "available_games", "game_names", "get_game",
-           "mission_formula", "register_game"]
+           "mission_formula", "refuse_reading", "register_game"]

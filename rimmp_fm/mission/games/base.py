@@ -7,7 +7,9 @@ win from every initial state; a player without a move loses).  It answers
 with a :class:`GameSolution`.  Capabilities are data (pySMT ``LOGICS``,
 unified-planning ``supported_kind``): ``ltl`` (any LTL mission), ``gr1_only``
 (only the GR(1) fragment, others are refused with a RimmpError),
-``strategy`` and ``counter_strategy`` (which outcome graphs it produces).
+``strategy`` and ``counter_strategy`` (which outcome graphs it produces),
+``rounds`` (the round reading, ``reads rounds``: the objective reads one letter
+per round; a backend without it refuses such a mission, :func:`refuse_reading`).
 
 Backends load lazily: a missing package raises
 :class:`~rimmp_fm.SolverNotAvailable` saying what to install, and the
@@ -54,6 +56,14 @@ class GameBackend(Protocol):
 def mission_formula(mission) -> A.Formula:
     """The mission objective: :meth:`rimmp_fm.lang.model.Mission.objective`."""
     return mission.objective()
+
+
+def refuse_reading(backend: GameBackend, rounds: bool) -> None:
+    """RimmpError if the mission reads rounds and ``backend`` cannot (its ``rounds``
+    capability): a backend never solves a game under a reading it does not implement."""
+    if rounds and not backend.capabilities.get("rounds", False):
+        raise RimmpError(f"the {backend.name} game backend reads every visited state; this "
+                         "mission reads rounds ('reads rounds'): use the spot backend")
 
 
 _LOADERS: dict[str, Callable[[], GameBackend]] = {}

@@ -200,11 +200,43 @@ def parity_automaton(formula: A.Formula):
     return aut, table
 
 
+def round_automaton(aut):
+    """D padded for the round reading (``reads rounds``, DESIGN.md "Mission game"):
+    D reads only the letter of the state each system move enters.
+
+    The arena automaton of :meth:`SpotGame._product` reads one letter per edge: the
+    root's edge into an initial state, then an environment move, a system move, an
+    environment move, …  The padded automaton has two copies of D's states: in
+    ``(q, skip)`` any letter leads to ``(q, read)`` (an environment move: D does not
+    move), in ``(q, read)`` D's own edges lead to ``(q', skip)``; its initial state
+    skips the root's edge.  The skipped edges have colour 0, the least colour, which
+    never decides the max parity of an infinite play (that play reads infinitely
+    many system moves, whose colours are D's, all >= 0).  Deterministic, complete,
+    parity max odd like D, and twice D's size."""
+    spot, buddy = _spot()
+    d = aut.get_dict()
+    out = spot.make_twa_graph(d)
+    out.copy_ap_of(aut)
+    out.set_acceptance(aut.num_sets(), aut.get_acceptance())
+    n = aut.num_states()
+    skip = [out.new_state() for _ in range(n)]
+    read = [out.new_state() for _ in range(n)]
+    start = out.new_state()
+    out.set_init_state(start)
+    out.new_edge(start, skip[aut.get_init_state_number()], buddy.bddtrue, [0])
+    for q in range(n):
+        out.new_edge(skip[q], read[q], buddy.bddtrue, [0])
+        for e in aut.out(q):
+            out.new_edge(read[q], skip[e.dst], e.cond, e.acc)
+    return out
+
+
 class SpotGame:
     """Explicit parity game of the arena and the mission's parity automaton."""
 
     name = "spot"
-    capabilities = {"ltl": True, "gr1_only": False, "strategy": True, "counter_strategy": True}
+    capabilities = {"ltl": True, "gr1_only": False, "strategy": True, "counter_strategy": True,
+                    "rounds": True}
 
     def __init__(self):
         self.spot, self.buddy = _spot()
@@ -214,6 +246,8 @@ class SpotGame:
         times: dict[str, float] = {}
         t0 = time.process_time()
         aut, table = parity_automaton(formula)
+        if arena.rounds:   # one letter per round: D reads only what system moves enter
+            aut = round_automaton(aut)
         times["automaton"] = time.process_time() - t0
         t0 = time.process_time()
         game, nodes, names, pairs = self._product(aut, table, arena)

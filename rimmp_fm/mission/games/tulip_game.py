@@ -33,7 +33,7 @@ from ...errors import SolverNotAvailable
 from ...logic import ast as A
 from ..arena import ENV, SYS, Arena
 from ..strategy import unfold
-from .base import GameSolution, GameUnknown
+from .base import GameSolution, GameUnknown, refuse_reading
 from .gr1 import gr1_objective
 
 
@@ -110,13 +110,16 @@ class _Encoder:
 
 class TulipGame:
     name = "tulip"
-    capabilities = {"ltl": False, "gr1_only": True, "strategy": True, "counter_strategy": False}
+    # rounds: False -- one GR(1) step is one move, its monitors read every visited state
+    capabilities = {"ltl": False, "gr1_only": True, "strategy": True, "counter_strategy": False,
+                    "rounds": False}
 
     def __init__(self):
         self.tspec, self.synth = _tulip()
 
     def spec(self, arena: Arena, formula: A.Formula):
-        """The GRSpec of the game (RimmpError if the mission is not GR(1))."""
+        """The GRSpec of the game (RimmpError if the mission is not GR(1) or reads rounds)."""
+        refuse_reading(self, arena.rounds)
         obj = gr1_objective(formula)
         enc = _Encoder(arena)
         n = enc.n

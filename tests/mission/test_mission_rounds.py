@@ -1,0 +1,122 @@
+"""The round reading (``reads rounds``): the objective reads one letter per round, the
+state the system's move enters (DESIGN.md "Mission game").  The Spot backend, the
+trusted strategy checker and the vacuity rule read it so; TuLiP refuses it."""
+import pytest
+
+import rimmp_fm
+from rimmp_fm import RimmpError
+from rimmp_fm.check.strategy import check_outcome
+from rimmp_fm.cli.main import main
+from rimmp_fm.mission import synthesize
+from rimmp_fm.mission.games import get_game
+
+from mission_cases import abstract_spec
+
+pytest.importorskip("spot")
+
+#: the environment sets a, then the system sets b, each freely (the TLSF shape)
+FREE = ("var a : bool\nvar b : bool\ninit !a & !b\n"
+        "system { out: true -> b' | !b' }\nenvironment { inp: true -> a' | !a' }\n")
+
+
+def mission(guarantee: str, reads: str | None = "rounds", assume: str | None = None):
+    body = FREE + (f"reads {reads}\n" if reads else "") + \
+        (f"assume {assume}\n" if assume else "") + f"guarantee {guarantee}"
+    return rimmp_fm.load_spec(abstract_spec(body, "r"))
+
+
+def test_the_default_reading_is_every_state_and_reads_states_says_so():
+    assert mission("G (a <-> b)", reads=None).mission.reads == "states"
+    assert mission("G (a <-> b)", reads="states").mission == mission("G (a <-> b)", None).mission
+    assert mission("G (a <-> b)").mission.reads_rounds
+
+
+def test_a_same_round_echo_is_realizable_read_by_rounds_and_not_read_by_states():
+    # by rounds the system answers the input of its own round (Mealy); read state by
+    # state, the state after the environment's move already shows a without b
+    by_rounds = synthesize(mission("G (a <-> b)"))
+    assert by_rounds.status == "realizable" and by_rounds.check.ok
+    by_states = synthesize(mission("G (a <-> b)", reads="states"))
+    assert by_states.status == "unrealizable" and by_states.check.ok
+
+
+def test_an_objective_that_needs_the_next_rounds_input_is_unrealizable():
+    res = synthesize(mission("G (b <-> X a)"))
+    assert res.status == "unrealizable" and res.check.ok
+    assert res.counter_strategy.owner == "env"
+
+
+def test_one_x_is_one_round():
+    # b echoes the previous round's a: realizable with one X, not with b two rounds late
+    assert synthesize(mission("G (X b <-> a)")).realizable
+    assert not synthesize(mission("G (X X b <-> a) & G (X b <-> !a)")).realizable
+
+
+def test_the_initial_state_is_no_letter_of_a_round():
+    # init has !b, but the first letter is the state the system's first move enters
+    assert synthesize(mission("b")).realizable
+    assert not synthesize(mission("b", reads="states")).realizable
+
+
+def test_the_checker_rejects_a_round_strategy_checked_against_the_state_reading():
+    res = synthesize(mission("G (a <-> b)"))
+    graph = res.strategy.to_json(res.arena)
+    assert check_outcome(mission("G (a <-> b)").mission, graph).ok
+    wrong = check_outcome(mission("G (a <-> b)", reads="states").mission, graph)
+    assert not wrong.ok and [f.code for f in wrong.failures] == ["objective"]
+
+
+def _constant_b_strategy() -> dict:
+    """A hand-made outcome graph: every move legal, but the system always sets b false."""
+    st = lambda a, b: {"a": a, "b": b}  # noqa: E731
+    return {"owner": "sys",
+            "nodes": [{"id": 0, "turn": "env", "state": st(False, False)},
+                      {"id": 1, "turn": "sys", "state": st(False, False)},
+                      {"id": 2, "turn": "sys", "state": st(True, False)},
+                      {"id": 3, "turn": "env", "state": st(True, False)}],
+            "initial": [0],
+            "edges": [[0, 1, "inp"], [0, 2, "inp"], [1, 0, "out"], [2, 3, "out"],
+                      [3, 1, "inp"], [3, 2, "inp"]]}
+
+
+def test_a_legal_strategy_that_loses_a_round_is_rejected_by_the_checker():
+    graph = _constant_b_strategy()
+    assert check_outcome(mission("G !b").mission, graph).ok          # it does keep b false
+    bad = check_outcome(mission("G (a <-> b)").mission, graph)
+    assert not bad.ok and [f.code for f in bad.failures] == ["objective"]
+    # a tampered copy of a real strategy: the system's first answer redirected
+    res = synthesize(mission("G (a <-> b)"))
+    real = res.strategy.to_json(res.arena)
+    nodes = {n["id"]: n for n in real["nodes"]}
+    for e in real["edges"]:
+        if nodes[e[0]]["turn"] == "sys":
+            flip = next(n["id"] for n in real["nodes"] if n["turn"] == "env"
+                        and n["state"]["b"] != nodes[e[1]]["state"]["b"])
+            e[1] = flip
+            break
+    assert not check_outcome(mission("G (a <-> b)").mission, real).ok
+
+
+def test_tulip_declares_and_refuses_the_round_reading_before_any_work():
+    assert get_game("tulip").capabilities["rounds"] is False
+    assert get_game("spot").capabilities["rounds"] is True
+    with pytest.raises(RimmpError, match="reads rounds.*spot"):
+        synthesize(mission("G (a -> F b)"), game="tulip")
+
+
+def test_the_vacuity_rule_reads_the_assume_by_rounds():
+    # the initial state has !a, so "assume a" holds of no run read by states (refused as
+    # vacuous); read by rounds its first letter is after the environment's move
+    from rimmp_fm.check.vacuity import findings
+    assert [f.kind for f in findings(mission("b", reads="states", assume="a").mission)] == \
+        ["assume"]
+    assert findings(mission("b", assume="a").mission) == []
+    assert synthesize(mission("b", assume="a")).realizable
+
+
+def test_a_mission_reads_states_or_rounds_and_nothing_else(tmp_path, capsys):
+    f = tmp_path / "bad.rimmp"
+    f.write_text(abstract_spec(FREE + "reads letters\nguarantee G b", "bad"))
+    assert main(["parse", str(f)]) == 2
+    err = capsys.readouterr().err
+    assert f"{f}:8:7:" in err and "'states'" in err and "'rounds'" in err
