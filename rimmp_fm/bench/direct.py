@@ -7,15 +7,18 @@ from __future__ import annotations
 
 def direct_spot(arena, formula) -> bool:
     """Realizability by Spot alone: the arena as a Spot automaton (an edge reads the
-    letter of the state it enters), ``spot.product`` with the mission's parity
+    letter of the state it enters; under the round reading the automaton skips the
+    environment's edges), ``spot.product`` with the mission's parity
     automaton, and ``solve_parity_game`` on that product.  Arenas with dead ends
     are refused (ValueError): the product would need explicit sinks."""
     import spot
     import buddy  # spottl ships buddy inside spot/ and puts it on the path
 
     from ..mission.arena import ENV, SYS
-    from ..mission.games.spot_game import parity_automaton
+    from ..mission.games.spot_game import parity_automaton, round_automaton
     dpa, table = parity_automaton(formula)
+    if arena.rounds:   # the round reading: the automaton reads what system moves enter
+        dpa = round_automaton(dpa)
     d = dpa.get_dict()
     a = spot.make_twa_graph(d)
     names = [f"p{i}" for i in range(len(table.atoms))]

@@ -8,32 +8,20 @@ families written here, each translated once into a ``.rimmp`` mission
 
 The translation.  A TLSF specification reads one letter per step: the
 environment's inputs and the system's outputs of that step (Mealy: the
-outputs may depend on the step's inputs).  The mission game reads *every*
-visited state, the environment moving first.  So the mission has one boolean
-variable per signal and a marker ``mv`` ("the environment has just moved"):
-the environment's one command sets every input freely and ``mv``; the
-system's one command sets every output freely and clears ``mv``.  From the
-initial state (all false) the mission word is s0, s1, s2, … where s_{2t+2}
-(``!mv``) holds the inputs and outputs of TLSF step t and the odd positions
-(``mv``) are half-steps.  A TLSF formula φ read at step t is the mission
-formula τ(φ) read at position 2t+2, with (by induction on φ)::
-
-    τ(p) = p      τ(X f) = X X τ(f)       τ(F f) = F (!mv & τ(f))
-    τ(G f) = G (mv | τ(f))                τ(f U g) = (mv | τ(f)) U (!mv & τ(g))
-    τ(f W g) = (mv | τ(f)) W (!mv & τ(g)) τ(f R g) = (!mv & τ(f)) R (mv | τ(g))
-
-and Boolean connectives unchanged, and two shortcuts, exact because every play
-of these arenas is infinite and alternates (``!mv`` holds infinitely often)::
-
-    τ(G F f) = G F (!mv & τ(f))           τ(F G f) = F G (mv | τ(f))
-
-(without them Spot cannot determinise ``G (mv | F (!mv & (p -> X X X X X X q))))``
-within its 32 acceptance sets: SYNTCOMP's ltl2dba15 and ltl2dba21).  The mission is ``X X τ(Φ)`` with Φ the
-specification's formula under TLSF's standard semantics,
-``ASSUMPTIONS -> (G INVARIANTS & GUARANTEES)`` (the sections used here).
-A Mealy strategy of the TLSF game is a strategy of the mission game and
-back, so the answers (SYNTCOMP's ``STATUS``) are the same; the game set's
-test compares them.
+outputs may depend on the step's inputs).  The mission has one boolean
+variable per signal; the environment's one command sets every input freely,
+the system's one command every output freely (each keeps the other's
+variables, the frame rule), and the mission reads rounds (``reads rounds``,
+DESIGN.md "Mission game"): its objective reads one letter per round, the state
+the system's move enters, which holds the inputs the environment has just
+chosen and the outputs the system chose after them: TLSF step t is round t.
+So the guarantee is the specification's formula itself, under TLSF's
+standard semantics ``ASSUMPTIONS -> (G INVARIANTS & GUARANTEES)`` (the
+sections used here): no turn marker, no doubled ``X``, the objective no
+harder than the specification.  A Mealy strategy of the TLSF game is a
+strategy of the mission game and back, so the answers (SYNTCOMP's
+``STATUS``) are the same; the game set's test compares them, and with Spot's
+own synthesis of the formula.
 """
 from __future__ import annotations
 
@@ -43,7 +31,6 @@ from pathlib import Path
 
 from ..logic.ast import fold
 
-MARK = "mv"
 _BINARY_PREC = [("<->", 1, "right"), ("->", 2, "right"), ("||", 3, "left"), ("&&", 4, "left"),
                 ("U", 5, "right"), ("W", 5, "right"), ("R", 5, "right")]
 _TOKEN = re.compile(r"\s*(<->|->|&&|\|\||!|\(|\)|[A-Za-z_][A-Za-z0-9_]*)")
@@ -169,36 +156,21 @@ def _kids(n: tuple) -> tuple:
     return () if n[0] in ("ap", "const") else n[1:]
 
 
-def _shortcut(n: tuple) -> bool:
-    """``G F f`` or ``F G f``, which the mission translation reads as one operator."""
-    return n[0] in ("G", "F") and n[1][0] == ("F" if n[0] == "G" else "G")
-
-
 def mission_text(f: tuple, rename=lambda n: n) -> str:
-    """``τ(f)`` in the spec language, fully parenthesised."""
+    """``f`` in the spec language, fully parenthesised (the round reading needs no
+    translation of the operators)."""
     def render(n: tuple, a: tuple[str, ...]) -> str:
         op = n[0]
-        if _shortcut(n):
-            # G F f and F G f: read at the even positions only (exact on every play)
-            return f"G F (!{MARK} & ({a[0]}))" if op == "G" else f"F G ({MARK} | ({a[0]}))"
         if op == "ap":
             return rename(n[1])
         if op == "const":
             return "true" if n[1] else "false"
         if op == "!":
             return f"!({a[0]})"
-        if op == "X":
-            return f"X X ({a[0]})"
-        if op == "F":
-            return f"F (!{MARK} & ({a[0]}))"
-        if op == "G":
-            return f"G ({MARK} | ({a[0]}))"
-        if op in ("U", "W"):
-            return f"(({MARK} | ({a[0]})) {op} (!{MARK} & ({a[1]})))"
-        if op == "R":
-            return f"((!{MARK} & ({a[0]})) R ({MARK} | ({a[1]})))"
+        if len(a) == 1:                # X, F, G
+            return f"{op} ({a[0]})"
         return f"(({a[0]}) {dict([('&&', '&'), ('||', '|')]).get(op, op)} ({a[1]}))"
-    return fold(f, render, kids=lambda n: (n[1][1],) if _shortcut(n) else _kids(n))
+    return fold(f, render, kids=_kids)
 
 
 def spot_text(f: tuple) -> str:
@@ -216,28 +188,29 @@ def spot_text(f: tuple) -> str:
     return fold(f, render, kids=_kids)
 
 
-_RESERVED = {MARK, "X", "F", "G", "U", "W", "R", "true", "false", "init", "stay", "last",
+_RESERVED = {"X", "F", "G", "U", "W", "R", "true", "false", "init", "stay", "last",
              "inside", "spec", "mission", "var", "bool", "system", "environment", "guarantee",
-             "assume", "horizon", "all", "some", "in"}
+             "assume", "horizon", "all", "some", "in", "reads"}
 
 
 def to_rimmp(spec: Tlsf) -> str:
     """The mission game of ``spec`` (see the module doc) as ``.rimmp`` text."""
     names = {n: (f"s_{n}" if n in _RESERVED else n) for n in spec.inputs + spec.outputs}
-    free = lambda vs: "".join(f" & ({names[v]}' | !{names[v]}')" for v in vs)  # noqa: E731
+
+    def free(vs: tuple[str, ...]) -> str:     # every value of vs, the others kept
+        return " & ".join(f"({names[v]}' | !{names[v]}')" for v in vs) or "true"
     lines = [f"# {spec.source}" if spec.source else "# generated",
-             f"# TLSF (Mealy) as an alternating mission game: rimmp_fm/bench/tlsf.py",
+             "# TLSF (Mealy) as a mission game read by rounds: rimmp_fm/bench/tlsf.py",
              f"# status (SYNTCOMP): {spec.status or 'unknown'}",
              f"# outputs: {' '.join(spec.outputs)}",
              f"# tlsf (Spot syntax): {spot_text(objective(spec))}",
              f"spec {spec.name}", "", "mission {"]
     lines += [f"  var {names[v]} : bool" for v in spec.inputs + spec.outputs]
-    lines += [f"  var {MARK} : bool",
-              "  init " + " & ".join([f"!{names[v]}" for v in spec.inputs + spec.outputs]
-                                     + [f"!{MARK}"]),
-              "  system {", f"    outputs: true -> !{MARK}'{free(spec.outputs)}", "  }",
-              "  environment {", f"    inputs: true -> {MARK}'{free(spec.inputs)}", "  }",
-              f"  guarantee X X ({mission_text(objective(spec), names.get)})", "}"]
+    lines += ["  init " + " & ".join(f"!{names[v]}" for v in spec.inputs + spec.outputs),
+              "  system {", f"    outputs: true -> {free(spec.outputs)}", "  }",
+              "  environment {", f"    inputs: true -> {free(spec.inputs)}", "  }",
+              "  reads rounds",
+              f"  guarantee {mission_text(objective(spec), names.get)}", "}"]
     return "\n".join(lines) + "\n"
 
 
