@@ -218,6 +218,8 @@ class Moves:
         self._primed: dict[int, tuple[Any, list[str]]] = {}
         self._cache: dict[tuple[int, Key], set[Key]] = {}
         self._fns: dict[int, tuple[Any, Any]] = {}
+        self._read: dict[int, tuple[Any, tuple[str, ...] | None]] = {}   # keeps cmd alive
+        self._allowed: dict[tuple[int, tuple[Any, ...]], list[tuple[Any, ...]]] = {}
 
     def _holds(self, f: Any) -> Any:
         """:func:`compile_holds` of ``f``, once per formula object."""
@@ -242,15 +244,35 @@ class Moves:
                 and all(s[n] == s2[n] for n in self.names if n not in primed))
 
     def command_successors(self, cmd: Any, s: State) -> Iterator[State]:
-        """Every s2 with ``legal(cmd, s, s2)``, enumerating only the primed variables."""
+        """Every s2 with ``legal(cmd, s, s2)``, enumerating only the primed variables.
+
+        The effect's verdict depends only on the variables it reads unprimed and
+        on the primed ones (the frame rule fixes the rest), so the allowed primed
+        values are enumerated once per valuation of the variables it reads."""
         if self._holds(cmd.guard)(s) is not True:
             return
         primed = self.primed(cmd)
-        effect = self._holds(cmd.effect)
-        for vals in itertools.product(*(self.domains[n] for n in primed)):
-            s2 = {**s, **dict(zip(primed, vals))}
-            if effect(s, s2) is True:
-                yield s2
+        reads = self._reads(cmd)
+        key = (id(cmd), tuple(s.get(n) for n in reads)) if reads is not None else None
+        allowed = self._allowed.get(key) if key is not None else None
+        if allowed is None:
+            effect = self._holds(cmd.effect)
+            allowed = [vals for vals in itertools.product(*(self.domains[n] for n in primed))
+                       if effect(s, {**s, **dict(zip(primed, vals))}) is True]
+            if key is not None:
+                self._allowed[key] = allowed
+        for vals in allowed:
+            yield {**s, **dict(zip(primed, vals))}
+
+    def _reads(self, cmd: Any) -> tuple[str, ...] | None:
+        """The mission variables ``cmd``'s effect reads unprimed (None if it names
+        anything else: then nothing is shared between states)."""
+        if id(cmd) not in self._read:
+            names = {n.key for n in A.walk(cmd.effect)
+                     if isinstance(n, (A.Var, A.Prop)) and not n.primes}
+            self._read[id(cmd)] = (cmd, tuple(sorted(names))
+                                   if names <= set(self.names) else None)
+        return self._read[id(cmd)][1]
 
     def successors(self, cmds: Sequence[Any], s: State) -> set[Key]:
         key = (id(cmds), _key(s))

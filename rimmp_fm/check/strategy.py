@@ -28,8 +28,8 @@ system (owner "sys") and dually for a counter-strategy (owner "env"):
    paths end where the opponent has no move, which that opponent loses.
    Under the round reading (``reads rounds``) the word of a path is the
    sequence of the states its system moves enter, one letter per round
-   (environment move, then system move): the graph is read round by round,
-   from environment node to environment node.
+   (environment move, then system move): the automaton is padded so that it
+   reads only the letters of the system's edges (:func:`_skip_padded`).
 
 Returns a :class:`CheckResult` listing every failure (unified-planning's
 ``ValidationResult`` habit) instead of raising.
@@ -274,38 +274,43 @@ def _check_ltl(graph: dict[str, Any], nodes: dict[Any, Any], formula: Any, owner
         if k not in by_state:
             by_state[k] = letter(i)
         labels[i] = by_state[k]
+    for i in graph["initial"]:
+        aut.new_edge(start, state[i], labels[i])
+    for a, b, _ in graph["edges"]:
+        aut.new_edge(state[a], state[b], labels[b])
     if rounds:
-        for a, c in _rounds(graph, nodes):
-            aut.new_edge(start if a is _START else state[a], state[c], labels[c])
-    else:
-        for i in graph["initial"]:
-            aut.new_edge(start, state[i], labels[i])
-        for a, b, _ in graph["edges"]:
-            aut.new_edge(state[a], state[b], labels[b])
+        bad = _skip_padded(spot, buddy, bad)
     if aut.intersects(bad):
         run = aut.intersecting_word(bad)
         what = "violates" if owner == "sys" else "satisfies"
         res.fail("objective", f"an outcome {what} the mission: {run}")
 
 
-_START = object()   # the rounds' source before the first round (no node's id)
+def _skip_padded(spot: Any, buddy: Any, aut: Any) -> Any:
+    """``aut`` reading only every other letter after the first, for the round reading.
 
-
-def _rounds(graph: dict[str, Any], nodes: dict[Any, Any]) -> list[tuple[Any, Any]]:
-    """The rounds of the graph as (from, to) pairs of environment-turn nodes: ``a ->
-    b -> c``, an environment move then a system move (turns alternate and initial
-    nodes are environment nodes: checked before); ``from`` is ``_START`` for the rounds
-    of an initial node, whose own state no letter reads."""
-    succ: dict[Any, list[Any]] = {}
-    for a, b, _ in graph["edges"]:
-        succ.setdefault(a, []).append(b)
-    out: dict[tuple[Any, Any], None] = {}    # a set in a fixed order (the graph's)
-    for a in graph["initial"]:
-        out.update(((_START, c), None) for b in succ.get(a, ()) for c in succ.get(b, ()))
-    for a, b, _ in graph["edges"]:
-        if nodes[a]["turn"] == "env":
-            out.update(((a, c), None) for c in succ.get(b, ()))
-    return list(out)
+    The graph's automaton reads one letter per edge: into an initial node, then an
+    environment move, a system move, and so on; only the system moves' letters are
+    the rounds'.  The padded automaton has two copies of ``aut``'s states: from
+    ``skip[q]`` any letter leads to ``read[q]``, from ``read[q]`` ``aut``'s own edges
+    (conditions and marks) lead to ``skip[q']``, and a new initial state skips the
+    first letter into ``skip[init]``.  The skipped edges carry no mark, so the marks
+    seen infinitely often on a run are those of ``aut``'s run on the rounds' letters:
+    the same acceptance, whatever ``aut``'s condition."""
+    out = spot.make_twa_graph(aut.get_dict())
+    out.copy_ap_of(aut)
+    out.set_acceptance(aut.num_sets(), aut.get_acceptance())
+    n = aut.num_states()
+    skip = [out.new_state() for _ in range(n)]
+    read = [out.new_state() for _ in range(n)]
+    start = out.new_state()
+    out.set_init_state(start)
+    out.new_edge(start, skip[aut.get_init_state_number()], buddy.bddtrue)
+    for q in range(n):
+        out.new_edge(skip[q], read[q], buddy.bddtrue)
+        for e in aut.out(q):
+            out.new_edge(read[q], skip[e.dst], e.cond, e.acc)
+    return out
 
 
 __all__ = ["check_outcome", "CheckResult", "Evidence", "holds", "replay", "reachable"]

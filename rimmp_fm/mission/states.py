@@ -123,23 +123,52 @@ class CompiledCommand:
     domains: tuple[tuple, ...]       # their domains
     #: per primed position, s -> the values the effect may give it (None: any), or None
     pins: tuple | None = None
+    #: the state positions the effect reads unprimed (None: unknown, nothing is cached)
+    reads: tuple[int, ...] | None = None
+    #: values of ``reads`` -> the combinations of primed values the effect allows
+    _combos: dict = field(default_factory=dict, compare=False, repr=False)
 
     @classmethod
     def of(cls, cmd: Command, space: StateSpace, pins: bool = True) -> "CompiledCommand":
         primed = tuple(space.index[n] for n in primed_variables(cmd.effect)
                        if n in space.index)
         cands = _candidates(cmd.effect, space) if pins else {}
+        read = {n.key for n in A.walk(cmd.effect) if isinstance(n, (A.Var, A.Prop))
+                and not n.primes}
+        reads = tuple(sorted(space.index[n] for n in read)) if read <= set(space.index) \
+            else None
         return cls(cmd.name, space.compile(cmd.guard), space.compile(cmd.effect, True), primed,
                    tuple(space.domains[i] for i in primed),
-                   tuple(cands.get(i) for i in primed) if cands else None)
+                   tuple(cands.get(i) for i in primed) if cands else None, reads)
 
     def enabled(self, s: tuple) -> bool:
         return self.guard(s, None)
 
     def successors(self, s: tuple) -> list[tuple]:
-        """Every s' the command may lead to from ``s`` (empty if disabled)."""
+        """Every s' the command may lead to from ``s`` (empty if disabled).
+
+        The effect's verdict on (s, s') depends only on the positions it reads
+        unprimed and on the primed ones, so the allowed combinations of primed
+        values are computed once per valuation of ``reads`` (once in all for an
+        effect that reads nothing unprimed, such as ``(a' | !a') & (b' | !b')``)."""
         if not self.guard(s, None):
             return []
+        key = None if self.reads is None else tuple(s[i] for i in self.reads)
+        combos = self._combos.get(key) if key is not None else None
+        if combos is None:
+            combos = self._allowed(s)
+            if key is not None:
+                self._combos[key] = combos
+        out = []
+        base = list(s)
+        for combo in combos:
+            for i, v in zip(self.primed, combo):
+                base[i] = v
+            out.append(tuple(base))
+        return out
+
+    def _allowed(self, s: tuple) -> list[tuple]:
+        """The combinations of primed values the effect allows from ``s``."""
         out = []
         base = list(s)
         domains = self.domains
@@ -150,9 +179,8 @@ class CompiledCommand:
         for combo in itertools.product(*domains):
             for i, v in zip(self.primed, combo):
                 base[i] = v
-            s2 = tuple(base)
-            if self.effect(s, s2):
-                out.append(s2)
+            if self.effect(s, tuple(base)):
+                out.append(combo)
         return out
 
 

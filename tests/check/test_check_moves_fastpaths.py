@@ -53,3 +53,55 @@ def test_int_domain_membership_is_the_general_test():
         for v in values:
             assert _in_domain(v, dom) == general(v, dom), (v, dom)
     assert Moves([]).names == []
+
+
+SHARED = """spec shared
+mission {
+  var x : 0..3
+  var y : bool
+  var z : bool
+  init x = 0
+  system { s: y -> (x' = x + 1 | x' = 0) & (z' | !z') }
+  environment { free: true -> (y' | !y') & (z' | !z')
+                reads_x: x < 3 -> (y' <-> x = 1) | x' = x }
+  guarantee G F x = 0
+}
+"""
+
+
+def _brute(cmd, s, names, domains):
+    """Every s2 the effect allows from s, each primed combination evaluated afresh."""
+    import itertools
+    primed = sorted({n.key for n in rimmp_fm.logic.ast.walk(cmd.effect)
+                     if isinstance(n, (rimmp_fm.logic.ast.Var, rimmp_fm.logic.ast.Prop))
+                     and n.primes})
+    if holds(cmd.guard, s) is not True:
+        return set()
+    out = set()
+    for vals in itertools.product(*(domains[n] for n in primed)):
+        s2 = {**s, **dict(zip(primed, vals))}
+        if holds(cmd.effect, s, s2) is True:
+            out.add(tuple(sorted(s2.items())))
+    return out
+
+
+def test_successors_shared_between_states_that_agree_on_what_the_effect_reads():
+    # the checker and the arena builder both enumerate an effect's primed values once per
+    # valuation of the variables it reads unprimed; the successors must be the brute
+    # force ones from every state, in any order of the states
+    from rimmp_fm.mission.states import StateSpace, compile_commands
+    spec = rimmp_fm.load_spec(SHARED)
+    cmds = _commands(spec)
+    mv = Moves(spec.mission.variables)
+    space = StateSpace.of(spec.mission.variables)
+    compiled = compile_commands(cmds, space)
+    states = mv.all
+    random.Random(3).shuffle(states)
+    for s in states:
+        for c, cc in zip(cmds, compiled):
+            want = _brute(c, s, mv.names, mv.domains)
+            got = {tuple(sorted(t.items())) for t in mv.command_successors(c, s)}
+            assert got == want, (c.name, s)
+            arena = {tuple(sorted(zip(space.names, t)))
+                     for t in cc.successors(tuple(s[n] for n in space.names))}
+            assert arena == want, (c.name, s)
