@@ -21,8 +21,11 @@ from dataclasses import dataclass
 def checker_options(edges: int) -> tuple[str, ...]:
     """What the strategy checker asks Spot for, for an outcome graph of ``edges`` edges:
     any automaton by the cheapest translation, unless the graph is large enough for a
-    smaller automaton to pay (the product is about |edges| x |automaton|)."""
-    return ("any", "low") if edges < 20_000 else ("low",)
+    smaller automaton to pay (the product is about |edges| x |automaton|).  Then still
+    "any" acceptance: Spot's generalized Büchi translation can take 300x longer on a
+    formula the "any" route translates at once (SYNTCOMP's ltl2dpa22: 10.8 s against
+    0.03 s)."""
+    return ("any", "low") if edges < 20_000 else ("any", "medium")
 
 
 @dataclass(frozen=True)

@@ -100,7 +100,7 @@ def test_a_legal_strategy_that_loses_a_round_is_rejected_by_the_checker():
 def test_tulip_declares_and_refuses_the_round_reading_before_any_work():
     assert get_game("tulip").capabilities["rounds"] is False
     assert get_game("spot").capabilities["rounds"] is True
-    with pytest.raises(RimmpError, match="reads rounds.*spot"):
+    with pytest.raises(RimmpError, match="round reading.*spot"):
         synthesize(mission("G (a -> F b)"), game="tulip")
 
 

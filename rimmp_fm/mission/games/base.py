@@ -62,8 +62,9 @@ def refuse_reading(backend: GameBackend, rounds: bool) -> None:
     """RimmpError if the mission reads rounds and ``backend`` cannot (its ``rounds``
     capability): a backend never solves a game under a reading it does not implement."""
     if rounds and not backend.capabilities.get("rounds", False):
-        raise RimmpError(f"the {backend.name} game backend reads every visited state; this "
-                         "mission reads rounds ('reads rounds'): use the spot backend")
+        raise RimmpError(f"the {backend.name} game backend reads every visited state, and "
+                         "this mission needs the round reading ('reads rounds'): use the "
+                         "spot backend")
 
 
 _LOADERS: dict[str, Callable[[], GameBackend]] = {}
