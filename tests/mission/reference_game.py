@@ -11,7 +11,9 @@ Semantics (DESIGN.md "Mission game"): turn-based, environment first, from
 every state allowed by ``init``; a player with no enabled move loses; the word
 is the sequence of all visited states, starting with the initial env-turn
 state; a command ``g -> e`` leads from s to every s' with e(s, s') where the
-variables primed nowhere in e keep their value.
+variables primed nowhere in e keep their value.  Under the round reading
+(``reads rounds``) the word is the sequence of the states the system's moves
+enter: the initial vertices and the system-turn vertices read no letter.
 
 Also: :class:`RandomMission`, a generator of random small games (random
 formula trees over G, F, X, U, R, W, GF, FG, assume -> guarantee, disjunctive
@@ -278,19 +280,25 @@ def product(mission: Mission, formula=None, task=None):
     WIN, LOSE = ("sink", "sys wins"), ("sink", "env wins")
     succ[WIN], owner[WIN], prio[WIN] = [WIN], SYS_PLAYER, 0
     succ[LOSE], owner[LOSE], prio[LOSE] = [LOSE], SYS_PLAYER, 1
-    init = [(s, "env", dpa.q0) for s in game.initial]
+    rounds = mission.reads == "rounds"
+    # "start": the environment's turn at an initial state (a vertex of its own: under the
+    # round reading it reads no letter, while a later visit of the same state does)
+    init = [(s, "start" if rounds else "env", dpa.q0) for s in game.initial]
     todo = list(init)
     seen = set(todo)
     while todo:
         v = todo.pop()
         s, turn, q = v
-        q2, pr = dpa.step(q, s)
+        if rounds and turn != "env":   # priority 0: the least, decides no infinite play
+            q2, pr = q, 0
+        else:
+            q2, pr = dpa.step(q, s)
         prio[v] = pr
-        owner[v] = ENV_PLAYER if turn == "env" else SYS_PLAYER
-        nxt = game.env[s] if turn == "env" else game.sys[s]
-        other = "sys" if turn == "env" else "env"
+        owner[v] = SYS_PLAYER if turn == "sys" else ENV_PLAYER
+        nxt = game.sys[s] if turn == "sys" else game.env[s]
+        other = "env" if turn == "sys" else "sys"
         if not nxt:   # the mover has no move: it loses
-            succ[v] = [WIN if turn == "env" else LOSE]
+            succ[v] = [LOSE if turn == "sys" else WIN]
             continue
         succ[v] = [(s2, other, q2) for s2 in nxt]
         for w in succ[v]:

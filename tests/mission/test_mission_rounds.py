@@ -120,3 +120,30 @@ def test_a_mission_reads_states_or_rounds_and_nothing_else(tmp_path, capsys):
     assert main(["parse", str(f)]) == 2
     err = capsys.readouterr().err
     assert f"{f}:8:7:" in err and "'states'" in err and "'rounds'" in err
+
+
+ROUND_SEEDS = range(120)
+
+
+@pytest.mark.parametrize("seed", ROUND_SEEDS)
+def test_spot_agrees_with_the_reference_solver_under_the_round_reading(seed):
+    # the same random games as tests/mission/test_mission_reference.py, read by rounds;
+    # the reference (tests/mission/reference_game.py) shares no code with the backend
+    import dataclasses
+
+    from reference_game import RandomMission, solve
+    m = dataclasses.replace(RandomMission(seed).mission(), reads="rounds")
+    expected = solve(m)
+    res = synthesize(m, game="spot")    # raises if the checker rejects its answer
+    assert res.realizable is expected and res.check.ok
+
+
+def test_the_round_reading_changes_answers_of_random_games():
+    # not a renamed copy of the state reading: on some games the answers differ
+    import dataclasses
+
+    from reference_game import RandomMission, solve
+    pairs = [(solve(m), solve(dataclasses.replace(m, reads="rounds")))
+             for m in (RandomMission(s).mission() for s in ROUND_SEEDS)]
+    assert sum(a != b for a, b in pairs) >= 3
+    assert 20 <= sum(b for _, b in pairs) <= len(pairs) - 20
