@@ -9,7 +9,9 @@
    So the word read by D is the sequence of all visited states, starting with
    the initial env-turn state (DESIGN.md).  A dead end (no move) gets one
    edge to a sink won by the other player.  A virtual environment vertex
-   leads to every initial state: the system must win from each.
+   leads to every initial state: the system must win from each.  Under the
+   round reading (``reads rounds``) D is padded first (:func:`round_automaton`)
+   so that it reads only the letters of the states system moves enter.
 3. ``spot.solve_parity_game`` (Zielonka, max odd: player 1 = the system wins
    iff the largest colour seen infinitely often is odd) gives the winning
    regions and positional strategies on the product; D's state is the
@@ -355,11 +357,15 @@ class SpotGame:
         certificate, not per edge of the product)."""
         follower = SYS if realizable else ENV
         root = game.get_init_state_number()
+        # arena-automaton state of each product state, as a Python list: indexing Spot's
+        # vector of pairs costs a wrapper object per access (twice per edge here)
+        where = [a for a, _ in pairs] + [None] * (len(nodes) - len(pairs))
 
         def edge_key(e):
-            if nodes[e.dst] is None:          # into a sink: a dead end, no outcome edge
+            dst = e.dst
+            if nodes[dst] is None:            # into a sink: a dead end, no outcome edge
                 return None
-            return nodes[e.dst], names[(pairs[e.src][0], pairs[e.dst][0])]
+            return nodes[dst], names[(where[e.src], where[dst])]
         keyv = {n: v for v, n in enumerate(nodes) if n is not None}
 
         def successors(k):
