@@ -65,6 +65,8 @@ STRATEGY_CHECK = ("the outcome graph is re-checked by the trusted core's strateg
                   "(rimmp_fm.check.strategy): alternating turns, initial states, every move a "
                   "real one (guarded commands by enumeration under the frame rule), and the "
                   "product with a Büchi automaton of the {neg}objective empty (Spot)")
+ROUNDS_CHECK = (", the objective read by rounds (one letter per environment move and "
+                "system move: the state the system's move enters)")
 MOVES_CHECK = ("; every computed system move's plan is re-checked by the plan checker from "
                "its source to its target state, with K at most the mission's horizon")
 REFUTED_REASON = ("the counter-strategy is checked, but that the system has no other move "
@@ -254,6 +256,8 @@ class MissionClaim:
     status: GameStatus
     computed: bool
     refuted: int = 0          # number of refuted pairs recorded (computed, unrealizable)
+    rounds: bool = False      # the objective read by rounds ('reads rounds'; the key
+    #                           "reads" is written only then, so other bundles keep theirs)
 
     id = "mission"
     kind = ClaimKind.MISSION
@@ -279,11 +283,14 @@ class MissionClaim:
         d: dict[str, Any] = {"id": self.id, "kind": str(self.kind), "files": files,
                              "claim": str(self.status), "status": str(self.status),
                              "computed_moves": self.computed, "certified": self.certified}
+        if self.rounds:
+            d["reads"] = "rounds"
         if self.status == GameStatus.UNKNOWN:
             d["evidence"] = str(Evidence.NONE)
             return d
         how = STRATEGY_CHECK.format(neg="negated " if self.status == GameStatus.REALIZABLE
-                                    else "") + (MOVES_CHECK if self.computed else "")
+                                    else "") + (ROUNDS_CHECK if self.rounds else "") + \
+            (MOVES_CHECK if self.computed else "")
         d.update(evidence=str(Evidence.CHECKED), how=how)
         if self.rests_on_refuted:
             d.update(refuted_pairs=self.refuted, reason=REFUTED_REASON)
@@ -296,7 +303,10 @@ class MissionClaim:
         if not isinstance(computed, bool):
             raise ValueError("'computed_moves' must be true or false")
         refuted = _int(d.get("refuted_pairs", 0), "refuted_pairs")
-        return cls(status, computed, refuted or 0)
+        reads = d.get("reads", "states")
+        if reads not in ("states", "rounds"):
+            raise ValueError("'reads' must be 'states' or 'rounds'")
+        return cls(status, computed, refuted or 0, reads == "rounds")
 
 
 @dataclass(frozen=True)
@@ -454,7 +464,7 @@ def mission_claim(res: Any) -> MissionClaim:
     computed = bool(res.arena.computed)
     refuted = len(getattr(res.arena, "refuted", ()) or ()) \
         if status == GameStatus.UNREALIZABLE and computed else 0
-    return MissionClaim(status, computed, refuted)
+    return MissionClaim(status, computed, refuted, bool(getattr(res.arena, "rounds", False)))
 
 
 def _confirmed(rows: list[dict[str, Any]]) -> str:

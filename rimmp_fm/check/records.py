@@ -73,9 +73,13 @@ def spec_name(spec: Any, m: Mapping[str, Any]) -> list[AuditFailure]:
 
 
 def mission_shape(spec: Any, c: MissionClaim) -> list[AuditFailure]:
-    """The mission claim's kind of moves is the spec's (computed iff no system block)."""
+    """The mission claim's kind of moves is the spec's (computed iff no system block),
+    and so is its reading (``reads rounds`` or every state)."""
     if c.computed != (spec.mission.system is None):
         return [failure(MANIFEST, "computed_moves does not match the spec's mission", c.id)]
+    if c.rounds != (getattr(spec.mission, "reads", "states") == "rounds"):
+        return [failure(MANIFEST, "the claim's reading ('reads') is not the spec's mission's",
+                        c.id)]
     return []
 
 

@@ -147,3 +147,24 @@ def test_the_round_reading_changes_answers_of_random_games():
              for m in (RandomMission(s).mission() for s in ROUND_SEEDS)]
     assert sum(a != b for a, b in pairs) >= 3
     assert 20 <= sum(b for _, b in pairs) <= len(pairs) - 20
+
+
+def test_a_bundle_of_a_round_mission_says_so_and_a_claim_without_the_reading_is_rejected(
+        tmp_path, capsys):
+    import json
+    spec = tmp_path / "r.rimmp"
+    spec.write_text(abstract_spec(FREE + "reads rounds\nguarantee G (a <-> b)", "r"))
+    out = tmp_path / "bundle"
+    assert main(["check", str(spec), "--out", str(out), "--jobs", "1", "--quiet"]) == 0
+    manifest = json.loads((out / "manifest.json").read_text())
+    claim = next(c for c in manifest["claims"] if c["id"] == "mission")
+    assert claim["reads"] == "rounds" and "read by rounds" in claim["how"]
+    assert main(["audit", str(out), "--quiet"]) == 0
+    del claim["reads"]          # the claim now says the objective reads every state
+    from rimmp_fm.check.claims import ROUNDS_CHECK
+    claim["how"] = claim["how"].replace(ROUNDS_CHECK, "")
+    (out / "manifest.json").write_text(json.dumps(manifest, indent=2))
+    capsys.readouterr()
+    assert main(["audit", str(out), "--quiet"]) == 1
+    said = capsys.readouterr()
+    assert "the claim's reading ('reads') is not the spec's mission's" in said.out + said.err
