@@ -168,3 +168,17 @@ def test_a_bundle_of_a_round_mission_says_so_and_a_claim_without_the_reading_is_
     assert main(["audit", str(out), "--quiet"]) == 1
     said = capsys.readouterr()
     assert "the claim's reading ('reads') is not the spec's mission's" in said.out + said.err
+
+
+def test_a_mission_over_a_task_does_not_take_the_round_reading():
+    from pathlib import Path
+
+    from rimmp_fm import SpecError
+    text = (Path(__file__).resolve().parents[2] / "specs" / "warehouse.rimmp").read_text()
+    head = "mission for R1 using carry {"
+    assert head in text
+    bad = text.replace(head, head + "\n  reads rounds", 1)
+    line = bad[:bad.index("reads rounds")].count("\n") + 1
+    with pytest.raises(SpecError, match="'reads rounds' is for missions that declare") as e:
+        rimmp_fm.load_spec(bad)
+    assert f":{line}:3:" in str(e.value)
