@@ -26,6 +26,10 @@ system (owner "sys") and dually for a counter-strategy (owner "env"):
    the graph with a Büchi automaton of ¬φ is empty; dually, for a
    counter-strategy the product with an automaton of φ is empty.  Finite
    paths end where the opponent has no move, which that opponent loses.
+   Under the round reading (``reads rounds``) the word of a path is the
+   sequence of the states its system moves enter, one letter per round
+   (environment move, then system move): the automaton is padded so that it
+   reads only the letters of the system's edges (:func:`_skip_padded`).
 
 Returns a :class:`CheckResult` listing every failure (unified-planning's
 ``ValidationResult`` habit) instead of raising.
@@ -161,7 +165,8 @@ def check_outcome(mission: Any, graph: dict[str, Any], formula: Any = None,
             if turn == "sys" and sys_cmds is None:
                 _check_unplanned(i, s, want, moves, evidence, reach, res)
     if res.ok:
-        _check_ltl(graph, nodes, formula, owner, res)
+        _check_ltl(graph, nodes, formula, owner, res,
+                   rounds=getattr(mission, "reads", "states") == "rounds")
     res.checked = {"owner": owner, "nodes": len(nodes), "edges": len(graph["edges"])}
     return res
 
@@ -239,7 +244,7 @@ def _legal_move(turn: str, name: str, s: State, s2: State, env_cmds: Any, sys_cm
 
 # ------------------------------------------------------------ LTL via Spot
 def _check_ltl(graph: dict[str, Any], nodes: dict[Any, Any], formula: Any, owner: str,
-               res: CheckResult) -> None:
+               res: CheckResult, rounds: bool = False) -> None:
     import spot  # untyped: pyproject.toml [tool.mypy] ignores missing imports of spot.*
     import buddy  # type: ignore[import-not-found]  # noqa: I001 (Spot's BDD library, after spot)
     text, atoms = spot_text(formula)
@@ -273,10 +278,39 @@ def _check_ltl(graph: dict[str, Any], nodes: dict[Any, Any], formula: Any, owner
         aut.new_edge(start, state[i], labels[i])
     for a, b, _ in graph["edges"]:
         aut.new_edge(state[a], state[b], labels[b])
+    if rounds:
+        bad = _skip_padded(spot, buddy, bad)
     if aut.intersects(bad):
         run = aut.intersecting_word(bad)
         what = "violates" if owner == "sys" else "satisfies"
         res.fail("objective", f"an outcome {what} the mission: {run}")
+
+
+def _skip_padded(spot: Any, buddy: Any, aut: Any) -> Any:
+    """``aut`` reading only every other letter after the first, for the round reading.
+
+    The graph's automaton reads one letter per edge: into an initial node, then an
+    environment move, a system move, and so on; only the system moves' letters are
+    the rounds'.  The padded automaton has two copies of ``aut``'s states: from
+    ``skip[q]`` any letter leads to ``read[q]``, from ``read[q]`` ``aut``'s own edges
+    (conditions and marks) lead to ``skip[q']``, and a new initial state skips the
+    first letter into ``skip[init]``.  The skipped edges carry no mark, so the marks
+    seen infinitely often on a run are those of ``aut``'s run on the rounds' letters:
+    the same acceptance, whatever ``aut``'s condition."""
+    out = spot.make_twa_graph(aut.get_dict())
+    out.copy_ap_of(aut)
+    out.set_acceptance(aut.num_sets(), aut.get_acceptance())
+    n = aut.num_states()
+    skip = [out.new_state() for _ in range(n)]
+    read = [out.new_state() for _ in range(n)]
+    start = out.new_state()
+    out.set_init_state(start)
+    out.new_edge(start, skip[aut.get_init_state_number()], buddy.bddtrue)
+    for q in range(n):
+        out.new_edge(skip[q], read[q], buddy.bddtrue)
+        for e in aut.out(q):
+            out.new_edge(read[q], skip[e.dst], e.cond, e.acc)
+    return out
 
 
 __all__ = ["check_outcome", "CheckResult", "Evidence", "holds", "replay", "reachable"]
