@@ -52,6 +52,13 @@ class Simplex:
         s = self.forms.get(key)
         if s is not None:
             return s
+        if len(coefs) == 1 and coefs[0][1] == 1:
+            # x itself: a bound on x needs no row (most atoms are x <= c: walls, boxes)
+            x = self.names.get(coefs[0][0])
+            if x is None:
+                x = self.names[coefs[0][0]] = self._new()
+            self.forms[key] = x
+            return x
         row: dict[int, Fraction] = {}
         for name, c in coefs:
             x = self.names.get(name)

@@ -21,7 +21,7 @@ from typing import Any
 
 from ..check.unsat import FORMAT, VERSION
 from ..check.unsat_encode import Query
-from .simplex import Simplex
+from .simplex import Delta, Simplex
 
 
 @dataclass
@@ -33,6 +33,7 @@ class Proved:
     seconds: float = 0.0
     conflicts: int = 0
     lemmas: int = 0
+    relaxed_sat: bool = False    # the query without the obstacles was tried: satisfiable
 
 
 def _q(x: Fraction) -> str | int:
@@ -43,7 +44,9 @@ class _Solver:
     def __init__(self, q: Query, deadline: float | None, max_conflicts: int):
         self.q, self.deadline, self.max_conflicts = q, deadline, max_conflicts
         n = q.nvars
-        self.val: list[int] = [0] * (n + 1)     # 1 true, -1 false, 0 open
+        # the value of every *literal*, indexed by the literal itself: 1..n positive,
+        # and -v wraps to 2n+1-v (no clash), so no abs() and sign flip per look-up
+        self.val: list[int] = [0] * (2 * n + 1)   # 1 true, -1 false, 0 open
         self.level = [0] * (n + 1)
         self.reason = [0] * (n + 1)
         self.pos = [0] * (n + 1)
@@ -61,9 +64,14 @@ class _Solver:
         self.phase = [False] * (n + 1)
         self.heap = [(0.0, v) for v in range(1, n + 1)]
         self.simplex = Simplex()
-        self.slack: dict[int, int] = {}
+        # per atom variable: its slack and the δ-bounds of the literal's two
+        # polarities (made once: Fractions are dear to build on every assignment)
+        self.bounds: list[tuple[int, Delta, Delta] | None] = [None] * (n + 1)
         for v, atom in q.atoms.items():
-            self.slack[v] = self.simplex.slack(atom.coefs)
+            c = atom.const
+            self.bounds[v] = (self.simplex.slack(atom.coefs),
+                              (c, Fraction(-1 if atom.strict else 0)),
+                              (c, Fraction(0 if atom.strict else 1)))
         self.synced = 0
         self.conflicts = 0
         self.units: list[int] = []
@@ -85,12 +93,12 @@ class _Solver:
         self.watch.setdefault(cl[1], []).append(cid)
 
     def _value(self, lit: int) -> int:
-        v = self.val[abs(lit)]
-        return v if lit > 0 else -v
+        return self.val[lit]
 
     def _assign(self, lit: int, reason: int) -> None:
         v = abs(lit)
-        self.val[v] = 1 if lit > 0 else -1
+        self.val[lit] = 1
+        self.val[-lit] = -1
         self.level[v] = len(self.lim)
         self.reason[v] = reason
         self.pos[v] = len(self.trail)
@@ -98,53 +106,54 @@ class _Solver:
 
     def _propagate(self, head: int) -> tuple[int, int | None]:
         """Unit propagation from trail index ``head``: (new head, conflict clause or None)."""
-        while head < len(self.trail):
-            false = -self.trail[head]
+        trail, val, clauses, watch = self.trail, self.val, self.clauses, self.watch
+        while head < len(trail):
+            false = -trail[head]
             head += 1
-            ws = self.watch.get(false, [])
+            ws = watch.get(false)
+            if not ws:
+                continue
             keep: list[int] = []
-            i = 0
-            while i < len(ws):
+            i, n = 0, len(ws)
+            while i < n:
                 cid = ws[i]
                 i += 1
-                cl = self.clauses[cid]
+                cl = clauses[cid]
                 if cl[0] == false:
                     cl[0], cl[1] = cl[1], cl[0]
-                if self._value(cl[0]) == 1:
+                first = cl[0]
+                if val[first] == 1:
                     keep.append(cid)
                     continue
                 for j in range(2, len(cl)):
-                    if self._value(cl[j]) != -1:
+                    if val[cl[j]] != -1:
                         cl[1], cl[j] = cl[j], cl[1]
-                        self.watch.setdefault(cl[1], []).append(cid)
+                        watch.setdefault(cl[1], []).append(cid)
                         break
                 else:
                     keep.append(cid)
-                    if self._value(cl[0]) == -1:
+                    if val[first] == -1:
                         keep.extend(ws[i:])
-                        self.watch[false] = keep
+                        watch[false] = keep
                         return head, cid
-                    self._assign(cl[0], cid)
-            self.watch[false] = keep
+                    self._assign(first, cid)
+            watch[false] = keep
         return head, None
 
     # ------------------------------------------------------------ theory
     def _theory(self) -> list[tuple[int, Fraction]] | None:
-        sx = self.simplex
-        while self.synced < len(self.trail):
-            lit = self.trail[self.synced]
+        sx, trail, bounds = self.simplex, self.trail, self.bounds
+        while self.synced < len(trail):
+            lit = trail[self.synced]
             self.synced += 1
-            v = abs(lit)
-            atom = self.q.atoms.get(v)
-            if atom is None:
+            b = bounds[lit if lit > 0 else -lit]
+            if b is None:
                 continue
-            if lit > 0:     # e <= c  /  e < c
-                got = sx.bound(self.slack[v], True, (atom.const, Fraction(-1 if atom.strict else 0)), lit)
-            else:           # e > c  /  e >= c
-                got = sx.bound(self.slack[v], False, (atom.const, Fraction(0 if atom.strict else 1)), lit)
+            # e <= c / e < c (positive literal); e > c / e >= c (negative)
+            got = sx.bound(b[0], True, b[1], lit) if lit > 0 else sx.bound(b[0], False, b[2], lit)
             if got is not None:
                 return got
-        return sx.check()
+        return sx.check() if sx.dirty else None
 
     def _lemma(self, expl: list[tuple[int, Fraction]]) -> int:
         merged: dict[int, Fraction] = {}
@@ -170,7 +179,7 @@ class _Solver:
         for lit in self.trail[cut:]:
             v = abs(lit)
             self.phase[v] = lit > 0
-            self.val[v] = 0
+            self.val[lit] = self.val[-lit] = 0
             heapq.heappush(self.heap, (-self.act[v], v))
         del self.trail[cut:]
         self.simplex.undo(self.marks[level])
@@ -252,6 +261,30 @@ class _Solver:
                 return v if self.phase[v] else -v
         return None
 
+    def seed(self, lemmas: "list[Lemma]") -> None:
+        """Add theory lemmas found on another query (valid in every model: each is
+        re-checked by Farkas in the certificate) whose atoms this query has."""
+        var = {a: v for v, a in self.q.atoms.items()}
+        for atoms, mult in lemmas:
+            lits = []
+            for atom, positive in atoms:
+                v = var.get(atom)
+                if v is None:
+                    break
+                lits.append(v if positive else -v)
+            else:
+                cid = self._new(lits, "lemma")
+                self.mult[cid] = list(mult)
+                if len(lits) == 1:
+                    self.units.append(cid)
+                elif lits:
+                    self._watch(cid)
+
+    def lemmas(self) -> "list[Lemma]":
+        """Every theory lemma of this run, by atoms (to seed the next query's run)."""
+        return [([(self.q.atoms[abs(x)], x > 0) for x in self.clauses[c]], self.mult[c])
+                for c, k in self.kind.items() if k == "lemma"]
+
     def run(self) -> tuple[str, int | None]:
         if self.empty is not None:
             cid = self._new([], "step")
@@ -328,35 +361,69 @@ class _Solver:
         }
 
 
+Lemma = tuple[list[tuple[Any, bool]], list[Fraction]]   # (atom, positive) literals, multipliers
+
 RELAXED = ("obstacle ",)   # the groups the first attempt leaves out
 
 
 def prove_unsat(q: Query, timeout: float | None = None,
-                max_conflicts: int = 1_000_000, relax: bool = False) -> Proved:
+                max_conflicts: int = 1_000_000, relax: bool = False,
+                pool: list[Lemma] | None = None) -> Proved:
     """Solve the core's query ``q``; with "unsat", the certificate that refutes it.
 
     With ``relax``, first without the obstacles' clauses (as ITMP's free-space
     pre-pass does): a refutation of a subset of the query's clauses refutes the
-    query.  Off by default: measured on zigzag8, the first-found refutations are
-    the same, and the relaxed query's *sat* answers at the larger K cost 2.6x."""
+    query.  ``pool``: theory lemmas to start from (by atoms), replaced by every
+    lemma of this run (:class:`Certifier`)."""
     t0 = time.monotonic()
     deadline = None if timeout is None else t0 + timeout
     keep = [i for i, g in enumerate(q.groups) if not g.startswith(RELAXED)]
     if relax and len(keep) < len(q.clauses):
         free = Query(q.nvars, [q.clauses[i] for i in keep], q.atoms, q.names,
                      [q.groups[i] for i in keep], q.origins, q.digest)
-        got = _run(free, deadline, max_conflicts, t0)
+        got = _run(free, deadline, max_conflicts, t0, pool)
         if got.status == "unsat":
             return got
-    return _run(q, deadline, max_conflicts, t0)
+        full = _run(q, deadline, max_conflicts, t0, pool)
+        full.relaxed_sat = got.status == "sat"
+        return full
+    return _run(q, deadline, max_conflicts, t0, pool)
 
 
-def _run(q: Query, deadline: float | None, max_conflicts: int, t0: float) -> Proved:
+def _run(q: Query, deadline: float | None, max_conflicts: int, t0: float,
+         pool: list[Lemma] | None) -> Proved:
     s = _Solver(q, deadline, max_conflicts)
+    if pool:
+        s.seed(pool)
     status, final = s.run()
+    if pool is not None:
+        pool[:] = s.lemmas()
     cert = s.certificate(final) if status == "unsat" and final is not None else None
     lemmas = len(cert["lemmas"]) if cert else 0
     return Proved(status, cert, time.monotonic() - t0, s.conflicts, lemmas)
 
 
-__all__ = ["Proved", "prove_unsat"]
+class Certifier:
+    """The certifying producer of the backend registry (capability ``proves_unsat``,
+    :data:`rimmp_fm.solvers.registry.PROVERS`): :meth:`prove` one query after
+    another of one claim (K = 0, 1, …), each seeded with the theory lemmas of the
+    ones before.  A lemma is valid in every model, whatever the query (the core
+    re-checks its Farkas multipliers), so it may be reused wherever its atoms
+    occur: the walls' conflicts found at K need not be found again at K + 1.
+
+    With ``relax``, each K is first tried without the obstacles (:func:`prove_unsat`)
+    until that relaxation is satisfiable once; it is not asked again after that."""
+
+    def __init__(self, relax: bool = False, max_conflicts: int = 1_000_000):
+        self.relax, self.max_conflicts = relax, max_conflicts
+        self.pool: list[Lemma] = []
+
+    def prove(self, q: Query, timeout: float | None = None) -> Proved:
+        """:func:`prove_unsat` of ``q`` with the lemmas of the queries before."""
+        got = prove_unsat(q, timeout, self.max_conflicts, self.relax, self.pool)
+        if self.relax and got.relaxed_sat:
+            self.relax = False
+        return got
+
+
+__all__ = ["Certifier", "Proved", "prove_unsat"]
