@@ -107,7 +107,10 @@ class Cnf:
         got = atom_key(coefs, strict, const)
         if isinstance(got, bool):
             return TRUE if got else -TRUE
-        atom, positive = got
+        return self.literal(*got)
+
+    def literal(self, atom: Atom, positive: bool) -> int:
+        """The literal of a canonical atom (``positive``) or of its negation."""
         key = (tuple((n, c.numerator, c.denominator) for n, c in atom.coefs), atom.strict,
                atom.const.numerator, atom.const.denominator)   # ints hash fast, Fractions not
         v = self.by_atom.get(key)
@@ -153,7 +156,9 @@ def digest(q: Query) -> str:
     for cl in q.clauses:
         h.update((" ".join(map(str, cl)) + " 0\n").encode())
     for v in sorted(q.atoms):
-        h.update(f"a {v} {q.atoms[v].text()}\n".encode())
+        # an atom variable's name is its text (Cnf.linear), printed once there
+        name = q.names.get(v)
+        h.update(f"a {v} {name if name is not None else q.atoms[v].text()}\n".encode())
     return h.hexdigest()
 
 

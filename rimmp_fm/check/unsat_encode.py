@@ -288,17 +288,32 @@ class _Encoder:
         if self.spec.workspace is None:
             raise Unsupported("the spec has no workspace")
         c.group = "workspace"
-        walls = self.moved(self.spec.workspace.polygon.vertices, -1)
+        walls = self.canonical(self.moved(self.spec.workspace.polygon.vertices, -1))
         for k in range(self.K + 1):
-            for hx, hy, h0 in walls:
-                c.add((c.linear({f"{PX}@{k}": hx, f"{PY}@{k}": hy}, False, h0),))
+            for wall in walls:
+                c.add((self.facet(wall, k),))
         for o in self.spec.obstacles:
             c.group = f"obstacle {o.name}"
-            facets = self.moved(o.polygon.vertices, +1)
+            facets = self.canonical(self.moved(o.polygon.vertices, +1))
+            # p@i strictly outside each facet, made once per instant (each is used twice)
+            out = [[-self.facet(f, i) for f in facets] for i in range(self.K + 1)]
             for k in range(self.K + 1):
                 j = self.at(k + 1)
-                c.add([c.and_([-c.linear({f"{PX}@{i}": hx, f"{PY}@{i}": hy}, False, h0)
-                               for i in {k, j}]) for hx, hy, h0 in facets])
+                c.add([c.and_([out[i][f] for i in {k, j}]) for f in range(len(facets))])
+
+    def canonical(self, facets: list[tuple[Fraction, Fraction, Fraction]]
+                  ) -> list[tuple[Atom, bool] | bool]:
+        """hx·px + hy·py <= c of each facet canonicalised once, at instant 0 (px@i
+        sorts before py@i at every i, so only the names change with i: :meth:`facet`)."""
+        return [atom_key({f"{PX}@0": hx, f"{PY}@0": hy}, False, h0) for hx, hy, h0 in facets]
+
+    def facet(self, got: tuple[Atom, bool] | bool, i: int) -> int:
+        """The literal of a :meth:`canonical` facet at instant i."""
+        if isinstance(got, bool):
+            return TRUE if got else -TRUE
+        atom, positive = got
+        coefs = tuple((f"{n.rsplit('@', 1)[0]}@{i}", x) for n, x in atom.coefs)
+        return self.cnf.literal(Atom(coefs, atom.strict, atom.const), positive)
 
     def moved(self, vertices: Sequence[Any], out: int
               ) -> list[tuple[Fraction, Fraction, Fraction]]:
