@@ -10,11 +10,12 @@ and :mod:`.registry` for selection by capabilities.
 """
 from .base import (CAPABILITIES, BackendError, BaseSession, Capabilities, Requirements,
                    SolverResult, SolverSession)
-from .registry import (BACKENDS, BackendInfo, available_backends, backend_info, backend_names,
-                       explain, load, open_session, register_backend, select_backend,
-                       unregister_backend)
+from .registry import (BACKENDS, PROVERS, BackendInfo, ProverInfo, available_backends,
+                       backend_info, backend_names, explain, load, open_prover, open_session,
+                       register_backend, select_backend, select_prover, unregister_backend)
 
 __all__ = ["CAPABILITIES", "BACKENDS", "BackendError", "BackendInfo", "BaseSession",
            "Capabilities", "Requirements", "SolverResult", "SolverSession",
            "available_backends", "backend_info", "backend_names", "explain", "load",
-           "open_session", "register_backend", "select_backend", "unregister_backend"]
+           "open_session", "register_backend", "select_backend", "unregister_backend",
+           "PROVERS", "ProverInfo", "open_prover", "select_prover"]

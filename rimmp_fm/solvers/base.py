@@ -48,13 +48,15 @@ class Capabilities:
     native: bool = True        # in-process API (False: external process or file)
     decides: bool = True       # answers sat/unsat at all (False: writes a script)
     templates: bool = False    # native instances of a converted template (substitution)
+    proves_unsat: bool = False  # an "unsat" comes with a certificate the trusted core checks
 
     def lacks(self, req: "Requirements") -> list[str]:
         """What this backend lacks to serve ``req`` (empty: it fits)."""
         out = []
         if req.logic is not None and req.logic not in self.logics:
             out.append(f"logic {req.logic}")
-        for flag in ("decides", "incremental", "models", "unsat_cores", "proofs"):
+        for flag in ("decides", "incremental", "models", "unsat_cores", "proofs",
+                     "proves_unsat"):
             if getattr(req, flag) and not getattr(self, flag):
                 out.append("solving" if flag == "decides" else flag.replace("_", " "))
         return out
@@ -67,6 +69,10 @@ CAPABILITIES: dict[str, Capabilities] = {
     "yices": Capabilities(native=False, templates=True),
     "smtlib": Capabilities(incremental=False, models=False, unsat_cores=False,
                            native=False, decides=False),
+    # the certifying producer (rimmp_fm.tmp.unsatcert): it solves the trusted core's
+    # own clauses (exact rationals, QF_LRA with finite domains), not a pySMT session
+    "certify": Capabilities(logics=frozenset({"QF_LRA"}), incremental=False, models=False,
+                            unsat_cores=False, native=True, proves_unsat=True),
 }
 
 
@@ -80,6 +86,7 @@ class Requirements:
     models: bool = False
     unsat_cores: bool = False
     proofs: bool = False
+    proves_unsat: bool = False
 
 
 @dataclass

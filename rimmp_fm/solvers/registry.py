@@ -175,6 +175,55 @@ def select_backend(req: Requirements, preference=None) -> str:
 
 def _describe(req: Requirements) -> str:
     wants = [f"logic {req.logic}"] if req.logic else []
-    wants += [f.replace("_", " ") for f in ("incremental", "models", "unsat_cores", "proofs")
-              if getattr(req, f)]
+    wants += [f.replace("_", " ") for f in ("incremental", "models", "unsat_cores", "proofs",
+                                            "proves_unsat") if getattr(req, f)]
     return "needs " + (", ".join(wants) or "solving")
+
+
+# ------------------------------------------------------------ certifying producers
+@dataclass(frozen=True)
+class ProverInfo:
+    """A producer of unsat certificates for the trusted core's own queries
+    (capability ``proves_unsat``).  ``entry`` names its class as ``module:Class``,
+    like a plugin's entry point, so that it is listed and chosen without being
+    imported (it lives above this layer); an instance is one claim's session:
+    ``prove(query, timeout)`` per K, in order, returning an object with
+    ``status`` and ``certificate`` (:class:`rimmp_fm.tmp.unsatcert.Proved`)."""
+
+    name: str
+    description: str
+    capabilities: Capabilities
+    entry: str
+    install: str = "pip install rimmp-fm"
+
+
+PROVERS: dict[str, ProverInfo] = {
+    "certify": ProverInfo("certify", "CDCL with an exact simplex on the core's own clauses, "
+                          "writing Farkas lemmas and RUP steps", CAPABILITIES["certify"],
+                          "rimmp_fm.tmp.unsatcert:Certifier"),
+}
+
+
+def select_prover(req: Requirements | None = None, preference=None) -> str:
+    """The first registered prover (in ``preference`` order) whose capabilities fit
+    ``req`` (by default: it proves unsat)."""
+    req = req or Requirements(proves_unsat=True)
+    names = list(preference or PROVERS)
+    for name in names:
+        info = PROVERS.get(name)
+        if info is not None and not info.capabilities.lacks(req):
+            return name
+    raise BackendError(f"no certifying producer can do this ({_describe(req)}); the "
+                       f"producers are {', '.join(PROVERS) or 'none'}")
+
+
+def open_prover(name: str | None = None, **options):
+    """A new session of the certifying producer ``name`` (default: :func:`select_prover`)."""
+    import importlib
+    name = name or select_prover()
+    info = PROVERS.get(name)
+    if info is None:
+        raise BackendError(f"unknown certifying producer {name!r}; the producers are "
+                           f"{', '.join(PROVERS)}")
+    module, _, cls = info.entry.partition(":")
+    return getattr(importlib.import_module(module), cls)(**options)

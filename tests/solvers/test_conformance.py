@@ -126,3 +126,48 @@ def test_z3_statistics_only_when_asked_for():
         if asked:
             assert r.stats["solver"] and all(isinstance(v, (int, float))
                                              for v in r.stats["solver"].values())
+
+
+# ------------------------------------------------------------ certifying producers
+_HALL = """
+spec hall
+workspace box(0, 0, 10, 6)
+obstacle w1 box(4, 0, 5, 4)
+region exit box(8.5, 0.5, 9.5, 1.5)
+robot R1 controllable {
+  radius 0.25  accel -1.0 .. 0.5  speed 0 .. 1  delay 0.1  start (1, 1, 0)
+}
+task go for R1 { action move { } }
+problem reach for R1 using go {
+  goal inside(exit)
+  horizon 6
+  require G (px' - px <= 3 & px - px' <= 3 & py' - py <= 4 & py - py' <= 4)
+}
+"""
+
+
+@pytest.fixture(params=[p for p, info in __import__("rimmp_fm.solvers", fromlist=["PROVERS"])
+                        .PROVERS.items() if info.capabilities.proves_unsat])
+def prover(request):
+    return request.param
+
+
+def test_a_prover_certifies_every_unsat_k_and_never_a_sat_one(prover):
+    """A producer that declares proves_unsat: on the core's own query of each K, in
+    order in one session, "unsat" with a certificate the core accepts below the
+    shortest plan, and no certificate at all from the first satisfiable K on."""
+    from rimmp_fm import load_spec, plan
+    from rimmp_fm.check.unsat import check_unsat
+    from rimmp_fm.check.unsat_encode import encode
+    from rimmp_fm.solvers import open_prover
+    spec = load_spec(_HALL)
+    shortest = plan(spec, problem="reach", backend=SOLVERS[0] if SOLVERS else "z3").k
+    assert shortest and shortest > 1
+    session = open_prover(prover)
+    for k in range(shortest + 2):
+        q = encode(spec, k, "reach")
+        got = session.prove(q, 120.0)
+        if k < shortest:
+            assert got.status == "unsat" and check_unsat(got.certificate, q).ok, k
+        else:
+            assert got.status == "sat" and got.certificate is None, k

@@ -6,7 +6,8 @@ import pytest
 from rimmp_fm import BMCSession, RimmpError, SolverNotAvailable, bounded_check
 from rimmp_fm.logic import ast as A
 from rimmp_fm.logic.types import IntType
-from rimmp_fm.solvers import (CAPABILITIES, BackendInfo, BaseSession, Capabilities, Requirements,
+from rimmp_fm.solvers import (CAPABILITIES, BackendError, BackendInfo, BaseSession, Capabilities,
+                              Requirements,
                               SolverResult, available_backends, backend_names, explain,
                               register_backend, select_backend, unregister_backend)
 
@@ -182,3 +183,23 @@ def test_yices_leaves_no_file_in_the_working_directory(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     assert bounded_check("F (x > 1)", 1, backend="yices").status == "sat"
     assert list(tmp_path.iterdir()) == []
+
+
+# ------------------------------------------------------------ certifying producers
+def test_proves_unsat_is_a_declared_capability_that_selects_the_producer():
+    from rimmp_fm.solvers import PROVERS, select_prover
+    assert not any(CAPABILITIES[b].proves_unsat for b in ("z3", "cvc5", "yices", "smtlib"))
+    name = select_prover()
+    assert PROVERS[name].capabilities.proves_unsat
+    assert PROVERS[name].capabilities is CAPABILITIES[name]      # declared once, as data
+    assert "proves unsat" in Capabilities().lacks(Requirements(proves_unsat=True))
+    assert not CAPABILITIES[name].lacks(Requirements(proves_unsat=True))
+
+
+def test_no_producer_fits_a_requirement_it_lacks():
+    from rimmp_fm.solvers import select_prover
+    with pytest.raises(BackendError, match="no certifying producer .*needs .*models"):
+        select_prover(Requirements(proves_unsat=True, models=True))
+    from rimmp_fm.solvers import open_prover
+    with pytest.raises(BackendError, match="unknown certifying producer"):
+        open_prover("nonesuch")

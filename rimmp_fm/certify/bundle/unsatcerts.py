@@ -1,8 +1,10 @@
 """Writing the unsat certificates of a bundle (outside the core: it runs the producer).
 
 For a claim "no plan with K < n" every K in 0..n-1 gets the certificate the
-certifying producer (:mod:`rimmp_fm.tmp.unsatcert`) finds for the core's own
-query (:mod:`rimmp_fm.check.unsat_encode`).  All or nothing: if one K is not
+certifying producer finds for the core's own query
+(:mod:`rimmp_fm.check.unsat_encode`); the producer is the registry's choice
+for the capability ``proves_unsat`` (:func:`rimmp_fm.solvers.registry.open_prover`),
+one session per claim, so it may reuse what it learned at K for K + 1.  All or nothing: if one K is not
 refuted within the budget, its certificate is beyond the audit's limits, or
 the core cannot encode the spec, none is written and the claim rests on two
 solvers, as before.
@@ -56,16 +58,17 @@ def write_unsat_certificates(out: Path, spec, upto: int | None, subject: str,
                              timeout: float = PRODUCER_TIMEOUT) -> tuple[str, ...]:
     """The bundle files of the certificates of K = 0..upto-1 (written), or () if one
     of them cannot be produced."""
-    from ...tmp.unsatcert import prove_unsat
+    from ...solvers.registry import open_prover
     if not upto:
         return ()
+    prover = open_prover()
     certs = []
     for k in range(upto):
         try:
             q = encode(spec, k, problem, source, target, task)
         except Unsupported:
             return ()
-        got = prove_unsat(q, timeout=timeout)
+        got = prover.prove(q, timeout)
         if got.status != "unsat" or got.certificate is None or not _fits(got.certificate):
             return ()
         certs.append(got.certificate)
@@ -86,7 +89,8 @@ def certify_horizons(spec, res, out_dir: Path | None = None,
     (``why``: the constraints the refutation uses, with their spec lines); with
     ``out_dir`` the accepted certificates are written there as ``k<K>.json``."""
     from ...check.unsat import check_unsat, why
-    from ...tmp.unsatcert import prove_unsat
+    from ...solvers.registry import open_prover
+    prover = open_prover()
     out = []
     for h in res.horizons:
         if str(h.status) != "unsat":
@@ -98,7 +102,7 @@ def certify_horizons(spec, res, out_dir: Path | None = None,
             rec["reason"] = f"the core cannot encode this spec: {e}"
             out.append(rec)
             continue
-        got = prove_unsat(q, timeout=timeout)
+        got = prover.prove(q, timeout)
         if got.certificate is None:
             rec["reason"] = f"the certifying producer answered {got.status}"
         else:
