@@ -13,7 +13,9 @@ The quick and full suites measure the smallest instance of each family that
 writes a cheap bundle (zigzag, game: about 8 s each); ``python -m
 rimmp_fm.bench.audit_figure [SPEC…]`` measures the committed specs (default:
 ``specs/*.rimmp``) for the README.  Target (issue "Performance"): audit <= 0.1 x
-production, with lemmas.
+production, with lemmas.  The audit with ``--no-solvers`` also counts the unsat
+answers it certifies among all of the bundle's unsat answers (issue "every no
+certified": all of them, since nothing can be confirmed without solvers).
 """
 from __future__ import annotations
 
@@ -40,11 +42,25 @@ def _produce(text: str, out: str) -> dict:
     return {"seconds": time.perf_counter() - t0, "cpu": _cpu() - c0}
 
 
+#: how the audit's statements of an unsat answer begin ("no plan within K_max = …",
+#: "no plan with K < …", "no other system move: … refuted pair(s) …")
+UNSAT_STATEMENTS = ("no plan", "no other system move")
+
+
+def unsat_certified(verdicts: Sequence) -> tuple[int, int]:
+    """(certified, all) among the audit's verdicts on unsat answers: a "no" is
+    certified only when every K of it is refuted by a certificate the core accepts."""
+    mine = [v for v in verdicts if v.statement.startswith(UNSAT_STATEMENTS)]
+    return sum(str(v.verdict) == "certified" for v in mine), len(mine)
+
+
 def _audit(out: str, use_solvers: bool) -> dict:
     from ..certify.auditing.auditor import audit
     t0, c0 = time.perf_counter(), _cpu()
     res = audit(out, jobs=1, use_solvers=use_solvers)
-    return {"seconds": time.perf_counter() - t0, "cpu": _cpu() - c0, "status": str(res.status)}
+    done, every = unsat_certified(res.verdicts)
+    return {"seconds": time.perf_counter() - t0, "cpu": _cpu() - c0, "status": str(res.status),
+            "unsat": f"{done}/{every}"}
 
 
 def measure(text: str) -> dict[str, float | str]:
@@ -59,7 +75,9 @@ def measure(text: str) -> dict[str, float | str]:
     f: dict[str, float | str] = {
         "production cpu s": prod["cpu"], "production wall s": prod_wall,
         "audit cpu s": full["cpu"], "audit wall s": full_wall,
-        "audit --no-solvers cpu s": bare["cpu"], "audit status": full["status"]}
+        "audit --no-solvers cpu s": bare["cpu"], "audit status": full["status"],
+        # with --no-solvers nothing can be confirmed: every "no" must be certified
+        "unsat claims certified / all (--no-solvers)": bare["unsat"]}
     if prod["cpu"] > 0:
         f["audit/production cpu"] = full["cpu"] / prod["cpu"]
         f["audit --no-solvers/production cpu"] = bare["cpu"] / prod["cpu"]
@@ -97,14 +115,16 @@ def main(argv: list[str]) -> int:
     specs = [Path(a) for a in argv] or sorted((root / "specs").glob("*.rimmp"))
     print("spec,production_cpu_s,production_wall_s,audit_cpu_s,audit_wall_s,"
           "audit_no_solvers_cpu_s,audit_over_production_cpu,audit_over_production_wall,"
-          "audit_status")
+          "audit_status,unsat_certified_no_solvers")
     for p in specs:
         f = measure(p.read_text(encoding="utf-8"))
         print(",".join([p.stem] + [f"{f[k]:.3f}" if isinstance(f.get(k), float) else str(
             f.get(k, "")) for k in ("production cpu s", "production wall s", "audit cpu s",
                                     "audit wall s", "audit --no-solvers cpu s",
                                     "audit/production cpu", "audit/production wall",
-                                    "audit status")]), flush=True)
+                                    "audit status",
+                                    "unsat claims certified / all (--no-solvers)")]),
+              flush=True)
     return 0
 
 

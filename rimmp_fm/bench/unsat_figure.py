@@ -1,16 +1,17 @@
 """Limit figure (h): what unsat certificates cost (issue "every no certified").
 
 For a spec with a single problem: *production* is ITMP on z3 (the plan and
-every unsat K); *with certificates* adds the certifying producer
-(:mod:`rimmp_fm.tmp.unsatcert`) on the trusted core's own query of every unsat
-K; *checking* is the core deriving its query and checking the certificate
+every unsat K); *with certificates* adds the certifying producer (the registry's
+``proves_unsat`` choice, :mod:`rimmp_fm.tmp.unsatcert`, one session for the
+claim) on the trusted core's own query of every unsat K; *checking* is the core deriving its query and checking the certificate
 (:mod:`rimmp_fm.check.unsat`), against *solving* (production's solver seconds
 on those K); the certificate's size per unsat query; and the producer's time
 against z3 alone on the same core query.  Targets: with/without <= 3x on
 zigzag with 16 walls, checking/solving <= 1x.  Ratios are within one run.
 
 ``python -m rimmp_fm.bench.unsat_figure [SPEC…]`` measures spec files (default:
-``specs/zigzag.rimmp``; ``zigzag:N`` is the family's N-wall instance); the suites
+``specs/zigzag.rimmp``; ``zigzag:N`` is the family's N-wall instance; ``--per-k``
+adds the producer on each K alone); the suites
 measure their smallest zigzag instance (:func:`limits`).
 """
 from __future__ import annotations
@@ -46,28 +47,37 @@ def _z3_on(q: Any) -> float:
     return time.perf_counter() - t0
 
 
-def measure(text: str, timeout: float = 120.0) -> dict[str, float | int | str]:
-    """Figure (h) of one spec text (its only problem)."""
+def measure(text: str, timeout: float = 120.0, per_k: bool = False
+            ) -> dict[str, float | int | str]:
+    """Figure (h) of one spec text (its only problem); ``per_k``: also the producer on
+    each K alone, without the lemmas of the K before (the gain of reusing them)."""
     from ..check.unsat import check_unsat
     from ..check.unsat_encode import encode
     from ..lang.load import load_spec
     from ..tmp import plan
+    from ..solvers.registry import open_prover
     from ..tmp.unsatcert import prove_unsat
     spec = load_spec(text)
     problem = spec.problems[0].name
+    plan(spec, problem=problem, backend="z3")     # untimed: z3's first import and set-up
     t0 = time.perf_counter()
     res = plan(spec, problem=problem, backend="z3")
     production = time.perf_counter() - t0
     unsat = [h for h in res.horizons if str(h.status) == "unsat"]
-    produce = check = z3_alone = 0.0
+    produce = check = z3_alone = alone = 0.0
     sizes: list[int] = []
     lemmas = steps = 0
     failed = 0
+    prover = open_prover()        # the registry's proves_unsat producer, one claim's session
     for h in unsat:
         t1 = time.perf_counter()
         q = encode(spec, h.k, problem)
-        got = prove_unsat(q, timeout=timeout)
+        got = prover.prove(q, timeout)
         produce += time.perf_counter() - t1
+        if per_k:                 # the same producer on each K alone (no lemma reuse)
+            t3 = time.perf_counter()
+            prove_unsat(q, timeout=timeout)
+            alone += time.perf_counter() - t3
         z3_alone += _z3_on(q)
         if got.certificate is None:
             failed += 1
@@ -91,6 +101,8 @@ def measure(text: str, timeout: float = 120.0) -> dict[str, float | int | str]:
         "lemmas": lemmas, "steps": steps,
         "producer s": produce, "z3 on the core query s": z3_alone,
         "producer/z3": produce / z3_alone if z3_alone else 0.0}
+    if per_k:
+        f["producer per K alone s"] = alone
     return f
 
 
@@ -112,6 +124,8 @@ def limits(instances: Sequence[Any]) -> list[Any]:
 
 def main(argv: list[str]) -> int:
     root = Path(__file__).resolve().parents[2]
+    per_k = "--per-k" in argv
+    argv = [a for a in argv if a != "--per-k"]
     texts = [(Path(a).stem, Path(a).read_text(encoding="utf-8")) for a in argv
              if not a.startswith("zigzag:")]
     for a in argv:        # zigzag:N is the bench family with N walls
@@ -122,7 +136,7 @@ def main(argv: list[str]) -> int:
     if not argv:
         texts = [("zigzag", (root / "specs" / "zigzag.rimmp").read_text(encoding="utf-8"))]
     for name, text in texts:
-        f = measure(text)
+        f = measure(text, per_k=per_k)
         print(name + ": " + ", ".join(f"{k} {v:.3f}" if isinstance(v, float) else f"{k} {v}"
                                       for k, v in f.items()), flush=True)
     return 0

@@ -26,3 +26,19 @@ def test_the_suite_prints_figure_g_among_the_limit_figures():
     figs = {(lim.instance, k): v for lim in res.limits for k, v in lim.figures.items()}
     assert figs[("relay2", "(g) audit status")] == "passed"
     assert figs[("relay2", "(g) audit/production cpu")] > 0
+
+
+def test_every_no_of_a_zigzag_bundle_is_certified_by_the_audit_without_solvers():
+    f = measure(families.zigzag(1).text)
+    done, every = map(int, str(f["unsat claims certified / all (--no-solvers)"]).split("/"))
+    assert every > 0 and done == every, f
+
+
+def test_the_unsat_count_takes_only_the_no_answers_and_only_certified_ones():
+    from rimmp_fm.bench.audit_figure import unsat_certified
+    from rimmp_fm.check.verdict import ClaimVerdict, Verdict
+    vs = [ClaimVerdict("p", "plan K=3", Verdict.CERTIFIED),
+          ClaimVerdict("p", "no plan with K < 3", Verdict.CERTIFIED),
+          ClaimVerdict("q", "no plan within K_max = 5", Verdict.NOT_RECHECKED),
+          ClaimVerdict("m", "no other system move: 2 refuted pair(s)", Verdict.CONFIRMED)]
+    assert unsat_certified(vs) == (1, 3)
