@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import heapq
 import time
+from itertools import takewhile
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
@@ -40,8 +41,14 @@ def _q(x: Fraction) -> str | int:
     return x.numerator if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
 
 
+#: bounds on a variable imply its weaker atoms (off only to measure the gain)
+THEORY_PROPAGATION = True
+
+
 class _Solver:
-    def __init__(self, q: Query, deadline: float | None, max_conflicts: int):
+    def __init__(self, q: Query, deadline: float | None, max_conflicts: int,
+                 ranks: "Ranks | None" = None):
+        propagate = THEORY_PROPAGATION
         self.q, self.deadline, self.max_conflicts = q, deadline, max_conflicts
         n = q.nvars
         # the value of every *literal*, indexed by the literal itself: 1..n positive,
@@ -72,6 +79,31 @@ class _Solver:
             self.bounds[v] = (self.simplex.slack(atom.coefs),
                               (c, Fraction(-1 if atom.strict else 0)),
                               (c, Fraction(0 if atom.strict else 1)))
+        # the atoms x <= c / x < c of each variable x: a bound on x implies the weaker
+        # ones (theory propagation; each implication a two-literal Farkas lemma)
+        self.peers: dict[int, list[int]] = {}
+        self.rank: dict[int, tuple[int, int]] = {}    # atom -> ranks of its two bounds on x
+        if propagate:
+            for v, atom in q.atoms.items():
+                if len(atom.coefs) == 1:
+                    self.peers.setdefault(self.bounds[v][0], []).append(v)  # type: ignore[index]
+            for x, mine in self.peers.items():
+                # every bound on x is one of its atoms' bounds: rank them once, so that
+                # an implication is an int comparison (Fractions compare slowly); the
+                # ranks depend only on the bounds' texts ("<= 7/2"), so px@3 and px@4
+                # (and the next K's query) share them through ``ranks``
+                texts = [q.names[w].rsplit(" ", 2) for w in mine]
+                key = tuple(sorted(t[1] + " " + t[2] for t in texts))
+                got = ranks.get(key) if ranks is not None else None
+                if got is None:
+                    got = self._ranks(mine)
+                    if ranks is not None:
+                        ranks[key] = got
+                for w, t in zip(mine, texts):
+                    self.rank[w] = got[t[1] + " " + t[2]]
+                mine.sort(key=lambda w: self.rank[w][0])
+        self.implied: dict[tuple[int, int], int] = {}    # (cause, implied literal) -> lemma
+        self.implied_ids: set[int] = set()
         self.synced = 0
         self.conflicts = 0
         self.units: list[int] = []
@@ -85,6 +117,24 @@ class _Solver:
                 self.units.append(i)
             else:
                 self._watch(i)
+
+    def _ranks(self, mine: list[int]) -> dict[str, tuple[int, int]]:
+        """The ranks of the two bounds (x ⋈ c, its negation) of each atom of ``mine`` among
+        all of theirs, by the atom's bound text (sorted and compared with the
+        neighbour: hashing a Fraction is dear)."""
+        rows = sorted((self.bounds[w][1 + j], w, j)  # type: ignore[index]
+                      for w in mine for j in (0, 1))
+        got: dict[int, list[int]] = {w: [0, 0] for w in mine}
+        r, last = -1, None
+        for b, w, j in rows:
+            if last is None or b != last:
+                r, last = r + 1, b
+            got[w][j] = r
+        out = {}
+        for w in mine:
+            t = self.q.names[w].rsplit(" ", 2)
+            out[t[1] + " " + t[2]] = (got[w][0], got[w][1])
+        return out
 
     # ------------------------------------------------------------ clauses
     def _watch(self, cid: int) -> None:
@@ -141,19 +191,54 @@ class _Solver:
         return head, None
 
     # ------------------------------------------------------------ theory
-    def _theory(self) -> list[tuple[int, Fraction]] | None:
-        sx, trail, bounds = self.simplex, self.trail, self.bounds
+    def _theory(self) -> int | None:
+        """The trail's new atom literals as simplex bounds, then a simplex check: a
+        conflicting lemma's id, or None (literals the bounds imply are assigned)."""
+        sx, trail, bounds, peers = self.simplex, self.trail, self.bounds, self.peers
         while self.synced < len(trail):
             lit = trail[self.synced]
             self.synced += 1
-            b = bounds[lit if lit > 0 else -lit]
+            v = lit if lit > 0 else -lit
+            b = bounds[v]
             if b is None:
                 continue
             # e <= c / e < c (positive literal); e > c / e >= c (negative)
             got = sx.bound(b[0], True, b[1], lit) if lit > 0 else sx.bound(b[0], False, b[2], lit)
             if got is not None:
-                return got
-        return sx.check() if sx.dirty else None
+                return self._lemma(got)
+            mine = peers.get(b[0])
+            if mine and self.reason[v] not in self.implied_ids:
+                confl = self._imply(lit, mine)
+                if confl is not None:
+                    return confl
+        expl = sx.check() if sx.dirty else None
+        return None if expl is None else self._lemma(expl)
+
+    def _imply(self, lit: int, mine: list[int]) -> int | None:
+        """Assign every literal of the atoms ``mine`` on x (sorted by bound) that the
+        bound ``lit`` implies: x <= U implies x <= c_w for every c_w >= U, x >= L
+        implies ¬(x <= c_w) for every c_w < L; a conflicting implication's lemma if
+        one is false already."""
+        val, rank = self.val, self.rank
+        if lit > 0:
+            r = rank[lit][0]
+            got = [w for w in takewhile(lambda w: rank[w][0] >= r, reversed(mine))]
+        else:
+            r = rank[-lit][1]
+            got = [-w for w in takewhile(lambda w: rank[w][1] <= r, mine)]
+        for m in got:
+            if m == lit or val[m] == 1:
+                continue
+            key = (lit, m)
+            cid = self.implied.get(key)
+            if cid is None:
+                cid = self.implied[key] = self._new([m, -lit], "lemma")
+                self.mult[cid] = [Fraction(1), Fraction(1)]
+                self.implied_ids.add(cid)
+            if val[m] == -1:
+                return cid
+            self._assign(m, cid)
+        return None
 
     def _lemma(self, expl: list[tuple[int, Fraction]]) -> int:
         merged: dict[int, Fraction] = {}
@@ -264,7 +349,8 @@ class _Solver:
     def seed(self, lemmas: "list[Lemma]") -> None:
         """Add theory lemmas found on another query (valid in every model: each is
         re-checked by Farkas in the certificate) whose atoms this query has."""
-        var = {a: v for v, a in self.q.atoms.items()}
+        # by the atom's text, its variable's name (a string hashes fast, an Atom not)
+        var = {self.q.names[v]: v for v in self.q.atoms}
         for atoms, mult in lemmas:
             lits = []
             for atom, positive in atoms:
@@ -282,8 +368,8 @@ class _Solver:
 
     def lemmas(self) -> "list[Lemma]":
         """Every theory lemma of this run, by atoms (to seed the next query's run)."""
-        return [([(self.q.atoms[abs(x)], x > 0) for x in self.clauses[c]], self.mult[c])
-                for c, k in self.kind.items() if k == "lemma"]
+        return [([(self.q.names[abs(x)], x > 0) for x in self.clauses[c]], self.mult[c])
+                for c, k in self.kind.items() if k == "lemma" and c not in self.implied_ids]
 
     def run(self) -> tuple[str, int | None]:
         if self.empty is not None:
@@ -301,9 +387,10 @@ class _Solver:
         while True:
             head, confl = self._propagate(head)
             if confl is None:
-                expl = self._theory()
-                if expl is not None:
-                    confl = self._lemma(expl)
+                grown = len(self.trail)
+                confl = self._theory()
+                if confl is None and len(self.trail) > grown:
+                    continue          # the theory implied literals: propagate them first
             if confl is not None:
                 self.conflicts += 1
                 top = max((self.level[abs(x)] for x in self.clauses[confl]), default=0)
@@ -361,14 +448,15 @@ class _Solver:
         }
 
 
-Lemma = tuple[list[tuple[Any, bool]], list[Fraction]]   # (atom, positive) literals, multipliers
+Lemma = tuple[list[tuple[str, bool]], list[Fraction]]   # (atom text, positive), multipliers
+Ranks = dict[tuple[str, ...], dict[str, tuple[int, int]]]  # bound texts of x -> their ranks
 
 RELAXED = ("obstacle ",)   # the groups the first attempt leaves out
 
 
 def prove_unsat(q: Query, timeout: float | None = None,
                 max_conflicts: int = 1_000_000, relax: bool = False,
-                pool: list[Lemma] | None = None) -> Proved:
+                pool: list[Lemma] | None = None, ranks: Ranks | None = None) -> Proved:
     """Solve the core's query ``q``; with "unsat", the certificate that refutes it.
 
     With ``relax``, first without the obstacles' clauses (as ITMP's free-space
@@ -381,18 +469,18 @@ def prove_unsat(q: Query, timeout: float | None = None,
     if relax and len(keep) < len(q.clauses):
         free = Query(q.nvars, [q.clauses[i] for i in keep], q.atoms, q.names,
                      [q.groups[i] for i in keep], q.origins, q.digest)
-        got = _run(free, deadline, max_conflicts, t0, pool)
+        got = _run(free, deadline, max_conflicts, t0, pool, ranks)
         if got.status == "unsat":
             return got
-        full = _run(q, deadline, max_conflicts, t0, pool)
+        full = _run(q, deadline, max_conflicts, t0, pool, ranks)
         full.relaxed_sat = got.status == "sat"
         return full
-    return _run(q, deadline, max_conflicts, t0, pool)
+    return _run(q, deadline, max_conflicts, t0, pool, ranks)
 
 
 def _run(q: Query, deadline: float | None, max_conflicts: int, t0: float,
-         pool: list[Lemma] | None) -> Proved:
-    s = _Solver(q, deadline, max_conflicts)
+         pool: list[Lemma] | None, ranks: Ranks | None = None) -> Proved:
+    s = _Solver(q, deadline, max_conflicts, ranks=ranks)
     if pool:
         s.seed(pool)
     status, final = s.run()
@@ -417,10 +505,11 @@ class Certifier:
     def __init__(self, relax: bool = False, max_conflicts: int = 1_000_000):
         self.relax, self.max_conflicts = relax, max_conflicts
         self.pool: list[Lemma] = []
+        self.ranks: Ranks = {}
 
     def prove(self, q: Query, timeout: float | None = None) -> Proved:
         """:func:`prove_unsat` of ``q`` with the lemmas of the queries before."""
-        got = prove_unsat(q, timeout, self.max_conflicts, self.relax, self.pool)
+        got = prove_unsat(q, timeout, self.max_conflicts, self.relax, self.pool, self.ranks)
         if self.relax and got.relaxed_sat:
             self.relax = False
         return got

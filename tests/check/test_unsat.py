@@ -58,7 +58,14 @@ def test_why_no_plan_names_the_spec_lines_of_the_conflicting_constraints():
     named = why(res, q.origins)
     assert any(n.startswith("goal (line") for n in named)
     assert any(n.startswith("obstacle w1 (line") for n in named)
-    assert any(n.startswith("require 1 (line") for n in named)
+    # without the walls, K = 2 is too short for the step bound alone: no wall is named
+    free = CORRIDOR.replace("obstacle w1 box(3, 0, 4, 4)\n", "").replace(
+        "obstacle w2 box(6, 2, 7, 6)\n", "")
+    q, cert = _cert(free, 2)
+    named = why(check_unsat(cert, q), q.origins)
+    assert any(n.startswith("require 1 (line") for n in named), named
+    assert any(n.startswith("goal (line") for n in named)
+    assert not any(n.startswith("obstacle") for n in named)
 
 
 def _reject(cert, q, *words):
