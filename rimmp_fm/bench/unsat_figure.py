@@ -59,7 +59,9 @@ def measure(text: str, timeout: float = 120.0, per_k: bool = False
     from ..tmp.unsatcert import prove_unsat
     spec = load_spec(text)
     problem = spec.problems[0].name
-    plan(spec, problem=problem, backend="z3")     # untimed: z3's first import and set-up
+    # untimed: z3's and the producer's first import and set-up
+    plan(spec, problem=problem, backend="z3")
+    prove_unsat(encode(spec, 0, problem), timeout=timeout)
     t0 = time.perf_counter()
     res = plan(spec, problem=problem, backend="z3")
     production = time.perf_counter() - t0
@@ -72,12 +74,13 @@ def measure(text: str, timeout: float = 120.0, per_k: bool = False
     for h in unsat:
         t1 = time.perf_counter()
         q = encode(spec, h.k, problem)
+        encoding = time.perf_counter() - t1
         got = prover.prove(q, timeout)
         produce += time.perf_counter() - t1
         if per_k:                 # the same producer on each K alone (no lemma reuse)
             t3 = time.perf_counter()
             prove_unsat(q, timeout=timeout)
-            alone += time.perf_counter() - t3
+            alone += encoding + time.perf_counter() - t3
         z3_alone += _z3_on(q)
         if got.certificate is None:
             failed += 1
