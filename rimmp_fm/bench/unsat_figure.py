@@ -52,7 +52,7 @@ def measure(text: str, timeout: float = 120.0, per_k: bool = False
     """Figure (h) of one spec text (its only problem); ``per_k``: also the producer on
     each K alone, without the lemmas of the K before (the gain of reusing them)."""
     from ..check.unsat import check_unsat
-    from ..check.unsat_encode import encode
+    from ..check.unsat_encode import Unrolling, encode
     from ..lang.load import load_spec
     from ..tmp import plan
     from ..solvers.registry import open_prover
@@ -71,9 +71,10 @@ def measure(text: str, timeout: float = 120.0, per_k: bool = False
     lemmas = steps = 0
     failed = 0
     prover = open_prover()        # the registry's proves_unsat producer, one claim's session
+    produced, checked = Unrolling(spec, problem), None     # K after K, as the bundle's are
     for h in unsat:
         t1 = time.perf_counter()
-        q = encode(spec, h.k, problem)
+        q = produced.query(h.k)
         encoding = time.perf_counter() - t1
         got = prover.prove(q, timeout)
         produce += time.perf_counter() - t1
@@ -86,7 +87,9 @@ def measure(text: str, timeout: float = 120.0, per_k: bool = False
             failed += 1
             continue
         t2 = time.perf_counter()
-        ok = check_unsat(got.certificate, encode(spec, h.k, problem)).ok
+        if checked is None:
+            checked = Unrolling(spec, problem)
+        ok = check_unsat(got.certificate, checked.query(h.k)).ok
         check += time.perf_counter() - t2
         failed += not ok
         sizes.append(len(json.dumps(got.certificate)))

@@ -274,7 +274,8 @@ class _Checker:
                     seen.add(h)
                     todo.append(h)
         order = {g: i for i, g in enumerate(dict.fromkeys(self.q.groups))}
-        return sorted(groups - {"true"}, key=lambda g: order.get(g, 0))
+        # "formulas": the Tseitin definitions a step makes early, not a spec line
+        return sorted(groups - {"true", "formulas"}, key=lambda g: order.get(g, 0))
 
 
 def why(result: UnsatCheck, origins: Mapping[str, Any]) -> list[str]:

@@ -2,7 +2,7 @@
 
 One certificate per K (``unsat/<subject>/k<K>.json``, :func:`cert_file`), each
 checked by :func:`.unsat.check_unsat` against the query the core derives now
-(:func:`.unsat_encode.encode`).  The claim is *certified* iff every K in
+(:class:`.unsat_encode.Unrolling`, K after K).  The claim is *certified* iff every K in
 0..n-1 has one and every one is accepted.  A claim with no certificates, a
 spec the core cannot encode is *not* certified here (``fallback``: the audit
 falls back to two solvers and says why); a certificate that is present and
@@ -18,7 +18,7 @@ from typing import Any, Callable, Mapping, Sequence
 from ..lang.model import Spec
 from .limits import LIMITS, AuditLimits
 from .unsat import check_size, check_unsat, why
-from .unsat_encode import Unsupported, encode
+from .unsat_encode import Unrolling, Unsupported
 
 
 @dataclass
@@ -55,13 +55,16 @@ def check_no_plan(spec: Spec, upto: int, files: Sequence[str], subject: str,
                            f"the unsat certificates are {list(files)[:3]}…, not one per K "
                            f"< {upto} ({want[0]} … {want[-1]})")
     seen: dict[str, None] = {}
+    queries: Unrolling | None = None      # K = 0, 1, … share their steps
     for k, name in enumerate(want):
         cert = read(name)
         if cert is None:
             return NoPlanCheck(False, False, name, "the certificate cannot be read")
         check_size(cert, name, limits, usage)     # beyond the limits: malformed (exit 2)
         try:
-            q = encode(spec, k, problem, source, target, task)
+            if queries is None:
+                queries = Unrolling(spec, problem, source, target, task)
+            q = queries.query(k)
         except Unsupported as e:
             return NoPlanCheck(False, True, name, f"the core cannot encode this spec: {e}")
         res = check_unsat(cert, q)

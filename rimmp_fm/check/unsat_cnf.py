@@ -70,18 +70,43 @@ TRUE = 1   # variable 1 is true (unit clause 1): constants fold into it
 
 
 class Cnf:
-    """Clauses with constant folding and shared Tseitin gates."""
+    """Clauses with constant folding and shared Tseitin gates; the printed clauses
+    and atoms are hashed as they are made (:func:`digest`), and :meth:`fork` copies
+    the whole state, so that one K's query can be finished on a copy while the
+    steps it shares with the next K's are kept."""
 
     def __init__(self) -> None:
         self.n = 1
-        self.clauses: list[tuple[int, ...]] = [(TRUE,)]
-        self.groups: list[str] = ["true"]
+        self.clauses: list[tuple[int, ...]] = []
+        self.groups: list[str] = []
         self.group = "true"
         self.names: dict[int, str] = {TRUE: "true"}
         self.by_name: dict[str, int] = {}
         self.atoms: dict[int, Atom] = {}
         self.by_atom: dict[tuple[Any, ...], int] = {}
         self.gates: dict[tuple[int, ...], int] = {}
+        self.printed = hashlib.sha256()        # every clause, in order
+        self.printed_atoms = hashlib.sha256()  # every atom, in order of its variable
+        self._clause((TRUE,))
+
+    def fork(self) -> "Cnf":
+        """An independent copy (the dictionaries and lists copied, the hashes too)."""
+        out = Cnf.__new__(Cnf)
+        out.n, out.group = self.n, self.group
+        out.clauses, out.groups = list(self.clauses), list(self.groups)
+        out.names, out.by_name = dict(self.names), dict(self.by_name)
+        out.atoms, out.by_atom, out.gates = dict(self.atoms), dict(self.by_atom), dict(self.gates)
+        out.printed, out.printed_atoms = self.printed.copy(), self.printed_atoms.copy()
+        return out
+
+    def _clause(self, out: tuple[int, ...]) -> None:
+        self.clauses.append(out)
+        self.groups.append(self.group)
+        self.printed.update(_line(out))
+
+    def digest(self) -> str:
+        """:func:`digest` of the query these clauses and atoms are (without re-printing)."""
+        return _final(self.n, len(self.clauses), self.printed, self.printed_atoms)
 
     def fresh(self, name: str) -> int:
         self.n += 1
@@ -100,8 +125,7 @@ class Cnf:
         out = tuple(sorted({x for x in lits if x != -TRUE}))
         if any(-x in out for x in out):
             return
-        self.clauses.append(out)
-        self.groups.append(self.group)
+        self._clause(out)
 
     def linear(self, coefs: Mapping[str, Fraction], strict: bool, const: Fraction) -> int:
         got = atom_key(coefs, strict, const)
@@ -115,8 +139,10 @@ class Cnf:
                atom.const.numerator, atom.const.denominator)   # ints hash fast, Fractions not
         v = self.by_atom.get(key)
         if v is None:
-            v = self.by_atom[key] = self.fresh(atom.text())
+            text = atom.text()
+            v = self.by_atom[key] = self.fresh(text)
             self.atoms[v] = atom
+            self.printed_atoms.update(f"a {v} {text}\n".encode())
         return v if positive else -v
 
     def and_(self, lits: Sequence[int]) -> int:
@@ -149,17 +175,26 @@ class Cnf:
                 self.add((-lits[i], -lits[j]))
 
 
-def digest(q: Query) -> str:
-    """sha256 over the printed query: header, every clause, every atom."""
-    h = hashlib.sha256()
-    h.update(f"p cnf {q.nvars} {len(q.clauses)}\n".encode())
-    for cl in q.clauses:
-        h.update((" ".join(map(str, cl)) + " 0\n").encode())
-    for v in sorted(q.atoms):
-        # an atom variable's name is its text (Cnf.linear), printed once there
-        name = q.names.get(v)
-        h.update(f"a {v} {name if name is not None else q.atoms[v].text()}\n".encode())
+def _line(cl: tuple[int, ...]) -> bytes:
+    return (" ".join(map(str, cl)) + " 0\n").encode()
+
+
+def _final(nvars: int, nclauses: int, clauses: Any, atoms: Any) -> str:
+    h = hashlib.sha256(f"p cnf {nvars} {nclauses}\n".encode())
+    h.update(f"{clauses.hexdigest()}\n{atoms.hexdigest()}\n".encode())
     return h.hexdigest()
+
+
+def digest(q: Query) -> str:
+    """The sha256 naming a query: of its header ``p cnf <vars> <clauses>``, the
+    sha256 of its printed clauses in order and the sha256 of its printed atoms
+    (``a <var> <atom>``) in order of their variables."""
+    clauses, atoms = hashlib.sha256(), hashlib.sha256()
+    for cl in q.clauses:
+        clauses.update(_line(cl))
+    for v in sorted(q.atoms):
+        atoms.update(f"a {v} {q.atoms[v].text()}\n".encode())
+    return _final(q.nvars, len(q.clauses), clauses, atoms)
 
 
 __all__ = ["Atom", "Query", "Cnf", "TRUE", "atom_key", "digest"]

@@ -85,11 +85,26 @@ def edges(vertices: Sequence[Any]) -> list[tuple[Fraction, Fraction, Fraction]]:
 
 
 Lin = tuple[dict[str, Fraction], Fraction]     # Σ coef·var + const
+ATOMIC = (A.BoolConst, A.Prop, A.Cmp, A.In, A.Inside, A.Stay)   # no subformula
+STATE = ATOMIC + (A.Not, A.And, A.Or, A.Implies, A.Iff,           # and their terms
+                  A.Num, A.Sym, A.Var, A.Add, A.Sub, A.Neg, A.Mul)
+
+
+def _state(f: A.Node) -> bool:
+    """Whether ``f`` is a state formula: its value at k depends on instants k and k+1
+    only, the same in every query with K > k (no temporal operator, no ``last``,
+    no double prime)."""
+    for n in A.walk(f):
+        if not isinstance(n, STATE) or (isinstance(n, (A.Var, A.Prop)) and n.primes > 1):
+            return False
+    return True
+
+
 class _Encoder:
     """The unrolled query of one task at one K (see the module docstring)."""
 
-    def __init__(self, spec: Spec, task: Task, K: int):
-        self.spec, self.task, self.K = spec, task, K
+    def __init__(self, spec: Spec, task: Task):
+        self.spec, self.task, self.K = spec, task, 0
         self.cnf = Cnf()
         self.types = {PX: None, PY: None, **task.var_types()}
         for name, ty in self.types.items():
@@ -100,6 +115,20 @@ class _Encoder:
         self.robot = spec.robot(task.robot)
         self.r = Fraction(self.robot.radius or 0)
         self.memo: dict[int, tuple[Any, list[int]]] = {}
+        self.smemo: dict[tuple[int, int], tuple[Any, int]] = {}   # state formulas per step
+        if spec.workspace is None:
+            raise Unsupported("the spec has no workspace")
+        self.walls = self.canonical(self.moved(spec.workspace.polygon.vertices, -1))
+        self.outside = [(f"obstacle {o.name}", self.canonical(self.moved(o.polygon.vertices, +1)))
+                        for o in spec.obstacles]
+        # actions whose pre and eff are state formulas (at most one prime, no temporal
+        # operator, no `last`) are encoded step by step, the same at every K > k;
+        # otherwise they are unrolled with the rest at each K
+        self.stepwise = all(_state(a.pre) and _state(a.eff) for a in task.actions)
+        # the maximal state subformulas of the problem's formulas: their literal at
+        # k < K is the same at every K, so each step makes it (Unrolling)
+        self.early: list[A.Node] = []
+        self.states: dict[int, tuple[Any, bool]] = {}
 
     # ------------------------------------------------------------ variables
     def at(self, i: int) -> int:
@@ -118,17 +147,18 @@ class _Encoder:
             return -TRUE
         return self.cnf.var(f"{name}={value}@{i}")
 
-    def domains(self) -> None:
+    def domains(self, i: int) -> None:
+        """Exactly one value per finite variable at instant i; an integer's value is x@i."""
         c = self.cnf
-        for i in range(self.K + 1):
-            for name, ty in self.types.items():
-                if isinstance(ty, (EnumType, IntType)):
-                    inds = [self.ind(name, v, i) for v in self.values(name)]
-                    c.exactly_one(inds)
-                if isinstance(ty, IntType):
-                    for v, d in zip(self.values(name), inds):
-                        c.add((-d, c.linear({f"{name}@{i}": Fraction(1)}, False, Fraction(v))))
-                        c.add((-d, -c.linear({f"{name}@{i}": Fraction(1)}, True, Fraction(v))))
+        c.group = "domains"
+        for name, ty in self.types.items():
+            if isinstance(ty, (EnumType, IntType)):
+                inds = [self.ind(name, v, i) for v in self.values(name)]
+                c.exactly_one(inds)
+            if isinstance(ty, IntType):
+                for v, d in zip(self.values(name), inds):
+                    c.add((-d, c.linear({f"{name}@{i}": Fraction(1)}, False, Fraction(v))))
+                    c.add((-d, -c.linear({f"{name}@{i}": Fraction(1)}, True, Fraction(v))))
 
     # ------------------------------------------------------------ terms
     def term(self, t: A.Node, k: int) -> tuple[str, Any]:
@@ -214,25 +244,12 @@ class _Encoder:
 
     def _vec(self, f: A.Node) -> list[int]:
         c, n, K = self.cnf, self.K + 1, self.K
+        if self.is_state(f):
+            return [self.state(f, k) for k in range(n)]
         if isinstance(f, A.BoolConst):
             return [TRUE if f.value else -TRUE] * n
-        if isinstance(f, A.Prop):
-            if not isinstance(self.types.get(f.key), BoolType):
-                raise Unsupported(f"'{f.key}' is not a boolean variable")
-            return [c.var(f"{f.key}@{self.at(k + f.primes)}") for k in range(n)]
-        if isinstance(f, A.Cmp):
-            return [self.cmp(f.op, f.left, f.right, k) for k in range(n)]
-        if isinstance(f, A.In):
-            return [c.or_([self.cmp("=", f.term, v, k) for v in f.values]) for k in range(n)]
-        if isinstance(f, A.Inside):
-            hs = self.regions.get(f.region)
-            if hs is None:
-                raise Unsupported(f"inside({f.region}): no such region")
-            return [c.and_([c.linear({f"{PX}@{k}": hx, f"{PY}@{k}": hy}, False, h0)
-                            for hx, hy, h0 in hs]) for k in range(n)]
-        if isinstance(f, A.Stay):
-            return [c.and_([self.cmp("=", A.Var(v, 1), A.Var(v), k) for v in (PX, PY)])
-                    for k in range(n)]
+        if isinstance(f, ATOMIC):
+            return [self.atomic(f, k) for k in range(n)]
         if isinstance(f, A.Last):
             return [TRUE if k == K else -TRUE for k in range(n)]
         if isinstance(f, A.Not):
@@ -266,6 +283,43 @@ class _Encoder:
             return [c.or_([x, y]) for x, y in zip(u, g)]
         raise Unsupported(f"cannot encode {type(f).__name__}")
 
+    def is_state(self, f: A.Node) -> bool:
+        hit = self.states.get(id(f))
+        if hit is None or hit[0] is not f:
+            hit = self.states[id(f)] = (f, _state(f))
+        return hit[1]
+
+    def maximal_states(self, f: A.Node) -> list[A.Node]:
+        """The state subformulas of ``f`` not below another one (pre-order)."""
+        if self.is_state(f):
+            return [f]
+        return [g for a in A.children(f) if isinstance(a, A.Node)
+                for g in self.maximal_states(a)]
+
+    def atomic(self, f: A.Node, k: int) -> int:
+        """The literal of a constant, a boolean, a comparison, ``in``, ``inside`` or
+        ``stay`` at instant k."""
+        c = self.cnf
+        if isinstance(f, A.BoolConst):
+            return TRUE if f.value else -TRUE
+        if isinstance(f, A.Prop):
+            if not isinstance(self.types.get(f.key), BoolType):
+                raise Unsupported(f"'{f.key}' is not a boolean variable")
+            return c.var(f"{f.key}@{self.at(k + f.primes)}")
+        if isinstance(f, A.Cmp):
+            return self.cmp(f.op, f.left, f.right, k)
+        if isinstance(f, A.In):
+            return c.or_([self.cmp("=", f.term, v, k) for v in f.values])
+        if isinstance(f, A.Inside):
+            hs = self.regions.get(f.region)
+            if hs is None:
+                raise Unsupported(f"inside({f.region}): no such region")
+            return c.and_([c.linear({f"{PX}@{k}": hx, f"{PY}@{k}": hy}, False, h0)
+                           for hx, hy, h0 in hs])
+        if isinstance(f, A.Stay):
+            return c.and_([self.cmp("=", A.Var(v, 1), A.Var(v), k) for v in (PX, PY)])
+        raise Unsupported(f"cannot encode {type(f).__name__} at one instant")
+
     def until(self, a: list[int], b: list[int]) -> list[int]:
         """a U b at k = b@k ∨ (a@k ∧ (a U b)@k+1); at K it is b@K."""
         out = [0] * len(a)
@@ -283,23 +337,64 @@ class _Encoder:
         return self.cnf.and_([self.cmp("=", A.Var(v), A.Num(Fraction(x)), i)
                               for v, x in zip((PX, PY), p)])
 
-    def motion(self) -> None:
+    def motion(self, k: int, j: int) -> None:
+        """p@k in the shrunk workspace; the segment p@k → p@j (j = k + 1, or j = k at
+        K: p@K alone) strictly outside some facet of every obstacle."""
         c = self.cnf
-        if self.spec.workspace is None:
-            raise Unsupported("the spec has no workspace")
         c.group = "workspace"
-        walls = self.canonical(self.moved(self.spec.workspace.polygon.vertices, -1))
-        for k in range(self.K + 1):
-            for wall in walls:
-                c.add((self.facet(wall, k),))
-        for o in self.spec.obstacles:
-            c.group = f"obstacle {o.name}"
-            facets = self.canonical(self.moved(o.polygon.vertices, +1))
-            # p@i strictly outside each facet, made once per instant (each is used twice)
-            out = [[-self.facet(f, i) for f in facets] for i in range(self.K + 1)]
-            for k in range(self.K + 1):
-                j = self.at(k + 1)
-                c.add([c.and_([out[i][f] for i in {k, j}]) for f in range(len(facets))])
+        for wall in self.walls:
+            c.add((self.facet(wall, k),))
+        for group, facets in self.outside:
+            c.group = group
+            c.add([c.and_([-self.facet(f, i) for i in (k, j)]) for f in facets])
+
+    def step(self, k: int) -> None:
+        """What instant k and step k → k+1 add, the same in the query of every K > k."""
+        self.K = k + 1          # x' at k is x@k+1: nothing clamps below K
+        self.domains(k)
+        self.motion(k, k + 1)
+        if self.stepwise:
+            self.actions_at(k)
+        self.cnf.group = "formulas"     # Tseitin definitions only: no spec line of its own
+        for f in self.early:
+            self.state(f, k)
+
+    def actions_at(self, k: int) -> None:
+        c = self.cnf
+        c.group = "actions"
+        c.exactly_one([c.var(f"act={a.name}@{k}") for a in self.task.actions])
+        frame = [v.name for v in self.task.variables]
+        for act in self.task.actions:
+            primed = {n.key for n in A.walk(act.eff)
+                      if isinstance(n, (A.Var, A.Prop)) and n.primes > 0}
+            s = c.var(f"act={act.name}@{k}")
+            c.group = f"pre {act.name}"
+            c.add((-s, self.state(act.pre, k)))
+            c.group = f"eff {act.name}"
+            c.add((-s, self.state(act.eff, k)))
+            for y in frame:
+                if y not in primed:
+                    c.add((-s, self.keep(y, k)))
+
+    def state(self, f: A.Node, k: int) -> int:
+        """The literal of the state formula ``f`` at instant k (primes at k + 1)."""
+        hit = self.smemo.get((id(f), k))
+        if hit is not None and hit[0] is f:
+            return hit[1]
+        c = self.cnf
+        if isinstance(f, A.Not):
+            out = -self.state(f.arg, k)
+        elif isinstance(f, (A.And, A.Or)):
+            gate = c.and_ if isinstance(f, A.And) else c.or_
+            out = gate([self.state(a, k) for a in f.args])
+        elif isinstance(f, A.Implies):
+            out = c.or_([-self.state(f.left, k), self.state(f.right, k)])
+        elif isinstance(f, A.Iff):
+            out = c.iff(self.state(f.left, k), self.state(f.right, k))
+        else:                   # an atom of the state fragment: as the unrolling does it
+            out = self.atomic(f, k)
+        self.smemo[(id(f), k)] = (f, out)
+        return out
 
     def canonical(self, facets: list[tuple[Fraction, Fraction, Fraction]]
                   ) -> list[tuple[Atom, bool] | bool]:
@@ -371,55 +466,104 @@ class _Encoder:
         return self.cnf.and_(out)
 
 
+class Unrolling:
+    """The core's queries of one problem (or one pair) for K = 0, 1, … : what instant
+    k and step k → k+1 add (domains, workspace, the segment's tunnels, the actions)
+    is the same in the query of every K > k, so it is encoded once, and each K's
+    query is that prefix with its end (instant K, the formulas unrolled to K, init,
+    goal, requires, source, target) finished on a copy (:meth:`query`).  The query
+    is the same as a fresh :func:`encode` gives: K's query only ever extends the
+    steps 0..K-1 in the same order."""
+
+    def __init__(self, spec: Spec, problem: Problem | str | None = None,
+                 source: Mapping[str, Any] | None = None,
+                 target: Mapping[str, Any] | None = None, task: str | None = None):
+        if isinstance(problem, str):
+            problem = spec.problem(problem)
+        tname = problem.task if problem is not None else task
+        if tname is None:
+            raise Unsupported("no task to plan over")
+        self.spec, self.problem, self.source, self.target = spec, problem, source, target
+        self.task = spec.task(tname)
+        self.formulas = [] if problem is None else (
+            ([problem.init.formula] if problem.init is not None else [])
+            + ([problem.goal.formula] if problem.goal is not None else [])
+            + [cl.formula for cl in problem.require])
+        self._fresh()
+
+    def _fresh(self) -> None:
+        self.e = _Encoder(self.spec, self.task)
+        robot = self.e.robot
+        if robot.start is None:
+            raise Unsupported(f"robot '{robot.name}' has no start pose")
+        self.start = (Fraction(robot.start[0]), Fraction(robot.start[1]))
+        self.steps = 0
+        early: dict[int, A.Node] = {}
+        for f in self.formulas:
+            for g in self.e.maximal_states(f):
+                early.setdefault(id(g), g)
+        self.e.early = list(early.values())
+
+    def query(self, K: int) -> Query:
+        """The query "a plan with exactly K steps exists"."""
+        if K < self.steps:
+            self._fresh()
+        e = self.e
+        while self.steps < K:
+            e.step(self.steps)
+            self.steps += 1
+        prefix, early = e.cnf, e.smemo
+        e.cnf, e.memo, e.smemo, e.K = prefix.fork(), {}, dict(early), K
+        try:
+            return self._finish(K)
+        finally:
+            e.cnf, e.memo, e.smemo = prefix, {}, early
+
+    def _finish(self, K: int) -> Query:
+        e, spec, t, problem = self.e, self.spec, self.task, self.problem
+        source, target, start = self.source, self.target, self.start
+        c = e.cnf
+        e.domains(K)
+        e.motion(K, K)                  # p@K alone: the finite semantics' x' at K is x@K
+        if not e.stepwise:
+            e.actions()
+        e.require("start", e.point(start, 0))
+        origins: dict[str, Any] = {"start": e.robot.pos, "actions": t.pos,
+                                   "workspace": spec.workspace.pos if spec.workspace else None}
+        origins.update({f"obstacle {o.name}": o.pos for o in spec.obstacles})
+        for act in t.actions:
+            origins[f"pre {act.name}"] = act.pre.pos or act.pos
+            origins[f"eff {act.name}"] = act.eff.pos or act.pos
+        if problem is not None:
+            if problem.init is not None:
+                e.require("init", e.vec(problem.init.formula)[0])
+                origins["init"] = problem.init.pos
+            if problem.goal is not None:
+                e.require("goal", e.vec(problem.goal.formula)[K])
+                origins["goal"] = problem.goal.pos
+            for i, cl in enumerate(problem.require, start=1):
+                e.require(f"require {i}", e.vec(cl.formula)[0])
+                origins[f"require {i}"] = cl.pos
+        if source:
+            e.require("source", e.valuation(source, 0))
+        if target:
+            e.require("target", e.valuation(target, K))
+        if source is not None or target is not None:
+            e.require("return", e.point(start, K))
+            origins["return"] = e.robot.pos
+        q = Query(c.n, c.clauses, c.atoms, c.names, c.groups, origins)
+        q.digest = c.digest()
+        return q
+
+
 def encode(spec: Spec, K: int, problem: Problem | str | None = None,
            source: Mapping[str, Any] | None = None, target: Mapping[str, Any] | None = None,
            task: str | None = None) -> Query:
     """The core's query "a plan with exactly K steps exists" for ``problem`` (a
     problem's init, goal and requires) or for the pair ``source`` → ``target`` of
-    ``task`` (a computed mission move: the robot returns to its start)."""
-    if isinstance(problem, str):
-        problem = spec.problem(problem)
-    tname = problem.task if problem is not None else task
-    if tname is None:
-        raise Unsupported("no task to plan over")
-    t = spec.task(tname)
-    e = _Encoder(spec, t, K)
-    c = e.cnf
-    robot = e.robot
-    if robot.start is None:
-        raise Unsupported(f"robot '{robot.name}' has no start pose")
-    start = (Fraction(robot.start[0]), Fraction(robot.start[1]))
-    c.group = "domains"
-    e.domains()
-    e.motion()
-    e.actions()
-    e.require("start", e.point(start, 0))
-    origins: dict[str, Any] = {"start": robot.pos, "actions": t.pos,
-                               "workspace": spec.workspace.pos if spec.workspace else None}
-    origins.update({f"obstacle {o.name}": o.pos for o in spec.obstacles})
-    for act in t.actions:
-        origins[f"pre {act.name}"] = act.pre.pos or act.pos
-        origins[f"eff {act.name}"] = act.eff.pos or act.pos
-    if problem is not None:
-        if problem.init is not None:
-            e.require("init", e.vec(problem.init.formula)[0])
-            origins["init"] = problem.init.pos
-        if problem.goal is not None:
-            e.require("goal", e.vec(problem.goal.formula)[K])
-            origins["goal"] = problem.goal.pos
-        for i, cl in enumerate(problem.require, start=1):
-            e.require(f"require {i}", e.vec(cl.formula)[0])
-            origins[f"require {i}"] = cl.pos
-    if source:
-        e.require("source", e.valuation(source, 0))
-    if target:
-        e.require("target", e.valuation(target, K))
-    if source is not None or target is not None:
-        e.require("return", e.point(start, K))
-        origins["return"] = robot.pos
-    q = Query(c.n, c.clauses, c.atoms, c.names, c.groups, origins)
-    q.digest = digest(q)
-    return q
+    ``task`` (a computed mission move: the robot returns to its start); for many K
+    of one problem in order, :class:`Unrolling` shares their common steps."""
+    return Unrolling(spec, problem, source, target, task).query(K)
 
 
 def _plus(a: Lin, b: Lin) -> Lin:
@@ -444,4 +588,4 @@ def _holds(op: str, a: Fraction, b: Fraction) -> bool:
     return {"<": a < b, "<=": a <= b, "=": a == b, "!=": a != b, ">=": a >= b, ">": a > b}[op]
 
 
-__all__ = ["Atom", "Query", "Unsupported", "encode", "digest", "atom_key", "norm_lower", "edges"]
+__all__ = ["Atom", "Query", "Unsupported", "Unrolling", "encode", "digest", "atom_key", "norm_lower", "edges"]

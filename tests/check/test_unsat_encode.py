@@ -101,3 +101,33 @@ def test_the_core_query_agrees_with_the_planner_on_seeded_worlds(seed):
     answers = _production(spec, problem="reach")
     for k, status in enumerate(answers):
         assert z3_status(encode(spec, k, "reach")) == status, f"seed {seed}, K = {k}"
+
+
+
+@pytest.mark.parametrize("text,problem,query", [
+    (CORRIDOR, "reach", {}), (CARRY, "p", {}), (TEMPORAL, "p", {}),
+    (CARRY, None, {"source": {"loc[o1]": "A", "loc[o2]": "A", "busy": False, "n": 0,
+                              "fuel": 9}, "target": {"loc[o1]": "B"}, "task": "t"})])
+def test_an_unrolling_gives_every_k_the_query_a_fresh_encoding_gives(text, problem, query):
+    from rimmp_fm.check.unsat_encode import Unrolling, digest
+    spec = load_spec(text)
+    u = Unrolling(spec, problem, query.get("source"), query.get("target"), query.get("task"))
+    for k in [0, 1, 2, 3, 5, 6, 2, 4]:          # in order, a skip, and back again
+        a = u.query(k)
+        b = encode(spec, k, problem, query.get("source"), query.get("target"), query.get("task"))
+        assert (a.nvars, a.clauses, a.atoms, a.groups) == (b.nvars, b.clauses, b.atoms, b.groups)
+        assert a.digest == b.digest == digest(b), k
+
+
+def test_actions_unrolled_at_each_k_mean_what_the_steps_mean():
+    """The fallback for actions that are not stepwise (the language allows none: a
+    pre or eff is a state formula with one prime at most) answers as the steps do."""
+    from rimmp_fm.check.unsat_encode import Unrolling
+    spec = load_spec(TEMPORAL)
+    steps, whole = Unrolling(spec, "p"), Unrolling(spec, "p")
+    assert steps.e.stepwise
+    whole.e.stepwise = False
+    for k in range(6):
+        a, b = steps.query(k), whole.query(k)
+        assert a.digest != b.digest or k == 0
+        assert z3_status(a) == z3_status(b), k

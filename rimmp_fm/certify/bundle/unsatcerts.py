@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from ...check.unsat_claims import cert_file
-from ...check.unsat_encode import Unsupported, encode
+from ...check.unsat_encode import Unrolling, Unsupported
 
 #: seconds the producer may spend on one query
 PRODUCER_TIMEOUT = 120.0
@@ -65,7 +65,9 @@ def write_unsat_certificates(out: Path, spec, upto: int | None, subject: str,
     certs = []
     for k in range(upto):
         try:
-            q = encode(spec, k, problem, source, target, task)
+            if k == 0:
+                queries = Unrolling(spec, problem, source, target, task)
+            q = queries.query(k)
         except Unsupported:
             return ()
         got = prover.prove(q, timeout)
@@ -92,12 +94,16 @@ def certify_horizons(spec, res, out_dir: Path | None = None,
     from ...solvers.registry import open_prover
     prover = open_prover()
     out = []
+    queries = None
     for h in res.horizons:
         if str(h.status) != "unsat":
             continue
         rec: dict[str, Any] = {"k": h.k, "certified": False}
         try:
-            q = encode(spec, h.k, res.problem, None, None, res.task if not res.problem else None)
+            if queries is None:
+                queries = Unrolling(spec, res.problem, None, None,
+                                    res.task if not res.problem else None)
+            q = queries.query(h.k)
         except Unsupported as e:
             rec["reason"] = f"the core cannot encode this spec: {e}"
             out.append(rec)
