@@ -37,6 +37,10 @@ Atoms are canonical: Σ a_i·x_i <= c or < c, variables sorted by name, the
 first coefficient 1; a comparison that normalises the other way is the
 negated atom (e >= c is ¬(e < c)).  The query's sha256 is taken over its
 printed clauses and atom table, so a certificate names exactly one query.
+
+The clauses come step by step (instant k and step k → k+1, the same in every
+query with K > k), then the end of K's query: :class:`Unrolling` derives the
+queries of one claim K after K without encoding a step twice.
 """
 from __future__ import annotations
 
