@@ -7,7 +7,10 @@ not production's formula, so what it proves is about the spec.  A CDCL solver
 whose every learned clause is a step with LRAT-style hints — the reasons of
 the literals it resolved away, in trail order, then the conflict — and an
 exact simplex (:mod:`.simplex`), checked at every propagation fixpoint, whose
-conflicts are theory lemmas with Farkas multipliers.  Only the clauses the
+conflicts are theory lemmas with Farkas multipliers; a bound on a variable
+implies its weaker atoms at once (theory propagation, each implication a
+two-literal lemma).  :class:`Certifier` is one claim's session (K = 0, 1, …),
+reusing the theory lemmas of each K at the next.  Only the clauses the
 empty clause depends on are written.  Nothing here is trusted: the core
 re-checks the certificate.
 """
