@@ -101,6 +101,30 @@ def check_unsat(cert: Any, query: Query) -> UnsatCheck:
     return UnsatCheck(True, "", groups)
 
 
+ZERO = Fraction(0)
+
+
+def _printed(x: Any, c: Fraction) -> bool:
+    """Whether the JSON value ``x`` is ``c`` as the producer prints it (an integer,
+    or the string "p/q" in lowest terms); anything else goes the slow way."""
+    if type(x) is int:
+        return c.denominator == 1 and x == c.numerator
+    return type(x) is str and x == f"{c.numerator}/{c.denominator}"
+
+
+def _prints(row: list[Any], atom: Atom) -> bool:
+    """Whether the atom row [v, [[name, coef], ...], op, const] is exactly ``atom``."""
+    pairs = row[1]
+    if row[2] != ("<" if atom.strict else "<=") or len(pairs) != len(atom.coefs) \
+            or not _printed(row[3], atom.const):
+        return False
+    for pair, (name, c) in zip(pairs, atom.coefs):
+        if not (type(pair) is list and len(pair) == 2 and pair[0] == name
+                and _printed(pair[1], c)):
+            return False
+    return True
+
+
 def _int(x: Any, what: str) -> int:
     if isinstance(x, bool) or not isinstance(x, int):
         raise _Reject(f"{what} is not an integer: {x!r}")
@@ -160,6 +184,10 @@ class _Checker:
                 and row[2] in ("<=", "<")):
             raise _Reject(f"atom {row!r:.60}: expected [var, [[name, coef], ...], op, const]")
         v = _int(row[0], "atom variable")
+        mine = self.q.atoms.get(v) if 0 < v <= self.q.nvars else None
+        if mine is not None and v not in self.atoms and _prints(row, mine):
+            self.atoms[v] = mine        # the query's atom, written as the producer prints it
+            return
         coefs: dict[str, Fraction] = {}
         for pair in row[1]:
             if not (isinstance(pair, list) and len(pair) == 2 and isinstance(pair[0], str)) \
@@ -214,11 +242,14 @@ class _Checker:
             if lam == 0:
                 continue
             # ¬(e <= c) is -e < -c, ¬(e < c) is -e <= -c; ¬¬(e ⋈ c) is e ⋈ c
-            sign = -1 if lit > 0 else 1
             is_strict = (not atom.strict) if lit > 0 else atom.strict
+            one = lam == 1              # (most multipliers: a product less per term)
             for name, c in atom.coefs:
-                total[name] = total.get(name, Fraction(0)) + lam * sign * c
-            bound += lam * sign * atom.const
+                t = c if one else lam * c
+                total[name] = total.get(name, ZERO) - t if lit > 0 else \
+                    total.get(name, ZERO) + t
+            t = atom.const if one else lam * atom.const
+            bound = bound - t if lit > 0 else bound + t
             strict = strict or is_strict
         left = [n for n, c in total.items() if c != 0]
         if left:

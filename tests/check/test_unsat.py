@@ -205,3 +205,12 @@ def test_no_mutated_certificate_refutes_a_satisfiable_query(data):
     if isinstance(forged, dict):
         forged["query"] = sat.digest
     assert not check_unsat(forged, sat).ok
+
+
+def test_an_atom_written_another_exact_way_is_still_the_querys_atom():
+    q, cert = _cert()
+    row = cert["atoms"][0]
+    row[3] = f"{row[3]}/1" if isinstance(row[3], int) else f"{row[3]}".replace("/", "0/") + "0"
+    assert check_unsat(cert, q).ok                  # 3 as "3/1", 7/2 as "70/20"
+    row[3] = "1/3" if row[3] != "1/3" else "1/7"
+    _reject(cert, q, f"atom {row[0]}")
