@@ -11,7 +11,8 @@ from __future__ import annotations
 import pytest
 
 from rimmp_fm import BMCSession, bounded_check, evaluate
-from rimmp_fm.solvers import CAPABILITIES, SolverSession, available_backends, open_session
+from rimmp_fm.solvers import (CAPABILITIES, PROVERS, SolverSession, available_backends,
+                              open_session)
 from logic_cases import EXAMPLES
 
 SOLVERS = [b for b in ("z3", "cvc5", "yices") if b in available_backends()]
@@ -146,8 +147,7 @@ problem reach for R1 using go {
 """
 
 
-@pytest.fixture(params=[p for p, info in __import__("rimmp_fm.solvers", fromlist=["PROVERS"])
-                        .PROVERS.items() if info.capabilities.proves_unsat])
+@pytest.fixture(params=[p for p, info in PROVERS.items() if info.capabilities.proves_unsat])
 def prover(request):
     return request.param
 
