@@ -7,7 +7,10 @@ not production's formula, so what it proves is about the spec.  A CDCL solver
 whose every learned clause is a step with LRAT-style hints — the reasons of
 the literals it resolved away, in trail order, then the conflict — and an
 exact simplex (:mod:`.simplex`), checked at every propagation fixpoint, whose
-conflicts are theory lemmas with Farkas multipliers.  Only the clauses the
+conflicts are theory lemmas with Farkas multipliers; a bound on a variable
+implies its weaker atoms at once (theory propagation, each implication a
+two-literal lemma).  :class:`Certifier` is one claim's session (K = 0, 1, …),
+reusing the theory lemmas of each K at the next.  Only the clauses the
 empty clause depends on are written.  Nothing here is trusted: the core
 re-checks the certificate.
 """
@@ -15,13 +18,14 @@ from __future__ import annotations
 
 import heapq
 import time
+from itertools import takewhile
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
 from ..check.unsat import FORMAT, VERSION
 from ..check.unsat_encode import Query
-from .simplex import Simplex
+from .simplex import Delta, Simplex
 
 
 @dataclass
@@ -33,17 +37,26 @@ class Proved:
     seconds: float = 0.0
     conflicts: int = 0
     lemmas: int = 0
+    relaxed_sat: bool = False    # the query without the obstacles was tried: satisfiable
 
 
 def _q(x: Fraction) -> str | int:
     return x.numerator if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
 
 
+#: bounds on a variable imply its weaker atoms (off only to measure the gain)
+THEORY_PROPAGATION = True
+
+
 class _Solver:
-    def __init__(self, q: Query, deadline: float | None, max_conflicts: int):
+    def __init__(self, q: Query, deadline: float | None, max_conflicts: int,
+                 ranks: "Ranks | None" = None):
+        propagate = THEORY_PROPAGATION
         self.q, self.deadline, self.max_conflicts = q, deadline, max_conflicts
         n = q.nvars
-        self.val: list[int] = [0] * (n + 1)     # 1 true, -1 false, 0 open
+        # the value of every *literal*, indexed by the literal itself: 1..n positive,
+        # and -v wraps to 2n+1-v (no clash), so no abs() and sign flip per look-up
+        self.val: list[int] = [0] * (2 * n + 1)   # 1 true, -1 false, 0 open
         self.level = [0] * (n + 1)
         self.reason = [0] * (n + 1)
         self.pos = [0] * (n + 1)
@@ -61,9 +74,39 @@ class _Solver:
         self.phase = [False] * (n + 1)
         self.heap = [(0.0, v) for v in range(1, n + 1)]
         self.simplex = Simplex()
-        self.slack: dict[int, int] = {}
+        # per atom variable: its slack and the δ-bounds of the literal's two
+        # polarities (made once: Fractions are dear to build on every assignment)
+        self.bounds: list[tuple[int, Delta, Delta] | None] = [None] * (n + 1)
         for v, atom in q.atoms.items():
-            self.slack[v] = self.simplex.slack(atom.coefs)
+            c = atom.const
+            self.bounds[v] = (self.simplex.slack(atom.coefs),
+                              (c, Fraction(-1 if atom.strict else 0)),
+                              (c, Fraction(0 if atom.strict else 1)))
+        # the atoms x <= c / x < c of each variable x: a bound on x implies the weaker
+        # ones (theory propagation; each implication a two-literal Farkas lemma)
+        self.peers: dict[int, list[int]] = {}
+        self.rank: dict[int, tuple[int, int]] = {}    # atom -> ranks of its two bounds on x
+        if propagate:
+            for v, atom in q.atoms.items():
+                if len(atom.coefs) == 1:
+                    self.peers.setdefault(self.bounds[v][0], []).append(v)  # type: ignore[index]
+            for x, mine in self.peers.items():
+                # every bound on x is one of its atoms' bounds: rank them once, so that
+                # an implication is an int comparison (Fractions compare slowly); the
+                # ranks depend only on the bounds' texts ("<= 7/2"), so px@3 and px@4
+                # (and the next K's query) share them through ``ranks``
+                texts = [q.names[w].rsplit(" ", 2) for w in mine]
+                key = tuple(sorted(t[1] + " " + t[2] for t in texts))
+                got = ranks.get(key) if ranks is not None else None
+                if got is None:
+                    got = self._ranks(mine)
+                    if ranks is not None:
+                        ranks[key] = got
+                for w, t in zip(mine, texts):
+                    self.rank[w] = got[t[1] + " " + t[2]]
+                mine.sort(key=lambda w: self.rank[w][0])
+        self.implied: dict[tuple[int, int], int] = {}    # (cause, implied literal) -> lemma
+        self.implied_ids: set[int] = set()
         self.synced = 0
         self.conflicts = 0
         self.units: list[int] = []
@@ -78,6 +121,24 @@ class _Solver:
             else:
                 self._watch(i)
 
+    def _ranks(self, mine: list[int]) -> dict[str, tuple[int, int]]:
+        """The ranks of the two bounds (x ⋈ c, its negation) of each atom of ``mine`` among
+        all of theirs, by the atom's bound text (sorted and compared with the
+        neighbour: hashing a Fraction is dear)."""
+        rows = sorted((self.bounds[w][1 + j], w, j)  # type: ignore[index]
+                      for w in mine for j in (0, 1))
+        got: dict[int, list[int]] = {w: [0, 0] for w in mine}
+        r, last = -1, None
+        for b, w, j in rows:
+            if last is None or b != last:
+                r, last = r + 1, b
+            got[w][j] = r
+        out = {}
+        for w in mine:
+            t = self.q.names[w].rsplit(" ", 2)
+            out[t[1] + " " + t[2]] = (got[w][0], got[w][1])
+        return out
+
     # ------------------------------------------------------------ clauses
     def _watch(self, cid: int) -> None:
         cl = self.clauses[cid]
@@ -85,12 +146,12 @@ class _Solver:
         self.watch.setdefault(cl[1], []).append(cid)
 
     def _value(self, lit: int) -> int:
-        v = self.val[abs(lit)]
-        return v if lit > 0 else -v
+        return self.val[lit]
 
     def _assign(self, lit: int, reason: int) -> None:
         v = abs(lit)
-        self.val[v] = 1 if lit > 0 else -1
+        self.val[lit] = 1
+        self.val[-lit] = -1
         self.level[v] = len(self.lim)
         self.reason[v] = reason
         self.pos[v] = len(self.trail)
@@ -98,53 +159,89 @@ class _Solver:
 
     def _propagate(self, head: int) -> tuple[int, int | None]:
         """Unit propagation from trail index ``head``: (new head, conflict clause or None)."""
-        while head < len(self.trail):
-            false = -self.trail[head]
+        trail, val, clauses, watch = self.trail, self.val, self.clauses, self.watch
+        while head < len(trail):
+            false = -trail[head]
             head += 1
-            ws = self.watch.get(false, [])
+            ws = watch.get(false)
+            if not ws:
+                continue
             keep: list[int] = []
-            i = 0
-            while i < len(ws):
+            i, n = 0, len(ws)
+            while i < n:
                 cid = ws[i]
                 i += 1
-                cl = self.clauses[cid]
+                cl = clauses[cid]
                 if cl[0] == false:
                     cl[0], cl[1] = cl[1], cl[0]
-                if self._value(cl[0]) == 1:
+                first = cl[0]
+                if val[first] == 1:
                     keep.append(cid)
                     continue
                 for j in range(2, len(cl)):
-                    if self._value(cl[j]) != -1:
+                    if val[cl[j]] != -1:
                         cl[1], cl[j] = cl[j], cl[1]
-                        self.watch.setdefault(cl[1], []).append(cid)
+                        watch.setdefault(cl[1], []).append(cid)
                         break
                 else:
                     keep.append(cid)
-                    if self._value(cl[0]) == -1:
+                    if val[first] == -1:
                         keep.extend(ws[i:])
-                        self.watch[false] = keep
+                        watch[false] = keep
                         return head, cid
-                    self._assign(cl[0], cid)
-            self.watch[false] = keep
+                    self._assign(first, cid)
+            watch[false] = keep
         return head, None
 
     # ------------------------------------------------------------ theory
-    def _theory(self) -> list[tuple[int, Fraction]] | None:
-        sx = self.simplex
-        while self.synced < len(self.trail):
-            lit = self.trail[self.synced]
+    def _theory(self) -> int | None:
+        """The trail's new atom literals as simplex bounds, then a simplex check: a
+        conflicting lemma's id, or None (literals the bounds imply are assigned)."""
+        sx, trail, bounds, peers = self.simplex, self.trail, self.bounds, self.peers
+        while self.synced < len(trail):
+            lit = trail[self.synced]
             self.synced += 1
-            v = abs(lit)
-            atom = self.q.atoms.get(v)
-            if atom is None:
+            v = lit if lit > 0 else -lit
+            b = bounds[v]
+            if b is None:
                 continue
-            if lit > 0:     # e <= c  /  e < c
-                got = sx.bound(self.slack[v], True, (atom.const, Fraction(-1 if atom.strict else 0)), lit)
-            else:           # e > c  /  e >= c
-                got = sx.bound(self.slack[v], False, (atom.const, Fraction(0 if atom.strict else 1)), lit)
+            # e <= c / e < c (positive literal); e > c / e >= c (negative)
+            got = sx.bound(b[0], True, b[1], lit) if lit > 0 else sx.bound(b[0], False, b[2], lit)
             if got is not None:
-                return got
-        return sx.check()
+                return self._lemma(got)
+            mine = peers.get(b[0])
+            if mine and self.reason[v] not in self.implied_ids:
+                confl = self._imply(lit, mine)
+                if confl is not None:
+                    return confl
+        expl = sx.check() if sx.dirty else None
+        return None if expl is None else self._lemma(expl)
+
+    def _imply(self, lit: int, mine: list[int]) -> int | None:
+        """Assign every literal of the atoms ``mine`` on x (sorted by bound) that the
+        bound ``lit`` implies: x <= U implies x <= c_w for every c_w >= U, x >= L
+        implies ¬(x <= c_w) for every c_w < L; a conflicting implication's lemma if
+        one is false already."""
+        val, rank = self.val, self.rank
+        if lit > 0:
+            r = rank[lit][0]
+            got = [w for w in takewhile(lambda w: rank[w][0] >= r, reversed(mine))]
+        else:
+            r = rank[-lit][1]
+            got = [-w for w in takewhile(lambda w: rank[w][1] <= r, mine)]
+        for m in got:
+            if m == lit or val[m] == 1:
+                continue
+            key = (lit, m)
+            cid = self.implied.get(key)
+            if cid is None:
+                cid = self.implied[key] = self._new([m, -lit], "lemma")
+                self.mult[cid] = [Fraction(1), Fraction(1)]
+                self.implied_ids.add(cid)
+            if val[m] == -1:
+                return cid
+            self._assign(m, cid)
+        return None
 
     def _lemma(self, expl: list[tuple[int, Fraction]]) -> int:
         merged: dict[int, Fraction] = {}
@@ -170,7 +267,7 @@ class _Solver:
         for lit in self.trail[cut:]:
             v = abs(lit)
             self.phase[v] = lit > 0
-            self.val[v] = 0
+            self.val[lit] = self.val[-lit] = 0
             heapq.heappush(self.heap, (-self.act[v], v))
         del self.trail[cut:]
         self.simplex.undo(self.marks[level])
@@ -252,6 +349,31 @@ class _Solver:
                 return v if self.phase[v] else -v
         return None
 
+    def seed(self, lemmas: "list[Lemma]") -> None:
+        """Add theory lemmas found on another query (valid in every model: each is
+        re-checked by Farkas in the certificate) whose atoms this query has."""
+        # by the atom's text, its variable's name (a string hashes fast, an Atom not)
+        var = {self.q.names[v]: v for v in self.q.atoms}
+        for atoms, mult in lemmas:
+            lits = []
+            for atom, positive in atoms:
+                v = var.get(atom)
+                if v is None:
+                    break
+                lits.append(v if positive else -v)
+            else:
+                cid = self._new(lits, "lemma")
+                self.mult[cid] = list(mult)
+                if len(lits) == 1:
+                    self.units.append(cid)
+                elif lits:
+                    self._watch(cid)
+
+    def lemmas(self) -> "list[Lemma]":
+        """Every theory lemma of this run, by atoms (to seed the next query's run)."""
+        return [([(self.q.names[abs(x)], x > 0) for x in self.clauses[c]], self.mult[c])
+                for c, k in self.kind.items() if k == "lemma" and c not in self.implied_ids]
+
     def run(self) -> tuple[str, int | None]:
         if self.empty is not None:
             cid = self._new([], "step")
@@ -268,9 +390,10 @@ class _Solver:
         while True:
             head, confl = self._propagate(head)
             if confl is None:
-                expl = self._theory()
-                if expl is not None:
-                    confl = self._lemma(expl)
+                grown = len(self.trail)
+                confl = self._theory()
+                if confl is None and len(self.trail) > grown:
+                    continue          # the theory implied literals: propagate them first
             if confl is not None:
                 self.conflicts += 1
                 top = max((self.level[abs(x)] for x in self.clauses[confl]), default=0)
@@ -328,35 +451,71 @@ class _Solver:
         }
 
 
+Lemma = tuple[list[tuple[str, bool]], list[Fraction]]   # (atom text, positive), multipliers
+Ranks = dict[tuple[str, ...], dict[str, tuple[int, int]]]  # bound texts of x -> their ranks
+
 RELAXED = ("obstacle ",)   # the groups the first attempt leaves out
 
 
 def prove_unsat(q: Query, timeout: float | None = None,
-                max_conflicts: int = 1_000_000, relax: bool = False) -> Proved:
+                max_conflicts: int = 1_000_000, relax: bool = False,
+                pool: list[Lemma] | None = None, ranks: Ranks | None = None) -> Proved:
     """Solve the core's query ``q``; with "unsat", the certificate that refutes it.
 
     With ``relax``, first without the obstacles' clauses (as ITMP's free-space
     pre-pass does): a refutation of a subset of the query's clauses refutes the
-    query.  Off by default: measured on zigzag8, the first-found refutations are
-    the same, and the relaxed query's *sat* answers at the larger K cost 2.6x."""
+    query.  ``pool``: theory lemmas to start from (by atoms), replaced by every
+    lemma of this run (:class:`Certifier`)."""
     t0 = time.monotonic()
     deadline = None if timeout is None else t0 + timeout
     keep = [i for i, g in enumerate(q.groups) if not g.startswith(RELAXED)]
     if relax and len(keep) < len(q.clauses):
         free = Query(q.nvars, [q.clauses[i] for i in keep], q.atoms, q.names,
                      [q.groups[i] for i in keep], q.origins, q.digest)
-        got = _run(free, deadline, max_conflicts, t0)
+        got = _run(free, deadline, max_conflicts, t0, pool, ranks)
         if got.status == "unsat":
             return got
-    return _run(q, deadline, max_conflicts, t0)
+        full = _run(q, deadline, max_conflicts, t0, pool, ranks)
+        full.relaxed_sat = got.status == "sat"
+        return full
+    return _run(q, deadline, max_conflicts, t0, pool, ranks)
 
 
-def _run(q: Query, deadline: float | None, max_conflicts: int, t0: float) -> Proved:
-    s = _Solver(q, deadline, max_conflicts)
+def _run(q: Query, deadline: float | None, max_conflicts: int, t0: float,
+         pool: list[Lemma] | None, ranks: Ranks | None = None) -> Proved:
+    s = _Solver(q, deadline, max_conflicts, ranks=ranks)
+    if pool:
+        s.seed(pool)
     status, final = s.run()
+    if pool is not None:
+        pool[:] = s.lemmas()
     cert = s.certificate(final) if status == "unsat" and final is not None else None
     lemmas = len(cert["lemmas"]) if cert else 0
     return Proved(status, cert, time.monotonic() - t0, s.conflicts, lemmas)
 
 
-__all__ = ["Proved", "prove_unsat"]
+class Certifier:
+    """The certifying producer of the backend registry (capability ``proves_unsat``,
+    :data:`rimmp_fm.solvers.registry.PROVERS`): :meth:`prove` one query after
+    another of one claim (K = 0, 1, …), each seeded with the theory lemmas of the
+    ones before.  A lemma is valid in every model, whatever the query (the core
+    re-checks its Farkas multipliers), so it may be reused wherever its atoms
+    occur: the walls' conflicts found at K need not be found again at K + 1.
+
+    With ``relax``, each K is first tried without the obstacles (:func:`prove_unsat`)
+    until that relaxation is satisfiable once; it is not asked again after that."""
+
+    def __init__(self, relax: bool = False, max_conflicts: int = 1_000_000):
+        self.relax, self.max_conflicts = relax, max_conflicts
+        self.pool: list[Lemma] = []
+        self.ranks: Ranks = {}
+
+    def prove(self, q: Query, timeout: float | None = None) -> Proved:
+        """:func:`prove_unsat` of ``q`` with the lemmas of the queries before."""
+        got = prove_unsat(q, timeout, self.max_conflicts, self.relax, self.pool, self.ranks)
+        if self.relax and got.relaxed_sat:
+            self.relax = False
+        return got
+
+
+__all__ = ["Certifier", "Proved", "prove_unsat"]

@@ -58,7 +58,14 @@ def test_why_no_plan_names_the_spec_lines_of_the_conflicting_constraints():
     named = why(res, q.origins)
     assert any(n.startswith("goal (line") for n in named)
     assert any(n.startswith("obstacle w1 (line") for n in named)
-    assert any(n.startswith("require 1 (line") for n in named)
+    # without the walls, K = 2 is too short for the step bound alone: no wall is named
+    free = CORRIDOR.replace("obstacle w1 box(3, 0, 4, 4)\n", "").replace(
+        "obstacle w2 box(6, 2, 7, 6)\n", "")
+    q, cert = _cert(free, 2)
+    named = why(check_unsat(cert, q), q.origins)
+    assert any(n.startswith("require 1 (line") for n in named), named
+    assert any(n.startswith("goal (line") for n in named)
+    assert not any(n.startswith("obstacle") for n in named)
 
 
 def _reject(cert, q, *words):
@@ -198,3 +205,12 @@ def test_no_mutated_certificate_refutes_a_satisfiable_query(data):
     if isinstance(forged, dict):
         forged["query"] = sat.digest
     assert not check_unsat(forged, sat).ok
+
+
+def test_an_atom_written_another_exact_way_is_still_the_querys_atom():
+    q, cert = _cert()
+    row = cert["atoms"][0]
+    row[3] = f"{row[3]}/1" if isinstance(row[3], int) else f"{row[3]}".replace("/", "0/") + "0"
+    assert check_unsat(cert, q).ok                  # 3 as "3/1", 7/2 as "70/20"
+    row[3] = "1/3" if row[3] != "1/3" else "1/7"
+    _reject(cert, q, f"atom {row[0]}")

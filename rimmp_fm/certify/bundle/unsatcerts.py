@@ -1,8 +1,10 @@
 """Writing the unsat certificates of a bundle (outside the core: it runs the producer).
 
 For a claim "no plan with K < n" every K in 0..n-1 gets the certificate the
-certifying producer (:mod:`rimmp_fm.tmp.unsatcert`) finds for the core's own
-query (:mod:`rimmp_fm.check.unsat_encode`).  All or nothing: if one K is not
+certifying producer finds for the core's own query
+(:mod:`rimmp_fm.check.unsat_encode`); the producer is the registry's choice
+for the capability ``proves_unsat`` (:func:`rimmp_fm.solvers.registry.open_prover`),
+one session per claim, so it may reuse what it learned at K for K + 1.  All or nothing: if one K is not
 refuted within the budget, its certificate is beyond the audit's limits, or
 the core cannot encode the spec, none is written and the claim rests on two
 solvers, as before.
@@ -14,7 +16,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from ...check.unsat_claims import cert_file
-from ...check.unsat_encode import Unsupported, encode
+from ...check.unsat_encode import Unrolling, Unsupported
 
 #: seconds the producer may spend on one query
 PRODUCER_TIMEOUT = 120.0
@@ -56,16 +58,19 @@ def write_unsat_certificates(out: Path, spec, upto: int | None, subject: str,
                              timeout: float = PRODUCER_TIMEOUT) -> tuple[str, ...]:
     """The bundle files of the certificates of K = 0..upto-1 (written), or () if one
     of them cannot be produced."""
-    from ...tmp.unsatcert import prove_unsat
+    from ...solvers.registry import open_prover
     if not upto:
         return ()
+    prover = open_prover()
     certs = []
     for k in range(upto):
         try:
-            q = encode(spec, k, problem, source, target, task)
+            if k == 0:
+                queries = Unrolling(spec, problem, source, target, task)
+            q = queries.query(k)
         except Unsupported:
             return ()
-        got = prove_unsat(q, timeout=timeout)
+        got = prover.prove(q, timeout)
         if got.status != "unsat" or got.certificate is None or not _fits(got.certificate):
             return ()
         certs.append(got.certificate)
@@ -86,19 +91,24 @@ def certify_horizons(spec, res, out_dir: Path | None = None,
     (``why``: the constraints the refutation uses, with their spec lines); with
     ``out_dir`` the accepted certificates are written there as ``k<K>.json``."""
     from ...check.unsat import check_unsat, why
-    from ...tmp.unsatcert import prove_unsat
+    from ...solvers.registry import open_prover
+    prover = open_prover()
     out = []
+    queries = None
     for h in res.horizons:
         if str(h.status) != "unsat":
             continue
         rec: dict[str, Any] = {"k": h.k, "certified": False}
         try:
-            q = encode(spec, h.k, res.problem, None, None, res.task if not res.problem else None)
+            if queries is None:
+                queries = Unrolling(spec, res.problem, None, None,
+                                    res.task if not res.problem else None)
+            q = queries.query(h.k)
         except Unsupported as e:
             rec["reason"] = f"the core cannot encode this spec: {e}"
             out.append(rec)
             continue
-        got = prove_unsat(q, timeout=timeout)
+        got = prover.prove(q, timeout)
         if got.certificate is None:
             rec["reason"] = f"the certifying producer answered {got.status}"
         else:
