@@ -89,6 +89,21 @@ def reset() -> None:
         _SIGNAL.clear()
 
 
+_SOLE_HANDLER: list[bool] = []
+
+
+def take_signals() -> None:
+    """Say that this process handles SIGINT itself (the command line does): the native
+    solvers made from now on must not catch it (z3's ``ctrl_c`` would turn it into a
+    silent "unknown").  A library caller that never says so keeps z3's default."""
+    _SOLE_HANDLER[:] = [True]
+
+
+def signals_taken() -> bool:
+    """Whether :func:`take_signals` was called in this process (or before a fork)."""
+    return bool(_SOLE_HANDLER)
+
+
 def _safe(fn) -> None:
     try:
         fn()
@@ -96,4 +111,5 @@ def _safe(fn) -> None:
         pass
 
 
-__all__ = ["Interrupted", "track", "on_cancel", "cancel", "cancelled", "check", "reset"]
+__all__ = ["Interrupted", "track", "on_cancel", "cancel", "cancelled", "check", "reset",
+           "take_signals", "signals_taken"]

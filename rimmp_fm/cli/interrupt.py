@@ -19,7 +19,8 @@
 Either way, before the process exits every child process is ended and reaped
 (:func:`end_children`, repeated until none is left), one line says what was
 interrupted and the exit code is 130 (SIGINT) or 143 (SIGTERM).  z3's own Ctrl-C handler (``ctrl_c``), which would turn the
-signal into a silent "unknown" answer, is switched off.
+signal into a silent "unknown" answer, is switched off in every z3 session the
+command makes (:func:`rimmp_fm.cancel.take_signals`).
 """
 from __future__ import annotations
 
@@ -121,15 +122,6 @@ def end_children(grace: float = 0.3, rounds: int = 20) -> None:
         if not children():
             return
         kill_children(grace)
-
-
-def quiet_z3() -> None:
-    """Stop z3 from catching SIGINT itself (it would answer "unknown" and swallow it)."""
-    try:
-        import z3
-        z3.set_param("ctrl_c", False)
-    except Exception:  # pragma: no cover - z3 is a dependency
-        pass
 
 
 _EARLY: list[int] = []
@@ -245,4 +237,4 @@ class SignalGuard:
 
 __all__ = ["SignalGuard", "add_cleanup", "run_cleanups", "say_interrupted", "kill_children",
            "end_children",
-           "exit_code", "quiet_z3"]
+           "exit_code"]

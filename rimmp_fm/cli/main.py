@@ -88,24 +88,19 @@ def _main(argv: list[str]) -> int:
 
 
 def _run(args) -> int:
-    from .interrupt import SignalGuard, end_children, quiet_z3, reset, say_interrupted
+    from .interrupt import SignalGuard, end_children, reset, say_interrupted
     cancel.reset()
     reset()
-    if _solves(args):
-        quiet_z3()
+    # the signals are ours: every z3 session made from here on leaves Ctrl-C to us (no
+    # z3 import here: a command that never solves, e.g. synth of a game with given
+    # moves, parse or audit --no-solvers, does not pay for it)
+    cancel.take_signals()
     with SignalGuard(lambda: _what(args)):
         try:
             return _guarded(args, say_interrupted)
         finally:
             if cancel.cancelled():   # no process of the run outlives it
                 end_children()
-
-
-def _solves(args) -> bool:
-    """Whether the command may run z3 in this process (or in a process forked from it):
-    only then is z3 imported here, to keep it from catching Ctrl-C itself.  ``parse``
-    solves nothing, nor do ``audit`` and ``report`` with ``--no-solvers``."""
-    return args.command != "parse" and not getattr(args, "no_solvers", False)
 
 
 def _guarded(args, say_interrupted) -> int:

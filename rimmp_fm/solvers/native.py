@@ -96,8 +96,11 @@ class Z3Session(_PysmtNative):
         self.statistics = bool(statistics)
         self.context = None
         self._z3_logic = logic   # the name z3's SolverFor is asked with, as before
+        import z3
+        from .. import cancel
+        if cancel.signals_taken():   # the command line handles Ctrl-C, not z3
+            z3.set_param("ctrl_c", False)
         if private_context:   # else z3's global context: a few ms faster, not reproducible
-            import z3
             self.context = z3.Context()
         super().__init__(env, logic, timeout, **solver_options)
         if self.context is not None:

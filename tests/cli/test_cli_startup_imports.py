@@ -90,8 +90,29 @@ def test_parse_loads_the_spec_but_no_solver_planner_or_game():
     assert _heavy(got["modules"]) == {m for m in got["modules"] if m.split(".")[0] == "lark"}
 
 
+def test_synth_of_a_game_with_given_moves_imports_no_smt_solver():
+    """Only a z3 session imports z3 (and then leaves Ctrl-C to the command line): a
+    mission whose moves are given solves no SMT query."""
+    got = _run(["synth", str(ROOT / "rimmp_fm/bench/games/lilydemo01.rimmp")])
+    assert got["code"] in (0, 1), got["out"]
+    assert "mission graph" in got["out"]
+    assert not {m for m in got["modules"] if m.split(".")[0] in ("z3", "cvc5", "yices", "pysmt")}
+
+
+def test_a_library_caller_keeps_z3s_own_ctrl_c_handling():
+    """Only the command line takes the signals; a z3 session made through the Python API
+    leaves z3's default (its Ctrl-C handler) alone."""
+    probe = ("import z3\n"
+             "from rimmp_fm import plan\n"
+             "plan(open('specs/zigzag.rimmp').read(), k_max=0)\n"
+             "print(z3.get_param('ctrl_c'))\n")
+    r = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split()[-1] == "true"
+
+
 def test_audit_without_solvers_imports_no_solver():
-    """z3 is imported (to keep it from catching Ctrl-C) only by commands that may solve."""
+    """z3 is imported only by a command that makes a z3 session."""
     got = _run(["audit", str(ROOT / "certificates/zigzag"), "--no-solvers", "--quiet"])
     assert got["code"] == 0, got["out"]
     assert not {m for m in got["modules"] if m.split(".")[0] in ("z3", "cvc5", "yices")}
