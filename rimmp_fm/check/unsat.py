@@ -32,6 +32,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from fractions import Fraction
+from math import lcm
 from typing import Any, Mapping
 
 from .limits import LIMITS, AuditLimits, _Meter
@@ -101,9 +102,6 @@ def check_unsat(cert: Any, query: Query) -> UnsatCheck:
     return UnsatCheck(True, "", groups)
 
 
-ZERO = Fraction(0)
-
-
 def _printed(x: Any, c: Fraction) -> bool:
     """Whether the JSON value ``x`` is ``c`` as the producer prints it (an integer,
     or the string "p/q" in lowest terms); anything else goes the slow way."""
@@ -133,6 +131,11 @@ def _int(x: Any, what: str) -> int:
 
 
 def _lits(x: Any, what: str) -> list[int]:
+    if type(x) is list and all(type(v) is int for v in x):    # (the common case: as it is)
+        if 0 in x:
+            raise _Reject(f"{what}: 0 is not a literal")
+        ints: list[int] = x
+        return ints
     if not isinstance(x, list):
         raise _Reject(f"{what}: the literals are not a list")
     out = [_int(v, what) for v in x]
@@ -144,8 +147,10 @@ def _lits(x: Any, what: str) -> list[int]:
 class _Checker:
     def __init__(self, query: Query):
         self.q = query
-        self.mine = set(query.clauses)
+        # each of the query's clauses and its group (the last, should one come twice)
+        self.mine: dict[tuple[int, ...], str] = dict(zip(query.clauses, query.groups))
         self.atoms: dict[int, Atom] = {}
+        self.cleared: dict[int, tuple[int, list[tuple[str, int]], int]] = {}
         self.clauses: dict[int, list[int]] = {}
         self.inputs: dict[int, tuple[int, ...]] = {}
         self.hints: dict[int, list[int]] = {}
@@ -217,7 +222,9 @@ class _Checker:
         if not (isinstance(row, list) and len(row) == 2):
             raise _Reject(f"input {row!r:.60}: expected [id, literals]")
         lits = _lits(row[1], f"input {row[0]}")
-        key = tuple(sorted(set(lits)))
+        key = tuple(lits)
+        if key not in self.mine:      # (a clause of the query is sorted and has no repeats)
+            key = tuple(sorted(set(lits)))
         if key not in self.mine:
             raise _Reject(f"input {row[0]} {key} is not a clause of the core's query")
         self.inputs[self.new(row[0], lits, "input")] = key
@@ -229,77 +236,110 @@ class _Checker:
         lits = _lits(row[1], what)
         if len(row[2]) != len(lits):
             raise _Reject(f"{what}: {len(lits)} literals but {len(row[2])} multipliers")
-        total: dict[str, Fraction] = {}
-        bound = Fraction(0)
+        # Σ λ_i·e_i in integers: with atom i as (Σ n_ij·x_j ⋈ m_i) / D_i and λ_i = p_i/q_i,
+        # L = lcm of the q_i·D_i, each term is p_i·(L / q_i·D_i) times n_ij and m_i: the
+        # sums are exactly L times the rational ones (L > 0 keeps their signs)
+        terms: list[tuple[int, int, int, list[tuple[str, int]], int]] = []
+        big = 1
         strict = False
         for lit, m in zip(lits, row[2]):
-            lam = rational(m, f"{what} multiplier")
-            if lam < 0:
-                raise _Reject(f"{what}: multiplier {lam} is negative")
-            atom = self.atoms.get(abs(lit))
+            if type(m) is int:          # (most multipliers: no Fraction)
+                p, q = m, 1
+            else:
+                lam = rational(m, f"{what} multiplier")
+                p, q = lam.numerator, lam.denominator
+            if p < 0:
+                raise _Reject(f"{what}: multiplier {Fraction(p, q)} is negative")
+            v = abs(lit)
+            atom = self.atoms.get(v)
             if atom is None:
                 raise _Reject(f"{what}: literal {lit} is not an atom of the certificate")
-            if lam == 0:
+            if p == 0:
                 continue
+            d, coefs, const = self.integral(v, atom)
+            q *= d
+            if q != 1:
+                big = lcm(big, q)
+            terms.append((lit, p, q, coefs, const))
             # ¬(e <= c) is -e < -c, ¬(e < c) is -e <= -c; ¬¬(e ⋈ c) is e ⋈ c
-            is_strict = (not atom.strict) if lit > 0 else atom.strict
-            one = lam == 1              # (most multipliers: a product less per term)
-            for name, c in atom.coefs:
-                t = c if one else lam * c
-                total[name] = total.get(name, ZERO) - t if lit > 0 else \
-                    total.get(name, ZERO) + t
-            t = atom.const if one else lam * atom.const
-            bound = bound - t if lit > 0 else bound + t
-            strict = strict or is_strict
+            strict = strict or ((not atom.strict) if lit > 0 else atom.strict)
+        total: dict[str, int] = {}
+        bound = 0
+        for lit, p, q, coefs, const in terms:
+            f = p if q == big else p * (big // q)
+            if lit > 0:
+                f = -f
+            for name, c in coefs:
+                total[name] = total.get(name, 0) + f * c
+            bound += f * const
         left = [n for n, c in total.items() if c != 0]
         if left:
             raise _Reject(f"{what}: the Farkas combination does not cancel {left[0]}")
         if not (bound < 0 or (bound == 0 and strict)):
-            raise _Reject(f"{what}: the Farkas combination gives 0 <= {bound}"
+            raise _Reject(f"{what}: the Farkas combination gives 0 <= {Fraction(bound, big)}"
                           f"{' (strict)' if strict else ''}, not a contradiction")
         self.new(row[0], lits, "lemma")
+
+    def integral(self, v: int, atom: Atom) -> tuple[int, list[tuple[str, int]], int]:
+        """Atom ``v`` as (D, [(name, D·coef), ...], D·const), D the least common
+        denominator of its numbers (computed once per atom)."""
+        got = self.cleared.get(v)
+        if got is None:
+            d = lcm(atom.const.denominator, *(c.denominator for _, c in atom.coefs))
+            got = self.cleared[v] = (d, [(n, c.numerator * (d // c.denominator))
+                                         for n, c in atom.coefs],
+                                     atom.const.numerator * (d // atom.const.denominator))
+        return got
 
     def step(self, row: Any) -> None:
         if not (isinstance(row, list) and len(row) == 3 and isinstance(row[2], list)):
             raise _Reject(f"step {row!r:.60}: expected [id, literals, hints]")
         what = f"step {row[0]}"
         lits = _lits(row[1], what)
-        value: dict[int, bool] = {}
+        true: set[int] = set()        # the literals true under the step's negation
         for x in lits:
-            if value.get(abs(x)) == (x > 0):      # a tautology: nothing to prove
+            if x in true:             # x and -x: a tautology, nothing to prove
                 self.new(row[0], lits, "step")
                 return
-            value[abs(x)] = x < 0
-        hints = [_int(h, f"{what} hint") for h in row[2]]
+            true.add(-x)
+        hints: list[int] = row[2]
+        if not all(type(h) is int for h in hints):
+            hints = [_int(h, f"{what} hint") for h in hints]
+        last = len(hints) - 1
+        clauses = self.clauses
         for i, h in enumerate(hints):
-            clause = self.clauses.get(h)
+            clause = clauses.get(h)
             if clause is None:
                 raise _Reject(f"{what}: hint {h} is not an earlier clause")
-            open_ = []
+            unit = 0                  # the open literal (0: none yet)
+            many = False
             for x in clause:
-                val = value.get(abs(x))
-                if val is None:
-                    open_.append(x)
-                elif val == (x > 0):
+                if x in true:
                     raise _Reject(f"{what}: hint {h} is satisfied, neither unit nor conflicting")
-            if not open_:
-                if i != len(hints) - 1:
+                if -x in true:
+                    continue
+                if not unit:
+                    unit = x
+                elif x != unit:
+                    many = True
+            if not unit:
+                if i != last:
                     raise _Reject(f"{what}: hint {h} conflicts before the last hint")
                 self.hints[self.new(row[0], lits, "step")] = hints
                 return
-            if len(set(open_)) > 1:
-                raise _Reject(f"{what}: hint {h} has {len(set(open_))} open literals, not unit")
-            value[abs(open_[0])] = open_[0] > 0
+            if many:
+                n = len({x for x in clause if -x not in true})
+                raise _Reject(f"{what}: hint {h} has {n} open literals, not unit")
+            true.add(unit)
         raise _Reject(f"{what}: the hints end without a conflict (a hint is missing)")
 
     def used(self, last: int) -> list[str]:
         """The groups of the input clauses the refutation reaches from ``last``."""
         seen, todo, groups = {last}, [last], set()
-        where = {cl: g for cl, g in zip(self.q.clauses, self.q.groups)}
         while todo:
             c = todo.pop()
             if c in self.inputs:
-                groups.add(where[self.inputs[c]])
+                groups.add(self.mine[self.inputs[c]])
             for h in self.hints.get(c, ()):
                 if h not in seen:
                     seen.add(h)

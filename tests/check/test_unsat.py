@@ -214,3 +214,38 @@ def test_an_atom_written_another_exact_way_is_still_the_querys_atom():
     assert check_unsat(cert, q).ok                  # 3 as "3/1", 7/2 as "70/20"
     row[3] = "1/3" if row[3] != "1/3" else "1/7"
     _reject(cert, q, f"atom {row[0]}")
+
+
+def _fraction_query():
+    """a: x + 2/3·y <= 1/2 and ¬b, b: x + 2/3·y < 3/4, as unit clauses (unsat)."""
+    from fractions import Fraction as F
+    from rimmp_fm.check.unsat_cnf import Cnf, Query
+    c = Cnf()
+    a = c.linear({"x": F(1), "y": F(2, 3)}, False, F(1, 2))
+    b = c.linear({"x": F(1), "y": F(2, 3)}, True, F(3, 4))
+    c.group = "goal"
+    c.add((a,))
+    c.add((-b,))
+    q = Query(c.n, c.clauses, c.atoms, c.names, c.groups, {})
+    q.digest = c.digest()
+    return q, a, b
+
+
+def _fraction_cert(q, a, b, multipliers):
+    row = [["x", 1], ["y", "2/3"]]
+    return {"format": "rimmp-fm unsat certificate", "version": 1, "query": q.digest,
+            "atoms": [[a, row, "<=", "1/2"], [b, row, "<", "3/4"]],
+            "inputs": [[10, [a]], [11, [-b]]],
+            "lemmas": [[12, [-a, b], multipliers]],
+            "steps": [[13, [], [10, 11, 12]]]}
+
+
+def test_a_lemma_with_fractional_multipliers_and_coefficients_is_checked_exactly():
+    q, a, b = _fraction_query()
+    # 3/2·(x + 2/3·y - 1/2) + 3/2·(3/4 - x - 2/3·y) = 3/8 > 0: no common solution
+    assert check_unsat(_fraction_cert(q, a, b, ["3/2", "3/2"]), q).ok
+    assert check_unsat(_fraction_cert(q, a, b, ["6/4", 3]), q).ok is False
+    _reject(_fraction_cert(q, a, b, ["3/2", "3/4"]), q, "lemma 12", "does not cancel x")
+    # equal multipliers of any size cancel; the bound stays negative
+    assert check_unsat(_fraction_cert(q, a, b, ["5/7", "5/7"]), q).ok
+    _reject(_fraction_cert(q, a, b, [0, 0]), q, "lemma 12", "gives 0 <= 0, not a")
