@@ -147,12 +147,14 @@ def _lits(x: Any, what: str) -> list[int]:
 class _Checker:
     def __init__(self, query: Query):
         self.q = query
-        # each of the query's clauses and its group (the last, should one come twice)
-        self.mine: dict[tuple[int, ...], str] = dict(zip(query.clauses, query.groups))
+        # where each clause is in the query: its index as built (each hit verified), or
+        # the clauses' own positions (the last copy of each) when that index fails
+        self.where = query.index
+        self.own: dict[tuple[int, ...], int] | None = None
         self.atoms: dict[int, Atom] = {}
         self.cleared: dict[int, tuple[int, list[tuple[str, int]], int]] = {}
         self.clauses: dict[int, list[int]] = {}
-        self.inputs: dict[int, tuple[int, ...]] = {}
+        self.inputs: dict[int, int] = {}      # input id -> its clause's position in the query
         self.hints: dict[int, list[int]] = {}
 
     def run(self, cert: Any) -> list[str]:
@@ -222,12 +224,26 @@ class _Checker:
         if not (isinstance(row, list) and len(row) == 2):
             raise _Reject(f"input {row!r:.60}: expected [id, literals]")
         lits = _lits(row[1], f"input {row[0]}")
-        key = tuple(lits)
-        if key not in self.mine:      # (a clause of the query is sorted and has no repeats)
-            key = tuple(sorted(set(lits)))
-        if key not in self.mine:
-            raise _Reject(f"input {row[0]} {key} is not a clause of the core's query")
-        self.inputs[self.new(row[0], lits, "input")] = key
+        i = self.find(lits)
+        if i is None:
+            raise _Reject(f"input {row[0]} {tuple(sorted(set(lits)))} is not a clause of the "
+                          "core's query")
+        self.inputs[self.new(row[0], lits, "input")] = i
+
+    def find(self, lits: list[int]) -> int | None:
+        """The position in the query of the clause that is the set ``lits``, or None."""
+        clauses = self.q.clauses
+        while True:
+            key = tuple(lits)       # (a clause of the query is sorted and has no repeats)
+            i = self.where.get(key)
+            if i is None:
+                key = tuple(sorted(set(lits)))
+                i = self.where.get(key)
+            if i is not None and i < len(clauses) and clauses[i] == key:
+                return i
+            if self.own is not None:
+                return None
+            self.where = self.own = {cl: j for j, cl in enumerate(clauses)}
 
     def lemma(self, row: Any) -> None:
         if not (isinstance(row, list) and len(row) == 3 and isinstance(row[2], list)):
@@ -339,7 +355,7 @@ class _Checker:
         while todo:
             c = todo.pop()
             if c in self.inputs:
-                groups.add(self.mine[self.inputs[c]])
+                groups.add(self.q.groups[self.inputs[c]])
             for h in self.hints.get(c, ()):
                 if h not in seen:
                     seen.add(h)

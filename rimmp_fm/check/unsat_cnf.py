@@ -39,6 +39,9 @@ class Query:
     groups: list[str]                   # clause i comes from groups[i]
     origins: dict[str, Any] = field(default_factory=dict)   # group -> SourcePos | None
     digest: str = ""
+    # clause -> the position of its last copy in ``clauses``, as the clauses were made:
+    # a hint the checker verifies (clauses[i] is the clause), never trusted alone
+    index: dict[tuple[int, ...], int] = field(default_factory=dict)
 
 
 def atom_key(coefs: Mapping[str, Fraction], strict: bool, const: Fraction
@@ -59,6 +62,13 @@ def atom_key(coefs: Mapping[str, Fraction], strict: bool, const: Fraction
         return Atom(tuple(items), strict, const), True
     # -e <= -c  is  e >= c  is  ¬(e < c);  -e < -c  is  ¬(e <= c)
     return Atom(tuple((v, -c) for v, c in items), not strict, -const), False
+
+
+def atom_id(atom: Atom) -> tuple[Any, ...]:
+    """The atom as integers and names, the key of its variable (ints hash fast,
+    Fractions not)."""
+    return (tuple((n, c.numerator, c.denominator) for n, c in atom.coefs), atom.strict,
+            atom.const.numerator, atom.const.denominator)
 
 
 def _frac(x: Any) -> Fraction:
@@ -85,6 +95,7 @@ class Cnf:
         self.atoms: dict[int, Atom] = {}
         self.by_atom: dict[tuple[Any, ...], int] = {}
         self.gates: dict[tuple[int, ...], int] = {}
+        self.index: dict[tuple[int, ...], int] = {}     # clause -> its last position
         self.printed = hashlib.sha256()        # every clause, in order
         self.printed_atoms = hashlib.sha256()  # every atom, in order of its variable
         self._clause((TRUE,))
@@ -96,10 +107,12 @@ class Cnf:
         out.clauses, out.groups = list(self.clauses), list(self.groups)
         out.names, out.by_name = dict(self.names), dict(self.by_name)
         out.atoms, out.by_atom, out.gates = dict(self.atoms), dict(self.by_atom), dict(self.gates)
+        out.index = dict(self.index)
         out.printed, out.printed_atoms = self.printed.copy(), self.printed_atoms.copy()
         return out
 
     def _clause(self, out: tuple[int, ...]) -> None:
+        self.index[out] = len(self.clauses)
         self.clauses.append(out)
         self.groups.append(self.group)
         self.printed.update(_line(out))
@@ -120,12 +133,14 @@ class Cnf:
         return v
 
     def add(self, lits: Sequence[int]) -> None:
-        if TRUE in lits:
+        st = set(lits)
+        if TRUE in st:
             return
-        out = tuple(sorted({x for x in lits if x != -TRUE}))
-        if any(-x in out for x in out):
-            return
-        self._clause(out)
+        st.discard(-TRUE)
+        for x in st:
+            if -x in st:
+                return
+        self._clause(tuple(sorted(st)))
 
     def linear(self, coefs: Mapping[str, Fraction], strict: bool, const: Fraction) -> int:
         got = atom_key(coefs, strict, const)
@@ -133,10 +148,11 @@ class Cnf:
             return TRUE if got else -TRUE
         return self.literal(*got)
 
-    def literal(self, atom: Atom, positive: bool) -> int:
-        """The literal of a canonical atom (``positive``) or of its negation."""
-        key = (tuple((n, c.numerator, c.denominator) for n, c in atom.coefs), atom.strict,
-               atom.const.numerator, atom.const.denominator)   # ints hash fast, Fractions not
+    def literal(self, atom: Atom, positive: bool, key: tuple[Any, ...] | None = None) -> int:
+        """The literal of a canonical atom (``positive``) or of its negation (``key``:
+        its :func:`atom_id`, when the caller has it already)."""
+        if key is None:
+            key = atom_id(atom)
         v = self.by_atom.get(key)
         if v is None:
             text = atom.text()
@@ -146,9 +162,14 @@ class Cnf:
         return v if positive else -v
 
     def and_(self, lits: Sequence[int]) -> int:
-        s = sorted({x for x in lits if x != TRUE})
-        if -TRUE in s or any(-x in s for x in s):
+        st = set(lits)
+        st.discard(TRUE)
+        if -TRUE in st:
             return -TRUE
+        for x in st:
+            if -x in st:
+                return -TRUE
+        s = sorted(st)
         if not s:
             return TRUE
         if len(s) == 1:
@@ -157,9 +178,11 @@ class Cnf:
         g = self.gates.get(key)
         if g is None:
             g = self.gates[key] = self.fresh("and")
+            # what add() would make of them: g is new and above every |x|, so (-g, x) is
+            # sorted, and no clause has a constant or a literal and its negation
             for x in s:
-                self.add((-g, x))
-            self.add([g] + [-x for x in s])
+                self._clause((-g, x))
+            self._clause(tuple(sorted([g] + [-x for x in s])))
         return g
 
     def or_(self, lits: Sequence[int]) -> int:
@@ -197,4 +220,4 @@ def digest(q: Query) -> str:
     return _final(q.nvars, len(q.clauses), clauses, atoms)
 
 
-__all__ = ["Atom", "Query", "Cnf", "TRUE", "atom_key", "digest"]
+__all__ = ["Atom", "Query", "Cnf", "TRUE", "atom_id", "atom_key", "digest"]

@@ -52,7 +52,7 @@ from typing import Any, Mapping, Sequence
 from ..lang.model import PX, PY, Problem, Spec, Task
 from ..logic import ast as A
 from ..logic.types import BoolType, EnumType, IntType
-from .unsat_cnf import TRUE, Atom, Cnf, Query, atom_key, digest
+from .unsat_cnf import TRUE, Atom, Cnf, Query, atom_id, atom_key, digest
 
 MAX_INT_DOMAIN = 256      # an integer variable with more values is not encoded
 MAX_INT_PRODUCT = 64      # a comparison of integers alone over fewer valuations: by cases
@@ -89,6 +89,7 @@ def edges(vertices: Sequence[Any]) -> list[tuple[Fraction, Fraction, Fraction]]:
 
 
 Lin = tuple[dict[str, Fraction], Fraction]     # Σ coef·var + const
+ZERO, ONE, MINUS_ONE = Fraction(0), Fraction(1), Fraction(-1)   # (made once: Fractions are slow)
 ATOMIC = (A.BoolConst, A.Prop, A.Cmp, A.In, A.Inside, A.Stay)   # no subformula
 STATE = ATOMIC + (A.Not, A.And, A.Or, A.Implies, A.Iff,           # and their terms
                   A.Num, A.Sym, A.Var, A.Add, A.Sub, A.Neg, A.Mul)
@@ -120,6 +121,8 @@ class _Encoder:
         self.r = Fraction(self.robot.radius or 0)
         self.memo: dict[int, tuple[Any, list[int]]] = {}
         self.smemo: dict[tuple[int, int], tuple[Any, int]] = {}   # state formulas per step
+        # a facet at an instant (id of its canonical form, i): its atom and atom_id
+        self.facets: dict[tuple[int, int], tuple[Atom, tuple[Any, ...]]] = {}
         if spec.workspace is None:
             raise Unsupported("the spec has no workspace")
         self.walls = self.canonical(self.moved(spec.workspace.polygon.vertices, -1))
@@ -179,12 +182,12 @@ class _Encoder:
                 return "evar", (t.key, i)
             if isinstance(self.types[t.key], BoolType):
                 raise Unsupported(f"boolean '{t.key}' used as a number")
-            return "num", ({f"{t.key}@{i}": Fraction(1)}, Fraction(0))
+            return "num", ({f"{t.key}@{i}": ONE}, ZERO)
         if isinstance(t, A.Neg):
-            return "num", _scale(self.num(t.arg, k), Fraction(-1))
+            return "num", _scale(self.num(t.arg, k), MINUS_ONE)
         if isinstance(t, (A.Add, A.Sub)):
             a, b = self.num(t.left, k), self.num(t.right, k)
-            return "num", _plus(a, _scale(b, Fraction(1 if isinstance(t, A.Add) else -1)))
+            return "num", _plus(a, b if isinstance(t, A.Add) else _scale(b, MINUS_ONE))
         if isinstance(t, A.Mul):
             a, b = self.num(t.left, k), self.num(t.right, k)
             if not a[0]:
@@ -210,7 +213,7 @@ class _Encoder:
                 raise Unsupported("an enumeration compared with a number or by an order")
             eq = self.enum_eq(lk, lv, rk, rv)
             return eq if op == "=" else -eq
-        coefs, const = _plus(lv, _scale(rv, Fraction(-1)))   # coefs·x + const  op  0
+        coefs, const = _plus(lv, _scale(rv, MINUS_ONE))   # coefs·x + const  op  0
         e, rhs = coefs, -const
         ints = [v.rsplit("@", 1) for v in e]
         if all(isinstance(self.types.get(n), IntType) for n, _ in ints):
@@ -411,8 +414,14 @@ class _Encoder:
         if isinstance(got, bool):
             return TRUE if got else -TRUE
         atom, positive = got
-        coefs = tuple((f"{n.rsplit('@', 1)[0]}@{i}", x) for n, x in atom.coefs)
-        return self.cnf.literal(Atom(coefs, atom.strict, atom.const), positive)
+        # (made once per instant: each is asked for at k - 1, k and K; got lives in
+        # self.walls or self.outside as long as this encoder, so its id is its name)
+        hit = self.facets.get((id(got), i))
+        if hit is None:
+            coefs = tuple((f"{n.rsplit('@', 1)[0]}@{i}", x) for n, x in atom.coefs)
+            moved = Atom(coefs, atom.strict, atom.const)
+            hit = self.facets[(id(got), i)] = (moved, atom_id(moved))
+        return self.cnf.literal(hit[0], positive, hit[1])
 
     def moved(self, vertices: Sequence[Any], out: int
               ) -> list[tuple[Fraction, Fraction, Fraction]]:
@@ -555,8 +564,7 @@ class Unrolling:
         if source is not None or target is not None:
             e.require("return", e.point(start, K))
             origins["return"] = e.robot.pos
-        q = Query(c.n, c.clauses, c.atoms, c.names, c.groups, origins)
-        q.digest = c.digest()
+        q = Query(c.n, c.clauses, c.atoms, c.names, c.groups, origins, c.digest(), c.index)
         return q
 
 
@@ -573,12 +581,14 @@ def encode(spec: Spec, K: int, problem: Problem | str | None = None,
 def _plus(a: Lin, b: Lin) -> Lin:
     coefs = dict(a[0])
     for v, x in b[0].items():
-        coefs[v] = coefs.get(v, Fraction(0)) + x
-    return {v: x for v, x in coefs.items() if x != 0}, a[1] + b[1]
+        coefs[v] = coefs[v] + x if v in coefs else x
+    return {v: x for v, x in coefs.items() if x != 0}, a[1] + b[1] if b[1] else a[1]
 
 
 def _scale(a: Lin, s: Fraction) -> Lin:
-    return ({v: x * s for v, x in a[0].items() if x * s != 0}, a[1] * s)
+    if s == 1:
+        return a
+    return ({v: y for v, x in a[0].items() if (y := x * s) != 0}, a[1] * s)
 
 
 def _product(xs: Sequence[int]) -> int:

@@ -249,3 +249,20 @@ def test_a_lemma_with_fractional_multipliers_and_coefficients_is_checked_exactly
     # equal multipliers of any size cancel; the bound stays negative
     assert check_unsat(_fraction_cert(q, a, b, ["5/7", "5/7"]), q).ok
     _reject(_fraction_cert(q, a, b, [0, 0]), q, "lemma 12", "gives 0 <= 0, not a")
+
+
+def test_the_querys_clause_index_is_a_hint_checked_against_its_clauses():
+    q, cert = _cert()
+    groups = check_unsat(cert, q).groups
+    bare = copy.copy(q)
+    bare.index = {}                                     # a query made without one
+    assert check_unsat(cert, bare).groups == groups
+    shifted = copy.copy(q)                              # every position wrong
+    shifted.index = {cl: (i + 1) % len(q.clauses) for cl, i in q.index.items()}
+    assert check_unsat(cert, shifted).groups == groups
+    inp = next(i for i in cert["inputs"] if len(i[1]) > 1)
+    key = tuple(sorted(set(inp[1])))
+    gone = copy.copy(q)                                 # the index still names the clause
+    keep = [(c, g) for c, g in zip(q.clauses, q.groups) if c != key]
+    gone.clauses, gone.groups = [c for c, _ in keep], [g for _, g in keep]
+    _reject(cert, gone, f"input {inp[0]}", "not a clause of the core's query")
