@@ -198,8 +198,15 @@ class Cnf:
                 self.add((-lits[i], -lits[j]))
 
 
+_LINE: dict[int, bytes] = {}       # clause length -> b"%d %d ... 0\n" (one per length)
+
+
 def _line(cl: tuple[int, ...]) -> bytes:
-    return (" ".join(map(str, cl)) + " 0\n").encode()
+    """The clause printed as DIMACS: its literals and 0, space-separated, one line."""
+    fmt = _LINE.get(len(cl))
+    if fmt is None:
+        fmt = _LINE[len(cl)] = b"%d " * len(cl) + b"0\n"
+    return fmt % cl
 
 
 def _final(nvars: int, nclauses: int, clauses: Any, atoms: Any) -> str:

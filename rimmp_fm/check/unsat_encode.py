@@ -351,9 +351,10 @@ class _Encoder:
         c.group = "workspace"
         for wall in self.walls:
             c.add((self.facet(wall, k),))
+        ends = (k, j) if j != k else (k,)      # (and_ of a literal twice is the literal)
         for group, facets in self.outside:
             c.group = group
-            c.add([c.and_([-self.facet(f, i) for i in (k, j)]) for f in facets])
+            c.add([c.and_([-self.facet(f, i) for i in ends]) for f in facets])
 
     def step(self, k: int) -> None:
         """What instant k and step k → k+1 add, the same in the query of every K > k."""
