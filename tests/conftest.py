@@ -16,12 +16,20 @@ that a test file needs no edit to move between tiers.  The list comes from
 :func:`built_bundle` certifies a spec once per session per set of arguments
 and hands each test its own copy, so tests that only read or tamper with a
 bundle do not each pay for building it.
+
+The full suite runs in two worker processes (README: ``pytest -q -n 2 --dist
+loadgroup``, pytest-xdist).  A session or module fixture is built once per
+process, so :func:`pytest_collection_modifyitems` gives every test an
+``xdist_group`` that keeps together what shares one (see :func:`_group`), and
+puts the groups that take longest first (:data:`FIRST`) so that no long group
+starts last and runs alone.
 """
 from __future__ import annotations
 
 import copy
 import dataclasses
 import fnmatch
+import os
 import shutil
 import warnings
 from pathlib import Path
@@ -185,7 +193,7 @@ SLOW: tuple[str, ...] = (
     "tests/tmp/test_oracle.py::test_the_checker_accepts_only_valid_task_plans",
     "tests/tmp/test_templates_itmp.py::test_templated_and_direct_sessions_agree_at_*[[]carry1*",
     # the tally of the tamper property needs every example of it
-    "tests/certify/test_audit_tamper.py::test_the_tamper_property_ran_at_least_500_mutations",
+    "tests/certify/test_audit_tamper.py::test_the_tamper_property_ran_every_mutation_of_the_bundle*",
     # mypy over the strict packages; wheels built
     "tests/test_typing.py::*",
     "tests/lang/test_grammar_package.py::*",
@@ -193,6 +201,26 @@ SLOW: tuple[str, ...] = (
 
 #: hypothesis examples per property test in the fast tier
 FAST_EXAMPLES = 10
+
+#: the groups (see :func:`_group`) that start first when the suite runs in workers,
+#: longest first (``pytest --durations`` of the full suite); the rest keep the file order
+FIRST: tuple[str, ...] = (
+    "tests/certify/test_audit_tamper.py::crowded",
+    "tests/mission/test_mission_reuse.py",
+    "tests/certify/test_audit_tamper.py::warehouse",
+    "tests/certify/test_audit_tamper.py::zigzag",
+    "tests/tmp/test_oracle.py",
+    "tests/certify/test_audit_tamper.py::relay",
+    "tests/certify/test_audit_tamper.py::tug",
+    "tests/certify/test_audit_tamper.py",
+    "built_bundle",
+    "tests/cli/test_interrupt_children.py",
+    "tests/cli/test_pipeline_limits.py",
+    "tests/certify/test_polycert.py",
+    "tests/certify/test_discharge_batch.py",
+    "tests/cli/test_cli_faults.py",
+    "tests/motion/test_headon.py",
+)
 
 
 def _fast_tier(config: pytest.Config) -> bool:
@@ -205,6 +233,10 @@ def pytest_configure(config: pytest.Config) -> None:
     settings.register_profile("fast", max_examples=FAST_EXAMPLES)
     if _fast_tier(config):
         settings.load_profile("fast")
+    if hasattr(config.option, "loadscopereorder"):
+        # pytest-xdist would hand out the groups with the most tests first: the order of
+        # the collection (FIRST, then the files) is the one measured
+        config.option.loadscopereorder = False
 
 
 @pytest.hookimpl(tryfirst=True)   # before -m deselects by marker
@@ -221,6 +253,27 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
             f"tests/conftest.py: SLOW patterns that match no test: {sorted(set(SLOW) - used)}"))
     if _fast_tier(config):
         _cap_examples(items)
+    for item in items:
+        item.add_marker(pytest.mark.xdist_group(_group(item)))
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        # the workers' common collection order is the order the groups are handed out
+        rank = {g: i for i, g in enumerate(FIRST)}
+        items.sort(key=lambda item: rank.get(_group(item), len(rank)))   # stable
+
+
+def _group(item: pytest.Item) -> str:
+    """The worker group of ``item``: its file (module fixtures are built once), the
+    tests that build bundles through :func:`built_bundle` (one per process) together,
+    and the tamper property of each committed bundle with its tally (the tally counts
+    what its process ran)."""
+    file = item.nodeid.split("::")[0]
+    if "built_bundle" in getattr(item, "fixturenames", ()):
+        return "built_bundle"
+    callspec = getattr(item, "callspec", None)
+    if file == "tests/certify/test_audit_tamper.py" and callspec is not None \
+            and ("tampered" in item.name or "ran_every_mutation" in item.name):
+        return f"{file}::{callspec.params['name']}"
+    return file
 
 
 def _cap_examples(items: list[pytest.Item]) -> None:

@@ -204,29 +204,35 @@ def strongly_connected(edges: dict[str, set[str]]) -> list[list[str]]:
     return out
 
 
-def test_no_module_imports_a_higher_layer():
-    found = [e for e in upward_edges(graph()) if e not in ALLOWED_UPWARD]
+@pytest.fixture(scope="module")
+def sources() -> dict[str, set[str]]:
+    """The import graph of the sources, parsed once for the tests below (read only)."""
+    return graph()
+
+
+def test_no_module_imports_a_higher_layer(sources):
+    found = [e for e in upward_edges(sources) if e not in ALLOWED_UPWARD]
     assert not found, "upward imports:\n" + "\n".join(f"  {a} -> {b}" for a, b in found)
 
 
-def test_the_allow_list_holds_only_edges_that_still_exist():
-    stale = set(ALLOWED_UPWARD) - set(upward_edges(graph()))
+def test_the_allow_list_holds_only_edges_that_still_exist(sources):
+    stale = set(ALLOWED_UPWARD) - set(upward_edges(sources))
     assert not stale, f"remove from ALLOWED_UPWARD: {sorted(stale)}"
 
 
-def test_no_cycle_across_layers_besides_the_allowed_edges():
-    g = {a: {b for b in targets if (a, b) not in ALLOWED_UPWARD} for a, targets in graph().items()}
+def test_no_cycle_across_layers_besides_the_allowed_edges(sources):
+    g = {a: {b for b in targets if (a, b) not in ALLOWED_UPWARD} for a, targets in sources.items()}
     assert layer_cycles(g) == []
 
 
-def test_no_cycle_inside_a_layer_besides_the_allowed_ones():
-    found = [c for c in module_cycles(graph()) if frozenset(c) not in ALLOWED_CYCLES]
+def test_no_cycle_inside_a_layer_besides_the_allowed_ones(sources):
+    found = [c for c in module_cycles(sources) if frozenset(c) not in ALLOWED_CYCLES]
     assert not found, "import cycles inside a layer:\n" + "\n".join(
         "  " + " <-> ".join(c) for c in found)
 
 
-def test_the_allowed_cycles_still_exist():
-    stale = set(ALLOWED_CYCLES) - {frozenset(c) for c in module_cycles(graph())}
+def test_the_allowed_cycles_still_exist(sources):
+    stale = set(ALLOWED_CYCLES) - {frozenset(c) for c in module_cycles(sources)}
     assert not stale, f"remove from ALLOWED_CYCLES: {sorted(sorted(c) for c in stale)}"
 
 
@@ -255,8 +261,8 @@ def certify_upward_edges(g: dict[str, set[str]]) -> list[tuple[str, str]]:
     return sorted(out)
 
 
-def test_the_certify_subpackages_import_only_down_the_pipeline():
-    found = certify_upward_edges(graph())
+def test_the_certify_subpackages_import_only_down_the_pipeline(sources):
+    found = certify_upward_edges(sources)
     assert not found, "upward imports in certify/:\n" + "\n".join(
         f"  {a} -> {b}" for a, b in found)
 
@@ -276,16 +282,16 @@ def test_the_cycle_finder_finds_a_cycle_inside_a_layer():
     assert module_cycles(g) == [["rimmp_fm.bench.a", "rimmp_fm.bench.b"]]
 
 
-def test_the_leaf_modules_import_nothing_of_the_package():
-    g = graph()
+def test_the_leaf_modules_import_nothing_of_the_package(sources):
+    g = sources
     for leaf in ("rimmp_fm.errors", "rimmp_fm._version", "rimmp_fm.status", "rimmp_fm._exact"):
         assert g[leaf] == set(), leaf
 
 
 @pytest.mark.skipif(not (ROOT / "check").is_dir(),
                     reason="the trusted core rimmp_fm/check is not built yet")
-def test_the_trusted_core_imports_only_what_it_may_trust():
-    bad = sorted((a, b) for a, targets in graph().items() if a.startswith("rimmp_fm.check")
+def test_the_trusted_core_imports_only_what_it_may_trust(sources):
+    bad = sorted((a, b) for a, targets in sources.items() if a.startswith("rimmp_fm.check")
                  for b in targets if not check_may_import(b))
     assert not bad, bad
 

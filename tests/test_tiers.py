@@ -55,3 +55,26 @@ def test_the_fast_tier_caps_an_explicit_max_examples():
     conftest._cap_examples([item])
     prop()
     assert 0 < len(seen) <= conftest.FAST_EXAMPLES
+
+
+def _sh_blocks(text: str) -> list[str]:
+    return re.findall(r"```sh\n(.*?)```", text, flags=re.S)
+
+
+def test_ci_runs_the_readmes_test_command_and_the_readme_names_the_fast_tier():
+    readme = (ROOT / "README.md").read_text()
+    tests = next(b.strip() for b in _sh_blocks(readme) if "pytest" in b and "[test]" in b)
+    assert (ROOT / ".ci" / "run").read_text().rstrip("\n").splitlines()[-1] == tests
+    assert "-n 2 --dist loadgroup" in tests     # the groups of tests/conftest.py need it
+    assert any(b.strip() == '.venv/bin/python -m pytest -q -m "not slow"'
+               for b in _sh_blocks(readme))
+
+
+def test_every_first_group_is_a_group_of_the_suite():
+    """A group in FIRST that no test has would silently stop ordering anything."""
+    files = {str(p.relative_to(ROOT)) for p in (ROOT / "tests").rglob("test_*.py")}
+    for group in conftest.FIRST:
+        file, _, bundle = group.partition("::")
+        assert group == "built_bundle" or file in files, group
+        if bundle:
+            assert (ROOT / "certificates" / bundle / "manifest.json").is_file(), group

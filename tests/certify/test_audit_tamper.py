@@ -1,13 +1,18 @@
 """Property: any single edit of a JSON value or list element in any bundle file,
 followed by re-hashing the manifest, is either rejected by the audit or leaves
-a bundle that makes exactly the same claims.  Run over the four committed
-bundles (130 mutations each, 520 in all) without solver runs.  A second property
-reorders the manifest's claims or files (no verdict changes) and adds a listed file
-that no claim needs (refused)."""
+a bundle that makes exactly the same claims.  Run over the five committed
+bundles (115 mutations each, 60 for crowded: 520 in all, at least 500 as issue 8
+asks) without solver runs.  A second property reorders the manifest's claims or
+files (no verdict changes) and adds a listed file that no claim needs (refused).
+
+Each bundle's property and its tally run in one process (tests/conftest.py puts
+them in one ``xdist_group``), so the tally counts what that process ran."""
 from __future__ import annotations
 
 import copy
+import functools
 import json
+import pickle
 import shutil
 import tempfile
 from pathlib import Path
@@ -17,7 +22,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import rimmp_fm
-from rimmp_fm.certify.bundle.bundle import rehash
+from rimmp_fm.certify.bundle.bundle import MANIFEST, rehash
 
 from bundle_cases import BUNDLES, CERTS
 
@@ -25,6 +30,13 @@ PER_BUNDLE = 115
 #: crowded's 13 unsat certificates make each of its audits the dearest (about 1.5 s);
 #: they have a mutation property of their own (tests/check/test_unsat.py)
 FEWER = {"crowded": 60}
+#: issue 8: the tamper property runs at least this many mutations over the bundles
+AT_LEAST = 500
+
+
+def examples(name: str) -> int:
+    """The mutations the property runs on bundle ``name``."""
+    return FEWER.get(name, PER_BUNDLE)
 
 
 def _json_files(bundle: Path) -> list[str]:
@@ -102,12 +114,101 @@ def _claims(bundle: Path):
     return json.loads((bundle / "manifest.json").read_text())["claims"]
 
 
+@functools.lru_cache(maxsize=None)
+def _source(name: str, file: str) -> tuple[bytes, object, tuple, tuple[str, ...]]:
+    """The committed bytes of ``file`` in bundle ``name``, its document, every location in
+    it and its strings, read once per process (every example draws from them)."""
+    raw = (CERTS / name / file).read_bytes()
+    doc = json.loads(raw)
+    return raw, doc, tuple(_locations(doc)), tuple(sorted(set(_strings(doc))))
+
+
+@pytest.fixture
+def work_copy(tmp_path):
+    """``copy(name)``: one private copy of committed bundle ``name`` for all the examples
+    of a test (each example edits one file and the manifest, and puts both back)."""
+    def copy(name: str) -> Path:
+        b = tmp_path / name
+        if not b.exists():
+            shutil.copytree(CERTS / name, b)
+        return b
+    return copy
+
+
+#: the trusted core's pure derivations that every example of one bundle repeats on the
+#: same input (the spec is never mutated, and a mutation edits one file): the braking
+#: lemmas of a robot's constants (three times an audit) and each lemma certificate's verdict
+MEMOIZED = ("braking_lemmas", "certificate_verdict")
+
+
+def _once(fn):
+    """``fn`` computed once per argument value: the key is the pickled arguments (equal
+    bytes, equal values; ``True`` and ``1`` pickle apart), and each call gets a fresh
+    copy of the result, so no caller can edit what a later call is given."""
+    done: dict[bytes, bytes] = {}
+
+    @functools.wraps(fn)
+    def once(*args, **kwargs):
+        key = pickle.dumps((args, sorted(kwargs.items())), pickle.HIGHEST_PROTOCOL)
+        if key not in done:
+            done[key] = pickle.dumps(fn(*args, **kwargs), pickle.HIGHEST_PROTOCOL)
+        return pickle.loads(done[key])
+    return once
+
+
+@pytest.fixture
+def core_once(monkeypatch):
+    """:data:`MEMOIZED` computed once per input for the examples of one test (the audit
+    still runs every step of every example; tests/certify/test_audit_tamper.py's
+    test_the_memo_changes_no_audit_result pins that the results are the same)."""
+    from rimmp_fm.check import brakingaudit
+    for fn in MEMOIZED:
+        monkeypatch.setattr(brakingaudit, fn, _once(getattr(brakingaudit, fn)))
+
+
+def _outcome(res) -> tuple:
+    return (res.exit_code, sorted(map(str, res.failures)), sorted(map(str, res.verdicts)))
+
+
+def test_the_memo_changes_no_audit_result(tmp_path, monkeypatch):
+    """The audit with :data:`MEMOIZED` computed once per input says what the plain
+    audit says, on the committed bundle and on copies whose lemma certificate is edited
+    (a memo that handed the edited certificate the original's verdict would accept it)."""
+    src = CERTS / "warehouse"
+    cert = "lemmas/universal-L1_margin.cert.json"
+    raw, doc, where, _ = _source("warehouse", cert)
+    numbers = [p for p in where if _at(doc, p).__class__ is int]
+    copies = [src]
+    for i, path in enumerate(numbers[:2]):
+        b = tmp_path / f"edited-{i}"
+        shutil.copytree(src, b)
+        edited = json.loads(raw)
+        _at(edited, path[:-1])[path[-1]] += 1
+        (b / cert).write_text(json.dumps(edited, indent=1) + "\n")
+        rehash(b)
+        copies.append(b)
+    plain = [_outcome(rimmp_fm.audit(b, use_solvers=False)) for b in copies]
+    assert plain[0][0] == 0 and all(o[0] == 1 for o in plain[1:]), plain
+    from rimmp_fm.check import brakingaudit
+    for fn in MEMOIZED:
+        monkeypatch.setattr(brakingaudit, fn, _once(getattr(brakingaudit, fn)))
+    for b in copies + copies[::-1]:      # each input seen before and after the others
+        assert _outcome(rimmp_fm.audit(b, use_solvers=False)) == plain[copies.index(b)], b
+
+
+def _at(doc, path):
+    for p in path:
+        doc = doc[p]
+    return doc
+
+
 @pytest.mark.parametrize("name", [b for b in BUNDLES if b not in FEWER])
 @settings(max_examples=PER_BUNDLE, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 @given(data=st.data())
-def test_a_tampered_bundle_is_rejected_or_makes_the_same_claims(name, data):
-    _tamper(name, data)
+def test_a_tampered_bundle_is_rejected_or_makes_the_same_claims(name, data, work_copy,
+                                                                core_once):
+    _tamper(name, data, work_copy(name))
 
 
 @pytest.mark.parametrize("name", sorted(FEWER))
@@ -115,27 +216,26 @@ def test_a_tampered_bundle_is_rejected_or_makes_the_same_claims(name, data):
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 @given(data=st.data())
 def test_a_tampered_bundle_with_unsat_certificates_is_rejected_or_makes_the_same_claims(
-        name, data):
-    _tamper(name, data)
+        name, data, work_copy, core_once):
+    _tamper(name, data, work_copy(name))
 
 
-def _tamper(name, data):
+def _tamper(name, data, b: Path):
     src = CERTS / name
     files = _json_files(src)
     file = data.draw(st.sampled_from(files), label="file")
-    doc = json.loads((src / file).read_text())
-    where = _locations(doc)
+    raw, doc, where, names = _source(name, file)
     path = data.draw(st.sampled_from(where), label="path")
     parent = doc
     for p in path[:-1]:
         parent = parent[p]
     op = data.draw(st.sampled_from(_ops(parent[path[-1]], parent)), label="op")
-    mutated = _mutate(copy.deepcopy(doc), path, op, data, sorted(set(_strings(doc))))
+    # a fresh document from the text: the cached one is never edited
+    mutated = _mutate(json.loads(raw), path, op, data, list(names))
     assume(mutated != doc)          # an edit that changes nothing is not a mutation
     _tally[name] = _tally.get(name, 0) + 1
-    with tempfile.TemporaryDirectory() as tmp:
-        b = Path(tmp) / name
-        shutil.copytree(src, b)
+    manifest = (src / MANIFEST).read_bytes()
+    try:
         (b / file).write_text(json.dumps(mutated, indent=1, ensure_ascii=False) + "\n")
         rehash(b)
         res = rimmp_fm.audit(b, use_solvers=False)
@@ -145,13 +245,19 @@ def _tamper(name, data):
             assert _claims(b) == _claims(src), f"{file} {path} {op}: accepted, other claims"
         else:
             assert res.exit_code in (1, 2) and res.failures
+    finally:    # the copy is the committed bundle again for the next example
+        (b / file).write_bytes(raw)
+        (b / MANIFEST).write_bytes(manifest)
 
 
-def test_the_tamper_property_ran_at_least_500_mutations():
-    """Runs after the property (file order): it saw >= 500 real mutations in all."""
-    if len(_tally) < len(BUNDLES):
-        pytest.skip("the property test did not run in this session")
-    assert sum(_tally.values()) >= 500, _tally
+@pytest.mark.parametrize("name", BUNDLES)
+def test_the_tamper_property_ran_every_mutation_of_the_bundle(name):
+    """Runs after the property on ``name`` (file order, same process): it saw every
+    planned mutation, each a real one, and the plan is at least AT_LEAST in all."""
+    assert sum(examples(b) for b in BUNDLES) >= AT_LEAST
+    if name not in _tally:
+        pytest.skip("the property test did not run on this bundle in this process")
+    assert _tally[name] >= examples(name), _tally
 
 
 # ------------------------------------------------------------ order and extra files
@@ -186,7 +292,8 @@ def _rewrite_manifest(b: Path, edit) -> None:
 @settings(max_examples=SHAPE_PER_BUNDLE, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 @given(data=st.data())
-def test_reordered_claims_or_files_change_nothing_and_an_added_file_is_refused(name, data):
+def test_reordered_claims_or_files_change_nothing_and_an_added_file_is_refused(name, data,
+                                                                              core_once):
     """Reordering the manifest's claims (README regenerated, as a forger would) or its
     files changes no verdict; a file added and listed that no claim needs is refused."""
     src = CERTS / name
