@@ -192,6 +192,23 @@ SLOW: tuple[str, ...] = (
     "tests/tmp/test_itmp.py::test_zigzag_shortest_plan[[]cvc5[]]",
     "tests/tmp/test_oracle.py::test_the_checker_accepts_only_valid_task_plans",
     "tests/tmp/test_templates_itmp.py::test_templated_and_direct_sessions_agree_at_*[[]carry1*",
+    # the fast tier's slowest after the suite ran in workers (>= 5 s at load 1-2): a venv
+    # built and installed, twenty interrupts of solver processes, an automaton explosion
+    "tests/cli/test_audit_only_install.py::test_the_audit_environment_has_only_the_cores_*",
+    "tests/cli/test_audit_only_install.py::test_every_committed_bundle_passes_the_audit_w*",
+    "tests/cli/test_audit_only_install.py::test_a_tampered_bundle_still_fails_there",
+    "tests/cli/test_interrupt_children.py::test_no_process_of_the_run_outlives_twenty_inte*",
+    "tests/cli/test_pipeline_limits.py::test_an_objective_whose_automata_explode_is_refuse*",
+    # and (>= 2 s at load 2 in two workers) a browser, whole audits through the command
+    "tests/report/test_report_browser.py::*",
+    "tests/report/test_report_page.py::test_report_command_writes_the_default_file_and_exi*",
+    "tests/report/test_report_page.py::test_audit_html_writes_the_same_page",
+    "tests/certify/test_certify.py::test_lemma_claims_say_which_confirmation_was_done",
+    "tests/certify/test_certify_planner.py::test_certify_asks_warehouse2_in_the_sessions_sy*",
+    "tests/certify/test_lemmas.py::test_rimmp_check_confirm_lemmas_runs_the_solvers_beside*",
+    "tests/certify/test_audit_checked.py::test_a_lone_surrogate_and_ansi_escapes_are_print*",
+    "tests/certify/test_audit_checked.py::test_quiet_still_prints_the_manifest_sha256_and_*",
+    "tests/certify/test_audit_checked.py::test_a_bundle_of_long_numbers_from_a_crlf_bom_sp*",
     # the tally of the tamper property needs every example of it
     "tests/certify/test_audit_tamper.py::test_the_tamper_property_ran_every_mutation_of_the_bundle*",
     # mypy over the strict packages; wheels built

@@ -66,7 +66,7 @@ def test_ci_runs_the_readmes_test_command_and_the_readme_names_the_fast_tier():
     tests = next(b.strip() for b in _sh_blocks(readme) if "pytest" in b and "[test]" in b)
     assert (ROOT / ".ci" / "run").read_text().rstrip("\n").splitlines()[-1] == tests
     assert "-n 2 --dist loadgroup" in tests     # the groups of tests/conftest.py need it
-    assert any(b.strip() == '.venv/bin/python -m pytest -q -m "not slow"'
+    assert any(b.strip() == '.venv/bin/python -m pytest -q -n 2 --dist loadgroup -m "not slow"'
                for b in _sh_blocks(readme))
 
 
