@@ -407,12 +407,23 @@ class LemmaClaim:
                    reason if isinstance(reason, str) else "",
                    exact=d.get("certified") is True, refuted_by=refuted_by,
                    counterexample=tuple(sorted(cex.items())),
-                   confirmed=_text_or_empty(d.get("confirmed")))
+                   confirmed=_confirmation(d))
 
 
 
-def _text_or_empty(x: Any) -> str:
-    return x if isinstance(x, str) else ""
+#: the words a lemma claim's ``confirmed`` may hold, weakest first
+CONFIRMATIONS = ("not confirmed", "at release", "now")
+
+
+def _confirmation(d: Mapping[str, Any]) -> str:
+    """A lemma claim's ``confirmed`` word: one of :data:`CONFIRMATIONS` (absent only
+    from a scope that is not instantiated, whose JSON has no such key)."""
+    if "confirmed" not in d:
+        return ""
+    x = d["confirmed"]
+    if x not in CONFIRMATIONS:
+        raise ValueError(f"'confirmed' must be one of {', '.join(CONFIRMATIONS)}")
+    return str(x)
 
 
 Claim = ProblemClaim | MissionClaim | LemmaClaim
@@ -467,13 +478,13 @@ def mission_claim(res: Any) -> MissionClaim:
     return MissionClaim(status, computed, refuted, bool(getattr(res.arena, "rounds", False)))
 
 
-def _confirmed(rows: list[dict[str, Any]]) -> str:
-    """The weakest confirmation of a scope's lemmas: now, at release or not confirmed."""
+def confirmation_of(rows: list[dict[str, Any]]) -> str:
+    """The weakest confirmation of a scope's lemma rows: now, at release or not confirmed
+    (a row without the word, or with another one, counts as not confirmed)."""
     seen = {r.get("confirmed", "not confirmed") for r in rows}
-    for level in ("not confirmed", "at release", "now"):
-        if level in seen:
-            return level
-    return "not confirmed"
+    if seen - set(CONFIRMATIONS):
+        return CONFIRMATIONS[0]
+    return next((level for level in CONFIRMATIONS if level in seen), CONFIRMATIONS[0])
 
 
 def lemma_claims(results: dict[str, Any]) -> list[LemmaClaim]:
@@ -496,7 +507,7 @@ def lemma_claims(results: dict[str, Any]) -> list[LemmaClaim]:
             refuted_by=(f"{refuted[0]['title']}, {refuted[0]['reason']}" if refuted else ""),
             counterexample=tuple(sorted((refuted[0]["certificate"].get("counterexample")
                                          or {}).items())) if refuted else (),
-            confirmed=_confirmed(mine)))
+            confirmed=confirmation_of(mine)))
     for row in results.get("robots", []):
         if row["status"] != "instantiated":
             out.append(LemmaClaim(f"robot {row['robot']}", LemmaStatus.NOT_INSTANTIATED, (),
@@ -506,4 +517,5 @@ def lemma_claims(results: dict[str, Any]) -> list[LemmaClaim]:
 
 __all__ = ["ClaimKind", "Evidence", "LemmaStatus", "ProblemClaim", "MissionClaim", "LemmaClaim",
            "Claim", "claim_from_json", "problem_claim", "mission_claim", "lemma_claims",
+           "confirmation_of", "CONFIRMATIONS",
            "PLAN_CHECK", "UNSAT_REASON", "REFUTED_FILE"]

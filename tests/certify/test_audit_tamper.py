@@ -327,14 +327,14 @@ def test_reordered_claims_or_files_change_nothing_and_an_added_file_is_refused(n
             assert sorted(map(str, res.verdicts)) == sorted(map(str, base.verdicts))
 
 
-@pytest.mark.xfail(strict=True, reason="audit hole the tamper property found (another seed): "
-                   "a lemma claim's 'confirmed' word changed to any other string is accepted")
-def test_a_lemma_claims_confirmed_word_changed_to_another_string_is_refused(tmp_path):
+# found by the tamper property under another seed: the word was round-tripped as any text
+@pytest.mark.parametrize("word", ["1/2", "now", "at release", ""])
+def test_a_lemma_claims_confirmed_word_changed_to_another_string_is_refused(tmp_path, word):
     b = tmp_path / "warehouse"
     shutil.copytree(CERTS / "warehouse", b)
     claims = _claims(b)
     i = next(i for i, c in enumerate(claims) if c.get("confirmed") == "not confirmed")
-    _rewrite_manifest(b, lambda m: m["claims"][i].update(confirmed="1/2"))
+    _rewrite_manifest(b, lambda m: m["claims"][i].update(confirmed=word))
     rehash(b)
     res = rimmp_fm.audit(b, use_solvers=False)
     assert not res.ok and res.exit_code == 1 and res.failures

@@ -17,6 +17,7 @@ from ..._version import __version__
 from ...check import reader as R
 from ...check.brakingaudit import KYX, audit_lemmas
 from ...check.brakingkyx import archive
+from ...check.claims import confirmation_of
 from ...check.lemmatext import check_lemma_texts
 from ...check.verdict import SKIPPED
 from ..bundle import bundle as B
@@ -81,6 +82,9 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
         solvers = list(dict.fromkeys(s for r in mine for s in r.get("answers") or {}))
         if list(c.solvers) != (solvers if c.status == "discharged" else []):
             a.fail(B.MANIFEST, "the claim's solvers are not those of results.json", c.id)
+        if c.confirmed != confirmation_of(mine):
+            a.fail(B.MANIFEST, f"the claim says '{c.confirmed}', the confirmation of its lemmas "
+                               f"in results.json is '{confirmation_of(mine)}'", c.id)
     # the verdicts: the trusted core re-derives every lemma and checks its certificate
     core = audit_lemmas(a.dir, entries, rows, frozenset(a.bad_files), a.limits)
     bad_scopes = {scope for _, _, scope in core.failures}
