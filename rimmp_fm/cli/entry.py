@@ -29,7 +29,15 @@ def run() -> int:
     for s in (signal.SIGINT, signal.SIGTERM):
         signal.signal(s, _record)
     from .main import main
-    return main(pending=_SEEN)
+    code = main(pending=_SEEN)
+    # The answer is printed and every child reaped; a signal from here on is recorded
+    # and ignored, as it was since main() put _record back.  But the interpreter's
+    # teardown resets every Python-level handler to the default action, so a Ctrl-C in
+    # that last moment would kill the process (exit -2, not 0 or 130): ignored signals
+    # it leaves alone.
+    for s in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(s, signal.SIG_IGN)
+    return code
 
 
 if __name__ == "__main__":  # pragma: no cover

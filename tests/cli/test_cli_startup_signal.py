@@ -47,6 +47,9 @@ def test_without_a_signal_the_entry_point_runs_the_command(capsys, monkeypatch):
     monkeypatch.setattr(sys, "argv", ["rimmp-check", "parse", str(SPEC)])
     try:
         assert entry.run() == 0
+        # the command is over: the interpreter's teardown must not die of a late Ctrl-C
+        assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+        assert signal.getsignal(signal.SIGTERM) is signal.SIG_IGN
     finally:
         for s, h in old.items():
             signal.signal(s, h)
