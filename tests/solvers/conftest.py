@@ -2,5 +2,6 @@
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
-                                "logic"))
+_TESTS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(_TESTS, "logic"))
+sys.path.insert(0, os.path.join(_TESTS, "check"))   # unsat_specs: the small unsat worlds

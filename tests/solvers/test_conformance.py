@@ -14,6 +14,7 @@ from rimmp_fm import BMCSession, bounded_check, evaluate
 from rimmp_fm.solvers import (CAPABILITIES, PROVERS, SolverSession, available_backends,
                               open_session)
 from logic_cases import EXAMPLES
+from unsat_specs import CORRIDOR
 
 SOLVERS = [b for b in ("z3", "cvc5", "yices") if b in available_backends()]
 
@@ -130,21 +131,6 @@ def test_z3_statistics_only_when_asked_for():
 
 
 # ------------------------------------------------------------ certifying producers
-_HALL = """
-spec hall
-workspace box(0, 0, 10, 6)
-obstacle w1 box(4, 0, 5, 4)
-region exit box(8.5, 0.5, 9.5, 1.5)
-robot R1 controllable {
-  radius 0.25  accel -1.0 .. 0.5  speed 0 .. 1  delay 0.1  start (1, 1, 0)
-}
-task go for R1 { action move { } }
-problem reach for R1 using go {
-  goal inside(exit)
-  horizon 6
-  require G (px' - px <= 3 & px - px' <= 3 & py' - py <= 4 & py - py' <= 4)
-}
-"""
 
 
 @pytest.fixture(params=[p for p, info in PROVERS.items() if info.capabilities.proves_unsat])
@@ -160,7 +146,7 @@ def test_a_prover_certifies_every_unsat_k_and_never_a_sat_one(prover):
     from rimmp_fm.check.unsat import check_unsat
     from rimmp_fm.check.unsat_encode import encode
     from rimmp_fm.solvers import open_prover
-    spec = load_spec(_HALL)
+    spec = load_spec(CORRIDOR)
     shortest = plan(spec, problem="reach", backend=SOLVERS[0] if SOLVERS else "z3").k
     assert shortest and shortest > 1
     session = open_prover(prover)
