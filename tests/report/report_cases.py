@@ -11,6 +11,20 @@ CERTS = ROOT / "certificates"
 BUNDLES = sorted(p.name for p in CERTS.iterdir() if (p / "manifest.json").is_file())
 
 
+def chain_strategy(n: int):
+    """A game spec of ``n`` + 1 states and a strategy climbing it: (spec, strategy), with
+    2 (n + 1) nodes, an env and a sys node per state, and 2 (n + 1) edges."""
+    from rimmp_fm.bench.families import game
+    from rimmp_fm.lang.load import load_spec
+    nodes, edges = [], []
+    for s in range(n + 1):
+        nodes += [{"id": 2 * s, "turn": "env", "state": {"s": s}},
+                  {"id": 2 * s + 1, "turn": "sys", "state": {"s": s}}]
+        edges += [[2 * s, 2 * s + 1, "idle"], [2 * s + 1, 2 * min(s + 1, n), "climb"]]
+    return load_spec(game(n).text), {"owner": "sys", "nodes": nodes, "edges": edges,
+                                     "initial": [0]}
+
+
 def page(bundle, **options):
     """(html, evidence) of ``bundle`` audited without solvers unless told otherwise."""
     from rimmp_fm.report import AuditOptions, build_report

@@ -14,7 +14,7 @@ import json
 import pytest
 
 from report_browser import Browser, find_chromium
-from report_cases import BUNDLES, CERTS, page, tampered
+from report_cases import BUNDLES, CERTS, chain_strategy, page, tampered
 
 CHROMIUM = find_chromium()
 pytestmark = pytest.mark.skipif(
@@ -186,22 +186,14 @@ def test_printing_hides_the_controls_and_shows_folded_content(browser, reports):
 
 
 def test_a_2002_node_strategy_opens_with_its_summary_and_a_working_search(browser, tmp_path):
-    from rimmp_fm.bench.families import game
-    from rimmp_fm.lang.load import load_spec
     from rimmp_fm.report.collect import AuditOptions, Evidence
     from rimmp_fm.report.page import render
     n = 1000
-    spec = load_spec(game(n).text)
-    nodes, edges = [], []
-    for s in range(n + 1):
-        nodes += [{"id": 2 * s, "turn": "env", "state": {"s": s}},
-                  {"id": 2 * s + 1, "turn": "sys", "state": {"s": s}}]
-        edges += [[2 * s, 2 * s + 1, "idle"], [2 * s + 1, 2 * min(s + 1, n), "climb"]]
+    spec, strategy = chain_strategy(n)
     ev = Evidence(CERTS, {"status": "passed", "verdicts": [
         {"claim": "mission", "statement": "realizable: the strategy", "verdict": "certified",
          "detail": ""}], "failures": []}, 0, 0.0, AuditOptions(), [], "")
-    ev.spec, ev.strategy = spec, {"owner": "sys", "nodes": nodes, "edges": edges,
-                                  "initial": [0]}
+    ev.spec, ev.strategy = spec, strategy
     path = tmp_path / "big.html"
     path.write_text(render(ev), encoding="utf-8")
     browser.load(path)

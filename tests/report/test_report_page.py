@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from report_cases import BUNDLES, CERTS, Tags, page, sections, tampered
+from report_cases import BUNDLES, CERTS, Tags, chain_strategy, page, sections, tampered
 
 
 @pytest.fixture(scope="module")
@@ -128,22 +128,14 @@ def test_a_tampered_bundle_reports_the_failure_first(tmp_path):
 def test_a_large_graph_gets_a_summary_and_a_search_box_instead_of_a_picture():
     from rimmp_fm.report import drawings
     from rimmp_fm.report.collect import AuditOptions, Evidence
-    from rimmp_fm.lang.load import load_spec
-    from rimmp_fm.bench.families import game
     n = 150                                  # 302 nodes
-    spec = load_spec(game(n).text)
-    nodes, edges = [], []
-    for s in range(n + 1):
-        nodes += [{"id": 2 * s, "turn": "env", "state": {"s": s}},
-                  {"id": 2 * s + 1, "turn": "sys", "state": {"s": s}}]
-        edges += [[2 * s, 2 * s + 1, "idle"], [2 * s + 1, 2 * min(s + 1, n), "climb"]]
+    spec, strategy = chain_strategy(n)
     ev = Evidence(CERTS, {"verdicts": [], "failures": []}, 0, 0.0, AuditOptions(), [], "")
-    ev.spec, ev.strategy = spec, {"owner": "sys", "nodes": nodes, "edges": edges,
-                                  "initial": [0]}
+    ev.spec, ev.strategy = spec, strategy
     html = drawings.strategy(ev)
     assert 'class="graph"' not in html and 'class="summary"' in html
     assert 'id="strategy-search"' in html
-    assert html.count("<tr><td>") == len(edges) // 2
+    assert html.count("<tr><td>") == len(strategy["edges"]) // 2
 
 
 def test_layers_put_every_node_once_and_successors_after_their_first_reach():
