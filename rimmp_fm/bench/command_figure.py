@@ -116,29 +116,31 @@ def scaling(sizes: Sequence[int] = (4, 5)) -> list[Limits]:
     return rows
 
 
-def figures(suite: str = "quick") -> list[Limits]:
-    """Figure (i) of a suite (``quick`` and ``full`` alike): start-up, the main job
+def _error_row(name: str, e: Exception) -> Limits:
+    return Limits(name, "commands", {"error": f"{type(e).__name__}: {e}"[:200]})
+
+
+def figures() -> list[Limits]:
+    """Figure (i), the same in the quick and the full suite: start-up, the main job
     against ``synth`` on the warehouse spec and on warehouse(2), and the scaling of
-    warehouse(4) and (5).  A command that fails is reported in its row, never lost."""
+    warehouse(4) and (5).  A command that fails (an exit code, a timeout) is reported
+    in its row, never lost."""
     jobs = [("start-up", startup)]
     f = _SPECS / "warehouse.rimmp"
     if f.is_file():
-        jobs.append(("warehouse.rimmp", lambda: main_job("warehouse.rimmp",
-                                                          f.read_text(encoding="utf-8"))))
-    jobs.append(("warehouse2", lambda: main_job("warehouse2", warehouse(2).text)))
+        jobs.append(("warehouse.rimmp main job",
+                     lambda: main_job("warehouse.rimmp", f.read_text(encoding="utf-8"))))
+    jobs.append(("warehouse2 main job", lambda: main_job("warehouse2", warehouse(2).text)))
     rows: list[Limits] = []
     for name, job in jobs:
         try:
             rows.append(job())
-        except (RuntimeError, OSError) as e:
-            rows.append(Limits(f"{name} main job" if name != "start-up" else name, "commands", {"error": str(e)[:200]}))
-        except Exception as e:  # a timeout (subprocess.TimeoutExpired) and the like
-            rows.append(Limits(f"{name} main job" if name != "start-up" else name, "commands", {"error": f"{type(e).__name__}: {e}"[:200]}))
+        except Exception as e:      # RuntimeError, OSError, subprocess.TimeoutExpired
+            rows.append(_error_row(name, e))
     try:
         rows.extend(scaling())
-    except Exception as e:      # reported in the table, never lost
-        rows.append(Limits("warehouse scaling", "commands",
-                           {"error": f"{type(e).__name__}: {e}"[:200]}))
+    except Exception as e:
+        rows.append(_error_row("warehouse scaling", e))
     return rows
 
 

@@ -43,7 +43,7 @@ def suite_command(args) -> int:
             import time
             from ..bench.command_figure import figures as command_figures
             t0 = time.perf_counter()
-            res.limits += command_figures(args.suite)
+            res.limits += command_figures()
             res.seconds += time.perf_counter() - t0
     con.print(cells_table(res, f"bench --suite {args.suite}: {len(instances)} instances, "
                                f"{repeat} interleaved round(s), {res.seconds:.0f} s in all "
