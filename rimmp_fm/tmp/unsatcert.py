@@ -66,7 +66,9 @@ class _Solver:
         self.clauses: dict[int, list[int]] = {}
         self.kind: dict[int, str] = {}          # input / lemma / step
         self.hints: dict[int, list[int]] = {}
-        self.mult: dict[int, list[Fraction]] = {}
+        # a lemma's multiplier per literal: watching reorders a clause in place, and the
+        # certificate pairs literals with multipliers by position
+        self.mult: dict[int, dict[int, Fraction]] = {}
         self.watch: dict[int, list[int]] = {}
         self.next_id = len(q.clauses) + 1
         self.act = [0.0] * (n + 1)
@@ -236,7 +238,7 @@ class _Solver:
             cid = self.implied.get(key)
             if cid is None:
                 cid = self.implied[key] = self._new([m, -lit], "lemma")
-                self.mult[cid] = [Fraction(1), Fraction(1)]
+                self.mult[cid] = {m: Fraction(1), -lit: Fraction(1)}
                 self.implied_ids.add(cid)
             if val[m] == -1:
                 return cid
@@ -249,7 +251,7 @@ class _Solver:
             merged[lit] = merged.get(lit, Fraction(0)) + m
         lits = [-lit for lit in merged]
         cid = self._new(lits, "lemma")
-        self.mult[cid] = list(merged.values())
+        self.mult[cid] = {-lit: m for lit, m in merged.items()}
         return cid
 
     def _new(self, lits: list[int], kind: str) -> int:
@@ -363,7 +365,7 @@ class _Solver:
                 lits.append(v if positive else -v)
             else:
                 cid = self._new(lits, "lemma")
-                self.mult[cid] = list(mult)
+                self.mult[cid] = dict(zip(lits, mult))
                 if len(lits) == 1:
                     self.units.append(cid)
                 elif lits:
@@ -371,7 +373,8 @@ class _Solver:
 
     def lemmas(self) -> "list[Lemma]":
         """Every theory lemma of this run, by atoms (to seed the next query's run)."""
-        return [([(self.q.names[abs(x)], x > 0) for x in self.clauses[c]], self.mult[c])
+        return [([(self.q.names[abs(x)], x > 0) for x in self.clauses[c]],
+                 self._multipliers(c))
                 for c, k in self.kind.items() if k == "lemma" and c not in self.implied_ids]
 
     def run(self) -> tuple[str, int | None]:
@@ -429,6 +432,10 @@ class _Solver:
             self.marks.append(self.simplex.mark())
             self._assign(lit, 0)
 
+    def _multipliers(self, cid: int) -> list[Fraction]:
+        """Lemma ``cid``'s multipliers in its clause's current literal order."""
+        return [self.mult[cid][x] for x in self.clauses[cid]]
+
     def certificate(self, final: int) -> dict[str, Any]:
         need, todo = {final}, [final]
         while todo:
@@ -444,7 +451,7 @@ class _Solver:
                        "<" if self.q.atoms[v].strict else "<=", _q(self.q.atoms[v].const)]
                       for v in atoms],
             "inputs": [[c, sorted(self.clauses[c])] for c in order if self.kind[c] == "input"],
-            "lemmas": [[c, self.clauses[c], [_q(m) for m in self.mult[c]]]
+            "lemmas": [[c, self.clauses[c], [_q(m) for m in self._multipliers(c)]]
                        for c in order if self.kind[c] == "lemma"],
             "steps": [[c, self.clauses[c], self.hints[c]] for c in order
                       if self.kind[c] == "step"],

@@ -266,3 +266,23 @@ def test_the_querys_clause_index_is_a_hint_checked_against_its_clauses():
     keep = [(c, g) for c, g in zip(q.clauses, q.groups) if c != key]
     gone.clauses, gone.groups = [c for c, _ in keep], [g for _, g in keep]
     _reject(cert, gone, f"input {inp[0]}", "not a clause of the core's query")
+
+
+def test_a_session_over_slanted_walls_writes_certificates_the_core_accepts_at_every_k():
+    """Slanted facets give multipliers other than 1, and lemmas carried from K to K + 1
+    are watched (reordered in place): each must still pair its literals with its own
+    multipliers (they came apart from K = 6 on, before the fix)."""
+    from rimmp_fm.solvers import open_prover
+    text = (ROOT / "specs" / "zigzag.rimmp").read_text()
+    text = text.replace("obstacle w1 box(3, 0, 4, 7)",
+                        "obstacle w1 polygon[(3, 0), (4, 0), (4.5, 7), (3.5, 7)]")
+    text = text.replace("obstacle w2 box(7, 3, 8, 10)",
+                        "obstacle w2 polygon[(7.5, 3), (8.5, 3), (8, 10), (7, 10)]")
+    spec = load_spec(text)
+    session = open_prover("certify")
+    for k in range(9):
+        q = encode(spec, k, "reach")
+        got = session.prove(q, 600.0)
+        assert got.status == "unsat", k
+        res = check_unsat(got.certificate, q)
+        assert res.ok, (k, res.reason)
