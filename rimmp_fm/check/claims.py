@@ -243,6 +243,10 @@ class ProblemClaim:
                 self.status == SolverStatus.UNSAT and any(x != SolverStatus.UNSAT for x in own)):
             raise ValueError("the claim's own run must answer every K up to k_max")
         upto = self.unsat_upto or 0
+        if self.unsat_certificates and not upto:
+            # nothing would check them, yet the claim would say "certified by unsat
+            # certificates": only a "no plan with K < n" claim carries them
+            raise ValueError("unsat certificates on a claim that says no 'no plan with K < n'")
         for b, a in others:
             if (not a or a[-1] != sat) and len(a) != upto:
                 raise ValueError(f"the confirming run of {b} must answer every K < {upto}")

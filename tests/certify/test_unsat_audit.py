@@ -94,3 +94,19 @@ def test_the_producer_writes_no_certificate_beyond_the_limits(tmp_path, monkeypa
     spec = load_spec(CERTS / "zigzag" / "spec.rimmp")
     assert unsatcerts.write_unsat_certificates(tmp_path, spec, 8, "reach", problem="reach") == ()
     assert not (tmp_path / "unsat").exists()
+
+
+def test_unsat_certificates_on_a_claim_with_no_no_plan_part_are_refused(tmp_path):
+    """A plan claim that is not 'shortest' says no "no plan with K < n": certificates
+    listed on it would be checked by nothing and still print "certified"."""
+    import json
+    from rimmp_fm.check.claims import claim_from_json
+    d = json.loads((CERTS / "zigzag" / "manifest.json").read_text())["claims"][0]
+    assert d["unsat_certificates"]
+    d = dict(d, shortest=False)
+    try:
+        claim_from_json(d)
+    except ValueError as e:
+        assert "unsat certificates" in str(e)
+    else:
+        raise AssertionError("accepted")
