@@ -106,7 +106,7 @@ SCRIPT = """
 def render(ev: Evidence) -> str:
     """The whole page as one string."""
     name = (ev.manifest or {}).get("spec") or ev.bundle.name
-    status = str(ev.audit.get("status"))
+    symbol, status = S.audit_status(ev)
     parts = [S.failures(ev), S.provenance(ev), S.claims(ev), S.in_words(ev), D.plans(ev),
              D.strategy(ev), D.lemmas(ev), S.rests_on(ev), S.assumptions(ev), S.spec_source(ev)]
     if ev.unreadable:
@@ -120,7 +120,7 @@ def render(ev: Evidence) -> str:
     head = (f'<header><div id="tools"><button type="button" id="open-all">open all</button> '
             f'<button type="button" id="close-all">fold all</button></div>'
             f'<h1>Audit report: spec “{escape(str(name))}” — '
-            f'{S.STATUS_SYMBOL.get(status, "")} {escape(status)}</h1><nav>{nav}</nav></header>')
+            f'{symbol} {escape(status)}</h1><nav>{nav}</nav></header>')
     return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
             "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
             "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; "

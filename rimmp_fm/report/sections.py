@@ -17,6 +17,15 @@ SYMBOL = {"certified": "✔", "confirmed": "◐", "not re-checked": "○", "fail
 STATUS_SYMBOL = {"passed": "✔", "failed": "✘", "malformed": "✘"}
 
 
+def audit_status(ev: Evidence) -> tuple[str, str]:
+    """(symbol, words) of the audit as a whole, as its summary line says it: an audit
+    that passed with a part not re-checked (exit 3) is not shown as plainly passed."""
+    status = str(ev.audit.get("status"))
+    if status == "passed" and ev.exit_code == 3:
+        return "○", "passed, but NOT FULLY CHECKED"
+    return STATUS_SYMBOL.get(status, ""), status
+
+
 def verdict_html(word: str) -> str:
     cls = word.replace(" ", "-")
     return (f'<span class="verdict v-{escape(cls)}" data-verdict="{escape(word)}">'
@@ -66,8 +75,8 @@ def provenance(ev: Evidence) -> str:
     rows = [("bundle", f"<code>{escape(str(ev.bundle))}</code>"),
             ("manifest sha256", f'<code class="sha">{escape(a.get("manifest_sha256") or "(none)")}'
                                 '</code> — compare with the published one'),
-            ("audit status", f'<strong>{STATUS_SYMBOL.get(a.get("status"), "")} '
-                             f'{escape(str(a.get("status")))}</strong> (exit {ev.exit_code}); '
+            ("audit status", f'<strong>{" ".join(escape(x) for x in audit_status(ev))}'
+                             f'</strong> (exit {ev.exit_code}); '
                              f'{ev.seconds:.1f} s wall'),
             ("audit options", escape(", ".join(ev.options.words()))),
             ("command line", f"<code>{escape(' '.join(ev.argv) or '(in-process)')}</code>"),

@@ -251,3 +251,21 @@ def test_a_refuted_custom_margin_shows_its_counterexample_evaluated_now():
     # a forged counterexample is not believed: evaluated now, it fails
     row["certificate"]["counterexample"] = {k: "0" for k in cex}
     assert "every hypothesis holds and the conclusion is false" not in margin_row()
+
+
+def test_an_audit_that_is_not_fully_checked_is_not_headed_passed(tmp_path, monkeypatch):
+    """Exit 3 (a claim part not re-checked: here zigzag's "no shorter plan" without its
+    certificates and without solvers) reads as the audit's summary line says it."""
+    import shutil
+    monkeypatch.syspath_prepend(str(CERTS.parent / "tests" / "certify"))
+    from bundle_cases import strip_unsat
+    b = tmp_path / "zigzag"
+    shutil.copytree(CERTS / "zigzag", b)
+    strip_unsat(b)
+    html, ev = page(b)
+    assert ev.exit_code == 3
+    import re
+    h1 = re.search(r"<h1>(.*?)</h1>", html, re.S).group(1)
+    assert "○ passed, but NOT FULLY CHECKED" in h1 and "✔" not in h1
+    prov = re.search(r'<section id="provenance">.*?</section>', html, re.S).group(0)
+    assert "passed, but NOT FULLY CHECKED</strong> (exit 3)" in prov
