@@ -104,7 +104,6 @@ class Z3Session(_PysmtNative):
             self.context = z3.Context()
         super().__init__(env, logic, timeout, **solver_options)
         if self.context is not None:
-            from .. import cancel
             cancel.track(self.context)  # an interrupt stops a running check (Context.interrupt)
 
     def _build(self, cls: type, env, logic, opts: dict):

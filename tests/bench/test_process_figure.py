@@ -1,6 +1,5 @@
 """Figure (b'): the whole ``rimmp-check plan`` process against the two deciding queries
 solved alone on the project's own dumped scripts; (f)'s growth factor per object."""
-import shutil
 
 import pytest
 
@@ -29,8 +28,13 @@ def test_the_whole_plan_process_is_set_against_the_two_deciding_queries():
 
 
 def test_a_plan_that_is_not_sat_has_no_process_figure():
+    from rimmp_fm.bench.suite import _binary
+    if _binary("z3") is None:
+        pytest.skip("needs the z3 binary")
     text = families.zigzag(2).text.replace("horizon", "horizon 1 #", 1)
-    assert whole_plan(text, "z3", binary=shutil.which("true") or "true", timeout=300) is None
+    assert "horizon 1 #" in text      # the edit took: a horizon below the shortest plan
+    # with the real binary, so only the plan's status can make it None
+    assert whole_plan(text, "z3", timeout=300) is None
 
 
 def _cell(size: int, seconds: float) -> Cell:

@@ -93,14 +93,6 @@ def _verdict(out: Path, rel: str, lem, file: str | None = None) -> dict:
     return row
 
 
-def run_lemmas(out: Path, entries, solvers=SOLVERS, timeout: float | None = 60.0,
-               jobs: int = 1) -> tuple[list[dict], dict, dict]:
-    """(rows, solver versions, seconds per file) for every lemma of the bundle at ``out``,
-    each confirmed by ``solvers`` now (in this thread)."""
-    runs = confirm.start(out, [rel for rel, _ in entries], solvers, timeout, jobs).result()
-    return lemma_rows(out, entries, runs)
-
-
 def lemma_rows(out: Path, entries, runs=None) -> tuple[list[dict], dict, dict]:
     """(rows, solver versions, seconds per file) for every lemma of the bundle at ``out``:
     the core's verdict on each, and its confirmation — ``runs`` (the solvers' answers now,
@@ -190,6 +182,6 @@ def results_json(rows, versions, robots, solvers=SOLVERS) -> dict:
             "recorded_steps": RECORDED_STEPS}
 
 
-__all__ = ["lemma_set", "write_lemmas", "run_lemmas", "lemma_rows", "scope_status", "results_json",
+__all__ = ["lemma_set", "write_lemmas", "lemma_rows", "scope_status", "results_json",
            "check_certificates", "certified_scopes", "cert_file", "lemma_set", "KYX",
            "INVARIANT", "DEFINITIONS", "EXPECT", "REFUTATION", "CHECKER"]
