@@ -218,3 +218,23 @@ def test_a_disputed_lemma_set_never_prints_as_holding():
     assert d["claim"].startswith("DISPUTED") and "hold" not in d["claim"]
     assert d["certified"] is False and d["evidence"] == "disputed"
     assert claim_from_json(d) == c
+
+
+def test_a_refuted_scopes_counterexample_must_be_the_one_the_core_rechecked(tmp_path):
+    """The manifest's counterexample of a refuted scope is shown as "re-checked": it must
+    be the refutation the core checked, not any values the bundle's author writes."""
+    import json
+
+    from rimmp_fm.certify.bundle.bundle import rehash
+    _bundle_verdicts(tmp_path, DIP)
+    out = tmp_path / "bundle"
+    m = json.loads((out / "manifest.json").read_text())
+    claim = next(c for c in m["claims"] if c.get("counterexample"))
+    first = sorted(claim["counterexample"])[-1]
+    claim["counterexample"][first] = "12345"
+    (out / "manifest.json").write_text(json.dumps(m, indent=1) + "\n")
+    rehash(out)
+    res = rimmp_fm.audit(out, lemmas=False, solvers=())
+    assert not res.ok
+    assert any("counterexample is not the one the trusted core re-checked" in f.reason
+               for f in res.failures), res.lines()

@@ -113,6 +113,11 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
         elif got == "certified" and not c.refuted_by:
             a.verdict(c.id, _statement(c), Verdict.CERTIFIED,
                       "every lemma re-checked exactly by the trusted core")
+        elif got == "refuted" and c.refuted_by and \
+                dict(c.counterexample) != core.counterexamples.get(c.scope):
+            a.fail(B.MANIFEST, "the claim's counterexample is not the one the trusted core "
+                               "re-checked", c.id)
+            a.verdict(c.id, _statement(c), Verdict.FAILED, "see the failures")
         elif got == "refuted" and c.refuted_by:
             a.verdict(c.id, _statement(c), Verdict.CERTIFIED,
                       "refuted: the exact counterexample re-checked by the trusted core")
