@@ -38,6 +38,8 @@ class Proved:
     conflicts: int = 0
     lemmas: int = 0
     relaxed_sat: bool = False    # the query without the obstacles was tried: satisfiable
+    searched: int = 0            # clauses searched: the query's, or fewer (an unsat core's)
+    fell_back: bool = False      # the unsat core was not refuted: the whole query was searched
 
 
 def _q(x: Fraction) -> str | int:
@@ -74,7 +76,13 @@ class _Solver:
         self.act = [0.0] * (n + 1)
         self.inc = 1.0
         self.phase = [False] * (n + 1)
-        self.heap = [(0.0, v) for v in range(1, n + 1)]
+        # decisions only on the variables of some clause (a query searched on its unsat
+        # core has the numbering of the whole query, and most variables in none)
+        occurs = bytearray(n + 1)
+        for cl in q.clauses:
+            for x in cl:
+                occurs[x if x > 0 else -x] = 1
+        self.heap = [(0.0, v) for v in range(1, n + 1) if occurs[v]]
         self.simplex = Simplex()
         # per atom variable: its slack and the δ-bounds of the literal's two
         # polarities (made once: Fractions are dear to build on every assignment)
@@ -351,16 +359,20 @@ class _Solver:
                 return v if self.phase[v] else -v
         return None
 
-    def seed(self, lemmas: "list[Lemma]") -> None:
+    def seed(self, lemmas: "list[Lemma]") -> "list[Lemma]":
         """Add theory lemmas found on another query (valid in every model: each is
-        re-checked by Farkas in the certificate) whose atoms this query has."""
+        re-checked by Farkas in the certificate) whose atoms this query has; the
+        others are returned (a later query may have their atoms)."""
         # by the atom's text, its variable's name (a string hashes fast, an Atom not)
         var = {self.q.names[v]: v for v in self.q.atoms}
-        for atoms, mult in lemmas:
+        left: list[Lemma] = []
+        for lemma in lemmas:
+            atoms, mult = lemma
             lits = []
             for atom, positive in atoms:
                 v = var.get(atom)
                 if v is None:
+                    left.append(lemma)
                     break
                 lits.append(v if positive else -v)
             else:
@@ -370,6 +382,7 @@ class _Solver:
                     self.units.append(cid)
                 elif lits:
                     self._watch(cid)
+        return left
 
     def lemmas(self) -> "list[Lemma]":
         """Every theory lemma of this run, by atoms (to seed the next query's run)."""
@@ -491,14 +504,15 @@ def prove_unsat(q: Query, timeout: float | None = None,
 def _run(q: Query, deadline: float | None, max_conflicts: int, t0: float,
          pool: list[Lemma] | None, ranks: Ranks | None = None) -> Proved:
     s = _Solver(q, deadline, max_conflicts, ranks=ranks)
-    if pool:
-        s.seed(pool)
+    left = s.seed(pool) if pool else []
     status, final = s.run()
     if pool is not None:
-        pool[:] = s.lemmas()
+        # (a query searched on its unsat core lacks atoms that the next core may have)
+        pool[:] = s.lemmas() + left
     cert = s.certificate(final) if status == "unsat" and final is not None else None
     lemmas = len(cert["lemmas"]) if cert else 0
-    return Proved(status, cert, time.monotonic() - t0, s.conflicts, lemmas)
+    return Proved(status, cert, time.monotonic() - t0, s.conflicts, lemmas,
+                  searched=len(q.clauses))
 
 
 class Certifier:
@@ -509,20 +523,56 @@ class Certifier:
     re-checks its Farkas multipliers), so it may be reused wherever its atoms
     occur: the walls' conflicts found at K need not be found again at K + 1.
 
+    With ``shrink`` (the default), each query is searched on z3's unsat core of it
+    (:class:`.unsatcore.Z3Cores`, one z3 session for the claim): a refutation of
+    some of the query's clauses refutes the query, so the certificate is one of
+    the query as it is; when that core is not refuted (z3 is not trusted), or z3
+    gives none, the whole query is searched.
+
     With ``relax``, each K is first tried without the obstacles (:func:`prove_unsat`)
     until that relaxation is satisfiable once; it is not asked again after that."""
 
-    def __init__(self, relax: bool = False, max_conflicts: int = 1_000_000):
+    def __init__(self, relax: bool = False, max_conflicts: int = 1_000_000,
+                 shrink: bool = True):
         self.relax, self.max_conflicts = relax, max_conflicts
         self.pool: list[Lemma] = []
         self.ranks: Ranks = {}
+        self.cores = None
+        if shrink:
+            try:
+                from .unsatcore import Z3Cores
+                self.cores = Z3Cores()
+            except ImportError:      # (z3 is a dependency; without it: the whole query)
+                self.cores = None
 
     def prove(self, q: Query, timeout: float | None = None) -> Proved:
-        """:func:`prove_unsat` of ``q`` with the lemmas of the queries before."""
+        """:func:`prove_unsat` of ``q`` (or of z3's unsat core of it) with the lemmas
+        of the queries before."""
+        t0 = time.monotonic()
+        keep = self._core(q, timeout)
+        if keep is not None:
+            from .unsatcore import subquery
+            got = prove_unsat(subquery(q, keep), timeout, self.max_conflicts, self.relax,
+                              self.pool, self.ranks)
+            if self.relax and got.relaxed_sat:
+                self.relax = False
+            if got.status == "unsat":
+                got.seconds = time.monotonic() - t0
+                return got
+            if timeout is not None:
+                timeout = max(0.0, timeout - (time.monotonic() - t0))
         got = prove_unsat(q, timeout, self.max_conflicts, self.relax, self.pool, self.ranks)
+        got.fell_back = keep is not None
+        got.seconds = time.monotonic() - t0
         if self.relax and got.relaxed_sat:
             self.relax = False
         return got
+
+    def _core(self, q: Query, timeout: float | None) -> list[int] | None:
+        """The positions of z3's unsat core of ``q``, or None (no shrinking, or none found)."""
+        if self.cores is None:
+            return None
+        return self.cores.core(q, timeout)
 
 
 __all__ = ["Certifier", "Proved", "prove_unsat"]
