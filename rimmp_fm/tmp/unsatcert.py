@@ -39,7 +39,7 @@ class Proved:
     lemmas: int = 0
     relaxed_sat: bool = False    # the query without the obstacles was tried: satisfiable
     searched: int = 0            # clauses searched: the query's, or fewer (an unsat core's)
-    fell_back: bool = False      # the unsat core was not refuted: the whole query was searched
+    fell_back: bool = False      # fewer clauses were not refuted: the whole query was searched
 
 
 def _q(x: Fraction) -> str | int:
@@ -523,14 +523,14 @@ class Certifier:
     re-checks its Farkas multipliers), so it may be reused wherever its atoms
     occur: the walls' conflicts found at K need not be found again at K + 1.
 
-    With ``shrink`` (the default), each query is searched on z3's unsat core of it
-    (:class:`.unsatcore.Z3Cores`, one z3 session for the claim): a refutation of
-    some of the query's clauses refutes the query, so the certificate is one of
-    the query as it is; when that core is not refuted (z3 is not trusted), or z3
-    gives none, the whole query is searched.
-
-    With ``relax``, each K is first tried without the obstacles (:func:`prove_unsat`)
-    until that relaxation is satisfiable once; it is not asked again after that."""
+    Each query is searched on fewer of its clauses first: a refutation of some of
+    a query's clauses refutes the query, so the certificate is one of the query
+    as it is.  With ``relax``, without the obstacles' clauses (as
+    ITMP's free-space pre-pass: "too far for K steps" needs no wall), until that
+    relaxation is satisfiable once; it is not tried again after that.  With
+    ``shrink`` (the default), then on z3's unsat core of the query
+    (:class:`.unsatcore.Z3Cores`, one z3 session for the claim).  When neither is
+    refuted (z3 is not trusted), or z3 gives no core, the whole query is searched."""
 
     def __init__(self, relax: bool = False, max_conflicts: int = 1_000_000,
                  shrink: bool = True):
@@ -546,30 +546,37 @@ class Certifier:
                 self.cores = None
 
     def prove(self, q: Query, timeout: float | None = None) -> Proved:
-        """:func:`prove_unsat` of ``q`` (or of z3's unsat core of it) with the lemmas
-        of the queries before."""
+        """:func:`prove_unsat` of ``q`` (on fewer of its clauses first, see the class)
+        with the lemmas of the queries before."""
         t0 = time.monotonic()
-        keep = self._core(q, timeout)
+        deadline = None if timeout is None else t0 + timeout
+        tried = False
+        if self.relax:
+            free = [i for i, g in enumerate(q.groups) if not g.startswith(RELAXED)]
+            if len(free) < len(q.clauses):
+                got = self._on(q, free, deadline, t0)
+                if got.status == "unsat":
+                    return got
+                tried = True
+                if got.status == "sat":
+                    self.relax = False
+        keep = self.core(q, None if deadline is None else max(0.0, deadline - time.monotonic()))
         if keep is not None:
-            from .unsatcore import subquery
-            got = prove_unsat(subquery(q, keep), timeout, self.max_conflicts, self.relax,
-                              self.pool, self.ranks)
-            if self.relax and got.relaxed_sat:
-                self.relax = False
+            got = self._on(q, keep, deadline, t0)
             if got.status == "unsat":
-                got.seconds = time.monotonic() - t0
                 return got
-            if timeout is not None:
-                timeout = max(0.0, timeout - (time.monotonic() - t0))
-        got = prove_unsat(q, timeout, self.max_conflicts, self.relax, self.pool, self.ranks)
-        got.fell_back = keep is not None
-        got.seconds = time.monotonic() - t0
-        if self.relax and got.relaxed_sat:
-            self.relax = False
+            tried = True
+        got = _run(q, deadline, self.max_conflicts, t0, self.pool, self.ranks)
+        got.fell_back = tried
         return got
 
-    def _core(self, q: Query, timeout: float | None) -> list[int] | None:
-        """The positions of z3's unsat core of ``q``, or None (no shrinking, or none found)."""
+    def _on(self, q: Query, keep: list[int], deadline: float | None, t0: float) -> Proved:
+        from .unsatcore import subquery
+        return _run(subquery(q, keep), deadline, self.max_conflicts, t0, self.pool, self.ranks)
+
+    def core(self, q: Query, timeout: float | None) -> list[int] | None:
+        """The positions of z3's unsat core of ``q``, or None (no shrinking, or none found
+        within ``timeout`` seconds)."""
         if self.cores is None:
             return None
         return self.cores.core(q, timeout)

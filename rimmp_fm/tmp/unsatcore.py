@@ -23,6 +23,7 @@ calls: building z3 terms from Python would cost more than z3's search).
 from __future__ import annotations
 
 from fractions import Fraction
+from operator import itemgetter
 from typing import Any
 
 from ..check.unsat_cnf import Query
@@ -33,24 +34,34 @@ def _num(c: Fraction) -> str:
     return n if c >= 0 else f"(- {n})"
 
 
+class _Def(tuple):
+    """The key (variable, atom text) of an atom's definition (not a clause's literals)."""
+
+
 class Z3Cores:
     """z3's unsat cores of one claim's queries (see the module docstring)."""
 
     def __init__(self) -> None:
         import z3
         self.z3 = z3
-        self.solver = z3.Solver()
+        # a context of its own: the guards' references are freed with it, and no other
+        # z3 user of this process shares its state
+        self.ctx = z3.Context()
+        self.solver = z3.Solver(ctx=self.ctx)
         self.guards: dict[tuple[int, ...], int] = {}     # clause -> its guard's number
         self.defs: dict[tuple[int, str], int] = {}       # (variable, atom text) -> guard
         self.refs: list[Any] = []                        # guard number -> its z3 constant
         self.ids: dict[int, int] = {}                    # z3 id of a guard -> its number
+        self.keys: list[Any] = []                        # guard number -> its clause or atom
+        self.active: set[int] = set()                    # the guards of the query before
         self.bools: set[int] = set()                     # b_v declared
         self.reals: set[str] = set()
 
-    def _guard(self, out: list[str]) -> int:
+    def _guard(self, key: Any, out: list[str]) -> int:
         g = len(self.refs)
         out.append(f"(declare-const g{g} Bool)")
         self.refs.append(None)
+        self.keys.append(key)
         return g
 
     def _bool(self, v: int, out: list[str]) -> str:
@@ -59,65 +70,79 @@ class Z3Cores:
             out.append(f"(declare-const b{v} Bool)")
         return f"b{v}"
 
+    def _define(self, key: tuple[int, str], atom: Any, out: list[str]) -> int:
+        """The guard of ``b_v = atom`` (declared, and asserted behind it, in ``out``)."""
+        g = self.defs[key] = self._guard(_Def(key), out)
+        for name, _ in atom.coefs:
+            if name not in self.reals:
+                self.reals.add(name)
+                out.append(f"(declare-const |{name}| Real)")
+        terms = " ".join(f"(* {_num(c)} |{name}|)" for name, c in atom.coefs)
+        lhs = f"(+ {terms})" if len(atom.coefs) > 1 else terms
+        out.append(f"(assert (=> g{g} (= {self._bool(key[0], out)} "
+                   f"({'<' if atom.strict else '<='} {lhs} {_num(atom.const)}))))")
+        return g
+
+    def _clause(self, cl: tuple[int, ...], out: list[str]) -> int:
+        """The guard of the clause ``cl`` (declared, and asserted behind it, in ``out``)."""
+        g = self.guards[cl] = self._guard(cl, out)
+        lits = " ".join(self._bool(x, out) if x > 0 else f"(not {self._bool(-x, out)})"
+                        for x in cl)
+        out.append(f"(assert (=> g{g} (or {lits})))" if cl else f"(assert (not g{g}))")
+        return g
+
     def core(self, q: Query, timeout: float | None = None) -> list[int] | None:
         """The positions in ``q.clauses`` of an unsat core z3 finds, or None when z3
         does not answer unsat (within ``timeout`` seconds)."""
         z3 = self.z3
         out: list[str] = []
-        new: list[int] = []
-        mine: dict[int, list[int]] = {}                  # guard -> positions in q
-        for v, atom in q.atoms.items():
-            key = (v, q.names[v])
-            g = self.defs.get(key)
-            if g is None:
-                g = self.defs[key] = self._guard(out)
-                new.append(g)
-                for name, _ in atom.coefs:
-                    if name not in self.reals:
-                        self.reals.add(name)
-                        out.append(f"(declare-const |{name}| Real)")
-                terms = " ".join(f"(* {_num(c)} |{name}|)" for name, c in atom.coefs)
-                lhs = f"(+ {terms})" if len(atom.coefs) > 1 else terms
-                out.append(f"(assert (=> g{g} (= {self._bool(v, out)} "
-                           f"({'<' if atom.strict else '<='} {lhs} {_num(atom.const)}))))")
-            mine[g] = []
-        for i, cl in enumerate(q.clauses):
-            g = self.guards.get(cl)
-            if g is None:
-                g = self.guards[cl] = self._guard(out)
-                new.append(g)
-                lits = " ".join(self._bool(x, out) if x > 0 else f"(not {self._bool(-x, out)})"
-                                for x in cl)
-                out.append(f"(assert (=> g{g} (or {lits})))" if cl else f"(assert (not g{g}))")
-            got = mine.get(g)
-            if got is None:
-                mine[g] = [i]
-            else:
-                got.append(i)
+        first = len(self.refs)
+        # (map and zip, not loops: the queries have thousands of clauses, nearly all
+        # of them met before)
+        avars = list(q.atoms)
+        akeys = list(zip(avars, itemgetter(*avars)(q.names))) if len(avars) > 1 else \
+            [(v, q.names[v]) for v in avars]
+        dl = list(map(self.defs.get, akeys))
+        for j in [j for j, g in enumerate(dl) if g is None]:
+            dl[j] = self._define(akeys[j], q.atoms[avars[j]], out)
+        gl = list(map(self.guards.get, q.clauses))
+        for i in [i for i, g in enumerate(gl) if g is None]:
+            g = self.guards.get(q.clauses[i])      # (a clause twice in q)
+            gl[i] = g if g is not None else self._clause(q.clauses[i], out)
+        mine = set(gl)
+        mine.update(dl)
+        # a guard of the query before that this one has not is retired for good (its
+        # clause false-guarded, so z3 drops it); should its clause come back it gets a
+        # guard anew
+        for g in self.active - mine:
+            key = self.keys[g]
+            (self.defs if type(key) is _Def else self.guards).pop(key, None)
+            out.append(f"(assert (not g{g}))")
+        self.active = mine
         if out:
             self.solver.from_string("\n".join(out))
-        for g in new:
-            self.refs[g] = ref = z3.Bool(f"g{g}")
-            self.ids[ref.get_id()] = g
+        # z3's C API directly: z3.Bool, Solver.check (it casts and re-checks every
+        # assumption in Python) and printing the core to read the guards' names cost
+        # more than z3's search here; each guard constant is referenced until the
+        # context goes
+        s, ctx = self.solver, self.ctx.ref()
+        if first < len(self.refs):
+            boolean = z3.Z3_mk_bool_sort(ctx)
+            for g in range(first, len(self.refs)):
+                ref = z3.Z3_mk_const(ctx, z3.Z3_mk_string_symbol(ctx, f"g{g}"), boolean)
+                z3.Z3_inc_ref(ctx, ref)
+                self.refs[g] = ref
+                self.ids[z3.Z3_get_ast_id(ctx, ref)] = g
         if timeout is not None:
-            self.solver.set("timeout", max(1, int(timeout * 1000)))
-        # (Solver.check casts and re-checks every assumption in Python, which costs more
-        # than z3's search here: the guards are Boolean constants, so call z3 directly)
-        refs = self.refs
-        arr = (z3.Ast * len(mine))(*(refs[g].as_ast() for g in mine))
-        s = self.solver
-        got = z3.Z3_solver_check_assumptions(s.ctx.ref(), s.solver, len(mine), arr)
-        if got != z3.Z3_L_FALSE:
+            s.set("timeout", max(1, int(timeout * 1000)))
+        arr = (z3.Ast * len(mine))(*map(self.refs.__getitem__, mine))
+        if z3.Z3_solver_check_assumptions(ctx, s.solver, len(mine), arr) != z3.Z3_L_FALSE:
             return None
-        # the core's guards by their z3 ids (printing each to read its name costs more)
-        ctx = s.ctx.ref()
         core = z3.AstVector(z3.Z3_solver_get_unsat_core(ctx, s.solver), s.ctx)
         ids = self.ids
-        keep: list[int] = []
-        for j in range(len(core)):
-            g = ids.get(z3.Z3_get_ast_id(ctx, z3.Z3_ast_vector_get(ctx, core.vector, j)))
-            keep.extend(mine.get(g, ()) if g is not None else ())  # (an atom's guard: none)
-        return sorted(keep)
+        hit = {ids.get(z3.Z3_get_ast_id(ctx, z3.Z3_ast_vector_get(ctx, core.vector, j)))
+               for j in range(len(core))}
+        return [i for i, g in enumerate(gl) if g in hit]
 
 
 def subquery(q: Query, keep: list[int]) -> Query:
