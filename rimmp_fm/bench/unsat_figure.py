@@ -8,11 +8,15 @@ claim) on the trusted core's own query of every unsat K; *checking* is the core 
 on those K); the certificate's size per unsat query; and the producer's time
 against z3 alone on the same core query.  Targets: with/without <= 3x on
 zigzag with 16 walls, checking/solving <= 1x.  Ratios are within one run.
+The same with/without ratio is also taken over whole processes (start-up,
+loading, production, the certificates, their re-check by the core and writing
+them: :func:`commands`).
 
 ``python -m rimmp_fm.bench.unsat_figure [SPEC…]`` measures spec files (default:
 ``specs/zigzag.rimmp``; ``zigzag:N`` is the family's N-wall instance; ``--per-k``
-adds the producer on each K alone); the suites
-measure their smallest zigzag instance (:func:`limits`).
+adds the producer on each K alone; ``--no-commands`` leaves out the whole
+commands ``rimmp-check plan`` against ``rimmp-check plan --certify-unsat``,
+:func:`commands`); the suites measure their smallest zigzag instance (:func:`limits`).
 """
 from __future__ import annotations
 
@@ -112,18 +116,64 @@ def measure(text: str, timeout: float = 120.0, per_k: bool = False
     return f
 
 
+#: seconds one whole command may take (a command over it is reported, never waited for)
+COMMAND_TIMEOUT = 600.0
+
+
+def commands(text: str, repeat: int = 1) -> dict[str, float]:
+    """Figure (h) as whole processes: ``rimmp-check plan SPEC`` against ``rimmp-check
+    plan SPEC --certify-unsat DIR`` (which also re-checks every certificate with the
+    core and writes them), each a child process (wall and CPU seconds of the child,
+    medians over ``repeat`` rounds, the two commands interleaved in each round so that
+    a change of load slows them alike)."""
+    import os
+    import statistics
+    import tempfile
+    from .process_figure import COMMAND, _timed
+    runs: dict[str, list[tuple[float, float]]] = {"plan": [], "certify": []}
+    with tempfile.TemporaryDirectory() as d:
+        spec = os.path.join(d, "spec.rimmp")
+        with open(spec, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        for r in range(max(1, repeat)):
+            argvs = {"plan": [*COMMAND, "plan", spec],
+                     "certify": [*COMMAND, "plan", spec, "--certify-unsat",
+                                 os.path.join(d, f"certificates{r}")]}
+            for label, argv in argvs.items():
+                wall, cpu, run = _timed(argv, COMMAND_TIMEOUT)
+                if run.returncode != 0:
+                    last = (run.stderr.strip().splitlines() or [""])[-1][:160]
+                    raise RuntimeError(f"rimmp-check {' '.join(argv[len(COMMAND):])}: exit "
+                                       f"{run.returncode}: {last}")
+                runs[label].append((wall, cpu))
+
+    def med(label: str, i: int) -> float:
+        return statistics.median(x[i] for x in runs[label])
+
+    f = {"plan process s": med("plan", 0), "plan process cpu s": med("plan", 1),
+         "plan --certify-unsat process s": med("certify", 0),
+         "plan --certify-unsat process cpu s": med("certify", 1)}
+    f["processes certificates/production"] = (f["plan --certify-unsat process s"]
+                                              / f["plan process s"])
+    f["processes certificates/production cpu"] = (f["plan --certify-unsat process cpu s"]
+                                                  / f["plan process cpu s"])
+    return f
+
+
 def limits(instances: Sequence[Any]) -> list[Any]:
     """Figure (h) as :class:`~.suite.Limits` rows: the smallest zigzag instance of the
-    suite (zigzag24 would take the producer many minutes; measure zigzag:16 alone)."""
+    suite (zigzag24 would take the producer many minutes; measure zigzag:16 alone),
+    in-process (:func:`measure`) and as whole commands (:func:`commands`)."""
     from .common import Limits
     rows = []
     mine = [i for i in instances if i.family in FAMILIES]
     for inst in sorted(mine, key=lambda i: i.size)[:1]:
         lim = Limits(inst.name, "unsat certificates")
-        try:
-            lim.figures.update({f"(h) {k}": v for k, v in measure(inst.text).items()})
-        except Exception as e:      # reported in the table, never lost
-            lim.figures["(h) error"] = f"{type(e).__name__}: {e}"[:200]
+        for part in (measure, commands):
+            try:
+                lim.figures.update({f"(h) {k}": v for k, v in part(inst.text).items()})
+            except Exception as e:      # reported in the table, never lost
+                lim.figures[f"(h) {part.__name__} error"] = f"{type(e).__name__}: {e}"[:200]
         rows.append(lim)
     return rows
 
@@ -131,7 +181,8 @@ def limits(instances: Sequence[Any]) -> list[Any]:
 def main(argv: list[str]) -> int:
     root = Path(__file__).resolve().parents[2]
     per_k = "--per-k" in argv
-    argv = [a for a in argv if a != "--per-k"]
+    whole = "--no-commands" not in argv
+    argv = [a for a in argv if a not in ("--per-k", "--no-commands")]
     texts = [(Path(a).stem, Path(a).read_text(encoding="utf-8")) for a in argv
              if not a.startswith("zigzag:")]
     for a in argv:        # zigzag:N is the bench family with N walls
@@ -142,7 +193,9 @@ def main(argv: list[str]) -> int:
     if not argv:
         texts = [("zigzag", (root / "specs" / "zigzag.rimmp").read_text(encoding="utf-8"))]
     for name, text in texts:
-        f = measure(text, per_k=per_k)
+        f: dict[str, Any] = dict(measure(text, per_k=per_k))
+        if whole:
+            f.update(commands(text))
         print(name + ": " + ", ".join(f"{k} {v:.3f}" if isinstance(v, float) else f"{k} {v}"
                                       for k, v in f.items()), flush=True)
     return 0

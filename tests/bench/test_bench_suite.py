@@ -62,6 +62,8 @@ def test_a_small_suite_gives_cells_limits_csv_and_plot(tmp_path):
     assert ("warehouse1", "pruned") in figs and ("warehouse1", "speed-up jobs=2") in figs
     assert ("warehouse1", "ITMP sessions") in figs and ("warehouse1", "plans reused") in figs
     assert ("relay4", "synth/direct spot game") in figs
+    assert ("zigzag2", "(h) certificates/production") in figs               # figure (h)
+    assert ("zigzag2", "(h) processes certificates/production") in figs     # as processes
     write_csv(res, tmp_path / "b.csv")
     rows = list(csv.DictReader((tmp_path / "b.csv").open()))
     assert any(r["kind"] == "limit" for r in rows) and any(r["status"] == "sat" for r in rows)
