@@ -48,10 +48,15 @@ class Z3Cores:
         # z3 user of this process shares its state
         self.ctx = z3.Context()
         self.solver = z3.Solver(ctx=self.ctx)
+        # measured on zigzag16's 34 queries: z3's search a third faster and its cores a
+        # tenth smaller with relevancy off and the older arithmetic solver
+        self.solver.set("smt.relevancy", 0)
+        self.solver.set("smt.arith.solver", 2)
         self.guards: dict[tuple[int, ...], int] = {}     # clause -> its guard's number
         self.defs: dict[tuple[int, str], int] = {}       # (variable, atom text) -> guard
         self.refs: list[Any] = []                        # guard number -> its z3 constant
-        self.ids: dict[int, int] = {}                    # z3 id of a guard -> its number
+        self.ids: dict[int, int] = {}                    # a guard's z3 address -> its number
+        self.kept: list[Any] = []                        # the vectors referencing the guards
         self.keys: list[Any] = []                        # guard number -> its clause or atom
         self.active: set[int] = set()                    # the guards of the query before
         self.bools: set[int] = set()                     # b_v declared
@@ -123,26 +128,37 @@ class Z3Cores:
             self.solver.from_string("\n".join(out))
         # z3's C API directly: z3.Bool, Solver.check (it casts and re-checks every
         # assumption in Python) and printing the core to read the guards' names cost
-        # more than z3's search here; each guard constant is referenced until the
-        # context goes
+        # more than z3's search here.  The new guards' constants come from one parse
+        # ("(assert g)" gives g itself; a name and sort are one constant in a context),
+        # referenced by the vector kept
         s, ctx = self.solver, self.ctx.ref()
         if first < len(self.refs):
-            boolean = z3.Z3_mk_bool_sort(ctx)
-            for g in range(first, len(self.refs)):
-                ref = z3.Z3_mk_const(ctx, z3.Z3_mk_string_symbol(ctx, f"g{g}"), boolean)
-                z3.Z3_inc_ref(ctx, ref)
+            text = "".join(f"(declare-const g{g} Bool)(assert g{g})"
+                           for g in range(first, len(self.refs)))
+            vec = z3.AstVector(z3.Z3_parse_smtlib2_string(
+                ctx, text, 0, (z3.Symbol * 0)(), (z3.Sort * 0)(), 0, (z3.Symbol * 0)(),
+                (z3.FuncDecl * 0)()), self.ctx)
+            self.kept.append(vec)
+            for j, g in enumerate(range(first, len(self.refs))):
+                ref = z3.Z3_ast_vector_get(ctx, vec.vector, j)
                 self.refs[g] = ref
-                self.ids[z3.Z3_get_ast_id(ctx, ref)] = g
+                self.ids[ref.value] = g
         if timeout is not None:
             s.set("timeout", max(1, int(timeout * 1000)))
-        arr = (z3.Ast * len(mine))(*map(self.refs.__getitem__, mine))
-        if z3.Z3_solver_check_assumptions(ctx, s.solver, len(mine), arr) != z3.Z3_L_FALSE:
+        hit = self._check(mine)
+        if hit is None:
+            return None
+        return [i for i, g in enumerate(gl) if g in hit]
+
+    def _check(self, guards: set[int]) -> set[int] | None:
+        """The guards of z3's unsat core under the assumptions ``guards``, or None."""
+        z3, s, ctx = self.z3, self.solver, self.ctx.ref()
+        arr = (z3.Ast * len(guards))(*map(self.refs.__getitem__, guards))
+        if z3.Z3_solver_check_assumptions(ctx, s.solver, len(guards), arr) != z3.Z3_L_FALSE:
             return None
         core = z3.AstVector(z3.Z3_solver_get_unsat_core(ctx, s.solver), s.ctx)
-        ids = self.ids
-        hit = {ids.get(z3.Z3_get_ast_id(ctx, z3.Z3_ast_vector_get(ctx, core.vector, j)))
-               for j in range(len(core))}
-        return [i for i, g in enumerate(gl) if g in hit]
+        ids, vec = self.ids, core.vector
+        return {ids.get(z3.Z3_ast_vector_get(ctx, vec, j).value) for j in range(len(core))}
 
 
 def subquery(q: Query, keep: list[int]) -> Query:
