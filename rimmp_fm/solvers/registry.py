@@ -198,8 +198,9 @@ class ProverInfo:
 
 
 PROVERS: dict[str, ProverInfo] = {
-    "certify": ProverInfo("certify", "CDCL with an exact simplex on the core's own clauses, "
-                          "writing Farkas lemmas and RUP steps", CAPABILITIES["certify"],
+    "certify": ProverInfo("certify", "CDCL with an exact simplex on the core's own clauses "
+                          "(those of z3's unsat core first), writing Farkas lemmas and RUP "
+                          "steps", CAPABILITIES["certify"],
                           "rimmp_fm.tmp.unsatcert:Certifier"),
 }
 

@@ -110,3 +110,11 @@ def test_a_subquery_keeps_the_clauses_asked_for_once_and_the_atoms_they_use():
     q = _query({2: _le(0), 3: _le(1)}, [(2,), (-3,)])
     sub = subquery(q, [2, 2, 7, -1])
     assert sub.clauses == [(-3,)] and set(sub.atoms) == {3} and sub.digest == q.digest
+
+
+def test_the_relaxation_first_is_tried_until_it_is_satisfiable_once():
+    session = Certifier(relax=True)
+    for k, q in enumerate(_zigzag4()[:3]):
+        got = session.prove(q, TIMEOUT)
+        assert got.status == "unsat" and check_unsat(got.certificate, q).ok, k
+    assert session.relax is False      # zigzag's K = 0 already needs a wall
