@@ -60,6 +60,7 @@ class Z3Cores:
         self.keys: list[Any] = []                        # guard number -> its clause or atom
         self.active: set[int] = set()                    # the guards of the query before
         self.bools: set[int] = set()                     # b_v declared
+        self.texts: dict[int, str] = {}                  # literal -> its SMT-LIB text
         self.reals: set[str] = set()
 
     def _guard(self, key: Any, out: list[str]) -> int:
@@ -91,8 +92,12 @@ class Z3Cores:
     def _clause(self, cl: tuple[int, ...], out: list[str]) -> int:
         """The guard of the clause ``cl`` (declared, and asserted behind it, in ``out``)."""
         g = self.guards[cl] = self._guard(cl, out)
-        lits = " ".join(self._bool(x, out) if x > 0 else f"(not {self._bool(-x, out)})"
-                        for x in cl)
+        texts = self.texts
+        for x in cl:
+            if x not in texts:
+                b = self._bool(abs(x), out)
+                texts[x] = b if x > 0 else f"(not {b})"
+        lits = " ".join(map(texts.__getitem__, cl))
         out.append(f"(assert (=> g{g} (or {lits})))" if cl else f"(assert (not g{g}))")
         return g
 
