@@ -560,7 +560,10 @@ class Certifier:
                 tried = True
                 if got.status == "sat":
                     self.relax = False
-        keep = self.core(q, None if deadline is None else max(0.0, deadline - time.monotonic()))
+        # z3 gets half of what is left at most: should it not answer, the whole query
+        # still has the other half
+        keep = self.core(q, None if deadline is None else
+                         max(0.0, (deadline - time.monotonic()) / 2))
         if keep is not None:
             got = self._on(q, keep, deadline, t0)
             if got.status == "unsat":

@@ -34,6 +34,9 @@ def _num(c: Fraction) -> str:
     return n if c >= 0 else f"(- {n})"
 
 
+NO_TIMEOUT = 4294967295     # z3's "timeout" (milliseconds, unsigned) that never runs out
+
+
 class _Def(tuple):
     """The key (variable, atom text) of an atom's definition (not a clause's literals)."""
 
@@ -148,8 +151,7 @@ class Z3Cores:
                 ref = z3.Z3_ast_vector_get(ctx, vec.vector, j)
                 self.refs[g] = ref
                 self.ids[ref.value] = g
-        if timeout is not None:
-            s.set("timeout", max(1, int(timeout * 1000)))
+        s.set("timeout", NO_TIMEOUT if timeout is None else max(1, int(timeout * 1000)))
         hit = self._check(mine)
         if hit is None:
             return None

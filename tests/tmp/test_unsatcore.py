@@ -118,3 +118,17 @@ def test_the_relaxation_first_is_tried_until_it_is_satisfiable_once():
         got = session.prove(q, TIMEOUT)
         assert got.status == "unsat" and check_unsat(got.certificate, q).ok, k
     assert session.relax is False      # zigzag's K = 0 already needs a wall
+
+
+def test_without_a_core_from_z3_the_whole_query_is_searched():
+    q = _zigzag4()[9]
+    got = _Told(lambda q: None).prove(q, TIMEOUT)
+    assert got.status == "unsat" and got.searched == len(q.clauses)
+    assert check_unsat(got.certificate, q).ok
+
+
+def test_a_short_timeout_for_z3_does_not_stick_to_the_next_query():
+    cores = Z3Cores()
+    q = _zigzag4()[9]
+    cores.core(q, 1e-9)                  # 1 ms: z3 may answer or not
+    assert cores.core(q, None) is not None
