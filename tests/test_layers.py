@@ -15,7 +15,7 @@ ROOT = Path(__file__).resolve().parents[1] / "rimmp_fm"
 
 # lowest first; a module may import its own layer and any layer to its left
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("errors", "_version", "status", "_exact", "cancel", "_lazy"),
+    ("errors", "_version", "status", "_exact", "cancel", "_lazy", "_values"),
     ("solvers",),
     ("logic",),
     ("geometry",),
@@ -284,7 +284,8 @@ def test_the_cycle_finder_finds_a_cycle_inside_a_layer():
 
 def test_the_leaf_modules_import_nothing_of_the_package(sources):
     g = sources
-    for leaf in ("rimmp_fm.errors", "rimmp_fm._version", "rimmp_fm.status", "rimmp_fm._exact"):
+    for leaf in ("rimmp_fm.errors", "rimmp_fm._version", "rimmp_fm.status", "rimmp_fm._exact",
+                 "rimmp_fm._values"):
         assert g[leaf] == set(), leaf
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from fractions import Fraction
 
+from .._values import Value
 from ..errors import SourcePos
 from ..geometry import ConvexPolygon
 from ..logic.ast import Formula, Implies, pos_field
@@ -21,8 +22,8 @@ from ..logic.types import Type, domain_size
 PX, PY = "px", "py"
 
 
-@dataclass(frozen=True)
-class Area:
+@dataclass(frozen=True, eq=False, repr=False)
+class Area(Value):
     """A named convex area: an obstacle or a region (or the workspace, name None)."""
 
     name: str | None
@@ -30,8 +31,8 @@ class Area:
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class Robot:
+@dataclass(frozen=True, eq=False, repr=False)
+class Robot(Value):
     """A robot.  Environment robots may leave every attribute out."""
 
     name: str
@@ -56,15 +57,17 @@ class Robot:
         return None if self.accel is None else self.accel[1]
 
 
-@dataclass(frozen=True)
-class VarDecl:
+@dataclass(frozen=True, eq=False, repr=False)
+class VarDecl(Value):
+    """A grounded variable and its type."""
+
     name: str            # grounded name: busy, loc[o1]
     type: Type
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class Action:
+@dataclass(frozen=True, eq=False, repr=False)
+class Action(Value):
     """A grounded action: ``pick(o1,W1)`` with its pre and eff (no temporal operators)."""
 
     name: str
@@ -81,8 +84,8 @@ class Action:
         return not any(isinstance(n, Stay) for n in walk(self.eff))
 
 
-@dataclass(frozen=True)
-class Task:
+@dataclass(frozen=True, eq=False, repr=False)
+class Task(Value):
     """A task language (seed Def. 4) of one robot: variables and grounded actions."""
 
     name: str
@@ -101,16 +104,16 @@ class Task:
         return out
 
 
-@dataclass(frozen=True)
-class Clause:
+@dataclass(frozen=True, eq=False, repr=False)
+class Clause(Value):
     """A formula with the position of the clause it came from (for blame)."""
 
     formula: Formula
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class Problem:
+@dataclass(frozen=True, eq=False, repr=False)
+class Problem(Value):
     """A bounded-time task: reach ``goal`` from ``init`` within ``horizon`` steps."""
 
     name: str
@@ -123,8 +126,8 @@ class Problem:
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class Command:
+@dataclass(frozen=True, eq=False, repr=False)
+class Command(Value):
     """A grounded guarded command ``name: guard -> effect`` of a player."""
 
     name: str
@@ -137,8 +140,8 @@ class Command:
 READS_STATES, READS_ROUNDS = "states", "rounds"
 
 
-@dataclass(frozen=True)
-class Mission:
+@dataclass(frozen=True, eq=False, repr=False)
+class Mission(Value):
     """The reactive mission (seed Sec. V): a two-player game over mission variables.
 
     With ``task`` set, system moves are computed by ITMP over that task
@@ -185,16 +188,16 @@ class Mission:
         return n
 
 
-@dataclass(frozen=True)
-class Warning_:
+@dataclass(frozen=True, eq=False, repr=False)
+class Warning_(Value):
     """A non-fatal remark about the spec (e.g. a region that meets an obstacle)."""
 
     message: str
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class Spec:
+@dataclass(frozen=True, eq=False, repr=False)
+class Spec(Value):
     """A loaded spec file."""
 
     name: str

@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
 
+from .._values import Value
 from ..errors import SourcePos
 from ..logic.ast import Formula, pos_field
 
@@ -17,8 +18,10 @@ from ..logic.ast import Formula, pos_field
 Point = tuple[Fraction, Fraction]
 
 
-@dataclass(frozen=True)
-class RawShape:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawShape(Value):
+    """``box(x0, y0, x1, y1)`` or ``polygon[(x, y), …]``."""
+
     kind: str  # "box" | "polygon"
     points: tuple[Point, ...]  # box: (x0, y0), (x1, y1); polygon: its vertices
     # positions: box: of x0, y0, x1, y1; polygon: of each vertex
@@ -26,8 +29,10 @@ class RawShape:
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class RawNamedShape:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawNamedShape(Value):
+    """``workspace SHAPE``, ``obstacle NAME SHAPE`` or ``region NAME SHAPE``."""
+
     keyword: str  # "workspace" | "obstacle" | "region"
     name: str | None
     shape: RawShape
@@ -35,8 +40,8 @@ class RawNamedShape:
     name_pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class RawAttr:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawAttr(Value):
     """A robot attribute: ``radius 0.3``, ``accel -1 .. 0.5``, ``start (x, y, θ)``."""
 
     name: str
@@ -49,8 +54,10 @@ class RawAttr:
         return self.value_pos[i] if i < len(self.value_pos) and self.value_pos[i] else self.pos
 
 
-@dataclass(frozen=True)
-class RawRobot:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawRobot(Value):
+    """``robot NAME controllable|environment { attributes }``."""
+
     name: str
     controllable: bool
     attrs: tuple[RawAttr, ...]
@@ -58,23 +65,27 @@ class RawRobot:
     name_pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class RawMoving:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawMoving(Value):
+    """``moving_obstacles speed V``."""
+
     speed: Fraction
     pos: SourcePos | None = pos_field()
     value_pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class RawSet:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawSet(Value):
+    """``set NAME = {a, b, c}``."""
+
     name: str
     elements: tuple[tuple[str, SourcePos | None], ...]
     pos: SourcePos | None = pos_field()
     name_pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class RawDomain:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawDomain(Value):
     """``S`` (a set name) or ``{a, b}`` (inline elements)."""
 
     set_name: str | None
@@ -82,8 +93,10 @@ class RawDomain:
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class RawType:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawType(Value):
+    """A variable's type: ``bool``, ``real``, ``lo..hi`` or an enumeration."""
+
     kind: str  # "bool" | "real" | "int" | "enum"
     lo: Fraction | None = None
     hi: Fraction | None = None
@@ -93,23 +106,29 @@ class RawType:
     hi_pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class RawParam:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawParam(Value):
+    """A schema parameter ``name in DOMAIN``."""
+
     name: str
     domain: RawDomain
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class RawVar:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawVar(Value):
+    """``var name : TYPE`` or the array ``var name[p in S] : TYPE``."""
+
     name: str
     index: RawParam | None
     type: RawType
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class RawAction:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawAction(Value):
+    """``action NAME(params) { pre φ  eff φ }``."""
+
     name: str
     params: tuple[RawParam, ...]
     pre: Formula | None
@@ -117,8 +136,10 @@ class RawAction:
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class RawTask:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawTask(Value):
+    """``task NAME for ROBOT { variables  actions }``."""
+
     name: str
     robot: str
     variables: tuple[RawVar, ...]
@@ -128,8 +149,8 @@ class RawTask:
     name_pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class RawClause:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawClause(Value):
     """``init φ``, ``goal φ``, ``require φ``, ``assume φ``, ``guarantee φ``, ``horizon n``,
     ``reads WORD``."""
 
@@ -141,8 +162,10 @@ class RawClause:
     value_pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class RawProblem:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawProblem(Value):
+    """``problem NAME for ROBOT using TASK { clauses }``."""
+
     name: str
     robot: str
     task: str
@@ -153,8 +176,10 @@ class RawProblem:
     name_pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class RawCommand:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawCommand(Value):
+    """A guarded command ``name(params): guard -> effect``."""
+
     name: str
     params: tuple[RawParam, ...]
     guard: Formula
@@ -162,8 +187,8 @@ class RawCommand:
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class RawBlock:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawBlock(Value):
     """``system { … }`` or ``environment [R] { … }``."""
 
     player: str  # "system" | "environment"
@@ -173,8 +198,10 @@ class RawBlock:
     robot_pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class RawMission:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawMission(Value):
+    """``mission [for ROBOT using TASK] { variables  clauses  blocks }``."""
+
     robot: str | None
     task: str | None
     variables: tuple[RawVar, ...]
@@ -185,8 +212,10 @@ class RawMission:
     task_pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
-class RawSpec:
+@dataclass(frozen=True, eq=False, repr=False)
+class RawSpec(Value):
+    """``spec NAME`` and its declarations, in file order."""
+
     name: str
     items: tuple[Any, ...]
     pos: SourcePos | None = pos_field()

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field, replace
 from fractions import Fraction
 from typing import Any, Callable, Iterator, MutableMapping, Sequence, TypeVar, Union
 
+from .._values import Value
 from ..errors import SourcePos
 
 
@@ -34,8 +35,12 @@ def pos_field() -> Any:
     return field(default=None, compare=False, repr=False)
 
 
-class Node:
+class Node(Value):
     """The base of every AST node (terms and formulas).
+
+    Nodes are ``@dataclass(frozen=True, eq=False, repr=False)``: equality, hashing
+    and repr are :class:`~rimmp_fm._values.Value`'s, those a generated dataclass
+    method would give, written once instead of compiled for each class at import.
 
     Traverse with :func:`children`, :func:`walk`, :func:`fold` and
     :func:`transform`; they are iterative and visit a shared subformula once.
@@ -45,7 +50,7 @@ class Node:
 
 
 # --------------------------------------------------------------------- terms
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Num(Node):
     """An exact rational constant."""
 
@@ -53,7 +58,7 @@ class Num(Node):
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Sym(Node):
     """An enumeration constant (an element of a declared set)."""
 
@@ -61,7 +66,7 @@ class Sym(Node):
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Var(Node):
     """A numeric or enum variable; ``primes`` = number of next operators (x')."""
 
@@ -75,27 +80,33 @@ class Var(Node):
         return self.name if self.index is None else f"{self.name}[{self.index}]"
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Add(Node):
+    """``left + right``."""
+
     left: "Term"
     right: "Term"
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Sub(Node):
+    """``left - right``."""
+
     left: "Term"
     right: "Term"
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Neg(Node):
+    """``-arg``."""
+
     arg: "Term"
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Mul(Node):
     """A product; linearity (one side constant) is checked by the type checker."""
 
@@ -109,13 +120,15 @@ TERM_TYPES = (Num, Sym, Var, Add, Sub, Neg, Mul)
 
 
 # ------------------------------------------------------------------ formulas
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class BoolConst(Node):
+    """``true`` or ``false``."""
+
     value: bool
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Prop(Node):
     """A boolean variable used as an atom; ``busy'`` has primes=1."""
 
@@ -132,7 +145,7 @@ class Prop(Node):
 CMP_OPS = ("<", "<=", "=", "!=", ">=", ">")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Cmp(Node):
     """``left op right`` with op in :data:`CMP_OPS`."""
 
@@ -142,13 +155,15 @@ class Cmp(Node):
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Not(Node):
+    """``!arg``."""
+
     arg: "Formula"
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class And(Node):
     """n-ary conjunction (a parsed chain ``a & b & c`` is one node)."""
 
@@ -156,27 +171,33 @@ class And(Node):
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Or(Node):
+    """n-ary disjunction (a parsed chain ``a | b | c`` is one node)."""
+
     args: tuple["Formula", ...]
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Implies(Node):
+    """``left -> right``."""
+
     left: "Formula"
     right: "Formula"
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Iff(Node):
+    """``left <-> right``."""
+
     left: "Formula"
     right: "Formula"
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Next(Node):
     """X φ (weak at the last instant under the finite semantics)."""
 
@@ -184,40 +205,50 @@ class Next(Node):
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Until(Node):
+    """``left U right`` (strong until)."""
+
     left: "Formula"
     right: "Formula"
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Release(Node):
+    """``left R right``."""
+
     left: "Formula"
     right: "Formula"
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class WeakUntil(Node):
+    """``left W right`` (until, or ``left`` forever)."""
+
     left: "Formula"
     right: "Formula"
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Eventually(Node):
+    """``F arg``."""
+
     arg: "Formula"
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Always(Node):
+    """``G arg``."""
+
     arg: "Formula"
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Last(Node):
     """Holds exactly at the last instant K (≡ X false, finite semantics)."""
 
@@ -225,7 +256,7 @@ class Last(Node):
 
 
 # ------------------------------------------------------- spec-level sugar
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class In(Node):
     """``term in {v1, ..., vn}``."""
 
@@ -234,7 +265,7 @@ class In(Node):
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Quant(Node):
     """``all x in S: body`` (kind 'all') or ``some x in S: body`` (kind 'some')."""
 
@@ -245,7 +276,7 @@ class Quant(Node):
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Inside(Node):
     """The robot position is inside the named region (or parameter)."""
 
@@ -253,7 +284,7 @@ class Inside(Node):
     pos: SourcePos | None = pos_field()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, repr=False)
 class Stay(Node):
     """px' = px & py' = py."""
 
