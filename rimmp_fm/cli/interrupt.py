@@ -151,6 +151,14 @@ def install_early(pending: list[int] | None = None) -> Callable[[], None]:
 
 
 def _name_thread(name: bytes) -> None:
+    """Name the calling thread: its ``comm`` file is what ``prctl(PR_SET_NAME)`` sets, and
+    writing it spares every command the import of ctypes (Linux >= 3.17; else prctl)."""
+    try:
+        with open("/proc/thread-self/comm", "wb") as fh:
+            fh.write(name)
+        return
+    except OSError:
+        pass
     try:
         import ctypes
         ctypes.CDLL(None).prctl(15, name, 0, 0, 0)  # PR_SET_NAME (Linux)
