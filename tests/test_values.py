@@ -14,9 +14,9 @@ import pytest
 
 from rimmp_fm._values import Value
 from rimmp_fm.lang import model, syntax
-from rimmp_fm.logic import ast
+from rimmp_fm.logic import ast, types
 
-CLASSES = sorted((c for m in (ast, syntax, model) for c in vars(m).values()
+CLASSES = sorted((c for m in (ast, types, syntax, model) for c in vars(m).values()
                   if inspect.isclass(c) and issubclass(c, Value) and dataclasses.is_dataclass(c)
                   and c.__module__ == m.__name__), key=lambda c: (c.__module__, c.__name__))
 
@@ -40,8 +40,8 @@ def _args(cls: type, changed: str | None = None) -> dict:
 
 
 def test_the_formula_ast_the_parse_tree_and_the_model_are_values():
-    assert len(CLASSES) >= 55
-    assert {ast.Add, ast.Quant, syntax.RawSpec, model.Spec, model.Mission} <= set(CLASSES)
+    assert len(CLASSES) >= 59
+    assert {ast.Add, ast.Quant, types.EnumType, syntax.RawSpec, model.Spec, model.Mission} <= set(CLASSES)
 
 
 @pytest.mark.parametrize("cls", CLASSES, ids=lambda c: c.__name__)
@@ -62,7 +62,7 @@ def test_a_value_compares_hashes_and_prints_as_its_dataclass_twin(cls):
 @pytest.mark.parametrize("cls", CLASSES, ids=lambda c: c.__name__)
 def test_a_value_is_frozen_and_unequal_to_another_class(cls):
     a = cls(**_args(cls))
-    name = fields(cls)[0].name
+    name = fields(cls)[0].name if fields(cls) else "x"
     with pytest.raises(FrozenInstanceError):
         setattr(a, name, 0)
     with pytest.raises(FrozenInstanceError):

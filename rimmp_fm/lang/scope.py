@@ -8,7 +8,6 @@ spec's own terms.
 """
 from __future__ import annotations
 
-import difflib
 import itertools
 from typing import Any, Iterable, Iterator, Sequence
 
@@ -27,6 +26,7 @@ KIND_NAMES = {"obstacle": "an obstacle", "region": "a region", "robot": "a robot
 
 
 def did_you_mean(name: str, candidates: Iterable[str]) -> str:
+    import difflib  # only for a name that is not found: not on every command's start
     close = difflib.get_close_matches(name, list(candidates), n=1, cutoff=0.75)
     return f" (did you mean '{close[0]}'?)" if close else ""
 

@@ -10,7 +10,6 @@ primes or temporal operators where they are not allowed.
 """
 from __future__ import annotations
 
-import difflib
 from dataclasses import dataclass, field
 from typing import Any, Mapping
 
@@ -93,6 +92,7 @@ class _Checker:
         if arrays:
             return f"'{name}' is an array variable; index it, e.g. {arrays[0]}"
         known = sorted(self.env.variables)
+        import difflib  # only for a name that is not found: not on every command's start
         close = difflib.get_close_matches(name, known + sorted(self.env.symbols), n=1,
                                           cutoff=0.75)
         msg = f"undefined variable '{name}'"

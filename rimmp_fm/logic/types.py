@@ -1,18 +1,22 @@
-"""Variable types of LTL_K formulas and task languages."""
+"""Variable types of LTL_K formulas and task languages (frozen values: :mod:`rimmp_fm._values`)."""
 from __future__ import annotations
 
 from dataclasses import dataclass
 from typing import Mapping, Union
 
+from .._values import Value
 
-@dataclass(frozen=True)
-class BoolType:
+
+@dataclass(frozen=True, eq=False, repr=False)
+class BoolType(Value):
+    """The booleans."""
+
     def __str__(self) -> str:
         return "bool"
 
 
-@dataclass(frozen=True)
-class IntType:
+@dataclass(frozen=True, eq=False, repr=False)
+class IntType(Value):
     """An integer, optionally bounded (``lo..hi``, both inclusive)."""
 
     lo: int | None = None
@@ -24,14 +28,16 @@ class IntType:
         return f"{'' if self.lo is None else self.lo}..{'' if self.hi is None else self.hi}"
 
 
-@dataclass(frozen=True)
-class RealType:
+@dataclass(frozen=True, eq=False, repr=False)
+class RealType(Value):
+    """The reals (exact rationals in every check)."""
+
     def __str__(self) -> str:
         return "real"
 
 
-@dataclass(frozen=True)
-class EnumType:
+@dataclass(frozen=True, eq=False, repr=False)
+class EnumType(Value):
     """An enumeration over the elements of a declared set (in declaration order)."""
 
     set_name: str
