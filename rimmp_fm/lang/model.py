@@ -10,12 +10,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from fractions import Fraction
+from typing import TYPE_CHECKING
 
 from .._values import Value
 from ..errors import SourcePos
-from ..geometry import ConvexPolygon
 from ..logic.ast import Formula, Implies, pos_field
 from ..logic.types import Type, domain_size
+
+if TYPE_CHECKING:   # an annotation only: the model of a game without shapes needs no geometry
+    from ..geometry import ConvexPolygon
 
 
 #: the robot position variables every task language has

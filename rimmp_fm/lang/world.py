@@ -7,13 +7,18 @@ usable).
 from __future__ import annotations
 
 from fractions import Fraction
-from typing import Any, Iterable, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Iterable, Mapping, Sequence
 
 from ..errors import SourcePos, spec_error_at
-from ..geometry import ConvexPolygon, GeometryError, box, grow, intersects, polygon, shrink
 from ..logic.printer import fmt_number
 from . import syntax as S
 from .model import Area, Robot, Warning_
+
+if TYPE_CHECKING:
+    from ..geometry import ConvexPolygon
+
+# the geometry is imported where a shape is built or checked: a mission game without a
+# workspace, obstacles or robots (the games family) never loads it
 
 
 def _pt(p: Sequence[Fraction]) -> str:
@@ -22,6 +27,7 @@ def _pt(p: Sequence[Fraction]) -> str:
 
 def shape_polygon(shape: S.RawShape) -> ConvexPolygon:
     """The exact convex polygon of a ``box(...)`` or ``polygon[...]``."""
+    from ..geometry import GeometryError, box, polygon
     try:
         if shape.kind == "box":
             (x0, y0), (x1, y1) = shape.points
@@ -70,6 +76,7 @@ def check_areas(workspace: Area | None, areas: list[tuple[str, Area, S.RawNamedS
     warnings: list[Warning_] = []
     if workspace is None:
         return warnings
+    from ..geometry import intersects
     for kind, a, raw in areas:
         if not workspace.polygon.contains_polygon(a.polygon):
             bad = _outside(workspace.polygon, raw.shape)
@@ -191,6 +198,7 @@ def check_start(robot: Robot, raw: S.RawRobot, workspace: Area | None,
     """The start position lies in the workspace shrunk by the radius and in no C-obstacle."""
     if robot.start is None:
         return
+    from ..geometry import grow, shrink
     radius = robot.radius or Fraction(0)  # an environment robot may leave its radius out
     p = robot.start[:2]
     where = start_pos(raw)

@@ -10,6 +10,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 import rimmp_fm
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -97,6 +99,27 @@ def test_synth_of_a_game_with_given_moves_imports_no_smt_solver():
     assert got["code"] in (0, 1), got["out"]
     assert "mission graph" in got["out"]
     assert not {m for m in got["modules"] if m.split(".")[0] in ("z3", "cvc5", "yices", "pysmt")}
+
+
+#: a SYNTCOMP game translated to a mission (given moves; no workspace, robot or task)
+GAME = ROOT / "rimmp_fm/bench/games/lilydemo01.rimmp"
+#: what a game never needs: the geometry, the planner and its encoder, motion, bundles
+NOT_FOR_GAMES = ("rimmp_fm.geometry", "rimmp_fm.tmp", "rimmp_fm.motion", "rimmp_fm.certify",
+                 "rimmp_fm.logic.bmc", "rimmp_fm.logic.encode", "rimmp_fm.logic.groups",
+                 "rimmp_fm.mission.planners", "rimmp_fm.mission.parallel")
+
+
+@pytest.mark.parametrize("command", ["parse", "synth"])
+def test_a_game_without_motion_imports_no_smt_solver_geometry_or_planner(command):
+    """``parse`` and ``synth`` of a motion-free mission load Lark (and ``synth`` Spot), and
+    none of pySMT, z3, cvc5, yices, numpy, the geometry, ITMP or the motion layer: the
+    games benchmark times exactly this start-up against Spot's own synthesis."""
+    got = _run([command, str(GAME)])
+    assert got["code"] in (0, 1), got["out"]
+    assert ("mission graph" if command == "synth" else "spec lilydemo01") in got["out"]
+    heavy = {m.split(".")[0] for m in _heavy(got["modules"])}
+    assert heavy == ({"lark", "spot"} if command == "synth" else {"lark"})
+    assert not {m for m in _ours(got["modules"]) if m.startswith(NOT_FOR_GAMES)}
 
 
 def test_a_library_caller_keeps_z3s_own_ctrl_c_handling():
