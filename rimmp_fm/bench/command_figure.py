@@ -25,7 +25,7 @@ import tempfile
 from pathlib import Path
 from typing import Sequence
 
-from .common import Limits
+from .common import Limits, compile_bytecode
 from .families import warehouse, zigzag
 from .process_figure import COMMAND, _timed
 
@@ -63,6 +63,7 @@ def startup(repeat: int = 5) -> Limits:
     """``--help`` and ``parse`` on zigzag, above ``python -c pass`` (minimum over rounds:
     start-up has no useful median under load, only a floor)."""
     lim = Limits("start-up", "commands")
+    compile_bytecode()      # what an installed user runs: no module compiled in the rounds
     with tempfile.TemporaryDirectory() as d:
         spec = _spec_file(d, "zigzag", zigzag(4).text) if not (_SPECS / "zigzag.rimmp").is_file() \
             else str(_SPECS / "zigzag.rimmp")

@@ -63,7 +63,7 @@ def forked(fn: Callable, *args, timeout: float | None = None):
     return out, dt, peak
 
 
-__all__ = ["Limits", "forked"]
+__all__ = ["Limits", "forked", "binary", "compile_bytecode"]
 
 
 #: the solver binaries figures (a), (b') and (d) run, per backend
@@ -80,3 +80,19 @@ def binary(backend: str) -> str | None:
         if found:
             return found
     return None
+
+
+def compile_bytecode() -> bool:
+    """Write the package's up-to-date ``.pyc`` files before a whole process is timed.
+
+    An installed wheel has them from ``pip install``; an editable checkout gets them
+    on its first run, except where ``PYTHONDONTWRITEBYTECODE`` is set: there every
+    edited module was compiled again in every timed process (about 60 ms of ``parse``
+    after an edit of the spec language), a cost no user pays twice.  False when the
+    package directory cannot be written (then nothing is compiled and nothing fails)."""
+    import compileall
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    try:
+        return bool(compileall.compile_dir(root, quiet=2))
+    except OSError:
+        return False

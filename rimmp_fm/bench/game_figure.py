@@ -149,7 +149,9 @@ def run_set(paths, repeat: int = 3, timeout: float = 120.0, on_row=None,
     with ``whole``, also :func:`processes` (whole processes against Spot's own)."""
     from ..mission import synth  # noqa: F401  (imported once, before forking)
     import spot  # noqa: F401
-    from .common import forked as _forked
+    from .common import compile_bytecode, forked as _forked
+    if whole:
+        compile_bytecode()   # the whole processes start as an installed user's would
     rows = []
     for p in paths:
         p = Path(p)

@@ -69,6 +69,8 @@ def whole_plan(text: str, backend: str = "z3", binary: str | None = None,
         binary = find_binary(backend)
     if binary is None:
         return None
+    from .common import compile_bytecode
+    compile_bytecode()      # no module compiled inside the timed start-up
     limit = None if timeout is None else 4 * timeout
     with tempfile.TemporaryDirectory() as d:
         spec = os.path.join(d, "spec.rimmp")
