@@ -1,13 +1,42 @@
-"""What every command shares: loading a spec, its warnings, JSON output."""
+"""What every command shares: the start-up, loading a spec, its warnings, JSON output."""
 from __future__ import annotations
 
+import gc
 import json
 import sys
 
+#: whether the console script paused the collector (a library caller of ``main`` never does)
+_PAUSED: list[bool] = []
+
+
+def pause_collector() -> None:
+    """Pause the cyclic garbage collector for the start-up (the console script does).
+
+    The imports and the spec's parse and grounding make objects by the ten thousand
+    and free almost nothing cyclic, yet the collector walked them about 60 times, some
+    7 % of ``parse``.  :func:`end_start_up` turns it back on."""
+    if gc.isenabled():
+        gc.disable()
+        _PAUSED.append(True)
+
+
+def end_start_up() -> None:
+    """The start-up is over (the spec is loaded, or the command loads none): freeze what
+    it made (``gc.freeze``: no later collection walks the modules and the spec again) and
+    turn the collector back on, if :func:`pause_collector` paused it."""
+    if _PAUSED:
+        _PAUSED.clear()
+        gc.freeze()
+        gc.enable()
+
 
 def load(args):
-    from ..lang.load import load_spec
-    return load_spec(args.spec)
+    """The command's spec, loaded; the end of the start-up either way."""
+    try:
+        from ..lang.load import load_spec
+        return load_spec(args.spec)
+    finally:
+        end_start_up()
 
 
 def warn(spec, quiet: bool = False) -> None:
@@ -39,4 +68,4 @@ def print_json(data) -> None:
     sys.stdout.write("\n")
 
 
-__all__ = ["load", "warn", "refuse_vacuous", "print_json"]
+__all__ = ["pause_collector", "end_start_up", "load", "warn", "refuse_vacuous", "print_json"]

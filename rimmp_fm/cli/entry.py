@@ -7,7 +7,9 @@ imports nothing but :mod:`signal` and :mod:`sys`, and :func:`run` records the
 signals first; it then imports :mod:`.main` and hands a signal that came
 meanwhile to :func:`.main.main`, which answers with its one line and 130 or
 143.  (Only a signal during the interpreter's own start-up, before this module
-runs, is still Python's to report.)
+runs, is still Python's to report.)  Before that import it pauses the cyclic
+garbage collector for the start-up (:func:`.common.pause_collector`; the loader
+turns it back on).
 """
 from __future__ import annotations
 
@@ -28,6 +30,8 @@ def run() -> int:
     # importing this module, say in a test, leaves the process's handlers alone)
     for s in (signal.SIGINT, signal.SIGTERM):
         signal.signal(s, _record)
+    from .common import pause_collector
+    pause_collector()   # until the spec is loaded (common.end_start_up)
     from .main import main
     code = main(pending=_SEEN)
     # The answer is printed and every child reaped; a signal from here on is recorded

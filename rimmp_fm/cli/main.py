@@ -16,6 +16,7 @@ from .. import cancel
 from ..errors import RimmpError, SpecError
 from ..status import ExitCode
 from . import commands
+from .common import end_start_up
 from .common import print_json  # noqa: F401  (re-exported for callers of cli.main)
 from .options import Parser
 from .output import USER_ERRNOS
@@ -106,6 +107,8 @@ def _run(args) -> int:
 def _guarded(args, say_interrupted) -> int:
     """The command, with every way it can end turned into an exit code."""
     try:
+        if getattr(args, "spec", None) is None:   # audit, report, bench --suite: no spec
+            end_start_up()                        # to load, so the start-up ends here
         cancel.check()  # a signal while starting up: the command does not run at all
         code = args.run(args)
         cancel.check()  # whatever it computed after an interrupt is no answer

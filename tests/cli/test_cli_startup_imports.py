@@ -163,3 +163,39 @@ def test_plan_moves_its_start_up_out_of_the_collectors_sight_before_deepening():
     from rimmp_fm.tmp.itmp import plan
     want = plan(str(ROOT / "specs/zigzag.rimmp"))
     assert json.loads(got["out"])["waypoints"] == [[str(x), str(y)] for x, y in want.waypoints]
+
+
+ENTRY_PROBE = """
+import gc, json, sys
+import rimmp_fm.cli.audit as audit, rimmp_fm.cli.parse as parse
+seen = []
+for mod in (audit, parse):
+    def wrapped(args, _run=mod.run):
+        seen.append(gc.isenabled())      # the command's own work, before and after loading
+        try:
+            return _run(args)
+        finally:
+            seen.append(gc.isenabled())
+    mod.run = wrapped
+sys.argv = ["rimmp-check"] + ARGV
+from rimmp_fm.cli import entry
+code = entry.run()
+print(json.dumps({"code": code, "seen": seen, "enabled": gc.isenabled(),
+                  "frozen": gc.get_freeze_count()}))
+"""
+
+
+@pytest.mark.parametrize("argv, code, seen", [
+    (["parse", "specs/zigzag.rimmp"], 0, [False, True]),
+    (["parse", "tests/no-such-spec.rimmp"], 2, [False, True]),
+    (["audit", "certificates/zigzag", "--no-solvers", "--quiet"], 0, [True, True]),
+])
+def test_the_console_script_pauses_the_collector_only_until_the_spec_is_loaded(argv, code, seen):
+    """The start-up runs without the cyclic collector; it is on again (and the start-up
+    frozen) once the spec is loaded, also when loading fails, and from the start of a
+    command that loads no spec."""
+    r = subprocess.run([sys.executable, "-c", ENTRY_PROBE.replace("ARGV", repr(argv))],
+                       capture_output=True, text=True, cwd=ROOT, check=True)
+    got = json.loads(r.stdout.splitlines()[-1])
+    assert got["code"] == code
+    assert got["seen"] == seen and got["enabled"] and got["frozen"] > 10_000
