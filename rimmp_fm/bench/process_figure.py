@@ -36,8 +36,10 @@ import time
 #: the command line as the console script runs it (:mod:`rimmp_fm.cli.entry`)
 COMMAND = (sys.executable, "-m", "rimmp_fm.cli.entry")
 
-#: a process that imports what ``plan`` imports before it plans, then exits
-STARTUP = ("import rimmp_fm.cli.main, rimmp_fm.lang.load, rimmp_fm.tmp.itmp\n"
+#: a process that imports what ``plan`` imports before it plans, then exits (with the
+#: cyclic collector paused, as the console script pauses it while it starts)
+STARTUP = ("import gc; gc.disable()\n"
+           "import rimmp_fm.cli.main, rimmp_fm.lang.load, rimmp_fm.tmp.itmp\n"
            "from rimmp_fm.solvers import registry\n"
            "registry.load({backend!r})\n")
 

@@ -30,13 +30,18 @@ def end_start_up() -> None:
         gc.enable()
 
 
-def load(args):
-    """The command's spec, loaded; the end of the start-up either way."""
+def load(args, *, ends_start_up: bool = True):
+    """The command's spec, loaded; the end of the start-up either way, unless the
+    command ends it itself (``plan``, once its backend is loaded too)."""
+    ok = False
     try:
         from ..lang.load import load_spec
-        return load_spec(args.spec)
+        spec = load_spec(args.spec)
+        ok = True
+        return spec
     finally:
-        end_start_up()
+        if ends_start_up or not ok:
+            end_start_up()
 
 
 def warn(spec, quiet: bool = False) -> None:

@@ -15,7 +15,7 @@ from pathlib import Path
 from .. import cancel
 from ..status import ExitCode
 from ..errors import RimmpError
-from .common import load, print_json, warn
+from .common import end_start_up, load, print_json, warn
 from .options import (add_backend, add_spec, backend_decides, epilog, nonneg_int, output_dir,
                       positive_float)
 
@@ -49,7 +49,7 @@ def register(sub) -> None:
 def run(args) -> int:
     from ..tmp.itmp import plan
     from .interrupt import add_cleanup
-    spec = load(args)
+    spec = load(args, ends_start_up=False)    # _settle ends it, with the backend loaded
     warn(spec)
     decides = backend_decides(args.backend)
     if not decides and not args.smt2:
@@ -108,6 +108,7 @@ def _settle(backend: str) -> None:
     except (SolverNotAvailable, RimmpError):
         pass
     gc.freeze()
+    end_start_up()   # the console script's collector, paused while starting, is back on
 
 
 def _certify_unsat(spec, res, out_dir) -> list[dict]:

@@ -167,8 +167,11 @@ def test_plan_moves_its_start_up_out_of_the_collectors_sight_before_deepening():
 
 ENTRY_PROBE = """
 import gc, json, sys
-import rimmp_fm.cli.audit as audit, rimmp_fm.cli.parse as parse
+import rimmp_fm.cli.audit as audit, rimmp_fm.cli.parse as parse, rimmp_fm.tmp.itmp as itmp
 seen = []
+deepening = []
+_plan = itmp.plan
+itmp.plan = lambda *a, **k: deepening.append(gc.isenabled()) or _plan(*a, **k)
 for mod in (audit, parse):
     def wrapped(args, _run=mod.run):
         seen.append(gc.isenabled())      # the command's own work, before and after loading
@@ -180,7 +183,7 @@ for mod in (audit, parse):
 sys.argv = ["rimmp-check"] + ARGV
 from rimmp_fm.cli import entry
 code = entry.run()
-print(json.dumps({"code": code, "seen": seen, "enabled": gc.isenabled(),
+print(json.dumps({"code": code, "seen": seen + deepening, "enabled": gc.isenabled(),
                   "frozen": gc.get_freeze_count()}))
 """
 
@@ -189,11 +192,13 @@ print(json.dumps({"code": code, "seen": seen, "enabled": gc.isenabled(),
     (["parse", "specs/zigzag.rimmp"], 0, [False, True]),
     (["parse", "tests/no-such-spec.rimmp"], 2, [False, True]),
     (["audit", "certificates/zigzag", "--no-solvers", "--quiet"], 0, [True, True]),
+    (["plan", "specs/zigzag.rimmp", "--kmax", "0", "--json"], 1, [True]),  # after the backend
 ])
 def test_the_console_script_pauses_the_collector_only_until_the_spec_is_loaded(argv, code, seen):
     """The start-up runs without the cyclic collector; it is on again (and the start-up
-    frozen) once the spec is loaded, also when loading fails, and from the start of a
-    command that loads no spec."""
+    frozen) once the spec is loaded, also when loading fails, from the start of a
+    command that loads no spec, and in ``plan`` once its backend is loaded, before the
+    deepening."""
     r = subprocess.run([sys.executable, "-c", ENTRY_PROBE.replace("ARGV", repr(argv))],
                        capture_output=True, text=True, cwd=ROOT, check=True)
     got = json.loads(r.stdout.splitlines()[-1])
