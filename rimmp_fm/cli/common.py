@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import gc
-import json
 import sys
 
 #: whether the console script paused the collector (a library caller of ``main`` never does)
@@ -69,6 +68,7 @@ def refuse_vacuous(spec, quiet: bool = False) -> None:
 
 
 def print_json(data) -> None:
+    import json   # only with --json: not on every command's start
     json.dump(data, sys.stdout, indent=2)
     sys.stdout.write("\n")
 

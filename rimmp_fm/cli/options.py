@@ -119,14 +119,15 @@ def resolve_jobs(value: int | str | None) -> int:
     return int(value)
 
 
-_ADDR = re.compile(r"^(?:(?P<scheme>tcp|tls|ws|wss|ucx)://)?"
-                   r"(?P<host>\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9][A-Za-z0-9.\-]*)"
-                   r":(?P<port>\d{1,5})$")
+#: compiled on first use (re's cache), only when --scheduler is given
+_ADDR = (r"^(?:(?P<scheme>tcp|tls|ws|wss|ucx)://)?"
+         r"(?P<host>\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9][A-Za-z0-9.\-]*)"
+         r":(?P<port>\d{1,5})$")
 
 
 def scheduler_address(text: str) -> str:
     """``[tcp://]HOST:PORT`` (also tls://, ws://, wss://, ucx://)."""
-    m = _ADDR.match(text.strip())
+    m = re.match(_ADDR, text.strip())
     if m is None or not 1 <= int(m.group("port")) <= 65535:
         raise argparse.ArgumentTypeError(
             f"{text!r} is not a scheduler address; expected HOST:PORT or tcp://HOST:PORT "
