@@ -11,7 +11,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 # the formula core, the geometry, the exact-number helpers
 STRICT = ["rimmp_fm/logic", "rimmp_fm/geometry", "rimmp_fm/status.py", "rimmp_fm/_exact.py",
-          "rimmp_fm/errors.py",
+          "rimmp_fm/errors.py", "rimmp_fm/_values.py",
           # the whole spec language: the model and its sessions, the loader (names, grounding
           # and its limits, geometry of the world, the supervisor margin) and the lark
           # parse-tree builders with their raw syntax
