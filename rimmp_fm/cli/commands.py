@@ -6,6 +6,9 @@ from . import audit, bench, check, parse, plan, report, simulate, synth
 MODULES = {"check": check, "parse": parse, "plan": plan, "synth": synth, "bench": bench,
            "simulate": simulate, "audit": audit, "report": report}
 NAMES = tuple(MODULES)
+#: the commands whose run() loads a SPEC through common.load, which ends the start-up
+#: (the others, and bench --suite, end it before they run: cli.main._guarded)
+LOADS_SPEC = frozenset({"check", "parse", "plan", "synth", "simulate", "bench"})
 
 
 def register(sub) -> None:

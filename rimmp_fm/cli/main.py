@@ -107,8 +107,8 @@ def _run(args) -> int:
 def _guarded(args, say_interrupted) -> int:
     """The command, with every way it can end turned into an exit code."""
     try:
-        if getattr(args, "spec", None) is None:   # audit, report, bench --suite: no spec
-            end_start_up()                        # to load, so the start-up ends here
+        if args.command not in commands.LOADS_SPEC or getattr(args, "spec", None) is None:
+            end_start_up()      # audit, report, bench --suite: no loader to end it
         cancel.check()  # a signal while starting up: the command does not run at all
         code = args.run(args)
         cancel.check()  # whatever it computed after an interrupt is no answer

@@ -192,6 +192,8 @@ print(json.dumps({"code": code, "seen": seen + deepening, "enabled": gc.isenable
     (["parse", "specs/zigzag.rimmp"], 0, [False, True]),
     (["parse", "tests/no-such-spec.rimmp"], 2, [False, True]),
     (["audit", "certificates/zigzag", "--no-solvers", "--quiet"], 0, [True, True]),
+    (["audit", "certificates/zigzag", "--spec", "specs/zigzag.rimmp", "--no-solvers",
+      "--quiet"], 0, [True, True]),
     (["plan", "specs/zigzag.rimmp", "--kmax", "0", "--json"], 1, [True]),  # after the backend
 ])
 def test_the_console_script_pauses_the_collector_only_until_the_spec_is_loaded(argv, code, seen):
