@@ -36,8 +36,10 @@ import time
 #: the command line as the console script runs it (:mod:`rimmp_fm.cli.entry`)
 COMMAND = (sys.executable, "-m", "rimmp_fm.cli.entry")
 
-#: a process that imports what ``plan`` imports before it plans, then exits
-STARTUP = ("import rimmp_fm.cli.main, rimmp_fm.lang.load, rimmp_fm.tmp.itmp\n"
+#: a process that imports what ``plan`` imports before it plans, then exits (with the
+#: cyclic collector paused, as the console script pauses it while it starts)
+STARTUP = ("import gc; gc.disable()\n"
+           "import rimmp_fm.cli.main, rimmp_fm.lang.load, rimmp_fm.tmp.itmp\n"
            "from rimmp_fm.solvers import registry\n"
            "registry.load({backend!r})\n")
 
@@ -69,6 +71,8 @@ def whole_plan(text: str, backend: str = "z3", binary: str | None = None,
         binary = find_binary(backend)
     if binary is None:
         return None
+    from .common import compile_bytecode
+    compile_bytecode()      # no module compiled inside the timed start-up
     limit = None if timeout is None else 4 * timeout
     with tempfile.TemporaryDirectory() as d:
         spec = os.path.join(d, "spec.rimmp")

@@ -10,6 +10,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 import rimmp_fm
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -99,6 +101,27 @@ def test_synth_of_a_game_with_given_moves_imports_no_smt_solver():
     assert not {m for m in got["modules"] if m.split(".")[0] in ("z3", "cvc5", "yices", "pysmt")}
 
 
+#: a SYNTCOMP game translated to a mission (given moves; no workspace, robot or task)
+GAME = ROOT / "rimmp_fm/bench/games/lilydemo01.rimmp"
+#: what a game never needs: the geometry, the planner and its encoder, motion, bundles
+NOT_FOR_GAMES = ("rimmp_fm.geometry", "rimmp_fm.tmp", "rimmp_fm.motion", "rimmp_fm.certify",
+                 "rimmp_fm.logic.bmc", "rimmp_fm.logic.encode", "rimmp_fm.logic.groups",
+                 "rimmp_fm.mission.planners", "rimmp_fm.mission.parallel")
+
+
+@pytest.mark.parametrize("command", ["parse", "synth"])
+def test_a_game_without_motion_imports_no_smt_solver_geometry_or_planner(command):
+    """``parse`` and ``synth`` of a motion-free mission load Lark (and ``synth`` Spot), and
+    none of pySMT, z3, cvc5, yices, numpy, the geometry, ITMP or the motion layer: the
+    games benchmark times exactly this start-up against Spot's own synthesis."""
+    got = _run([command, str(GAME)])
+    assert got["code"] in (0, 1), got["out"]
+    assert ("mission graph" if command == "synth" else "spec lilydemo01") in got["out"]
+    heavy = {m.split(".")[0] for m in _heavy(got["modules"])}
+    assert heavy == ({"lark", "spot"} if command == "synth" else {"lark"})
+    assert not {m for m in _ours(got["modules"]) if m.startswith(NOT_FOR_GAMES)}
+
+
 def test_a_library_caller_keeps_z3s_own_ctrl_c_handling():
     """Only the command line takes the signals; a z3 session made through the Python API
     leaves z3's default (its Ctrl-C handler) alone."""
@@ -140,3 +163,46 @@ def test_plan_moves_its_start_up_out_of_the_collectors_sight_before_deepening():
     from rimmp_fm.tmp.itmp import plan
     want = plan(str(ROOT / "specs/zigzag.rimmp"))
     assert json.loads(got["out"])["waypoints"] == [[str(x), str(y)] for x, y in want.waypoints]
+
+
+ENTRY_PROBE = """
+import gc, json, sys
+import rimmp_fm.cli.audit as audit, rimmp_fm.cli.parse as parse, rimmp_fm.tmp.itmp as itmp
+seen = []
+deepening = []
+_plan = itmp.plan
+itmp.plan = lambda *a, **k: deepening.append(gc.isenabled()) or _plan(*a, **k)
+for mod in (audit, parse):
+    def wrapped(args, _run=mod.run):
+        seen.append(gc.isenabled())      # the command's own work, before and after loading
+        try:
+            return _run(args)
+        finally:
+            seen.append(gc.isenabled())
+    mod.run = wrapped
+sys.argv = ["rimmp-check"] + ARGV
+from rimmp_fm.cli import entry
+code = entry.run()
+print(json.dumps({"code": code, "seen": seen + deepening, "enabled": gc.isenabled(),
+                  "frozen": gc.get_freeze_count()}))
+"""
+
+
+@pytest.mark.parametrize("argv, code, seen", [
+    (["parse", "specs/zigzag.rimmp"], 0, [False, True]),
+    (["parse", "tests/no-such-spec.rimmp"], 2, [False, True]),
+    (["audit", "certificates/zigzag", "--no-solvers", "--quiet"], 0, [True, True]),
+    (["audit", "certificates/zigzag", "--spec", "specs/zigzag.rimmp", "--no-solvers",
+      "--quiet"], 0, [True, True]),
+    (["plan", "specs/zigzag.rimmp", "--kmax", "0", "--json"], 1, [True]),  # after the backend
+])
+def test_the_console_script_pauses_the_collector_only_until_the_spec_is_loaded(argv, code, seen):
+    """The start-up runs without the cyclic collector; it is on again (and the start-up
+    frozen) once the spec is loaded, also when loading fails, from the start of a
+    command that loads no spec, and in ``plan`` once its backend is loaded, before the
+    deepening."""
+    r = subprocess.run([sys.executable, "-c", ENTRY_PROBE.replace("ARGV", repr(argv))],
+                       capture_output=True, text=True, cwd=ROOT, check=True)
+    got = json.loads(r.stdout.splitlines()[-1])
+    assert got["code"] == code
+    assert got["seen"] == seen and got["enabled"] and got["frozen"] > 10_000
