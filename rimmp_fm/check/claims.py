@@ -13,8 +13,10 @@ facts do not give, nor an unknown field.
 Evidence, from strongest to weakest: ``checked`` (a witness in the bundle
 that the trusted core re-checks: ``certified``), ``two solvers`` (two SMT
 solvers answered the unsat question), ``one solver``, ``disputed`` (they
-disagree), ``none`` (no answer).  An unsat answer has no witness, so "no plan
-within K_max" or a refuted move is never ``certified``.
+disagree), ``none`` (no answer).  An unsat answer alone has no witness: a "no
+plan with K < n" is ``checked`` only through its unsat certificates (one per K,
+re-checked by :mod:`.unsat_claims`); without them it is at most *confirmed* by
+two solvers, and the claim says why it has none (:class:`NoCertificate`).
 """
 from __future__ import annotations
 
@@ -39,6 +41,28 @@ class Evidence(enum.StrEnum):
     ONE_SOLVER = "one solver"
     DISPUTED = "disputed"
     NONE = "none"
+
+
+class NoCertificate(enum.StrEnum):
+    """Why a "no plan with K < n" carries no unsat certificates (it then rests on two
+    solvers): the first K that got none, for one of these reasons."""
+
+    NOT_FOUND = "not found"            # the producer gave no refutation within its budget
+    SATISFIABLE = "satisfiable"        # the producer found the core's query satisfiable
+    BEYOND_LIMITS = "beyond limits"    # the certificate would make the bundle malformed
+    UNSUPPORTED = "unsupported"        # the core cannot encode the spec
+    REJECTED = "rejected"              # the core rejected the producer's certificate
+
+
+#: the words a claim uses for each :class:`NoCertificate`
+NO_CERTIFICATE_TEXT = {
+    NoCertificate.NOT_FOUND: "the certifying producer found no refutation within its budget",
+    NoCertificate.SATISFIABLE: "the certifying producer found the trusted core's query "
+                               "satisfiable",
+    NoCertificate.BEYOND_LIMITS: "its certificate is beyond the audit's limits",
+    NoCertificate.UNSUPPORTED: "the trusted core cannot encode this spec",
+    NoCertificate.REJECTED: "the trusted core rejected the producer's certificate",
+}
 
 
 class LemmaStatus(enum.StrEnum):
@@ -137,6 +161,8 @@ class ProblemClaim:
     shortest: bool
     answers: tuple[tuple[str, tuple[SolverStatus, ...]], ...]
     unsat_certificates: tuple[str, ...] = ()     # one per K < unsat_upto (check/unsat_claims)
+    #: without certificates: the first K that got none, and why (None: not said)
+    no_certificate: tuple[int, NoCertificate] | None = None
 
     @property
     def id(self) -> str:
@@ -186,22 +212,39 @@ class ProblemClaim:
         if self.status == SolverStatus.SAT:
             d.update(evidence=str(Evidence.CHECKED), how=PLAN_CHECK)
         if self.unsat_upto:
-            ev, full = self.unsat_evidence()
-            key = "evidence" if self.status == SolverStatus.UNSAT else "shorter_evidence"
-            d[key] = str(ev)
-            d["confirmed_by"] = full
-            if ev == Evidence.TWO_SOLVERS:
-                d["statement_by"] = f"confirmed by {' and '.join(full)}"
-            d["reason"] = UNSAT_REASON
+            self._unsat_part(d)
         if self.status == SolverStatus.UNKNOWN:
             d["evidence"] = str(Evidence.NONE)
+        return d
+
+    def _unsat_part(self, d: dict[str, Any]) -> None:
+        """The "no plan with K < n" part: *certified* (its unsat certificates, which the
+        trusted core re-checks: evidence ``checked``) or else at most *confirmed* by the
+        solvers whose answers it records (``two solvers``), with why no certificate."""
+        ev, full = self.unsat_evidence()
+        key = "evidence" if self.status == SolverStatus.UNSAT else "shorter_evidence"
+        confirmed = f"confirmed by {' and '.join(full)}" if ev == Evidence.TWO_SOLVERS else ""
         if self.unsat_certificates:
+            # a solver's "sat" against the certificates stays visible (exit code 3)
+            d[key] = str(Evidence.DISPUTED if ev == Evidence.DISPUTED else Evidence.CHECKED)
             d["files"] = [self.file, *self.unsat_certificates]
             d["unsat_certificates"] = list(self.unsat_certificates)
-            d["reason"] = UNSAT_CERTIFIED
+            if confirmed:
+                d["confirmed_by"] = full
             d["statement_by"] = "certified by unsat certificates" + (
-                f"; {d['statement_by']}" if d.get("statement_by") else "")
-        return d
+                f"; {confirmed}" if confirmed else "")
+            d["reason"] = UNSAT_CERTIFIED
+            return
+        d[key] = str(ev)
+        d["confirmed_by"] = full
+        if confirmed:
+            d["statement_by"] = confirmed
+        d["reason"] = UNSAT_REASON
+        if self.no_certificate is not None:
+            k, why = self.no_certificate
+            d["no_certificate"] = {"k": k, "cause": str(why)}
+            d["reason"] += (f"; not certified: no unsat certificate at K = {k}, "
+                            f"{NO_CERTIFICATE_TEXT[why]}")
 
     @classmethod
     def from_json(cls, d: Mapping[str, Any]) -> "ProblemClaim":
@@ -211,6 +254,12 @@ class ProblemClaim:
         certs = d.get("unsat_certificates", [])
         if not isinstance(certs, list):
             raise ValueError("'unsat_certificates' must be a list of files")
+        missing = d.get("no_certificate")
+        if missing is not None:
+            if not isinstance(missing, dict) or set(missing) != {"k", "cause"}:
+                raise ValueError("'no_certificate' must hold exactly k and cause")
+            missing = (_int(missing["k"], "no_certificate k"),
+                       NoCertificate(str(missing["cause"])))
         status = {"plan": SolverStatus.SAT, "no-plan": SolverStatus.UNSAT,
                   "unknown": SolverStatus.UNKNOWN}[d["kind"]]
         c = cls(_str(d.get("problem"), "problem"), status,
@@ -218,7 +267,7 @@ class ProblemClaim:
                 _int(d.get("k_max"), "k_max") or 0, d.get("shortest") is True,
                 tuple((_solver(b, "backend"), _statuses(a, f"answers of {b}"))
                       for b, a in answers.items()),
-                tuple(_str(f, "file") for f in certs))
+                tuple(_str(f, "file") for f in certs), missing)
         c.check_answers()
         return c
 
@@ -247,6 +296,10 @@ class ProblemClaim:
             # nothing would check them, yet the claim would say "certified by unsat
             # certificates": only a "no plan with K < n" claim carries them
             raise ValueError("unsat certificates on a claim that says no 'no plan with K < n'")
+        if self.no_certificate is not None and (self.unsat_certificates
+                                                or self.no_certificate[0] >= upto):
+            raise ValueError("'no_certificate' is for a 'no plan with K < n' without "
+                             "certificates, at some K < n")
         for b, a in others:
             if (not a or a[-1] != sat) and len(a) != upto:
                 raise ValueError(f"the confirming run of {b} must answer every K < {upto}")
@@ -464,14 +517,17 @@ def _answers(res: Any) -> tuple[SolverStatus, ...]:
     return tuple(SolverStatus(h.status) for h in res.horizons)
 
 
-def problem_claim(name: str, res: Any, confirm: Any = None, confirm_backend: str | None = None
-                  ) -> ProblemClaim:
-    """The claim of one ``problem`` from its PlanResult (and a second solver's run)."""
+def problem_claim(name: str, res: Any, confirm: Any = None, confirm_backend: str | None = None,
+                  certificates: tuple[str, ...] = (),
+                  no_certificate: tuple[int, NoCertificate] | None = None) -> ProblemClaim:
+    """The claim of one ``problem`` from its PlanResult (and a second solver's run, the
+    unsat certificates of its "no", or why it has none)."""
     answers = [(res.backend, _answers(res))]
     if confirm is not None and confirm_backend:
         answers.append((confirm_backend, _answers(confirm)))
     return ProblemClaim(name, SolverStatus(res.status), res.k, res.k_max,
-                        bool(res.status == "sat" and res.shortest), tuple(answers))
+                        bool(res.status == "sat" and res.shortest), tuple(answers),
+                        tuple(certificates), None if certificates else no_certificate)
 
 
 def mission_claim(res: Any) -> MissionClaim:
@@ -519,7 +575,7 @@ def lemma_claims(results: dict[str, Any]) -> list[LemmaClaim]:
     return out
 
 
-__all__ = ["ClaimKind", "Evidence", "LemmaStatus", "ProblemClaim", "MissionClaim", "LemmaClaim",
+__all__ = ["ClaimKind", "Evidence", "LemmaStatus", "NoCertificate", "NO_CERTIFICATE_TEXT", "ProblemClaim", "MissionClaim", "LemmaClaim",
            "Claim", "claim_from_json", "problem_claim", "mission_claim", "lemma_claims",
            "confirmation_of", "CONFIRMATIONS",
            "PLAN_CHECK", "UNSAT_REASON", "REFUTED_FILE"]

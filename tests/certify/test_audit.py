@@ -28,8 +28,7 @@ def test_every_committed_bundle_passes_the_audit(name):
     assert res.verdicts and set(verdicts.values()) <= {"certified", "confirmed"}
     if name == "zigzag":
         assert claims["problem reach"]["certified"] is True
-        assert claims["problem reach"]["statement_by"] == \
-            "certified by unsat certificates; confirmed by z3 and cvc5"
+        assert claims["problem reach"]["statement_by"] == "certified by unsat certificates"
         assert verdicts[("problem reach", "plan K=10")] == "certified"
         assert verdicts[("problem reach", "no plan with K < 10")] == "certified"
     if name in ("relay", "warehouse"):

@@ -51,8 +51,11 @@ def test_a_duplicate_mission_claim_is_rejected(tmp_path):
     # not say less or other than its facts give either
     ("lemmas", "certified", False, "braking invariant (universal)"),
     ("lemmas", "evidence", "two solvers", "braking invariant (universal)"),
-    # "no shorter plan" rests on unsat answers: never checked, never certified
-    ("plan", "shorter_evidence", "checked", "problem reach"),
+    # "no shorter plan" is certified by its unsat certificates: it may not say it was
+    # confirmed by two solvers when only one answered
+    ("plan", "shorter_evidence", "two solvers", "problem reach"),
+    ("plan", "statement_by", "certified by unsat certificates; confirmed by z3 and cvc5",
+     "problem reach"),
 ])
 def test_a_certified_flag_the_evidence_does_not_allow_is_rejected(tmp_path, kind, field, value,
                                                                    claim):

@@ -256,11 +256,10 @@ def test_a_tool_version_with_a_newline_is_rejected(tmp_path):
 def test_a_confirming_backend_that_is_no_solver_is_rejected(tmp_path):
     b = copy_bundle("zigzag", tmp_path)
 
-    def rename(m):
+    def add(m):          # a confirming run beside the plan's own, by no known solver
         c = m["claims"][0]
-        c["answers"] = {("hand-checked, trust me" if k == "cvc5" else k): v
-                        for k, v in c["answers"].items()}
-    edit_json(b / "manifest.json", rename)
+        c["answers"]["hand-checked, trust me"] = c["answers"]["z3"][:-1]
+    edit_json(b / "manifest.json", add)
     rehash(b)
     res = rimmp_fm.audit(b, use_solvers=False)
     assert res.exit_code == 1

@@ -39,7 +39,9 @@ def test_the_zigzag_bundle_layout_and_its_claims(tmp_path, built_bundle):
     kinds = {c["id"]: (c["kind"], c["certified"], c.get("evidence")) for c in res.claims}
     assert kinds["problem reach"] == ("plan", True, "checked")
     reach = next(c for c in res.claims if c["id"] == "problem reach")
-    assert reach["shorter_evidence"] == "two solvers" and reach["shortest"] is True
+    # "no shorter plan" certified by its unsat certificates: no second solver was run
+    assert reach["shorter_evidence"] == "checked" and reach["shortest"] is True
+    assert list(reach["answers"]) == ["z3"] and "confirmed_by" not in reach
     assert [c["id"] for c in res.claims].count("problem reach") == 1
     assert kinds["braking invariant (universal)"] == ("lemmas", True, "checked")
     assert kinds["braking invariant (robot R1)"] == ("lemmas", True, "checked")
@@ -74,8 +76,8 @@ def test_no_plan_is_certified_by_one_unsat_certificate_per_k(tmp_path):
     assert claim["kind"] == "no-plan" and claim["claim"] == "no plan within K_max = 1"
     assert claim["certified"] is True and "unsat certificate" in claim["reason"]
     assert claim["unsat_certificates"] == ["unsat/cross/k0.json", "unsat/cross/k1.json"]
-    assert claim["answers"] == {"z3": ["unsat", "unsat"], "cvc5": ["unsat", "unsat"]}
-    assert claim["statement_by"] == "certified by unsat certificates; confirmed by z3 and cvc5"
+    assert claim["answers"] == {"z3": ["unsat", "unsat"]}     # certified: cvc5 not needed
+    assert claim["statement_by"] == "certified by unsat certificates"
     assert res.exit_code == 1
     plan = json.loads((res.path / "plans/cross.json").read_text())
     assert plan["status"] == "unsat" and plan["blame"] and plan["blame"][0]["file"] == "spec.rimmp"
@@ -86,7 +88,7 @@ def test_no_plan_is_certified_by_one_unsat_certificate_per_k(tmp_path):
 def test_without_confirmation_an_unsat_claim_is_certified_by_its_certificates(tmp_path):
     res = rimmp_fm.certify(NO_PLAN, tmp_path / "far", confirm=None, jobs=2)
     claim = next(c for c in res.claims if c["id"] == "problem cross")
-    assert claim["evidence"] == "one solver" and claim["confirmed_by"] == ["z3"]
+    assert claim["evidence"] == "checked" and "confirmed_by" not in claim
     # the certificates do not depend on a second solver
     audit = rimmp_fm.audit(res.path, lemmas=False)
     assert audit.ok and any(v.claim == "problem cross" and v.verdict == "certified"

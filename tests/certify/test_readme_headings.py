@@ -35,6 +35,15 @@ def test_a_shortest_plan_is_certified_and_no_shorter_plan_confirmed():
     assert not g["CLAIMED ONLY OR NOT DECIDED"]
 
 
+def test_a_shortest_plan_with_unsat_certificates_is_certified_in_both_parts():
+    certs = tuple(f"unsat/reach/k{k}.json" for k in range(3))
+    c = ProblemClaim("reach", S, 3, 5, True, (("z3", (U, U, U, S)),), certs)
+    g = _groups([c.to_json()])
+    assert g["CERTIFIED"] == ["problem reach: plan K=3", "problem reach: no plan with K < 3 "
+                              "(certified by unsat certificates)"]
+    assert not g["CONFIRMED BY TWO SOLVERS"] and not g["CLAIMED ONLY OR NOT DECIDED"]
+
+
 def test_a_shorter_plan_on_one_solvers_word_is_claimed_only():
     c = ProblemClaim("reach", S, 2, 5, True, (("z3", (U, U, S)),))
     g = _groups([c.to_json()])

@@ -504,8 +504,13 @@ class _Audit:
                          "every K refuted by an unsat certificate the trusted core re-checks")
             return True
         if got.fallback:
-            self.ok(f"{c.id}: '{text}' is not certified ({got.reason}): falls back to two "
-                    "solvers")
+            said = ""
+            if c.no_certificate is not None:
+                from ...check.claims import NO_CERTIFICATE_TEXT
+                k, why = c.no_certificate
+                said = f"; the bundle says: none at K = {k}, {NO_CERTIFICATE_TEXT[why]}"
+            self.ok(f"{c.id}: '{text}' is not certified ({got.reason}{said}): falls back to "
+                    "two solvers, which can confirm it, never certify it")
             return False
         self.fail(got.file, f"unsat certificate rejected: {got.reason}", c.id)
         self.verdict(c.id, text, Verdict.FAILED, got.reason)
@@ -523,6 +528,8 @@ class _Audit:
 
     def unsat_part(self, cid: str, text: str, file: str, record_ok: bool, upto: int,
                    **query: Any) -> None:
+        """An unsat part without an accepted unsat certificate, re-run on two solvers:
+        at best *confirmed*, and its verdict says it is not certified."""
         if not record_ok:
             self.verdict(cid, text, Verdict.FAILED, SEE_FAILURES)
             return
@@ -535,6 +542,8 @@ class _Audit:
             r = rerun(self.spec, upto, timeout=self.rerun_timeout, deadline=self.deadline(),
                       **query)
             verdict, detail = rerun_verdict(r, self.budget)
+            if verdict == Verdict.CONFIRMED:
+                detail = f"not certified (no unsat certificate accepted); {detail}"
             if verdict == Verdict.FAILED:
                 self.fail(file, f"'{text}' is not confirmed on re-run: {detail}", cid)
             self.verdict(cid, text, verdict, detail)

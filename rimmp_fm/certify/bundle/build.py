@@ -4,16 +4,20 @@ Plans for every ``problem`` (ITMP, seed Alg. 2), the mission strategy or
 counter-strategy (seed Sec. V), the braking-invariant lemmas (DESIGN.md
 "Braking invariant") certified by the trusted core (confirmed by two
 solvers on request, beside the mission work), then the bundle of
-:mod:`.bundle` with a manifest of claims (:mod:`rimmp_fm.check.claims`).  UNSAT claims
-("no plan within K_max", "no shorter plan") are re-derived by a second SMT
-backend (``confirm``) when one is given, and each K of them carries an
-unsat certificate of the core's own query when the certifying producer finds
-one (:mod:`.unsatcerts`): the audit certifies those.  Signed files hold no wall-clock time (``timings.json`` is
-unsigned), so certifying the same spec twice gives the same bundle.
+:mod:`.bundle` with a manifest of claims (:mod:`rimmp_fm.check.claims`).  An UNSAT
+claim ("no plan within K_max", "no shorter plan") is first *certified*: each K gets
+an unsat certificate of the core's own query from the certifying producer, accepted
+by the trusted core before it is written (:mod:`.unsatcerts`; the audit certifies
+those again).  Only a claim that got no certificate (none found within the
+producer's budget, beyond the audit's limits, a spec the core cannot encode) is
+*confirmed* instead: re-derived by a second SMT backend (``confirm``) when one is
+given; a certificate accepted by the core makes that run redundant.  The claim
+says which was done, and why a certificate is missing.  Signed files hold no
+wall-clock time (``timings.json`` is unsigned), so certifying the same spec twice
+gives the same bundle.
 """
 from __future__ import annotations
 
-import dataclasses
 import os
 import time
 import warnings
@@ -28,7 +32,7 @@ from ..braking.discharge import SOLVERS
 from ..braking.obligations import lemma_rows, lemma_set, results_json, write_lemmas
 from .readme import readme_text
 from .serialize import move_plan_json, plan_json, write_json
-from .unsatcerts import write_unsat_certificates
+from .unsatcerts import certify_no_plan, write_unsat_certificates
 
 if TYPE_CHECKING:
     from ...lang.model import Spec
@@ -75,11 +79,21 @@ class CertifyResult:
         digest = sha256(self.path / B.MANIFEST)
         out = [f"certificate bundle: {self.path} (manifest sha256 {digest})"]
         for c in self.claims:
-            tag = ((c.get("statement_by") if c["kind"] == "lemmas" else None) or "certified"
-                   if c.get("certified") else
-                   c.get("statement_by") or f"not certified ({c.get('evidence')})")
-            out.append(f"  {c['id']}: {c['claim']} -- {tag}")
+            out.append(f"  {c['id']}: {c['claim']} -- {_tag(c)}")
         return out
+
+
+def _tag(c: dict) -> str:
+    """How a claim is backed, in words: a plan's "no shorter plan" part is said apart
+    (certified by unsat certificates, or only confirmed), never folded into the plan's
+    "certified"."""
+    if c["kind"] == "plan" and c.get("shorter_evidence"):
+        return "plan certified; no shorter plan " + (
+            c.get("statement_by") or f"not certified ({c['shorter_evidence']})")
+    if c["kind"] in ("lemmas", "no-plan") and c.get("statement_by"):
+        return c["statement_by"]
+    return ("certified" if c.get("certified") else
+            c.get("statement_by") or f"not certified ({c.get('evidence')})")
 
 
 def _other_backend(backend: str) -> str:
@@ -95,8 +109,8 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
     certificate bundle to ``out_dir`` (replacing a previous bundle there).
 
     ``backend``: SMT backend of ITMP; ``confirm``: the second backend that
-    re-derives unsat claims ("auto": cvc5, or z3 when ``backend`` is cvc5;
-    None: no confirmation); ``game``: spot or tulip; ``jobs``: worker
+    re-derives the unsat claims that got no unsat certificate ("auto": cvc5, or z3
+    when ``backend`` is cvc5; None: no confirmation); ``game``: spot or tulip; ``jobs``: worker
     processes for the mission's ITMP calls and the lemma solvers (1 keeps
     the plans reproducible); ``k_max``/``timeout``: as for :func:`rimmp_fm.plan`
     (``kmax=`` is the old spelling of ``k_max``: deprecated);
@@ -143,15 +157,22 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
                        minimize=True)
             result.plans[p.name] = res
             write_json(out / "plans" / f"{p.name}.json", plan_json(res))
+            upto = problem_claim(p.name, res).unsat_upto
+            t2 = time.perf_counter()
+            got = certify_no_plan(out, spec, upto, p.name, problem=p.name)
+            t3 = time.perf_counter()
             second = None
-            if confirm and (res.status == "unsat" or (res.status == "sat" and res.k and res.shortest)):
-                upto = res.k_max if res.status == "unsat" else res.k - 1
-                second = plan(spec, problem=p.name, backend=confirm, k_max=upto, timeout=timeout)
-            claim = problem_claim(p.name, res, second, confirm)
-            certs = write_unsat_certificates(out, spec, claim.unsat_upto, p.name, problem=p.name)
-            claims.append(dataclasses.replace(claim, unsat_certificates=certs).to_json())
-            timings["problems"][p.name] = {"seconds": round(time.perf_counter() - t1, 3),
-                                           "per_k": [round(h.seconds, 4) for h in res.horizons]}
+            if confirm and upto and not got.certified:   # certified: a second run adds nothing
+                second = plan(spec, problem=p.name, backend=confirm, k_max=upto - 1,
+                              timeout=timeout)
+            claim = problem_claim(p.name, res, second, confirm, got.files,
+                                  None if got.missing is None else (got.k, got.missing))
+            claims.append(claim.to_json())
+            timings["problems"][p.name] = {
+                "seconds": round(time.perf_counter() - t1, 3),
+                "per_k": [round(h.seconds, 4) for h in res.horizons],
+                "unsat_certificates_seconds": round(t3 - t2, 3),
+                "confirmation_seconds": round(time.perf_counter() - t3, 3)}
 
         if spec.mission is not None:
             t1 = time.perf_counter()

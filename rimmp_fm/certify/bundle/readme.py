@@ -34,7 +34,8 @@ def _item(c: dict) -> list[str]:
 
 def _parts(c: dict) -> list[tuple[int, dict]]:
     """(group, item) for each part of claim ``c``, under the heading of the audit's
-    verdict for that part: a plan is certified and its "no shorter plan" confirmed;
+    verdict for that part: a plan is certified and its "no shorter plan" certified
+    by its unsat certificates or else confirmed;
     a counter-strategy over computed moves is certified and its refuted pairs
     confirmed."""
     if c.get("kind") == "plan" and c.get("shorter_evidence"):
@@ -42,7 +43,8 @@ def _parts(c: dict) -> list[tuple[int, dict]]:
         plan = {k: v for k, v in c.items() if k not in drop} | {"claim": f"plan K={c['k']}"}
         shorter = {"id": c["id"], "claim": f"no plan with K < {c['k']}", "files": c["files"],
                    "statement_by": c.get("statement_by"), "reason": c.get("reason")}
-        return [(0, plan), (1 if c["shorter_evidence"] == "two solvers" else 2, shorter)]
+        group = {"checked": 0, "two solvers": 1}.get(c["shorter_evidence"], 2)
+        return [(0, plan), (group, shorter)]
     if c.get("kind") == "mission" and "refuted_pairs" in c:
         strategy = {k: v for k, v in c.items() if k != "reason"} | {
             "claim": "unrealizable: the counter-strategy against the recorded system moves",

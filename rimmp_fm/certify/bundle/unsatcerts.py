@@ -4,17 +4,24 @@ For a claim "no plan with K < n" every K in 0..n-1 gets the certificate the
 certifying producer finds for the core's own query
 (:mod:`rimmp_fm.check.unsat_encode`); the producer is the registry's choice
 for the capability ``proves_unsat`` (:func:`rimmp_fm.solvers.registry.open_prover`),
-one session per claim, so it may reuse what it learned at K for K + 1.  All or nothing: if one K is not
-refuted within the budget, its certificate is beyond the audit's limits, or
-the core cannot encode the spec, none is written and the claim rests on two
-solvers, as before.
+one session per claim, so it may reuse what it learned at K for K + 1.  Each
+certificate is checked by the trusted core (:func:`rimmp_fm.check.unsat.check_unsat`)
+on the very text written, read by the audit's strict reader, before anything is
+written: a claim is certified here exactly when the audit would certify it.
+All or nothing: if one K is not refuted within the budget, its certificate is
+beyond the audit's limits or rejected by the core, or the core cannot encode
+the spec, none is written, :class:`Certificates` says which K and why
+(:class:`rimmp_fm.check.claims.NoCertificate`), and the claim rests on two
+solvers instead.
 """
 from __future__ import annotations
 
 import json
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping
 
+from ...check.claims import NoCertificate
 from ...check.unsat_claims import cert_file
 from ...check.unsat_encode import Unrolling, Unsupported
 
@@ -41,46 +48,87 @@ def _write(path: Path, cert: dict[str, Any]) -> None:
     path.write_text(dump_certificate(cert), encoding="utf-8")
 
 
-def _fits(cert: dict[str, Any]) -> bool:
-    """Within the audit's limits (a larger one would make the bundle malformed)."""
-    from ...check.reader import BundleFormatError
-    from ...check.unsat import check_size
+@dataclass(frozen=True)
+class Certificates:
+    """What :func:`certify_no_plan` did for one claim: the bundle ``files`` written
+    (one per K, each accepted by the trusted core), or none and the first K
+    (``k``) that got no certificate and why (``missing``)."""
+
+    files: tuple[str, ...] = ()
+    k: int | None = None
+    missing: NoCertificate | None = None
+
+    @property
+    def certified(self) -> bool:
+        return bool(self.files)
+
+
+def _accepted(cert: dict[str, Any], q, name: str) -> tuple[bytes | None, NoCertificate | None]:
+    """The certificate's bundle text if the trusted core accepts it as the audit
+    will read it (the strict reader on these bytes, the size limits, then
+    :func:`~rimmp_fm.check.unsat.check_unsat` against the core's query ``q``)."""
+    from ...check import reader as R
+    from ...check.unsat import check_size, check_unsat
+    data = dump_certificate(cert).encode("utf-8")
     try:
-        check_size(cert, "unsat certificate")
-    except BundleFormatError:
-        return False
-    return True
+        doc = R.loads(data, name)
+        check_size(doc, name)
+    except (R.BundleFormatError, R.BadNumber):
+        return None, NoCertificate.BEYOND_LIMITS
+    if not check_unsat(doc, q).ok:
+        return None, NoCertificate.REJECTED
+    return data, None
 
 
-def write_unsat_certificates(out: Path, spec, upto: int | None, subject: str,
-                             problem: str | None = None, source: Mapping[str, Any] | None = None,
-                             target: Mapping[str, Any] | None = None, task: str | None = None,
-                             timeout: float = PRODUCER_TIMEOUT) -> tuple[str, ...]:
-    """The bundle files of the certificates of K = 0..upto-1 (written), or () if one
-    of them cannot be produced."""
+def certify_no_plan(out: Path, spec, upto: int | None, subject: str,
+                    problem: str | None = None, source: Mapping[str, Any] | None = None,
+                    target: Mapping[str, Any] | None = None, task: str | None = None,
+                    timeout: float = PRODUCER_TIMEOUT) -> Certificates:
+    """The certificates of "no plan with K < ``upto``" (K = 0..upto-1), each produced
+    and accepted by the trusted core, then written under ``out``; or, if one K gets
+    none, nothing written and that K with the reason."""
     from ...solvers.registry import open_prover
     if not upto:
-        return ()
+        return Certificates()
     prover = open_prover()
-    certs = []
+    texts: list[bytes] = []
+    names = tuple(cert_file(subject, k) for k in range(upto))
     for k in range(upto):
         try:
             if k == 0:
                 queries = Unrolling(spec, problem, source, target, task)
             q = queries.query(k)
         except Unsupported:
-            return ()
+            return Certificates(k=k, missing=NoCertificate.UNSUPPORTED)
         got = prover.prove(q, timeout)
-        if got.status != "unsat" or got.certificate is None or not _fits(got.certificate):
-            return ()
-        certs.append(got.certificate)
-    names = tuple(cert_file(subject, k) for k in range(upto))
-    for name, cert in zip(names, certs):
-        _write(Path(out) / name, cert)
-    return names
+        if got.status == "sat":
+            return Certificates(k=k, missing=NoCertificate.SATISFIABLE)
+        if got.status != "unsat" or got.certificate is None:
+            return Certificates(k=k, missing=NoCertificate.NOT_FOUND)
+        data, why = _accepted(got.certificate, q, names[k])
+        if data is None:
+            return Certificates(k=k, missing=why)
+        texts.append(data)
+    for name, data in zip(names, texts):
+        path = Path(out) / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_bytes(data)
+    return Certificates(names)
 
 
-__all__ = ["write_unsat_certificates", "certify_horizons", "PRODUCER_TIMEOUT"]
+def write_unsat_certificates(out: Path, spec, upto: int | None, subject: str,
+                             problem: str | None = None, source: Mapping[str, Any] | None = None,
+                             target: Mapping[str, Any] | None = None, task: str | None = None,
+                             timeout: float = PRODUCER_TIMEOUT) -> tuple[str, ...]:
+    """The bundle files of the certificates of K = 0..upto-1 (written, each accepted
+    by the trusted core), or () if one of them cannot be produced
+    (:func:`certify_no_plan` says why)."""
+    return certify_no_plan(out, spec, upto, subject, problem, source, target, task,
+                           timeout).files
+
+
+__all__ = ["write_unsat_certificates", "certify_no_plan", "Certificates", "certify_horizons",
+           "PRODUCER_TIMEOUT"]
 
 
 def certify_horizons(spec, res, out_dir: Path | None = None,
