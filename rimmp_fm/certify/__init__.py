@@ -15,11 +15,25 @@
   bundle without trusting the encoder: I/O orchestration around the core's
   verdicts, and the solver re-runs.
 
-Imports go down this list (braking, then bundle, then auditing).
+Imports go down this list (braking, then bundle, then auditing).  The public names
+load on first use (PEP 562): the main job (``certify``) does not import the
+audit, nor an audit the writer.
 """
-from .auditing.auditor import AuditFailure, AuditResult, audit
-from .bundle.build import CertifyResult, certify
-from ..check.braking import Lemma, braking_lemmas, false_brake_with_A
+from __future__ import annotations
+
+from .._lazy import lazy_names
+
+_LAZY = {"audit": ".auditing.auditor", "AuditResult": ".auditing.auditor",
+         "AuditFailure": ".auditing.auditor",
+         "certify": ".bundle.build", "CertifyResult": ".bundle.build",
+         "Lemma": "..check.braking", "braking_lemmas": "..check.braking",
+         "false_brake_with_A": "..check.braking"}
 
 __all__ = ["certify", "CertifyResult", "audit", "AuditResult", "AuditFailure", "Lemma",
            "braking_lemmas", "false_brake_with_A"]
+
+__getattr__ = lazy_names(__name__, _LAZY, globals())
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

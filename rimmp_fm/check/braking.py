@@ -28,6 +28,7 @@ robot (parameters are the robot's exact numbers).
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from fractions import Fraction
 from typing import Any, Mapping
 
@@ -84,12 +85,17 @@ class Lemma:
 
     @property
     def variables(self) -> list[str]:
+        return list(self._variables)
+
+    @cached_property
+    def _variables(self) -> tuple[str, ...]:
+        # asked for by every goal, file and check of the lemma: its terms walked once
         names: set[str] = set()
         for _, h in self.hypotheses:
             names |= symbols(h)
         names |= symbols(self.conclusion)
         order = [p for p in PARAMS if p in names]
-        return order + sorted(names - set(order))
+        return tuple(order + sorted(names - set(order)))
 
     def smt2(self) -> str:
         """The lemma as an SMT-LIB2 script with two checks: the witness (expect sat:

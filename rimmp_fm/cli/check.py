@@ -81,6 +81,10 @@ def refuse_beyond_audit(spec, kmax: int | None) -> dict[str, str]:
     m = spec.mission
     if m is None:
         return {}
+    # each count below is Spot's translation in a forked child: Spot loaded here first
+    # (the strategy check and the bundle's versions load it anyway) is loaded once, not
+    # once per child
+    import spot  # noqa: F401
     reasons = {o: r for o in CHECKED_FORMULA
                if (r := objective_reason(mission_objective(m), o)) is not None}
     if len(reasons) == len(CHECKED_FORMULA):

@@ -46,40 +46,63 @@ def lemma_set(spec) -> tuple[list[tuple[str, Lemma]], list[dict]]:
     return lemma_entries(spec)
 
 
-def write_lemmas(out: Path, entries) -> None:
-    """Every lemma's ``.smt2`` and ``.cert.json``, and the refutation of the −A typo."""
+def lemma_texts(entries) -> dict[str, str]:
+    """The text of every lemma file by bundle path: each lemma's ``.smt2`` and
+    ``.cert.json``, the KeYmaera X archive (when a robot's lemmas are instantiated)
+    and the refutation of the −A typo; nothing is written."""
+    texts: dict[str, str] = {}
     for rel, lem in entries:
-        path = Path(out) / rel
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(lem.smt2(), encoding="utf-8")
+        texts[rel] = lem.smt2()
         if has_certificate_file(lem):
-            _write(Path(out) / cert_file(rel), certs.certificate_for(lem))
+            texts[cert_file(rel)] = _json_text(certs.certificate_for(lem))
     text = archive(None, entries)
     if text:
-        (Path(out) / KYX).write_text(text, encoding="utf-8")
+        texts[KYX] = text
     typo = false_brake_with_A()
-    _write(Path(out) / REFUTATION, refutation_doc(typo, certs.brake_with_A_counterexample()))
+    texts[REFUTATION] = _json_text(refutation_doc(typo, certs.brake_with_A_counterexample()))
+    return texts
 
 
-def _write(path: Path, doc: dict) -> None:
-    path.write_text(json.dumps(doc, separators=(",", ":"), ensure_ascii=False) + "\n",
-                    encoding="utf-8")
+def write_texts(out: Path, texts: dict[str, str]) -> None:
+    """The files of :func:`lemma_texts` under ``out``."""
+    for rel, text in texts.items():
+        path = Path(out) / rel
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text, encoding="utf-8")
 
 
-def check_certificates(out: Path, entries) -> tuple[dict[str, dict], dict]:
+def write_lemmas(out: Path, entries) -> dict[str, str]:
+    """Every lemma's ``.smt2`` and ``.cert.json``, and the refutation of the −A typo;
+    returns the text of each file written (by bundle path), so that nothing written
+    has to be read back or made twice."""
+    texts = lemma_texts(entries)
+    write_texts(out, texts)
+    return texts
+
+
+def _json_text(doc: dict) -> str:
+    return json.dumps(doc, separators=(",", ":"), ensure_ascii=False) + "\n"
+
+
+def check_certificates(out: Path, entries, written: dict[str, str] | None = None
+                       ) -> tuple[dict[str, dict], dict]:
     """The trusted core's verdict on each lemma of the bundle at ``out`` (by lemma
-    path: its certificate file, or the identity expanded), and on the −A refutation."""
-    rows = {rel: _verdict(Path(out), rel, lem) for rel, lem in entries}
-    return rows, _verdict(Path(out), REFUTATION, false_brake_with_A(), REFUTATION)
+    path: its certificate file, or the identity expanded), and on the −A refutation;
+    ``written``: the files' texts as :func:`write_lemmas` wrote them (else read)."""
+    rows = {rel: _verdict(Path(out), rel, lem, written=written) for rel, lem in entries}
+    return rows, _verdict(Path(out), REFUTATION, false_brake_with_A(), REFUTATION, written)
 
 
-def _verdict(out: Path, rel: str, lem, file: str | None = None) -> dict:
+def _verdict(out: Path, rel: str, lem, file: str | None = None,
+             written: dict[str, str] | None = None) -> dict:
     if file is None and not has_certificate_file(lem):
         bad = identity_failures(lem)
         return identity_row() if not bad else {"status": "failed",
                                                "failures": [str(f) for f in bad]}
     file = file or cert_file(rel)
-    doc = json.loads((out / file).read_text(encoding="utf-8"))   # written just now
+    # the very text in the bundle, parsed (the file's bytes are this text)
+    text = (written or {}).get(file)
+    doc = json.loads(text if text is not None else (out / file).read_text(encoding="utf-8"))
     if file == REFUTATION:
         from ...check.brakingform import goals
         from ...check.polycert import check_certificate
@@ -93,13 +116,16 @@ def _verdict(out: Path, rel: str, lem, file: str | None = None) -> dict:
     return row
 
 
-def lemma_rows(out: Path, entries, runs=None) -> tuple[list[dict], dict, dict]:
+def lemma_rows(out: Path, entries, runs=None, checked: dict[str, dict] | None = None,
+               written: dict[str, str] | None = None) -> tuple[list[dict], dict, dict]:
     """(rows, solver versions, seconds per file) for every lemma of the bundle at ``out``:
-    the core's verdict on each, and its confirmation — ``runs`` (the solvers' answers now,
-    one per entry), else the release record for a universal lemma whose text it has, else
-    none."""
+    the core's verdict on each (``checked``, from :func:`check_certificates`, else made
+    now), and its confirmation — ``runs`` (the solvers' answers now, one per entry), else
+    the release record for a universal lemma whose text it has, else none.  ``written``:
+    the texts :func:`write_lemmas` wrote."""
     rows, versions, seconds = [], {}, {}
-    checked, _ = check_certificates(out, entries)
+    if checked is None:
+        checked, _ = check_certificates(out, entries, written)
     for i, (rel, lem) in enumerate(entries):
         if runs is not None:
             by_solver = runs[i]
@@ -111,8 +137,9 @@ def lemma_rows(out: Path, entries, runs=None) -> tuple[list[dict], dict, dict]:
                     versions[s] = r.version
             seconds[rel] = {s: round(r.seconds, 3) for s, r in by_solver.items()}
         else:
-            answers = (confirm.at_release(rel, lem.smt2()) if lem.scope == "universal"
-                       else None) or {}
+            text = (written or {}).get(rel)
+            answers = (confirm.at_release(rel, text if text is not None else lem.smt2())
+                       if lem.scope == "universal" else None) or {}
             if answers:
                 status, reason = "discharged", ("unsat by " + " and ".join(answers)
                                                 + " at release; the hypotheses are satisfiable")
@@ -160,9 +187,14 @@ def certified_scopes(rows: list[dict]) -> dict[str, str]:
     return out
 
 
-def results_json(rows, versions, robots, solvers=SOLVERS) -> dict:
-    typo = false_brake_with_A()
-    refuted = certs.check(typo, refutation_doc(typo, certs.brake_with_A_counterexample()))
+def results_json(rows, versions, robots, solvers=SOLVERS, refutation: str | None = None
+                 ) -> dict:
+    """lemmas/results.json; ``refutation``: the core's verdict on the −A refutation
+    when :func:`check_certificates` gave it already (else it is checked now)."""
+    if refutation is None:
+        typo = false_brake_with_A()
+        refutation = certs.check(typo, refutation_doc(
+            typo, certs.brake_with_A_counterexample())).status
     return {"invariant": INVARIANT, "definitions": DEFINITIONS,
             "form": "each lemma is: for all values, hypotheses -> conclusion; the .smt2 asserts "
                     "the hypotheses, checks them at a witness (expect sat), then asserts the "
@@ -178,10 +210,10 @@ def results_json(rows, versions, robots, solvers=SOLVERS) -> dict:
                                      "rimmp_fm/check/polycert.py)"},
             "refutations": [{"id": "F3_brake_with_A", "file": REFUTATION,
                              "title": "FALSE: braking with -A (the seed's typo)",
-                             "status": refuted.status}],
+                             "status": refutation}],
             "recorded_steps": RECORDED_STEPS}
 
 
-__all__ = ["lemma_set", "write_lemmas", "lemma_rows", "scope_status", "results_json",
+__all__ = ["lemma_set", "write_lemmas", "lemma_texts", "write_texts", "lemma_rows", "scope_status", "results_json",
            "check_certificates", "certified_scopes", "cert_file", "lemma_set", "KYX",
            "INVARIANT", "DEFINITIONS", "EXPECT", "REFUTATION", "CHECKER"]

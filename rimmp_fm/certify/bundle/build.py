@@ -29,10 +29,10 @@ from ..._version import __version__
 from . import bundle as B
 from ...check.claims import REFUTED_FILE, lemma_claims, mission_claim, problem_claim
 from ..braking.discharge import SOLVERS
-from ..braking.obligations import lemma_rows, lemma_set, results_json, write_lemmas
+from ..braking.obligations import (check_certificates, lemma_rows, lemma_set, lemma_texts,
+                                   results_json, write_lemmas, write_texts)
 from .readme import readme_text
 from .serialize import move_plan_json, plan_json, write_json
-from .unsatcerts import certify_no_plan, write_unsat_certificates
 
 if TYPE_CHECKING:
     from ...lang.model import Spec
@@ -141,13 +141,18 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
     claims: list[dict] = []
     result = CertifyResult(out, {}, timings=timings)
 
-    t1 = time.perf_counter()        # the lemmas first: their confirmation runs beside the rest
-    entries, robots = lemma_set(spec)
-    write_lemmas(out, entries)
-    from ..braking.confirm import start as start_confirmation
-    confirming = (start_confirmation(out, [rel for rel, _ in entries], solvers, lemma_timeout,
-                                     jobs if jobs and jobs > 0 else (os.cpu_count() or 1))
-                  if confirm_lemmas else None)
+    t1 = time.perf_counter()        # the lemmas first: their work runs beside the rest
+    confirming = None
+    if confirm_lemmas:              # the solvers read the files: written before they start
+        from ..braking.confirm import start as start_confirmation
+        entries, robots = lemma_set(spec)
+        written = write_lemmas(out, entries)
+        confirming = start_confirmation(out, [rel for rel, _ in entries], solvers,
+                                        lemma_timeout,
+                                        jobs if jobs and jobs > 0 else (os.cpu_count() or 1))
+        lemma_work = _Beside(_lemma_work, spec, out, entries, robots, written)
+    else:
+        lemma_work = _Beside(_lemma_work, spec, out)
     timings["lemmas"] = {"seconds": round(time.perf_counter() - t1, 3)}
 
     try:   # the confirmation's solvers must not outlive a run that fails here
@@ -158,6 +163,7 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
             result.plans[p.name] = res
             write_json(out / "plans" / f"{p.name}.json", plan_json(res))
             upto = problem_claim(p.name, res).unsat_upto
+            from .unsatcerts import certify_no_plan    # the core's unsat encoder, only here
             t2 = time.perf_counter()
             got = certify_no_plan(out, spec, upto, p.name, problem=p.name)
             t3 = time.perf_counter()
@@ -182,6 +188,7 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
             if claim.rests_on_refuted:
                 refuted = refuted_json(spec, syn, backend)
                 write_json(out / REFUTED_FILE, refuted)
+                from .unsatcerts import write_unsat_certificates
                 for i, r in enumerate(refuted["pairs"]):
                     write_unsat_certificates(out, spec, r["k_max"] + 1, f"pair-{i}",
                                              source=r["source"], target=r["target"],
@@ -195,9 +202,12 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
 
     t1 = time.perf_counter()
     runs = confirming.result() if confirming is not None else None
+    entries, robots, written, checked, refutation = lemma_work.result()
     t_wait = time.perf_counter() - t1
-    rows, versions, seconds = lemma_rows(out, entries, runs)
-    result.lemmas = results_json(rows, versions, robots, solvers)
+    if confirming is None:
+        write_texts(out, written)
+    rows, versions, seconds = lemma_rows(out, entries, runs, checked, written)
+    result.lemmas = results_json(rows, versions, robots, solvers, refutation["status"])
     write_json(out / B.RESULTS, result.lemmas)
     claims += [c.to_json() for c in lemma_claims(result.lemmas)]
     timings["lemmas"] = {"seconds": round(timings["lemmas"]["seconds"]
@@ -205,6 +215,7 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
                          "confirmation": "z3 and cvc5 now, beside the mission"
                          if confirming is not None else "at release (universal) / none",
                          "waited_for_confirmation_seconds": round(t_wait, 3),
+                         "beside_the_mission_seconds": round(lemma_work.seconds, 3),
                          "per_file": seconds}
 
     head = {"tool": "rimmp-fm", "tool_version": __version__, "spec": spec.name,
@@ -214,9 +225,49 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
     (out / B.README).write_text(readme_text(head, result.lemmas), encoding="utf-8")
     timings["total_seconds"] = round(time.perf_counter() - t0, 3)
     write_json(out / "timings.json", timings)
-    result.manifest = B.write_manifest(out, head)
-    _readable(out, result.manifest)
+    result.manifest = B.write_manifest(out, head, _readable(out))
     return result
+
+
+def _lemma_work(spec, out: Path, entries=None, robots=None, written=None):
+    """The lemmas' share of the main job, none of it on disk: the set the core derives,
+    the text of each file (unless given: already written) and the core's verdict on
+    every certificate, checked on that very text."""
+    if entries is None:
+        entries, robots = lemma_set(spec)
+        written = lemma_texts(entries)
+    checked, refutation = check_certificates(out, entries, written)
+    return entries, robots, written, checked, refutation
+
+
+class _Beside:
+    """``fn(*args)`` in a thread beside the plans and the mission: the lemma work is pure
+    Python, while the main thread mostly waits on the ITMP workers or in z3 (whose calls
+    release the GIL).  :meth:`result` waits for it and re-raises what it raised; a run
+    that fails elsewhere just leaves it (a daemon thread that writes nothing)."""
+
+    def __init__(self, fn, *args):
+        import threading
+        self._value: Any = None
+        self._error: BaseException | None = None
+        self.seconds = 0.0
+        self._thread = threading.Thread(target=self._run, args=(fn, *args), daemon=True,
+                                        name="rimmp-lemma-certificates")
+        self._thread.start()
+
+    def _run(self, fn, *args) -> None:
+        t0 = time.perf_counter()
+        try:
+            self._value = fn(*args)
+        except BaseException as e:      # handed to the main thread by result()
+            self._error = e
+        self.seconds = time.perf_counter() - t0
+
+    def result(self):
+        self._thread.join()
+        if self._error is not None:
+            raise self._error
+        return self._value
 
 
 def _auditable(spec, kmax) -> None:
@@ -233,21 +284,25 @@ def _auditable(spec, kmax) -> None:
                          f"as malformed: {e.reason}") from None
 
 
-def _readable(out: Path, manifest: dict) -> None:
+def _readable(out: Path) -> dict[str, str]:
     """Every file of the written bundle through the audit's strict reader (numbers
     within its caps, strict JSON): a bundle the audit would call malformed is refused
-    (RimmpError, exit 2, the file and the cap named), never left as an answer."""
+    (RimmpError, exit 2, the file and the cap named), never left as an answer.  Returns
+    each file's sha256 for the manifest, from the same bytes (each file read once)."""
+    import hashlib
     from ...check import reader as R
     from ...errors import RimmpError
+    digests: dict[str, str] = {}
     try:
-        for name in manifest["files"]:
+        for name in B.bundle_files(out):
+            data = R.read_bytes(out, name)
+            digests[name] = hashlib.sha256(data).hexdigest()
             if name.endswith(".json"):
-                _numbers(R.read_json(out, name), name)
-            else:
-                R.read_bytes(out, name)
+                _numbers(R.loads(data, name), name)
     except (R.BundleFormatError, R.BadNumber) as e:
         raise RimmpError(f"the bundle exceeds what its audit reads ({e}); numbers in a "
                          f"bundle have at most {R.MAX_DIGITS} digits") from None
+    return digests
 
 
 def _numbers(doc, name: str) -> None:

@@ -55,11 +55,13 @@ def bundle_files(out: Path) -> list[str]:
     return sorted(n for n in names if n != MANIFEST and n not in UNSIGNED)
 
 
-def write_manifest(out: Path, head: dict) -> dict:
-    """Hash every file and write ``manifest.json`` (``head`` first, then ``files``)."""
+def write_manifest(out: Path, head: dict, digests: dict[str, str] | None = None) -> dict:
+    """Hash every file and write ``manifest.json`` (``head`` first, then ``files``);
+    ``digests``: every file's sha256 when the caller has just hashed them."""
+    files = digests if digests is not None else {
+        name: sha256(Path(out) / name) for name in bundle_files(out)}
     manifest = {"format": FORMAT, "format_version": FORMAT_VERSION, **head,
-                "unsigned": list(UNSIGNED),
-                "files": {name: sha256(Path(out) / name) for name in bundle_files(out)}}
+                "unsigned": list(UNSIGNED), "files": dict(sorted(files.items()))}
     write_json(Path(out) / MANIFEST, manifest)
     return manifest
 
