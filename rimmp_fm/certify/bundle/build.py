@@ -244,7 +244,9 @@ class _Beside:
     """``fn(*args)`` in a thread beside the plans and the mission: the lemma work is pure
     Python, while the main thread mostly waits on the ITMP workers or in z3 (whose calls
     release the GIL).  :meth:`result` waits for it and re-raises what it raised; a run
-    that fails elsewhere just leaves it (a daemon thread that writes nothing)."""
+    that fails elsewhere just leaves it (a daemon thread that writes nothing).  The lemma
+    work imports nothing this module has not loaded, so a fork while it runs (the ITMP
+    workers, the automaton counts) finds no module lock of it held."""
 
     def __init__(self, fn, *args):
         import threading
