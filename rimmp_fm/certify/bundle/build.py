@@ -9,12 +9,12 @@ claim ("no plan within K_max", "no shorter plan") is first *certified*: each K g
 an unsat certificate of the core's own query from the certifying producer, accepted
 by the trusted core before it is written (:mod:`.unsatcerts`; the audit certifies
 those again).  Only a claim that got no certificate (none found within the
-producer's budget, beyond the audit's limits, a spec the core cannot encode) is
-*confirmed* instead: re-derived by a second SMT backend (``confirm``) when one is
-given; a certificate accepted by the core makes that run redundant.  The claim
-says which was done, and why a certificate is missing.  Signed files hold no
-wall-clock time (``timings.json`` is unsigned), so certifying the same spec twice
-gives the same bundle.
+producer's budget, beyond the audit's limits, rejected by the core, a spec the
+core cannot encode) is *confirmed* instead: re-derived by a second SMT backend
+(``confirm``) when one is given; a certificate accepted by the core makes that run
+redundant.  The claim says which was done, and why a certificate is missing.
+Signed files hold no wall-clock time (``timings.json`` is unsigned), so certifying
+the same spec twice gives the same bundle.
 """
 from __future__ import annotations
 
@@ -254,7 +254,7 @@ class _Beside:
         self._error: BaseException | None = None
         self.seconds = 0.0
         self._thread = threading.Thread(target=self._run, args=(fn, *args), daemon=True,
-                                        name="rimmp-lemma-certificates")
+                                        name="rimmp-lemma-work")
         self._thread.start()
 
     def _run(self, fn, *args) -> None:
