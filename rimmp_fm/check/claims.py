@@ -258,7 +258,7 @@ class ProblemClaim:
         if missing is not None:
             if not isinstance(missing, dict) or set(missing) != {"k", "cause"}:
                 raise ValueError("'no_certificate' must hold exactly k and cause")
-            missing = (_int(missing["k"], "no_certificate k"),
+            missing = (_int(missing["k"], "no_certificate k") or 0,
                        NoCertificate(str(missing["cause"])))
         status = {"plan": SolverStatus.SAT, "no-plan": SolverStatus.UNSAT,
                   "unknown": SolverStatus.UNKNOWN}[d["kind"]]
