@@ -225,15 +225,18 @@ class ProblemClaim:
         key = "evidence" if self.status == SolverStatus.UNSAT else "shorter_evidence"
         confirmed = f"confirmed by {' and '.join(full)}" if ev == Evidence.TWO_SOLVERS else ""
         if self.unsat_certificates:
-            # a solver's "sat" against the certificates stays visible (exit code 3)
-            d[key] = str(Evidence.DISPUTED if ev == Evidence.DISPUTED else Evidence.CHECKED)
             d["files"] = [self.file, *self.unsat_certificates]
             d["unsat_certificates"] = list(self.unsat_certificates)
-            if confirmed:
-                d["confirmed_by"] = full
             d["statement_by"] = "certified by unsat certificates" + (
                 f"; {confirmed}" if confirmed else "")
             d["reason"] = UNSAT_CERTIFIED
+            if ev in (Evidence.TWO_SOLVERS, Evidence.DISPUTED):
+                # a second solver did run (bundles made before the certificates came
+                # first, or a solver's "sat" against them: exit code 3): said as then
+                d[key] = str(ev)
+                d["confirmed_by"] = full
+            else:       # no second solver: the certificates are the evidence
+                d[key] = str(Evidence.CHECKED)
             return
         d[key] = str(ev)
         d["confirmed_by"] = full

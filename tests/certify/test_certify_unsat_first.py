@@ -139,3 +139,35 @@ def test_no_certificate_is_refused_beside_certificates_or_beyond_the_bound():
         claim_from_json(dict(bare, no_certificate={"k": 3, "cause": "not found"}))
     with pytest.raises(ValueError):
         claim_from_json(dict(bare, no_certificate={"k": 0, "cause": "trust me"}))
+
+
+def test_a_claim_both_certified_and_confirmed_keeps_the_form_of_earlier_bundles():
+    certs = tuple(f"unsat/reach/k{k}.json" for k in range(3))
+    two = (("z3", (U, U, U, S)), ("cvc5", (U, U, U)))
+    d = ProblemClaim("reach", S, 3, 5, True, two, certs).to_json()
+    assert d["certified"] is True and d["shorter_evidence"] == "two solvers"
+    assert d["confirmed_by"] == ["z3", "cvc5"]
+    assert d["statement_by"] == "certified by unsat certificates; confirmed by z3 and cvc5"
+
+
+def test_a_bundle_made_when_cvc5_ran_beside_the_certificates_still_audits(tmp_path):
+    """Bundles written before the certificates came first carry cvc5's answers too:
+    they are still exactly what their facts give, and still certified."""
+    from bundle_cases import copy_bundle, edit_json, rewrite_readme
+    from rimmp_fm.certify.bundle.bundle import rehash
+    b = copy_bundle("zigzag", tmp_path)
+
+    def with_cvc5(m):
+        i = next(i for i, c in enumerate(m["claims"]) if c["id"] == "problem reach")
+        c = claim_from_json(m["claims"][i])
+        answers = c.answers + (("cvc5", (U,) * 10),)
+        m["claims"][i] = ProblemClaim(c.problem, c.status, c.k, c.k_max, c.shortest, answers,
+                                      c.unsat_certificates).to_json()
+    edit_json(b / "manifest.json", with_cvc5)
+    rewrite_readme(b)
+    rehash(b)
+    audit = rimmp_fm.audit(b, use_solvers=False)
+    assert audit.exit_code == 0, audit.lines()
+    assert _verdicts(audit, "problem reach")["no plan with K < 10"][0] == "certified"
+    claim = next(c for c in audit.claims if c["id"] == "problem reach")
+    assert claim["shorter_evidence"] == "two solvers"
