@@ -225,11 +225,6 @@ class ProblemClaim:
         key = "evidence" if self.status == SolverStatus.UNSAT else "shorter_evidence"
         confirmed = f"confirmed by {' and '.join(full)}" if ev == Evidence.TWO_SOLVERS else ""
         if self.unsat_certificates:
-            d["files"] = [self.file, *self.unsat_certificates]
-            d["unsat_certificates"] = list(self.unsat_certificates)
-            d["statement_by"] = "certified by unsat certificates" + (
-                f"; {confirmed}" if confirmed else "")
-            d["reason"] = UNSAT_CERTIFIED
             if ev in (Evidence.TWO_SOLVERS, Evidence.DISPUTED):
                 # a second solver did run (bundles made before the certificates came
                 # first, or a solver's "sat" against them: exit code 3): said as then
@@ -237,6 +232,11 @@ class ProblemClaim:
                 d["confirmed_by"] = full
             else:       # no second solver: the certificates are the evidence
                 d[key] = str(Evidence.CHECKED)
+            d["files"] = [self.file, *self.unsat_certificates]
+            d["unsat_certificates"] = list(self.unsat_certificates)
+            d["statement_by"] = "certified by unsat certificates" + (
+                f"; {confirmed}" if confirmed else "")
+            d["reason"] = UNSAT_CERTIFIED
             return
         d[key] = str(ev)
         d["confirmed_by"] = full
