@@ -85,34 +85,19 @@ def _edges(vertices: Sequence[Any]) -> list[tuple[Fraction, Fraction, Fraction]]
     return out
 
 
-def _margin_at_least(d: Fraction, r: Fraction, nx: Fraction, ny: Fraction, strict: bool) -> bool:
-    """d >= r‖n‖ (d > r‖n‖ if strict), exactly."""
-    rhs = r * r * (nx * nx + ny * ny)
-    if strict:
-        return d > 0 and d * d > rhs
-    return d >= 0 and d * d >= rhs
+def _frac(x: Any) -> Fraction:
+    """``Fraction(x)``, and ``x`` itself when it is one (Fractions are immutable)."""
+    return x if type(x) is Fraction else Fraction(x)
 
 
 def _as_hp(x: Any) -> HalfPlane:
     """(hx, hy, c, strict) from a HalfPlane-like object or [hx, hy, c, op]."""
     if hasattr(x, "h"):
-        return Fraction(x.h[0]), Fraction(x.h[1]), Fraction(x.c), bool(x.strict)
+        return _frac(x.h[0]), _frac(x.h[1]), _frac(x.c), bool(x.strict)
     hx, hy, c, op = x
     if op not in ("<", "<="):
         raise ValueError(f"half-plane operator must be '<' or '<=', got {op!r}")
     return Fraction(hx), Fraction(hy), Fraction(c), op == "<"
-
-
-def _in_hp(hp: HalfPlane, p: Point) -> bool:
-    """h·p < c (h·p <= c if closed), exactly: the sign of h·p - c over a positive
-    common denominator, in integers (no gcd per operation)."""
-    hx, hy, c, strict = hp
-    px, py = p
-    dx, dy = hx.denominator * px.denominator, hy.denominator * py.denominator
-    m = math.lcm(dx, dy, c.denominator)
-    v = hx.numerator * px.numerator * (m // dx) + hy.numerator * py.numerator * (m // dy) \
-        - c.numerator * (m // c.denominator)
-    return v < 0 if strict else v <= 0
 
 
 # ------------------------------------------------------------ formulas
@@ -285,42 +270,52 @@ class _Checker:
 
     # ---------------------------------------------------------- motion, Eq. (2)
     def check_motion(self) -> None:
+        """Eq. (2) in integers: every point, facet and half-plane is brought once to a
+        common denominator (:func:`_int_point`, :func:`_int_row`), and each test is the
+        sign of an integer expression, equivalent to the Fraction one (both sides are
+        scaled by the same positive factors).  Each membership of a waypoint in a
+        tunnel is decided once and used by both the segment and the witness test."""
         if self.spec.workspace is None:
             self.fail(None, "the spec has no workspace")
             return
         ws = _edges(self.spec.workspace.polygon.vertices)
-        obstacles = [(o.name, [(Fraction(x), Fraction(y)) for x, y in o.polygon.vertices])
+        ws_int = [_int_row(nx, ny, c) for nx, ny, c in ws]
+        obstacles = [(o.name, [_int_point(Fraction(x), Fraction(y)) for x, y in o.polygon.vertices])
                      for o in self.spec.obstacles]
-        for k, p in enumerate(self.points):
-            for nx, ny, c in ws:
-                if not _margin_at_least(c - nx * p[0] - ny * p[1], self.r, nx, ny, False):
+        rn, rd = self.r.numerator, self.r.denominator
+        pts = [_int_point(x, y) for x, y in self.points]
+        for k, (p, q) in enumerate(zip(self.points, pts)):
+            for (nx, ny, c), row in zip(ws, ws_int):
+                if not _keeps_disc(row, q, rn, rd):
                     self.fail(k, f"waypoint {_pt(p)} is not in the workspace shrunk by the "
                                  f"radius {self.r}")
                     break
+        # inside[k] = (p^k in P^k, p^(k+1) in P^k)
+        inside: list[tuple[bool, bool]] = []
         for k, tun in enumerate(self.tunnels):
-            seg = (self.points[k], self.points[k + 1])
-            for q in seg:
-                if not all(_in_hp(hp, q) for hp in tun):
-                    self.fail(k, f"segment point {_pt(q)} is not inside tunnel {k}")
-            for nx, ny, c in ws:
-                if not any(_implies_facet(hp, nx, ny, c, self.r) for hp in tun):
+            rows = [_int_row(hx, hy, c) + (strict,) for hx, hy, c, strict in tun]
+            here = tuple(all(_in_row(row, pts[i]) for row in rows) for i in (k, k + 1))
+            inside.append(here)
+            for i, ok in zip((k, k + 1), here):
+                if not ok:
+                    self.fail(k, f"segment point {_pt(self.points[i])} is not inside tunnel {k}")
+            for (nx, ny, c), facet in zip(ws, ws_int):
+                if not any(_implies_row(row, facet, rn, rd) for row in rows):
                     self.fail(k, f"tunnel {k} is not bounded by the shrunk workspace facet "
                                  f"{nx}*px + {ny}*py <= {c} - r*|n|")
             for j, (name, verts) in enumerate(obstacles):
                 # any half-plane of the tunnel will do; the one at the place where a
                 # tunnel built by ITMP puts the j-th obstacle's side is tried first
                 # (the order of the search cannot change its answer)
-                first = len(tun) - len(obstacles) + j
-                order = [tun[first]] + tun if 0 <= first < len(tun) else tun
-                if not any(_separates(hp, verts, self.r) for hp in order):
+                first = len(rows) - len(obstacles) + j
+                order = [rows[first]] + rows if 0 <= first < len(rows) else rows
+                if not any(_separates(row, verts, rn, rd) for row in order):
                     self.fail(k, f"tunnel {k} has no half-plane that keeps the robot disc off "
                                  f"obstacle {name}")
         for k in range(len(self.tunnels) - 1):
-            w = self.points[k + 1]
-            if not (all(_in_hp(hp, w) for hp in self.tunnels[k])
-                    and all(_in_hp(hp, w) for hp in self.tunnels[k + 1])):
+            if not (inside[k][1] and inside[k + 1][0]):
                 self.fail(k, f"tunnels {k} and {k + 1} do not share the witness p^{k + 1} = "
-                             f"{_pt(w)}")
+                             f"{_pt(self.points[k + 1])}")
 
     # ---------------------------------------------------------- actions, Eq. (3)
     def check_actions(self) -> None:
@@ -419,7 +414,7 @@ def _frac_key(x: Fraction) -> tuple[int, int]:
 
 
 def _parse_points(raw: Sequence[Any]) -> tuple[list[Point], tuple[Any, ...]]:
-    pts = [(Fraction(x), Fraction(y)) for x, y in raw]
+    pts = [(_frac(x), _frac(y)) for x, y in raw]
     return pts, tuple(_frac_key(x) + _frac_key(y) for x, y in pts)
 
 
@@ -444,37 +439,81 @@ def _shared(cache: "CheckCache | None", raw: Any, parse: Any) -> tuple[Any, Any]
     return list(hit[1]), hit[2]
 
 
-def _implies_facet(hp: HalfPlane, nx: Fraction, ny: Fraction, c: Fraction, r: Fraction
-                   ) -> bool:
-    """hp (h·p op c') implies n·p <= c - r‖n‖: h = λn with λ > 0 and c'/λ <= c - r‖n‖."""
-    hx, hy, hc, _ = hp
+#: a point (X, Y, D) with D > 0: the point (X/D, Y/D)
+IntPoint = tuple[int, int, int]
+#: a facet or half-plane (Hx, Hy, C) in integers: h·p <= c scaled by a positive factor
+IntRow = tuple[int, int, int]
+
+
+def _int_point(x: Fraction, y: Fraction) -> IntPoint:
+    """(x, y) over its least common denominator."""
+    d = math.lcm(x.denominator, y.denominator)
+    return x.numerator * (d // x.denominator), y.numerator * (d // y.denominator), d
+
+
+def _int_row(hx: Fraction, hy: Fraction, c: Fraction) -> IntRow:
+    """(hx, hy, c) times the least common denominator L > 0 of the three (the set
+    h·p <= c, or h·p < c, is the same; distances scale by L on both sides)."""
+    m = math.lcm(hx.denominator, hy.denominator, c.denominator)
+    return (hx.numerator * (m // hx.denominator), hy.numerator * (m // hy.denominator),
+            c.numerator * (m // c.denominator))
+
+
+def _in_row(row: tuple[int, int, int, bool], p: IntPoint) -> bool:
+    """h·p < c (h·p <= c if closed): D·L·(h·p - c) = Hx·X + Hy·Y - C·D, D·L > 0."""
+    hx, hy, c, strict = row
+    x, y, d = p
+    v = hx * x + hy * y - c * d
+    return v < 0 if strict else v <= 0
+
+
+def _keeps_disc(facet: IntRow, p: IntPoint, rn: int, rd: int) -> bool:
+    """c - n·p >= r‖n‖ (the disc of radius r = rn/rd at p inside n·p <= c), exactly:
+    with e = D·L·(c - n·p), e >= 0 and e²·rd² >= D²·rn²·‖L·n‖²."""
+    nx, ny, c = facet
+    x, y, d = p
+    e = c * d - nx * x - ny * y
+    return e >= 0 and e * e * rd * rd >= d * d * rn * rn * (nx * nx + ny * ny)
+
+
+def _implies_row(row: tuple[int, int, int, bool], facet: IntRow, rn: int, rd: int) -> bool:
+    """hp (h·p op c') implies n·p <= c - r‖n‖: h = λn with λ > 0 and c'/λ <= c - r‖n‖.
+
+    In the integer forms (each scaled by its own positive factor, which changes λ by a
+    positive factor and both sides of the margin alike): with λ = a/b (a = Hx, b = Nx,
+    or the y parts when Nx = 0), the margin C - C'/λ >= r‖N‖ times |a| > 0 is
+    e = sign(a)·(C·a - C'·b) >= |a|·r‖N‖, compared by squares."""
+    hx, hy, hc, _ = row
+    nx, ny, c = facet
     if hx * ny != hy * nx:
         return False
-    lam = hx / nx if nx != 0 else hy / ny
-    return lam > 0 and _margin_at_least(c - hc / lam, r, nx, ny, False)
+    a, b = (hx, nx) if nx != 0 else (hy, ny)
+    if b == 0 or a * b <= 0:   # n = 0 is no facet; λ <= 0 is the other side
+        return False
+    e = c * a - hc * b
+    if a < 0:
+        e, a = -e, -a
+    return e >= 0 and e * e * rd * rd >= a * a * rn * rn * (nx * nx + ny * ny)
 
 
-def _separates(hp: HalfPlane, vertices: Sequence[Point], r: Fraction) -> bool:
-    """Every point of hp is farther than r from the obstacle: h·q - c >= r‖h‖ for
-    every vertex q (strictly if hp is closed); the vertices are Fractions."""
-    hx, hy, c, strict = hp
+def _separates(row: tuple[int, int, int, bool], vertices: Sequence[IntPoint], rn: int,
+               rd: int) -> bool:
+    """Every point of hp is farther than r = rn/rd from the obstacle: h·q - c >= r‖h‖
+    for every vertex q (strictly if hp is closed).
+
+    In integers: the condition is invariant when h and c are scaled by L > 0 (both
+    sides scale by L) and the vertex by its common denominator D > 0 (then compared
+    with D r‖h‖); squares compared with r = rn/rd.  Fractions with the solver's long
+    denominators spend most of their time in gcds."""
+    hx, hy, c, strict = row
     if hx == 0 and hy == 0:
         return False
-    # In integers: the condition is invariant when h and c are scaled by L > 0 (both
-    # sides scale by L) and the vertex by its common denominator D > 0 (then compared
-    # with D r‖h‖); squares compared with r = rn/rd.  Fractions with the solver's long
-    # denominators spend most of their time in gcds.
-    L = math.lcm(hx.denominator, hy.denominator, c.denominator)
-    Hx, Hy = hx.numerator * (L // hx.denominator), hy.numerator * (L // hy.denominator)
-    C = c.numerator * (L // c.denominator)
-    rn, rd = r.numerator, r.denominator
-    norm = rn * rn * (Hx * Hx + Hy * Hy)
-    for qx, qy in vertices:
-        D = math.lcm(qx.denominator, qy.denominator)
-        d = Hx * qx.numerator * (D // qx.denominator) + Hy * qy.numerator * (D // qy.denominator) \
-            - C * D                                    # D·L·(h·q - c)
-        lhs, rhs = d * d * rd * rd, D * D * norm      # (D·L·(h·q - c))² vs (D·r‖L·h‖)²
-        if not (d >= 0 and lhs >= rhs if strict else d > 0 and lhs > rhs):
+    norm = rn * rn * (hx * hx + hy * hy)
+    rd2 = rd * rd
+    for x, y, d in vertices:
+        v = hx * x + hy * y - c * d                 # D·L·(h·q - c)
+        lhs, rhs = v * v * rd2, d * d * norm        # (D·L·(h·q - c))² vs (D·r‖L·h‖)²
+        if not (v >= 0 and lhs >= rhs if strict else v > 0 and lhs > rhs):
             return False
     return True
 
