@@ -360,7 +360,7 @@ def _fill(res: PlanResult, enc: TaskEncoding, k: int, trace) -> None:
     res.waypoints = [(s[PX], s[PY]) for s in res.states]
     av = enc.action_var
     res.actions = [enc.actions[int(trace[i][av]) - 1] for i in range(k)]
-    res.tunnels = [tunnel(enc, res.waypoints[i], res.waypoints[i + 1]) for i in range(k)]
+    res.tunnels = tunnels(enc, res.waypoints)
 
 
 def _state(enc: TaskEncoding, s: Mapping[str, Any]) -> dict[str, Any]:
@@ -384,29 +384,63 @@ def _default(ty):
 def tunnel(enc: TaskEncoding, p, q) -> HPolytope:
     """P^[k] (seed Eq. (2)): the shrunk workspace cut, for every C-obstacle, by the
     strict outer side of the first facet that has p and q strictly outside."""
-    hps: list[HalfPlane] = list(enc.workspace.halfplanes)
-    p, q = (Fraction(p[0]), Fraction(p[1])), (Fraction(q[0]), Fraction(q[1]))
-    for name, cb in enc.cobstacles:
-        for hp in cb.halfplanes:
-            if _beyond(hp, p) and _beyond(hp, q):
-                hps.append(hp.negate())
-                break
-        else:
-            raise PlanCheckError(f"no facet of C-obstacle {name} has {p} and {q} outside")
-    return HPolytope(tuple(hps))
+    return tunnels(enc, [p, q])[0]
 
 
-def _beyond(hp: HalfPlane, p: tuple[Fraction, Fraction]) -> bool:
-    """Whether p is in the complement of hp (``hp.negate().contains(p)``): h·p > c, or
-    h·p >= c when hp is strict.  The sign of h·p - c in integers over a positive
-    common denominator: the waypoints' long denominators make Fraction arithmetic,
-    with a gcd per operation, the bulk of decoding a plan."""
+def tunnels(enc: TaskEncoding, waypoints) -> list[HPolytope]:
+    """:func:`tunnel` of every segment p^k → p^(k+1) of ``waypoints``.
+
+    Decided in integers: each facet (h, c) of a C-obstacle and each waypoint are
+    brought to a common denominator once (the waypoints' long denominators make
+    Fraction arithmetic, with a gcd per operation, the bulk of decoding a plan), and
+    "p strictly outside the facet" is the sign of an integer.  A facet's outer side
+    is made once per call and shared by the tunnels that use it (half-planes are
+    immutable)."""
+    ws = tuple(enc.workspace.halfplanes)
+    sides = [(name, [(_int_row(hp), hp) for hp in cb.halfplanes]) for name, cb in enc.cobstacles]
+    pts = [_int_point(Fraction(x), Fraction(y)) for x, y in waypoints]
+    outer: dict[tuple[int, int], HalfPlane] = {}
+    out = []
+    for k in range(len(waypoints) - 1):
+        p, q = pts[k], pts[k + 1]
+        hps = list(ws)
+        for j, (name, facets) in enumerate(sides):
+            for i, (row, hp) in enumerate(facets):
+                if _beyond(row, p) and _beyond(row, q):
+                    side = outer.get((j, i))
+                    if side is None:
+                        side = outer[(j, i)] = hp.negate()
+                    hps.append(side)
+                    break
+            else:
+                a, b = (tuple(Fraction(c) for c in w) for w in waypoints[k:k + 2])
+                raise PlanCheckError(f"no facet of C-obstacle {name} has {a} and {b} outside")
+        out.append(HPolytope(tuple(hps)))
+    return out
+
+
+def _int_point(x: Fraction, y: Fraction) -> tuple[int, int, int]:
+    """(X, Y, D) with D > 0 the least common denominator: the point (X/D, Y/D)."""
+    d = lcm(x.denominator, y.denominator)
+    return x.numerator * (d // x.denominator), y.numerator * (d // y.denominator), d
+
+
+def _int_row(hp: HalfPlane) -> tuple[int, int, int, bool]:
+    """(Hx, Hy, C, strict): h and c times their least common denominator (> 0)."""
     (hx, hy), c = hp.h, hp.c
-    dx, dy = hx.denominator * p[0].denominator, hy.denominator * p[1].denominator
-    m = lcm(dx, dy, c.denominator)
-    v = hx.numerator * p[0].numerator * (m // dx) + hy.numerator * p[1].numerator * (m // dy) \
-        - c.numerator * (m // c.denominator)
-    return v >= 0 if hp.strict else v > 0
+    m = lcm(hx.denominator, hy.denominator, c.denominator)
+    return (hx.numerator * (m // hx.denominator), hy.numerator * (m // hy.denominator),
+            c.numerator * (m // c.denominator), hp.strict)
 
 
-__all__ = ["plan", "plan_targets", "PlanResult", "PlanCheckError", "as_spec", "resolve", "horizon", "tunnel"]
+def _beyond(row: tuple[int, int, int, bool], p: tuple[int, int, int]) -> bool:
+    """Whether p is in the complement of the half-plane (``hp.negate().contains(p)``):
+    h·p > c, or h·p >= c when hp is strict; D·L·(h·p - c) = Hx·X + Hy·Y - C·D."""
+    hx, hy, c, strict = row
+    x, y, d = p
+    v = hx * x + hy * y - c * d
+    return v >= 0 if strict else v > 0
+
+
+__all__ = ["plan", "plan_targets", "PlanResult", "PlanCheckError", "as_spec", "resolve", "horizon",
+           "tunnel", "tunnels"]
