@@ -35,8 +35,9 @@ def refuse_vacuous(spec, quiet: bool = False) -> None:
 
 
 def print_json(data) -> None:
-    json.dump(data, sys.stdout, indent=2)
-    sys.stdout.write("\n")
+    # one write: json.dump hands the stream thousands of small chunks (a plan of 34
+    # steps: 6,000), each through the command's safe standard output
+    sys.stdout.write(json.dumps(data, indent=2) + "\n")
 
 
 __all__ = ["load", "warn", "refuse_vacuous", "print_json"]
