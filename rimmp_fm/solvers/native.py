@@ -148,7 +148,7 @@ class Z3Session(_PysmtNative):
         from .. import cancel
         cancel.check()  # after an interrupt no new check starts
         z = self.solver.z3
-        conv = [self.solver.converter.convert(a) for a in assumptions]
+        conv = [self._ref(a) for a in assumptions]
         res = str(z.check(*conv))
         cancel.check()  # "canceled" by an interrupt is no answer: stop, do not report it
         stats = self._stats() if self.statistics else {}
@@ -162,12 +162,11 @@ class Z3Session(_PysmtNative):
 
     def _template(self, formula, placeholders: list):
         import z3
-        conv = self.solver.converter
-        body, ph = conv.convert(formula), [conv.convert(p) for p in placeholders]
-        src = (z3.Ast * len(ph))()
-        for i, p in enumerate(ph):
-            src[i] = p.as_ast()
-        return body, src, len(ph)
+        body = self.solver.converter.convert(formula)
+        src = (z3.Ast * len(placeholders))()
+        for i, p in enumerate(placeholders):
+            src[i] = self._ast(p)
+        return body, src, len(placeholders)
 
     def _add_instances(self, template, instances: list, guard) -> None:
         # Z3_substitute directly: z3.substitute re-checks every pair's sorts in Python,
@@ -176,13 +175,13 @@ class Z3Session(_PysmtNative):
         from z3 import z3core
         body, src, n = template
         conv, ctx = self.solver.converter, self.context or z3.main_ctx()
-        memo, walk = conv.memoization, conv.walk  # raw ASTs, referenced by the converter
+        memo, ast = conv.memoization, self._ast  # raw ASTs, referenced by the converter
         parts = []
         for inst in instances:
             dst = (z3.Ast * n)()
             for i, a in enumerate(inst):
                 d = memo.get(a)
-                dst[i] = walk(a) if d is None else d
+                dst[i] = ast(a) if d is None else d
             parts.append(z3.BoolRef(z3core.Z3_substitute(ctx.ref(), body.as_ast(), n, src, dst),
                                     ctx))
         if not parts:
@@ -191,6 +190,41 @@ class Z3Session(_PysmtNative):
         if guard is not None:
             term = z3.Implies(conv.convert(guard), term)
         self.solver.z3.add(term)
+
+    def _ast(self, formula):
+        """The raw z3 AST of ``formula`` as pySMT's converter makes and memoizes it.
+
+        A symbol not converted yet is made here with exactly the calls of the
+        converter's ``walk_symbol`` (string symbol, constant, one reference, kept in
+        its memoization), so the context sees the same terms in the same order; what
+        is skipped is the converter's generic walk around them (a DAG walker's
+        stack, frames and type dispatch per symbol: the deepening converts every
+        state variable and literal of every instant).  Any other term goes through
+        the converter."""
+        conv = self.solver.converter
+        got = conv.memoization.get(formula)
+        if got is not None:
+            return got
+        sort = formula.symbol_type() if formula.is_symbol() else None
+        sort_ast = (None if sort is None else conv.z3BoolSort.ast if sort.is_bool_type()
+                    else conv.z3RealSort.ast if sort.is_real_type()
+                    else conv.z3IntSort.ast if sort.is_int_type() else None)
+        if sort_ast is None:
+            return conv.walk(formula)
+        from z3 import z3core
+        ref = conv.ctx.ref()
+        res = z3core.Z3_mk_const(ref, z3core.Z3_mk_string_symbol(ref, formula.symbol_name()),
+                                 sort_ast)
+        z3core.Z3_inc_ref(ref, res)
+        conv.memoization[formula] = res
+        return res
+
+    def _ref(self, formula):
+        """``converter.convert(formula)`` for a boolean symbol, through :meth:`_ast`."""
+        import z3
+        if formula.is_symbol() and formula.symbol_type().is_bool_type():
+            return z3.BoolRef(self._ast(formula), self.solver.converter.ctx)
+        return self.solver.converter.convert(formula)
 
     def _stats(self) -> dict:
         try:
@@ -203,24 +237,47 @@ class Z3Session(_PysmtNative):
         # z3's own model, read directly: pySMT's get_model/get_value walk every value
         # back through its converter (a third of the time of a long deepening's checks)
         import z3
+        from z3 import z3core
+        from z3.z3 import _to_expr_ref
         model = self.solver.z3.model()
         conv, mgr = self.solver.converter, self.env.formula_manager
+        ctx = conv.ctx
+        ref, m = ctx.ref(), model.model
         out = {}
         for s in symbols:
-            v = model.eval(conv.convert(s), model_completion=True)
-            if z3.is_true(v) or z3.is_false(v):
+            # Z3_model_eval with completion, what model.eval(x, True) calls, on the raw AST
+            r = (z3.Ast * 1)()
+            if not z3core.Z3_model_eval(ref, m, self._ast(s), True, r):
+                raise z3.Z3Exception("failed to evaluate expression in the model")
+            v = _to_expr_ref(r[0], ctx)
+            ty = s.symbol_type() if s.is_symbol() else None
+            # by the symbol's sort: a boolean is true or false, an int an integer
+            # numeral, a real a rational one (what the tests in turn decided before)
+            if ty is not None and ty.is_bool_type() and (z3.is_true(v) or z3.is_false(v)):
                 out[s] = mgr.Bool(z3.is_true(v))
-            elif z3.is_int_value(v):
+            elif ty is not None and ty.is_int_type() and z3.is_int_value(v):
                 out[s] = mgr.Int(v.as_long())
-            elif z3.is_rational_value(v):
+            elif ty is not None and ty.is_real_type() and z3.is_rational_value(v):
                 out[s] = mgr.Real(Fraction(v.numerator_as_long(), v.denominator_as_long()))
-            else:  # anything else (not in our linear logics): pySMT's general way back
-                out[s] = conv.back(v)
+            else:  # anything else (not in our linear logics): the general way
+                out[s] = _value(mgr, conv, v)
         return out
 
     def _close(self) -> None:
         super()._close()
         self.context = None  # the last reference: z3 frees the context now
+
+
+def _value(mgr, conv, v):
+    """A pySMT constant of the z3 value ``v`` of any sort."""
+    import z3
+    if z3.is_true(v) or z3.is_false(v):
+        return mgr.Bool(z3.is_true(v))
+    if z3.is_int_value(v):
+        return mgr.Int(v.as_long())
+    if z3.is_rational_value(v):
+        return mgr.Real(Fraction(v.numerator_as_long(), v.denominator_as_long()))
+    return conv.back(v)
 
 
 class CVC5Session(_PysmtNative):
