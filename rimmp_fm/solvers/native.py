@@ -147,15 +147,23 @@ class Z3Session(_PysmtNative):
     def _check(self, assumptions, label) -> SolverResult:
         from .. import cancel
         cancel.check()  # after an interrupt no new check starts
+        import z3
+        from z3 import z3core
         z = self.solver.z3
-        conv = [self._ref(a) for a in assumptions]
-        res = str(z.check(*conv))
+        refs = [self._ref(a) for a in assumptions]   # alive (referenced) during the check
+        conv = (z3.Ast * len(refs))()
+        for i, t in enumerate(refs):
+            conv[i] = t if isinstance(t, z3.Ast) else t.as_ast()
+        # what z.check(*assumptions) calls, without casting every assumption to Bool again
+        ref = z.ctx.ref()
+        res = str(z3.CheckSatResult(z3core.Z3_solver_check_assumptions(ref, z.solver, len(refs),
+                                                                      conv)))
         cancel.check()  # "canceled" by an interrupt is no answer: stop, do not report it
         stats = self._stats() if self.statistics else {}
         if res == "sat":
             return SolverResult("sat", stats=stats)
         if res == "unsat":
-            by_id = {t.get_id(): a for t, a in zip(conv, assumptions)}
+            by_id = {z3core.Z3_get_ast_id(ref, conv[i]): a for i, a in enumerate(assumptions)}
             failed = {by_id[t.get_id()] for t in z.unsat_core() if t.get_id() in by_id}
             return SolverResult("unsat", core=core_from(assumptions, failed), stats=stats)
         return SolverResult("unknown", f"z3: {z.reason_unknown()}", stats=stats)
@@ -186,10 +194,19 @@ class Z3Session(_PysmtNative):
                                     ctx))
         if not parts:
             return
-        term = parts[0] if len(parts) == 1 else z3.And(parts)
+        # Z3_mk_and / Z3_mk_implies / Z3_solver_assert directly: the Python API's And,
+        # Implies and add cast every argument to Bool again (a sort comparison per
+        # part, in Python); the terms made are the same
+        term = parts[0]
+        if len(parts) > 1:
+            args = (z3.Ast * len(parts))()
+            for i, t in enumerate(parts):
+                args[i] = t.as_ast()
+            term = z3.BoolRef(z3core.Z3_mk_and(ctx.ref(), len(parts), args), ctx)
         if guard is not None:
-            term = z3.Implies(conv.convert(guard), term)
-        self.solver.z3.add(term)
+            term = z3.BoolRef(z3core.Z3_mk_implies(ctx.ref(), self._ast(guard), term.as_ast()),
+                              ctx)
+        z3core.Z3_solver_assert(ctx.ref(), self.solver.z3.solver, term.as_ast())
 
     def _ast(self, formula):
         """The raw z3 AST of ``formula`` as pySMT's converter makes and memoizes it.
@@ -220,10 +237,10 @@ class Z3Session(_PysmtNative):
         return res
 
     def _ref(self, formula):
-        """``converter.convert(formula)`` for a boolean symbol, through :meth:`_ast`."""
-        import z3
+        """A boolean symbol's raw AST (:meth:`_ast`, kept referenced by the converter's
+        memoization), else ``converter.convert(formula)``."""
         if formula.is_symbol() and formula.symbol_type().is_bool_type():
-            return z3.BoolRef(self._ast(formula), self.solver.converter.ctx)
+            return self._ast(formula)
         return self.solver.converter.convert(formula)
 
     def _stats(self) -> dict:
