@@ -376,8 +376,27 @@ class _Shadow(Encoder):
 
 def _keys(sh: _Shadow, formula) -> list[tuple[str, Any, int]]:
     """The placeholders ``formula`` mentions, as (kind, variable or node, offset), sorted."""
-    free = sh.env.fvo.get_free_variables(formula)
-    return sorted((sh.key_of[s] for s in free), key=lambda t: (t[0], str(t[1]), t[2]))
+    return sorted((sh.key_of[s] for s in _symbols_in(formula)),
+                  key=lambda t: (t[0], str(t[1]), t[2]))
+
+
+def _symbols_in(formula) -> set:
+    """The symbols of a quantifier-free pySMT term (its free variables), by one
+    iterative walk with a visited set: pySMT's free-variable oracle builds and
+    unites a frozenset at every node of the template (a third of its cost)."""
+    out: set = set()
+    seen: set[int] = set()
+    stack = [formula]
+    while stack:
+        n = stack.pop()
+        if id(n) in seen:
+            continue
+        seen.add(id(n))
+        if n.is_symbol():
+            out.add(n)
+        else:
+            stack.extend(n.args())
+    return out
 
 
 def _sort(types: Mapping[str, Type], name: str):
