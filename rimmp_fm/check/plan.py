@@ -294,7 +294,8 @@ class _Checker:
         inside: list[tuple[bool, bool]] = []
         for k, tun in enumerate(self.tunnels):
             rows = [_int_row(hx, hy, c) + (strict,) for hx, hy, c, strict in tun]
-            here = tuple(all(_in_row(row, pts[i]) for row in rows) for i in (k, k + 1))
+            here = (all(_in_row(row, pts[k]) for row in rows),
+                    all(_in_row(row, pts[k + 1]) for row in rows))
             inside.append(here)
             for i, ok in zip((k, k + 1), here):
                 if not ok:
