@@ -281,8 +281,28 @@ class Z3Session(_PysmtNative):
         return out
 
     def _close(self) -> None:
+        self._release_converted()
         super()._close()
         self.context = None  # the last reference: z3 frees the context now
+
+    def _release_converted(self) -> None:
+        """Give back the one reference pySMT's converter (and :meth:`_ast`) took on every
+        term it made and memoized, which it never releases itself.
+
+        z3 deletes a context whose terms are still referenced by forcing them free
+        round after round, rescanning its whole term table each time: at 16 walls
+        that was a sixth of the planner's instructions (``ast_manager::~ast_manager``,
+        more than one of the two deciding queries costs the z3 binary).  Released,
+        the terms go with the solver and the context as usual.  Only at the end of
+        the session: nothing converted is used after it."""
+        from z3 import z3core
+        conv = getattr(self.solver, "converter", None)
+        if self.context is None or conv is None:
+            return   # z3's global context lives on: leave its terms alone
+        ref = self.context.ref()
+        memo, conv.memoization = conv.memoization, {}
+        for ast in memo.values():
+            z3core.Z3_dec_ref(ref, ast)
 
 
 def _value(mgr, conv, v):

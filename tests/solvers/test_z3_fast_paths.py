@@ -68,3 +68,20 @@ def test_values_are_read_by_sort_as_the_general_reading_reads_them():
                                                           model_completion=True))
     finally:
         s.close()
+
+
+def test_closing_gives_back_the_converters_references_and_keeps_python_held_terms():
+    """The converter takes a reference on every term it memoizes and never gives it
+    back; z3 then deletes the context by rescanning its term table round after round.
+    Closing releases exactly those references: a term Python still holds keeps its
+    own and stays valid until it is dropped."""
+    env, s = _session()
+    m = env.formula_manager
+    x, p, *_ = _symbols(env)
+    s.add(m.And(m.LE(x, m.Real(3)), p))
+    held = s.solver.converter.convert(m.LE(x, m.Real(3)))
+    conv = s.solver.converter
+    assert conv.memoization
+    s.close()
+    assert conv.memoization == {}
+    assert held.sexpr() == "(<= x@0 3.0)"
