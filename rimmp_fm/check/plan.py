@@ -285,7 +285,7 @@ class _Checker:
         rn, rd = self.r.numerator, self.r.denominator
         pts = [_int_point(x, y) for x, y in self.points]
         for k, (p, q) in enumerate(zip(self.points, pts)):
-            for (nx, ny, c), row in zip(ws, ws_int):
+            for row in ws_int:
                 if not _keeps_disc(row, q, rn, rd):
                     self.fail(k, f"waypoint {_pt(p)} is not in the workspace shrunk by the "
                                  f"radius {self.r}")
