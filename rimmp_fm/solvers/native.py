@@ -147,27 +147,34 @@ class Z3Session(_PysmtNative):
     def _check(self, assumptions, label) -> SolverResult:
         from .. import cancel
         cancel.check()  # after an interrupt no new check starts
+        import z3
+        from z3 import z3core
         z = self.solver.z3
-        conv = [self.solver.converter.convert(a) for a in assumptions]
-        res = str(z.check(*conv))
+        refs = [self._ref(a) for a in assumptions]   # alive (referenced) during the check
+        conv = (z3.Ast * len(refs))()
+        for i, t in enumerate(refs):
+            conv[i] = t if isinstance(t, z3.Ast) else t.as_ast()
+        # what z.check(*assumptions) calls, without casting every assumption to Bool again
+        ref = z.ctx.ref()
+        res = str(z3.CheckSatResult(z3core.Z3_solver_check_assumptions(ref, z.solver, len(refs),
+                                                                      conv)))
         cancel.check()  # "canceled" by an interrupt is no answer: stop, do not report it
         stats = self._stats() if self.statistics else {}
         if res == "sat":
             return SolverResult("sat", stats=stats)
         if res == "unsat":
-            by_id = {t.get_id(): a for t, a in zip(conv, assumptions)}
+            by_id = {z3core.Z3_get_ast_id(ref, conv[i]): a for i, a in enumerate(assumptions)}
             failed = {by_id[t.get_id()] for t in z.unsat_core() if t.get_id() in by_id}
             return SolverResult("unsat", core=core_from(assumptions, failed), stats=stats)
         return SolverResult("unknown", f"z3: {z.reason_unknown()}", stats=stats)
 
     def _template(self, formula, placeholders: list):
         import z3
-        conv = self.solver.converter
-        body, ph = conv.convert(formula), [conv.convert(p) for p in placeholders]
-        src = (z3.Ast * len(ph))()
-        for i, p in enumerate(ph):
-            src[i] = p.as_ast()
-        return body, src, len(ph)
+        body = self.solver.converter.convert(formula)
+        src = (z3.Ast * len(placeholders))()
+        for i, p in enumerate(placeholders):
+            src[i] = self._ast(p)
+        return body, src, len(placeholders)
 
     def _add_instances(self, template, instances: list, guard) -> None:
         # Z3_substitute directly: z3.substitute re-checks every pair's sorts in Python,
@@ -176,21 +183,65 @@ class Z3Session(_PysmtNative):
         from z3 import z3core
         body, src, n = template
         conv, ctx = self.solver.converter, self.context or z3.main_ctx()
-        memo, walk = conv.memoization, conv.walk  # raw ASTs, referenced by the converter
+        memo, ast = conv.memoization, self._ast  # raw ASTs, referenced by the converter
         parts = []
         for inst in instances:
             dst = (z3.Ast * n)()
             for i, a in enumerate(inst):
                 d = memo.get(a)
-                dst[i] = walk(a) if d is None else d
+                dst[i] = ast(a) if d is None else d
             parts.append(z3.BoolRef(z3core.Z3_substitute(ctx.ref(), body.as_ast(), n, src, dst),
                                     ctx))
         if not parts:
             return
-        term = parts[0] if len(parts) == 1 else z3.And(parts)
+        # Z3_mk_and / Z3_mk_implies / Z3_solver_assert directly: the Python API's And,
+        # Implies and add cast every argument to Bool again (a sort comparison per
+        # part, in Python); the terms made are the same
+        term = parts[0]
+        if len(parts) > 1:
+            args = (z3.Ast * len(parts))()
+            for i, t in enumerate(parts):
+                args[i] = t.as_ast()
+            term = z3.BoolRef(z3core.Z3_mk_and(ctx.ref(), len(parts), args), ctx)
         if guard is not None:
-            term = z3.Implies(conv.convert(guard), term)
-        self.solver.z3.add(term)
+            term = z3.BoolRef(z3core.Z3_mk_implies(ctx.ref(), self._ast(guard), term.as_ast()),
+                              ctx)
+        z3core.Z3_solver_assert(ctx.ref(), self.solver.z3.solver, term.as_ast())
+
+    def _ast(self, formula):
+        """The raw z3 AST of ``formula`` as pySMT's converter makes and memoizes it.
+
+        A symbol not converted yet is made here with exactly the calls of the
+        converter's ``walk_symbol`` (string symbol, constant, one reference, kept in
+        its memoization), so the context sees the same terms in the same order; what
+        is skipped is the converter's generic walk around them (a DAG walker's
+        stack, frames and type dispatch per symbol: the deepening converts every
+        state variable and literal of every instant).  Any other term goes through
+        the converter."""
+        conv = self.solver.converter
+        got = conv.memoization.get(formula)
+        if got is not None:
+            return got
+        sort = formula.symbol_type() if formula.is_symbol() else None
+        sort_ast = (None if sort is None else conv.z3BoolSort.ast if sort.is_bool_type()
+                    else conv.z3RealSort.ast if sort.is_real_type()
+                    else conv.z3IntSort.ast if sort.is_int_type() else None)
+        if sort_ast is None:
+            return conv.walk(formula)
+        from z3 import z3core
+        ref = conv.ctx.ref()
+        res = z3core.Z3_mk_const(ref, z3core.Z3_mk_string_symbol(ref, formula.symbol_name()),
+                                 sort_ast)
+        z3core.Z3_inc_ref(ref, res)
+        conv.memoization[formula] = res
+        return res
+
+    def _ref(self, formula):
+        """A boolean symbol's raw AST (:meth:`_ast`, kept referenced by the converter's
+        memoization), else ``converter.convert(formula)``."""
+        if formula.is_symbol() and formula.symbol_type().is_bool_type():
+            return self._ast(formula)
+        return self.solver.converter.convert(formula)
 
     def _stats(self) -> dict:
         try:
@@ -203,24 +254,67 @@ class Z3Session(_PysmtNative):
         # z3's own model, read directly: pySMT's get_model/get_value walk every value
         # back through its converter (a third of the time of a long deepening's checks)
         import z3
+        from z3 import z3core
+        from z3.z3 import _to_expr_ref
         model = self.solver.z3.model()
         conv, mgr = self.solver.converter, self.env.formula_manager
+        ctx = conv.ctx
+        ref, m = ctx.ref(), model.model
         out = {}
         for s in symbols:
-            v = model.eval(conv.convert(s), model_completion=True)
-            if z3.is_true(v) or z3.is_false(v):
+            # Z3_model_eval with completion, what model.eval(x, True) calls, on the raw AST
+            r = (z3.Ast * 1)()
+            if not z3core.Z3_model_eval(ref, m, self._ast(s), True, r):
+                raise z3.Z3Exception("failed to evaluate expression in the model")
+            v = _to_expr_ref(r[0], ctx)
+            ty = s.symbol_type() if s.is_symbol() else None
+            # by the symbol's sort: a boolean is true or false, an int an integer
+            # numeral, a real a rational one (what the tests in turn decided before)
+            if ty is not None and ty.is_bool_type() and (z3.is_true(v) or z3.is_false(v)):
                 out[s] = mgr.Bool(z3.is_true(v))
-            elif z3.is_int_value(v):
+            elif ty is not None and ty.is_int_type() and z3.is_int_value(v):
                 out[s] = mgr.Int(v.as_long())
-            elif z3.is_rational_value(v):
+            elif ty is not None and ty.is_real_type() and z3.is_rational_value(v):
                 out[s] = mgr.Real(Fraction(v.numerator_as_long(), v.denominator_as_long()))
-            else:  # anything else (not in our linear logics): pySMT's general way back
-                out[s] = conv.back(v)
+            else:  # anything else (not in our linear logics): the general way
+                out[s] = _value(mgr, conv, v)
         return out
 
     def _close(self) -> None:
+        self._release_converted()
         super()._close()
         self.context = None  # the last reference: z3 frees the context now
+
+    def _release_converted(self) -> None:
+        """Give back the one reference pySMT's converter (and :meth:`_ast`) took on every
+        term it made and memoized, which it never releases itself.
+
+        z3 deletes a context whose terms are still referenced by forcing them free
+        round after round, rescanning its whole term table each time: at 16 walls
+        that was a sixth of the planner's instructions (``ast_manager::~ast_manager``,
+        more than one of the two deciding queries costs the z3 binary).  Released,
+        the terms go with the solver and the context as usual.  Only at the end of
+        the session: nothing converted is used after it."""
+        from z3 import z3core
+        conv = getattr(self.solver, "converter", None)
+        if self.context is None or conv is None:
+            return   # z3's global context lives on: leave its terms alone
+        ref = self.context.ref()
+        memo, conv.memoization = conv.memoization, {}
+        for ast in memo.values():
+            z3core.Z3_dec_ref(ref, ast)
+
+
+def _value(mgr, conv, v):
+    """A pySMT constant of the z3 value ``v`` of any sort."""
+    import z3
+    if z3.is_true(v) or z3.is_false(v):
+        return mgr.Bool(z3.is_true(v))
+    if z3.is_int_value(v):
+        return mgr.Int(v.as_long())
+    if z3.is_rational_value(v):
+        return mgr.Real(Fraction(v.numerator_as_long(), v.denominator_as_long()))
+    return conv.back(v)
 
 
 class CVC5Session(_PysmtNative):
