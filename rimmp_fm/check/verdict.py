@@ -63,6 +63,9 @@ SEE_FAILURES = "see the failures"
 NO_SOLVERS = "no solvers were run"
 NOTHING_CLAIMED = "nothing is claimed"
 SKIPPED = "not checked: its file failed an earlier check"
+#: a part that rests on no refuted pair: nothing was re-run, and nothing had to be
+NOTHING_TO_CONFIRM = ("nothing to confirm: the counter-strategy relies on no refuted pair "
+                      "(the trusted core's strategy check found none it needs)")
 
 
 def budget_note(budget: float | None, what: str = "this re-run") -> str:
@@ -131,14 +134,18 @@ def rerun_verdict(r: Rerun, budget: float | None) -> tuple[Verdict, str]:
 
 def pairs_verdict(used: int, bad: int, late: int, budget: float | None
                   ) -> tuple[Verdict, str]:
-    """The refuted pairs a counter-strategy relies on, from their re-runs."""
+    """The refuted pairs a counter-strategy relies on, from their re-runs.  With no
+    pair (``used == 0``) nothing was re-run: that is no confirmation, and is not said
+    to be one; the part holds because the strategy check needs no pair."""
+    if not used:
+        return Verdict.CERTIFIED, NOTHING_TO_CONFIRM
     if bad:
         return Verdict.FAILED, f"{bad} pair(s) not confirmed"
     if late:
         return Verdict.NOT_RECHECKED, (
             f"{used - late} of {used} pair(s) re-run now and unsat on two solvers; "
             + budget_note(budget, "the rest"))
-    return Verdict.CONFIRMED, "every pair re-run now: unsat on two solvers"
+    return Verdict.CONFIRMED, f"every one of the {used} pair(s) re-run now: unsat on two solvers"
 
 
 def resting_on(own: tuple[Verdict, str], parts: Sequence[Verdict]) -> tuple[Verdict, str]:
@@ -209,4 +216,4 @@ def shown(s: object) -> str:
 __all__ = ["Verdict", "AuditFailure", "failure", "ClaimVerdict", "Rerun", "witness",
            "rerun_verdict", "pairs_verdict", "resting_on", "missing", "on_bad_files", "fully_checked",
            "exit_code", "shown", "budget_note", "SEE_FAILURES", "NO_SOLVERS",
-           "NOTHING_CLAIMED", "SKIPPED"]
+           "NOTHING_CLAIMED", "NOTHING_TO_CONFIRM", "SKIPPED"]

@@ -197,13 +197,20 @@ def claims(ev: Evidence) -> str:
             f'</thead><tbody>{"".join(rows)}</tbody></table>{_checked(ev)}</section>')
 
 
+#: the marker of a note: a step skipped, a fall-back or the bundle's own record (never ✔)
+NOTE_SYMBOL = "ℹ"
+
+
 def _checked(ev: Evidence) -> str:
     items = ev.audit.get("checked") or []
-    if not items:
+    notes = ev.audit.get("notes") or []
+    if not items and not notes:
         return ""
     return (f'<details class="checked"><summary>what the audit checked ({len(items)} items, '
-            'as it prints them)</summary><ul>'
-            + "".join(f"<li>✔ {escape(str(c))}</li>" for c in items) + "</ul></details>")
+            f'{len(notes)} notes, as it prints them)</summary><ul>'
+            + "".join(f"<li>✔ {escape(str(c))}</li>" for c in items)
+            + "".join(f'<li class="note">{NOTE_SYMBOL} note: {escape(str(c))}</li>'
+                      for c in notes) + "</ul></details>")
 
 
 # ------------------------------------------------------------------ the claim in words

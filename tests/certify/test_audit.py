@@ -22,7 +22,9 @@ def test_every_committed_bundle_passes_the_audit(name):
     text = "\n".join(res.checked)
     assert "sha256 of all" in text and "re-loaded" in text
     assert "lemmas re-checked exactly by the trusted core" in text
-    assert "no lemma set needs a solver" in text          # every set is certified
+    # every set is certified: said as a note (nothing ran), never as a passed check
+    assert "no lemma set needs a solver" in "\n".join(res.notes)
+    assert "no lemma set needs a solver" not in text
     claims = {c["id"]: c for c in res.claims}
     verdicts = {(v.claim, v.statement): str(v.verdict) for v in res.verdicts}
     assert res.verdicts and set(verdicts.values()) <= {"certified", "confirmed"}

@@ -121,6 +121,74 @@ def test_a_strategy_that_failed_its_hash_is_not_certified(tmp_path):
     assert [str(v.verdict) for v in res.verdicts if v.claim == "mission"] == ["failed"]
 
 
+def test_a_skipped_step_is_a_note_never_an_ok_line():
+    """--no-lemmas skips the lemma solver runs: the audit says so as a note (its own
+    marker and word, in the text and in the JSON's "notes"), never as a passed check."""
+    res = rimmp_fm.audit(CERTS / "relay", lemmas=False)
+    assert any("lemma solver runs skipped" in n for n in res.notes), res.lines()
+    assert not any("skipped" in c for c in res.checked)
+    lines = [ln for ln in res.lines() if "skipped" in ln]
+    assert lines and all(ln.startswith("  note  ") for ln in lines), lines
+    data = res.to_json()
+    assert any("skipped" in n for n in data["notes"])
+    assert not any("skipped" in c for c in data["checked"])
+
+
+def test_the_report_shows_notes_with_their_own_marker_not_a_check_mark(tmp_path):
+    from rimmp_fm.report.sections import NOTE_SYMBOL, _checked
+    from types import SimpleNamespace
+    ev = SimpleNamespace(audit={"checked": ["sha256 of all 3 files matches the manifest"],
+                                "notes": ["lemma solver runs skipped (--no-lemmas)"]})
+    html = _checked(ev)
+    assert f"✔ sha256 of all" in html
+    assert f"{NOTE_SYMBOL} note: lemma solver runs skipped" in html
+    assert "✔ lemma solver runs skipped" not in html
+
+
+def test_zero_refuted_pairs_are_nothing_to_confirm_not_a_confirmation():
+    from rimmp_fm.check.verdict import Verdict, pairs_verdict
+    verdict, detail = pairs_verdict(0, 0, 0, None)
+    assert verdict != Verdict.CONFIRMED
+    assert "nothing to confirm" in detail and "re-run now" not in detail
+    verdict, detail = pairs_verdict(3, 0, 0, None)
+    assert verdict == Verdict.CONFIRMED and "3 pair(s) re-run now" in detail
+
+
+def test_a_certified_lemma_set_tells_the_bundles_confirmation_from_the_audits_work(tmp_path):
+    """The solvers' confirmation of a certified lemma set is the bundle's record: the
+    audit says what it did itself (the certificates) and notes what the bundle records
+    ("now": when it was built, not re-run here), never repeating "confirmed ... now" as
+    its own."""
+    res = rimmp_fm.audit(CERTS / "zigzag", use_solvers=False)
+    [v] = [v for v in res.verdicts if v.claim == "braking invariant (universal)"]
+    assert v.detail.endswith("in this audit")
+    [n] = [n for n in res.notes if n.startswith("braking invariant (universal)")]
+    assert "the bundle records the release's confirmation by z3 and cvc5" in n
+    assert "did not re-run" in n
+    # the robot's lemmas record no confirmation: nothing to tell apart
+    assert not any(n.startswith("braking invariant (robot R1)") for n in res.notes)
+    # a bundle whose universal lemmas say "confirmed ... now" (the bundle's word)
+    b = copy_bundle("zigzag", tmp_path)
+    claims = json.loads((b / "manifest.json").read_text())["claims"]
+    i = next(i for i, c in enumerate(claims) if c["id"] == "braking invariant (universal)")
+
+    def now(m):
+        c = m["claims"][i]
+        c["confirmed"] = "now"
+        c["statement_by"] = c["statement_by"].replace(" at release", " now")
+    edit_json(b / "manifest.json", now)
+    edit_json(b / "lemmas/results.json", lambda r: [
+        row.update(confirmed="now") for row in r["lemmas"] if row["scope"] == "universal"])
+    _rewrite_readme(b)
+    rehash(b)
+    res = rimmp_fm.audit(b, use_solvers=False)
+    assert res.exit_code == 0, res.lines()
+    [n] = [n for n in res.notes if n.startswith("braking invariant (universal)")]
+    assert "confirmed these lemmas when it was built" in n and "bundle's word" in n
+    assert not any("now" in c for c in res.checked)
+    assert not any("now" in v.detail for v in res.verdicts)
+
+
 # ------------------------------------------------------------ the audit's own schedule
 def _two_problem_bundle(tmp_path):
     """zigzag with a second, expensive problem (horizon 256, truly without a plan) whose
@@ -355,7 +423,7 @@ def test_the_lemma_re_runs_get_a_line_even_when_the_budget_runs_out():
     (here: nothing needed a solver, the core decided every lemma set), and a lemma set
     certified by its certificates stays certified."""
     res = rimmp_fm.audit(CERTS / "relay", solver_budget=1e-6)
-    said = [c for c in res.checked if "lemma set needs a solver" in c
+    said = [c for c in res.notes if "lemma set needs a solver" in c
             or "lemma re-runs on the solvers" in c]
     assert said == ["no lemma set needs a solver: each is decided by the trusted core"], \
         res.lines()

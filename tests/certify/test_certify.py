@@ -161,7 +161,7 @@ def test_undischarged_lemmas_are_reported_as_such(tmp_path):
     readme = (res.path / "README.txt").read_text()
     assert "unknown    lemmas/universal-L1_margin.smt2" in readme
     audit = rimmp_fm.audit(res.path, jobs=2)
-    assert audit.ok and any("no lemma set needs a solver" in c for c in audit.checked)
+    assert audit.ok and any("no lemma set needs a solver" in c for c in audit.notes)
 
 
 def test_lemma_claims_say_which_confirmation_was_done(tmp_path):

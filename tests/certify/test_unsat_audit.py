@@ -73,7 +73,10 @@ def test_a_missing_certificate_list_falls_back_to_two_solvers_and_says_so(tmp_pa
     res = rimmp_fm.audit(b, use_solvers=False)
     assert res.ok, res.lines()
     assert _verdicts(res)["no plan with K < 10"][0] == "not re-checked"
-    assert any("falls back to two solvers" in line for line in res.checked)
+    assert any("falls back to two solvers" in line for line in res.notes)
+    # a fall-back is a note, never a passed check: not in "checked", not printed "ok"
+    assert not any("falls back" in line for line in res.checked)
+    assert [ln for ln in res.lines() if "falls back" in ln][0].startswith("  note  ")
 
 
 def test_a_certificate_beyond_the_limits_makes_the_bundle_malformed():

@@ -112,7 +112,10 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
                       f"{SKIPPED.removeprefix('not checked: ')}: {', '.join(skipped)}")
         elif got == "certified" and not c.refuted_by:
             a.verdict(c.id, _statement(c), Verdict.CERTIFIED,
-                      "every lemma re-checked exactly by the trusted core")
+                      "every lemma re-checked exactly by the trusted core in this audit")
+            said = recorded_confirmation(c)
+            if said:
+                a.note(f"{c.id}: {said}")
         elif got == "refuted" and c.refuted_by and \
                 dict(c.counterexample) != core.counterexamples.get(c.scope):
             a.fail(B.MANIFEST, "the claim's counterexample is not the one the trusted core "
@@ -127,7 +130,7 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
             a.verdict(c.id, _statement(c), Verdict.FAILED, "see the failures")
     claims = [c for c in claims if not c.certified and c.status != "not instantiated"]
     if not a.do_lemmas:
-        a.ok("lemma solver runs skipped")
+        a.note("lemma solver runs skipped (--no-lemmas or --no-solvers)")
         _verdicts(a, claims, Verdict.NOT_RECHECKED if static_ok else Verdict.FAILED,
                   "no solvers were run" if static_ok else "see the failures")
         return
@@ -136,7 +139,7 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
     files = [rel for rel in sorted(set(want) & set(rows))
              if want[rel].scope in asked and (a.dir / rel).is_file()]
     if not files:
-        a.ok("no lemma set needs a solver: each is decided by the trusted core")
+        a.note("no lemma set needs a solver: each is decided by the trusted core")
         return
     runs = discharge([a.dir / rel for rel in files], [EXPECT] * len(files),
                      a.solvers, a.timeout, a.jobs, deadline=a.deadline())
@@ -206,6 +209,21 @@ def _check_kyx(a, entries) -> None:
                     "spec (regenerated and compared byte for byte)")
     else:
         a.ok(f"{KYX} is the archive rimmp-fm derives from the spec")
+
+
+def recorded_confirmation(c) -> str:
+    """What a certified lemma set's solver confirmation is: the bundle's record, told
+    apart from what this audit did (its own work is the certificate check)."""
+    solvers = " and ".join(c.solvers) or "no solver"
+    if c.confirmed == "now":
+        return (f"the bundle records that {solvers} confirmed these lemmas when it was "
+                "built ('confirmed ... now' is the bundle's word); this audit did not re-run "
+                "them (the lemma set rests on its certificates)")
+    if c.confirmed == "at release":
+        return (f"the bundle records the release's confirmation by {solvers}; this audit "
+                "checked that the recorded answers are the release record's for these "
+                "texts, and did not re-run the solvers")
+    return ""
 
 
 def _statement(c) -> str:

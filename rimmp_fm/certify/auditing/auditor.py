@@ -40,10 +40,10 @@ from ...check import reader as R
 from ...check import records as REC
 from ...check.claims import Claim, LemmaClaim, MissionClaim, ProblemClaim
 from ...check.limits import LIMITS, AuditLimits
-from ...check.verdict import (NO_SOLVERS, NOTHING_CLAIMED, SEE_FAILURES, AuditFailure,
-                             ClaimVerdict, Verdict, budget_note, exit_code, fully_checked,
-                             missing, on_bad_files, pairs_verdict, rerun_verdict, resting_on,
-                             shown, witness)
+from ...check.verdict import (NO_SOLVERS, NOTHING_CLAIMED, NOTHING_TO_CONFIRM, SEE_FAILURES,
+                             AuditFailure, ClaimVerdict, Verdict, budget_note, exit_code,
+                             fully_checked, missing, on_bad_files, pairs_verdict, rerun_verdict,
+                             resting_on, shown, witness)
 from ...status import CheckStatus, GameStatus, SolverStatus
 from ..bundle import bundle as B
 
@@ -54,7 +54,9 @@ SOLVERS = ("z3", "cvc5")
 class AuditResult:
     """``status``: passed / failed / malformed (no check failed / some did / the
     bundle is unreadable); ``failures``: every (file, claim, reason); ``verdicts``:
-    one per claim part; ``checked``: what was verified.  ``ok`` means no check
+    one per claim part; ``checked``: what was verified and passed; ``notes``: what
+    was skipped, fell back to a weaker check, or is the bundle's own record rather
+    than this audit's work (never shown as passed).  ``ok`` means no check
     failed; ``fully_checked`` that, besides, every claim part is certified or
     confirmed: only then is ``exit_code`` 0 (3 when a part was not re-checked)."""
 
@@ -62,6 +64,7 @@ class AuditResult:
     status: CheckStatus = CheckStatus.PASSED
     failures: list[AuditFailure] = field(default_factory=list)
     checked: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
     claims: list[dict[str, Any]] = field(default_factory=list)
     verdicts: list[ClaimVerdict] = field(default_factory=list)
     manifest_sha256: str | None = None
@@ -118,6 +121,7 @@ class AuditResult:
             out.append(f"  {v.verdict.upper():<15} {shown(v.claim)}: {shown(v.statement)}"
                        + (f" ({shown(v.detail)})" if v.detail else ""))
         out += [f"  ok    {shown(c)}" for c in self.checked]
+        out += [f"  note  {shown(c)}" for c in self.notes]
         out += [f"  FAIL  {f}" for f in self.failures]
         return out
 
@@ -129,7 +133,7 @@ class AuditResult:
                              for v in self.verdicts],
                 "failures": [{"file": f.file, "claim": f.claim, "reason": f.reason}
                              for f in self.failures],
-                "checked": list(self.checked),
+                "checked": list(self.checked), "notes": list(self.notes),
                 "fully_checked": self.fully_checked, "exit_code": self.exit_code,
                 "not_rechecked": len(self.not_rechecked), "summary": self.summary(),
                 "reruns": [dict(r) for r in self.reruns]}
@@ -213,7 +217,13 @@ class _Audit:
             self.res.fail(f.file, f.reason, f.claim)
 
     def ok(self, what: str) -> None:
+        """``what`` was checked, and passed."""
         self.res.checked.append(what)
+
+    def note(self, what: str) -> None:
+        """``what`` was skipped, fell back to a weaker check, or is what the bundle
+        records rather than what this audit did: said, never shown as passed."""
+        self.res.notes.append(what)
 
     def verdict(self, claim: str, statement: str, verdict: Verdict, detail: str = "") -> None:
         self.res.verdicts.append(ClaimVerdict(claim, statement, verdict, detail))
@@ -345,9 +355,9 @@ class _Audit:
         if not self.do_lemmas or not claims:
             return
         said = ("lemmas re-run on", "no lemma set needs a solver")
-        if not any(w in c for c in self.res.checked for w in said) \
+        if not any(w in c for c in self.res.checked + self.res.notes for w in said) \
                 and not any(f.file.endswith(".smt2") for f in self.res.failures):
-            self.ok("lemma re-runs on the solvers: not every lemma was re-run as recorded "
+            self.note("lemma re-runs on the solvers: not every lemma was re-run as recorded "
                     "within the solver budget (not re-checked; a certified lemma set rests on "
                     "its certificates, not on the solvers)")
 
@@ -504,8 +514,8 @@ class _Audit:
                          "every K refuted by an unsat certificate the trusted core re-checks")
             return True
         if got.fallback:
-            self.ok(f"{c.id}: '{text}' is not certified ({got.reason}): falls back to two "
-                    "solvers")
+            self.note(f"{c.id}: '{text}' is not certified ({got.reason}): falls back to two "
+                      "solvers")
             return False
         self.fail(got.file, f"unsat certificate rejected: {got.reason}", c.id)
         self.verdict(c.id, text, Verdict.FAILED, got.reason)
@@ -648,8 +658,8 @@ class _Audit:
                                 target=r["target"], task=mission.task, limits=self.limits,
                                 usage=self.res.usage)
             if got.fallback:
-                self.ok(f"pair {i}: not certified ({got.reason}): the refuted pairs fall back "
-                        "to two solvers")
+                self.note(f"pair {i}: not certified ({got.reason}): the refuted pairs fall "
+                          "back to two solvers")
                 return False
             if not got.ok:
                 self.fail(got.file, f"unsat certificate of pair {i} rejected: {got.reason}", c.id)
@@ -678,6 +688,9 @@ class _Audit:
                                             f"{got.reason}", c.id)
                 say(Verdict.FAILED, SEE_FAILURES)
                 return True
+        if not used:       # no pair needed: no certificate was what decided it
+            say(Verdict.CERTIFIED, NOTHING_TO_CONFIRM)
+            return True
         say(Verdict.CERTIFIED, f"every one of the {len(used)} pair(s) "
                      f"refuted at every K <= {mission.horizon} by unsat certificates the "
                      "trusted core re-checks")
