@@ -21,8 +21,10 @@ the CLI's spec warnings and :func:`mission.arena.build_arena`) and the audit:
 The first two are :class:`~rimmp_fm.SpecError` at the clause (``FILE:LINE:COL``,
 exit 2): a vacuous mission is refused, never reported realizable.  Stdlib and
 Spot only; the state space is enumerated with :class:`.moves.Moves`, up to
-``max_work`` move evaluations, counted before any is made (beyond that nothing is
-claimed: the question is left undecided rather than answered by a sample).
+``max_work`` move evaluations, counted before any is made.  Beyond that nothing is
+claimed either way: the question is left undecided rather than answered by a sample,
+and :func:`findings` says so with a note (kind ``unchecked``, "not checked (over the
+limit)"), never with the empty list that means "no vacuity found".
 """
 from __future__ import annotations
 
@@ -36,12 +38,13 @@ from ..logic import ast as A
 from .moves import Key, Moves, State, _key, compile_holds
 from .spot_text import spot_text
 
-ERROR, WARNING = "error", "warning"
+ERROR, WARNING, NOTE = "error", "warning", "note"
 
 
 @dataclass(frozen=True)
 class Finding:
-    """One vacuity of a mission: ``kind`` is ``init``, ``assume`` or ``environment``."""
+    """One vacuity of a mission: ``kind`` is ``init``, ``assume`` or ``environment``; or
+    (``unchecked``, a note) the state space was beyond the limit, so it was not checked."""
 
     kind: str
     severity: str
@@ -59,9 +62,17 @@ STUCK = ("the environment has no move from any initial state: it is stuck from t
          "stand still)")
 
 
+def unchecked(mission: Mission, what: str, max_work: int) -> Finding:
+    """The note that the vacuity of ``mission`` was not checked: ``what`` was beyond the
+    limit of ``max_work`` move evaluations (nothing is claimed either way)."""
+    return Finding("unchecked", NOTE, f"vacuity not checked (over the limit): {what} needs "
+                   f"more than {max_work:,} move evaluations, so whether init and the assume "
+                   "can hold was not decided", mission.pos)
+
+
 def findings(mission: Mission | None, max_work: int = 200_000) -> list[Finding]:
-    """Every vacuity of ``mission`` (errors first), or [] when there is none or the
-    state space is beyond ``max_work`` (then nothing is claimed)."""
+    """Every vacuity of ``mission`` (errors first), or [] when there is none.  A state
+    space beyond ``max_work`` is one ``unchecked`` note (nothing is claimed), never []."""
     if mission is None:
         return []
     try:
@@ -69,7 +80,7 @@ def findings(mission: Mission | None, max_work: int = 200_000) -> list[Finding]:
     except ValueError:       # a variable of infinite type: the state space reports it
         return []
     if _product([len(d) for d in mv.domains.values()], max_work) > max_work:
-        return []
+        return [unchecked(mission, "the mission's state space", max_work)]
     # the moves enumerated per state (the product of the domains each command primes),
     # bounded before any is enumerated: a hostile effect may prime every variable
     per_state = sum(_product([len(mv.domains[n]) for n in mv.primed(c)], max_work)
@@ -83,7 +94,8 @@ def findings(mission: Mission | None, max_work: int = 200_000) -> list[Finding]:
                         mission.init.pos if mission.init is not None else mission.pos)]
     env = tuple(mission.environment)
     if len(init) * max(per_state, 1) > max_work:
-        return []
+        return [unchecked(mission, "the environment's moves from the initial states",
+                          max_work)]
     work = 0
     succ: dict[Key, set[Key]] = {}
     for s in init:
@@ -91,14 +103,18 @@ def findings(mission: Mission | None, max_work: int = 200_000) -> list[Finding]:
         work += len(succ[_key(s)])
     if not any(succ.values()):
         return [Finding("environment", WARNING, STUCK, mission.pos)]
-    if mission.assume is None or len(states) * max(per_state, 1) > max_work:
+    if mission.assume is None:
         return []
+    if len(states) * max(per_state, 1) > max_work:
+        return [unchecked(mission, "the assume over every state's environment moves",
+                          max_work)]
     for s in states:
         if _key(s) not in succ:
             succ[_key(s)] = mv.successors(env, s)
             work += len(succ[_key(s)]) + 1
             if work > max_work:
-                return []
+                return [unchecked(mission, "the assume over every state's environment moves",
+                                  max_work)]
     rounds = getattr(mission, "reads", "states") == "rounds"
     if _runs_exist(mission.assume.formula, states, init, succ, rounds) is False \
             and _runs_exist(A.TRUE, states, init, succ, rounds) is True:
@@ -196,7 +212,7 @@ def _nonempty_rounds(aut: Any, want: Any, letter: Any, states: list[State],
 
 def refuse(mission: Mission | None, max_work: int = 200_000) -> list[Finding]:
     """Raise the first error of :func:`findings` as a :class:`SpecError` at its clause;
-    return the warnings."""
+    return the warnings and notes."""
     found = findings(mission, max_work)
     for f in found:
         if f.severity == ERROR:
@@ -204,4 +220,5 @@ def refuse(mission: Mission | None, max_work: int = 200_000) -> list[Finding]:
     return found
 
 
-__all__ = ["Finding", "findings", "refuse", "ERROR", "WARNING", "SpecError"]
+__all__ = ["Finding", "findings", "refuse", "unchecked", "ERROR", "WARNING", "NOTE",
+           "SpecError"]

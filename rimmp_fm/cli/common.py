@@ -20,7 +20,8 @@ def warn(spec, quiet: bool = False) -> None:
 
 def refuse_vacuous(spec, quiet: bool = False) -> None:
     """The core's vacuity rule (:mod:`rimmp_fm.check.vacuity`): a vacuous mission is a
-    spec error (``FILE:LINE:COL``, exit 2); a stuck environment is a warning."""
+    spec error (``FILE:LINE:COL``, exit 2); a stuck environment is a warning, and a
+    mission too large to check is a note that says so."""
     from ..check.vacuity import refuse
     from ..errors import SpecError
     try:
@@ -31,7 +32,7 @@ def refuse_vacuous(spec, quiet: bool = False) -> None:
         return
     for f in found:
         where = f"{spec.file or '<string>'}:{f.pos.line}:{f.pos.column}" if f.pos else spec.file
-        print(f"{where}: warning: {f.message}", file=sys.stderr)
+        print(f"{where}: {f.severity}: {f.message}", file=sys.stderr)
 
 
 def print_json(data) -> None:

@@ -135,5 +135,35 @@ def test_a_state_space_beyond_the_work_bound_is_left_undecided_before_enumeratio
             f"  }}\n  environment {{\n    any: true -> {primes}\n  }}\n"
             "  assume G false\n  guarantee G b0\n}\n")
     t0 = time.process_time()
-    assert findings(load_spec(text).mission) == []
+    assert _unchecked(findings(load_spec(text).mission))
     assert time.process_time() - t0 < 5
+
+
+def _unchecked(found) -> bool:
+    """``found`` is exactly the note that the vacuity was not checked (over the limit)."""
+    return [(f.kind, f.severity) for f in found] == [("unchecked", "note")] and \
+        found[0].message.startswith("vacuity not checked (over the limit)")
+
+
+def test_a_vacuity_check_over_the_limit_says_not_checked_never_no_vacuity():
+    # an empty assume (a real vacuity) beyond each of the three bounds: never [] ("none")
+    text = EMPTY_ASSUME
+    assert _kinds(text) == [("assume", "error", _line(text, "assume"))]
+    mission = load_spec(text).mission
+    said = set()
+    for work in (3, 4, 5):       # the states (4), the initial moves (5), every state's (20)
+        found = findings(mission, max_work=work)
+        assert _unchecked(found), work
+        said.add(found[0].message)
+    assert len(said) == 3        # each bound says which count was over it
+    assert _unchecked(refuse(mission, max_work=3))      # not raised: nothing was decided
+
+
+def test_parse_says_a_mission_too_large_to_check_was_not_checked(tmp_path, capsys):
+    decls = "\n".join(f"  var b{i} : bool" for i in range(19))     # 2^19 > 200,000 states
+    text = (f"spec big\nmission {{\n{decls}\n  init !b0\n  system {{\n    go: true -> true\n"
+            "  }\n  environment {\n    idle: true -> true\n  }\n  guarantee G F b0\n}\n")
+    path = tmp_path / "big.rimmp"
+    path.write_text(text, encoding="utf-8")
+    assert main(["parse", str(path)]) == 0
+    assert f"{path}:2:1: note: vacuity not checked (over the limit)" in capsys.readouterr().err

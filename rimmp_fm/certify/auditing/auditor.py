@@ -431,11 +431,13 @@ class _Audit:
 
     def vacuity(self, name: str) -> None:
         """The core's vacuity rule: a vacuous mission's claims are refused."""
-        from ...check.vacuity import ERROR, findings
+        from ...check.vacuity import ERROR, NOTE, findings
         for v in findings(self.spec.mission):
+            at = f"line {v.pos.line}: " if v.pos is not None else ""
             if v.severity == ERROR:
-                at = f"line {v.pos.line}: " if v.pos is not None else ""
                 self.fail(name, f"{at}{v.message}")
+            elif v.severity == NOTE:        # not checked: said, never taken for "none"
+                self.note(f"{name}: {at}{v.message}")
 
     # ---------------------------------------------------------- 3. claims, files
     def lemma_scopes(self) -> list[str]:
