@@ -32,7 +32,7 @@ from . import reader as R
 from .braking import Lemma, braking_lemmas, false_brake_with_A, robot_params
 from .brakingform import goals, poly
 from .brakingmargin import (MARGIN_ID, coeffs, counterexample, decide, difference,
-                            margin_certificate, margin_lemma, margin_term)
+                            margin_certificate, margin_lemma, margin_term, reduction_failures)
 from .limits import LIMITS, AuditLimits
 from .polycert import FORMAT, Verdict, check_certificate
 from ..status import CheckFailure
@@ -118,7 +118,7 @@ def margin_document(lem: Lemma) -> dict[str, Any]:
     """A margin lemma's certificate: the decision, or the exact counterexample."""
     dec = decide(coeffs(difference(lem)))
     if dec.holds:
-        return margin_certificate(lem, FORMAT)
+        return margin_certificate(lem, FORMAT, dec)
     assert dec.v is not None
     return refutation_doc(lem, counterexample(lem, dec.v))
 
@@ -212,6 +212,10 @@ def audit_lemmas(root: Path, entries: Iterable[tuple[str, Lemma]],
     results.json's lemma rows by file; ``skip``: files already failed, e.g. on their hash)."""
     out = LemmaAudit()
     good, n = 0, 0
+    entries = list(entries)
+    by_scope: dict[str, dict[str, Lemma]] = {}
+    for _, lem in entries:
+        by_scope.setdefault(lem.scope, {})[lem.id] = lem
     for rel, lem in entries:
         n += 1
         scope = lem.scope
@@ -236,6 +240,13 @@ def audit_lemmas(root: Path, entries: Iterable[tuple[str, Lemma]],
             doc = read_certificate(root, cf, limits)
             v = certificate_verdict(lem, doc, f"certificate of {lem.id} ({scope})")
             status, bad = v.status, v.failures
+            if status == "certified" and lem.margin is not None:
+                # "D >= 0 gives the lemma from L2c": the reduction is checked, not assumed
+                why = reduction_failures(lem, by_scope[scope])
+                if why:
+                    status, bad = "failed", [CheckFailure("cert-margin", cf, "the margin "
+                                             "lemma does not reduce to L2c: " + w)
+                                             for w in why]
             if status == "refuted" and isinstance(doc, dict):
                 values = doc["refutation"]["values"]
                 out.counterexamples[scope] = {**{k: str(x) for k, x in
@@ -264,8 +275,8 @@ def audit_lemmas(root: Path, entries: Iterable[tuple[str, Lemma]],
                 out.scopes[scope] = "refuted"
     if good == n:
         out.passed.append(f"{good} lemmas re-checked exactly by the trusted core ({CHECKER}; "
-                          "identities expanded; margins decided by Sturm sequences): as "
-                          "recorded")
+                          "identities expanded; margins decided by Sturm sequences and "
+                          "their reduction to L2c checked): as recorded")
     typo = false_brake_with_A()
     if REFUTATION in skip:
         return out

@@ -22,7 +22,11 @@ E = c·∏ f_k^k; only the odd powers change sign, so with O = ∏_{k odd} f_k
 (square-free, O(0) ≠ 0) D ≥ 0 on [0, ∞) iff O has no root in (0, ∞) —
 counted by a Sturm sequence, V(0) − V(+∞) — and E(0) > 0.  When D ≥ 0 the
 margin lemma follows from the robot's L2c (d > M(v) ≥ S(v) is L2c's guard),
-which the same scope certifies; when not, :func:`decide` gives an exact
+which the same scope certifies.  That reduction is checked here too, not taken
+on trust (:func:`reduction_failures`, exact): the margin lemma's conclusion is
+L2c's, every other hypothesis of L2c is one of the margin lemma's or the
+conclusion of L2a (whose hypotheses are the margin lemma's) or of the identity
+L2b, and the two guards differ by exactly 2B·D(v) with B > 0.  When not, :func:`decide` gives an exact
 rational v ≥ 0 with D(v) < 0 (bisection on the Sturm counts), and
 :func:`counterexample` the point a = A, t = ε, d just above M(v) that breaks
 the lemma, checked like every refutation (:func:`.polycert.check_refutation`).
@@ -100,6 +104,57 @@ def difference(lem: Lemma) -> Poly:
     p = _P(lem.params)
     S = poly(p.SB(v)) * (1 / (2 * Fraction(lem.params["B"])))
     return poly(lem.margin) - S
+
+
+# ------------------------------------------------------------ the reduction to L2c
+def reduction_failures(lem: Lemma, scope: Mapping[str, Lemma]) -> list[str]:
+    """Why the margin lemma ``lem`` does not follow from its scope's L2a, L2b and L2c
+    (``scope``: that scope's lemmas by id) and D(v) ≥ 0 on v ≥ 0; [] if it does.
+
+    Checked exactly, from the lemmas as built (terms compared structurally, the two
+    guards as polynomials): with L2a (its hypotheses ⊆ the margin lemma's), L2b (an
+    identity) and 2B·d > 2B·M(v) = 2B·S(v) + 2B·D(v) ≥ 2B·S(v) (B > 0, v ≥ 0 a
+    hypothesis), every hypothesis of L2c holds, so its conclusion — the margin
+    lemma's — does.  The decision D ≥ 0 itself is :func:`decide`'s."""
+    if lem.margin is None or lem.params is None:
+        return [f"{lem.id} is not a custom margin's lemma"]
+    got = {u: scope.get(u) for u in USES}
+    missing = [u for u, x in got.items() if x is None or x.scope != lem.scope]
+    if missing:
+        return [f"the reduction needs {', '.join(missing)} of the same scope"]
+    l2a, l2b, l2c = (got[u] for u in USES)
+    assert l2a is not None and l2b is not None and l2c is not None
+    out = []
+    if l2c.conclusion != lem.conclusion:
+        out.append("the margin lemma's conclusion is not L2c's")
+    if l2b.hypotheses:
+        out.append("L2b is not an identity (it has hypotheses)")
+    mine = {h for _, h in lem.hypotheses}
+    if not {h for _, h in l2a.hypotheses} <= mine:
+        out.append("L2a's hypotheses are not all the margin lemma's")
+    guards = [h for label, h in l2c.hypotheses if label == "d > S(v)"]
+    own = [h for label, h in lem.hypotheses if label == "d > M(v)"]
+    if len(guards) != 1 or len(own) != 1:
+        return out + ["the guards d > S(v) (L2c) and d > M(v) (the margin's) are not "
+                      "one hypothesis each"]
+    rest = [h for label, h in l2c.hypotheses if label != "d > S(v)"
+            and h not in mine and h not in (l2a.conclusion, l2b.conclusion)]
+    if rest:
+        out.append(f"{len(rest)} hypothesis(es) of L2c neither the margin lemma's nor "
+                   "L2a's or L2b's conclusion")
+    g, m = guards[0], own[0]
+    B = Fraction(lem.params["B"])
+    if g.op != ">" or m.op != ">" or len(g.args) != 2 or len(m.args) != 2:
+        return out + ["the guards are not strict comparisons"]
+    if poly(g.args[0]) != poly(m.args[0]):
+        out.append("the guards compare different left-hand sides")
+    if poly(m.args[1]) - poly(g.args[1]) != difference(lem) * (2 * B):
+        out.append("the margin's guard is not L2c's plus 2B·(M(v) - S(v))")
+    if not B > 0:
+        out.append("B is not positive")
+    if ge(v, 0) not in mine:
+        out.append("v >= 0 is not a hypothesis of the margin lemma")
+    return out
 
 
 # ------------------------------------------------------------ one variable, exactly
@@ -293,11 +348,12 @@ def counterexample(lem: Lemma, at: Fraction) -> dict[str, Fraction]:
             "d1": dd - (at * eps + A * eps * eps / 2) - V * eps}
 
 
-def margin_certificate(lem: Lemma, fmt: str) -> dict[str, Any]:
+def margin_certificate(lem: Lemma, fmt: str, dec: Decision | None = None) -> dict[str, Any]:
     """The certificate document of a margin lemma: its difference D(v) and the decision
-    (the core re-derives both from the spec and compares, :func:`check_margin`)."""
+    (the core re-derives both from the spec and compares, :func:`check_margin`);
+    ``dec``: the decision of D when the caller has it already (it is not made twice)."""
     D = difference(lem)
-    dec = decide(coeffs(D))
+    dec = dec if dec is not None else decide(coeffs(D))
     return {"format": fmt, "lemma": lem.id, "scope": lem.scope,
             "margin": {"difference": D.to_json(), "decision": dec.to_json(), "uses": list(USES),
                        "form": "M(v) - S(v) >= 0 for every v >= 0 gives the lemma from "
@@ -312,4 +368,5 @@ def describe(values: Mapping[str, Fraction]) -> str:
 
 
 __all__ = ["describe", "MARGIN_ID", "USES", "margin_term", "margin_lemma", "difference", "coeffs",
-           "decide",           "Decision", "counterexample", "margin_certificate", "sturm", "cauchy_bound", "value"]
+           "decide", "Decision", "counterexample", "margin_certificate", "reduction_failures",
+           "sturm", "cauchy_bound", "value"]

@@ -238,3 +238,84 @@ def test_a_refuted_scopes_counterexample_must_be_the_one_the_core_rechecked(tmp_
     assert not res.ok
     assert any("counterexample is not the one the trusted core re-checked" in f.reason
                for f in res.failures), res.lines()
+
+
+# ------------------------------------------------------------ the reduction to L2c, checked
+def _scope(margin: str):
+    """The margin lemma of ``margin`` and its scope's lemmas by id."""
+    spec = rimmp_fm.load_spec(SPEC.format(margin=margin))
+    entries, _ = lemma_set(spec)
+    lem = next(lem for _, lem in entries if lem.id == MARGIN_ID)
+    return lem, {x.id: x for _, x in entries if x.scope == lem.scope}, entries
+
+
+@pytest.mark.parametrize("name", SOUND)
+def test_a_sound_margins_reduction_to_l2c_is_checked_exactly(name):
+    from rimmp_fm.check.brakingmargin import reduction_failures
+    lem, scope, _ = _scope(SOUND[name])
+    assert reduction_failures(lem, scope) == []
+
+
+def test_a_reduction_that_does_not_hold_is_refused():
+    """"D >= 0 gives the lemma from L2c" is checked, not assumed: without L2c, with an
+    L2c whose conclusion or guard is another, or a margin guard that is not d > M(v),
+    the reduction fails."""
+    import dataclasses
+    from rimmp_fm.check.brakingmargin import reduction_failures
+    from rimmp_fm.check.brakingterm import gt, num, sym
+    lem, scope, _ = _scope(SOUND["the seed's margin plus half a metre"])
+    l2c = scope["L2c_accel_step"]
+    assert "L2c_accel_step" in reduction_failures(
+        lem, {k: x for k, x in scope.items() if k != "L2c_accel_step"})[0]
+    other = dataclasses.replace(l2c, conclusion=gt(sym("d1"), num(0)))
+    assert any("conclusion is not L2c's" in w
+               for w in reduction_failures(lem, {**scope, "L2c_accel_step": other}))
+    weaker = dataclasses.replace(lem, hypotheses=tuple(
+        (label, gt(sym("d"), num(0)) if label == "d > M(v)" else h)
+        for label, h in lem.hypotheses))
+    assert any("not L2c's plus 2B" in w for w in reduction_failures(weaker, scope))
+
+
+def test_the_audit_refuses_a_margin_whose_reduction_is_not_in_its_scope(tmp_path):
+    """The core's lemma audit of a sound margin's scope certifies it; the same scope
+    with L2c taken out certifies the margin no more (its reduction rests on L2c)."""
+    import json
+    from rimmp_fm.check.brakingaudit import (audit_lemmas, cert_file, has_certificate_file,
+                                             identity_row)
+    lem, _, entries = _scope(SOUND["the seed's margin"])
+    rows = {}
+    for rel, x in entries:
+        if x.scope != lem.scope:
+            continue
+        if not has_certificate_file(x):
+            rows[rel] = {"certificate": identity_row()}
+        else:
+            (tmp_path / cert_file(rel)).parent.mkdir(parents=True, exist_ok=True)
+            (tmp_path / cert_file(rel)).write_text(json.dumps(certs.certificate_for(x)))
+            rows[rel] = {"certificate": {"status": "certified", "file": cert_file(rel)}}
+    mine = [(rel, x) for rel, x in entries if x.scope == lem.scope]
+    skip = frozenset({"lemmas/universal-F3_brake_with_A.refutation.json"})
+    ok = audit_lemmas(tmp_path, mine, rows, skip)
+    assert ok.scopes == {lem.scope: "certified"}, ok.failures
+    cut = [(rel, x) for rel, x in mine if x.id != "L2c_accel_step"]
+    bad = audit_lemmas(tmp_path, cut, rows, skip)
+    assert bad.scopes == {lem.scope: "failed"}
+    assert any("does not reduce to L2c" in reason for _, reason, _ in bad.failures)
+
+
+def test_a_margins_certificate_is_decided_once(monkeypatch):
+    """margin_document decides D(v) >= 0 once and writes that decision (it used to
+    decide, then decide again inside margin_certificate)."""
+    from rimmp_fm.check import brakingaudit, brakingmargin
+    calls = []
+    real = brakingmargin.decide
+
+    def counted(D, *args, **kwargs):
+        calls.append(tuple(D))
+        return real(D, *args, **kwargs)
+    monkeypatch.setattr(brakingmargin, "decide", counted)
+    monkeypatch.setattr(brakingaudit, "decide", counted)
+    lem = margin_lemma(SOUND["the seed's margin"])
+    doc = brakingaudit.margin_document(lem)
+    assert doc["margin"]["decision"]["holds"] is True
+    assert len(calls) == 1
