@@ -73,15 +73,18 @@ Point = tuple[Fraction, Fraction]
 HalfPlane = tuple[Fraction, Fraction, Fraction, bool]   # (hx, hy, c, strict)
 
 
-def _edges(vertices: Sequence[Any]) -> list[tuple[Fraction, Fraction, Fraction]]:
-    """(nx, ny, c) with interior n·p <= c for each edge, whatever the orientation."""
+def edges(vertices: Sequence[Any]) -> list[tuple[Fraction, Fraction, Fraction]]:
+    """(nx, ny, c) with interior n·p <= c for each edge, whatever the orientation (the
+    plan checker's and the unsat encoder's, :mod:`.unsat_encode`).  A repeated vertex
+    gives no half-plane: n = 0 would hold everywhere and "separate" anything."""
     vs = [(Fraction(x), Fraction(y)) for x, y in vertices]
     area2 = sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(vs, vs[1:] + vs[:1]))
     sign = 1 if area2 > 0 else -1
     out = []
     for a, b in zip(vs, vs[1:] + vs[:1]):
         nx, ny = sign * (b[1] - a[1]), sign * (a[0] - b[0])
-        out.append((nx, ny, nx * a[0] + ny * a[1]))
+        if nx or ny:
+            out.append((nx, ny, nx * a[0] + ny * a[1]))
     return out
 
 
@@ -118,7 +121,7 @@ def _in_hp(hp: HalfPlane, p: Point) -> bool:
 # ------------------------------------------------------------ formulas
 def _inside_atoms(vertices: Sequence[Any], pos: SourcePos | None) -> A.Formula:
     return A.And(tuple(A.Cmp("<=", A.Add(A.Mul(A.Num(nx), A.Var(PX)), A.Mul(A.Num(ny), A.Var(PY))),
-                             A.Num(c), pos=pos) for nx, ny, c in _edges(vertices)))
+                             A.Num(c), pos=pos) for nx, ny, c in edges(vertices)))
 
 
 def _ground(f: A.Formula, regions: Mapping[str, Sequence[Any]]) -> A.Formula:
@@ -288,7 +291,7 @@ class _Checker:
         if self.spec.workspace is None:
             self.fail(None, "the spec has no workspace")
             return
-        ws = _edges(self.spec.workspace.polygon.vertices)
+        ws = edges(self.spec.workspace.polygon.vertices)
         obstacles = [(o.name, [(Fraction(x), Fraction(y)) for x, y in o.polygon.vertices])
                      for o in self.spec.obstacles]
         for k, p in enumerate(self.points):

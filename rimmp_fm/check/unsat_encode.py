@@ -52,6 +52,7 @@ from typing import Any, Mapping, Sequence
 from ..lang.model import PX, PY, Problem, Spec, Task
 from ..logic import ast as A
 from ..logic.types import BoolType, EnumType, IntType
+from .plan import edges
 from .unsat_cnf import TRUE, Atom, Cnf, Query, atom_id, atom_key, digest
 
 MAX_INT_DOMAIN = 256      # an integer variable with more values is not encoded
@@ -73,19 +74,6 @@ def norm_lower(hx: Fraction, hy: Fraction) -> Fraction:
     k = 14
     # floor(sqrt(a·10^2k / b)) / 10^k <= sqrt(a/b)
     return Fraction(isqrt(a * 10 ** (2 * k) // b), 10 ** k)
-
-
-def edges(vertices: Sequence[Any]) -> list[tuple[Fraction, Fraction, Fraction]]:
-    """(hx, hy, c) with interior h·p <= c for each edge (either orientation)."""
-    vs = [(Fraction(x), Fraction(y)) for x, y in vertices]
-    area2 = sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(vs, vs[1:] + vs[:1]))
-    sign = 1 if area2 > 0 else -1
-    out = []
-    for a, b in zip(vs, vs[1:] + vs[:1]):
-        hx, hy = sign * (b[1] - a[1]), sign * (a[0] - b[0])
-        if hx or hy:
-            out.append((hx, hy, hx * a[0] + hy * a[1]))
-    return out
 
 
 Lin = tuple[dict[str, Fraction], Fraction]     # Σ coef·var + const
@@ -593,6 +581,9 @@ def _scale(a: Lin, s: Fraction) -> Lin:
 
 
 def _product(xs: Sequence[int]) -> int:
+    # the same product as lang.limits.product, on purpose: this is the trusted core's
+    # encoding of the question a certificate answers, and it takes none of its rules
+    # from the untrusted loader (here without a cap: the sizes are counted already)
     out = 1
     for x in xs:
         out *= x

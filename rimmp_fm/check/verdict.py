@@ -207,6 +207,8 @@ def exit_code(status: CheckStatus, verdicts: Sequence[ClaimVerdict]) -> int:
 def shown(s: object) -> str:
     """Text from a bundle as it may be printed: control characters (ANSI escapes
     included), lone surrogates and other unprintable characters escaped."""
+    # the rule of errors._printable (spec errors), kept apart on purpose: what the
+    # audit prints of a hostile bundle is the trusted core's own rule
     text = str(s)
     if text.isprintable():
         return text
