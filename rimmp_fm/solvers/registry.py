@@ -128,14 +128,7 @@ def unregister_backend(name: str) -> None:
 
 def available_backends() -> list[str]:
     """Names of the backends whose packages/binaries are installed."""
-    out = []
-    for name in BACKENDS:
-        try:
-            load(name)
-        except SolverNotAvailable:
-            continue
-        out.append(name)
-    return out
+    return [name for name in BACKENDS if _installed(name)]
 
 
 def open_session(name: str, env, logic: str, timeout: float | None = None, **options):
@@ -158,19 +151,33 @@ def explain(req: Requirements, names=None) -> str:
     return "\n".join(f"  {n.ljust(width)}  {why}" for n, why in rows)
 
 
+def _first_fit(req: Requirements, names, capabilities: Callable[[str], Capabilities | None],
+               usable: Callable[[str], bool] = lambda name: True) -> str | None:
+    """The first of ``names`` whose declared capabilities fit ``req`` and that is
+    ``usable`` (installed), or None: the one selection rule of backends and producers."""
+    for name in names:
+        caps = capabilities(name)
+        if caps is not None and not caps.lacks(req) and usable(name):
+            return name
+    return None
+
+
+def _installed(name: str) -> bool:
+    try:
+        load(name)
+    except SolverNotAvailable:
+        return False
+    return True
+
+
 def select_backend(req: Requirements, preference=None) -> str:
     """The first installed backend (in ``preference`` order) that fits ``req``."""
     names = list(preference or BACKENDS)
-    for name in names:
-        info = backend_info(name)
-        if info.capabilities.lacks(req):
-            continue
-        try:
-            load(name)
-        except SolverNotAvailable:
-            continue
-        return name
-    raise BackendError(f"no backend can do this ({_describe(req)}):\n{explain(req, names)}")
+    found = _first_fit(req, names, lambda n: backend_info(n).capabilities, _installed)
+    if found is None:
+        raise BackendError(f"no backend can do this ({_describe(req)}):\n"
+                           f"{explain(req, names)}")
+    return found
 
 
 def _describe(req: Requirements) -> str:
@@ -188,18 +195,18 @@ class ProverInfo:
     like a plugin's entry point, so that it is listed and chosen without being
     imported (it lives above this layer); an instance is one claim's session:
     ``prove(query, timeout)`` per K, in order, returning an object with
-    ``status`` and ``certificate`` (:class:`rimmp_fm.tmp.unsatcert.Proved`)."""
+    ``status`` and ``certificate`` (:class:`rimmp_fm.tmp.unsatcert.Proved`).
+    It ships with rimmp-fm, so there is nothing to install."""
 
     name: str
-    description: str
     capabilities: Capabilities
     entry: str
-    install: str = "pip install rimmp-fm"
 
 
 PROVERS: dict[str, ProverInfo] = {
-    "certify": ProverInfo("certify", "CDCL with an exact simplex on the core's own clauses, "
-                          "writing Farkas lemmas and RUP steps", CAPABILITIES["certify"],
+    # CDCL with an exact simplex on the core's own clauses, writing Farkas lemmas and
+    # RUP steps
+    "certify": ProverInfo("certify", CAPABILITIES["certify"],
                           "rimmp_fm.tmp.unsatcert:Certifier"),
 }
 
@@ -208,13 +215,12 @@ def select_prover(req: Requirements | None = None, preference=None) -> str:
     """The first registered prover (in ``preference`` order) whose capabilities fit
     ``req`` (by default: it proves unsat)."""
     req = req or Requirements(proves_unsat=True)
-    names = list(preference or PROVERS)
-    for name in names:
-        info = PROVERS.get(name)
-        if info is not None and not info.capabilities.lacks(req):
-            return name
-    raise BackendError(f"no certifying producer can do this ({_describe(req)}); the "
-                       f"producers are {', '.join(PROVERS) or 'none'}")
+    found = _first_fit(req, list(preference or PROVERS),
+                       lambda n: PROVERS[n].capabilities if n in PROVERS else None)
+    if found is None:
+        raise BackendError(f"no certifying producer can do this ({_describe(req)}); the "
+                           f"producers are {', '.join(PROVERS) or 'none'}")
+    return found
 
 
 def open_prover(name: str | None = None, **options):
