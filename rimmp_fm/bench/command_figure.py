@@ -2,7 +2,7 @@
 
 Figures (a)–(h) time the parts; this one times what a user waits for, each
 command a child process of its own (wall seconds and CPU seconds of the child
-and its children, :func:`.process_figure._timed`), the commands of one figure
+and its children, :func:`.common.timed`), the commands of one figure
 interleaved round by round so that a change of load slows them alike:
 
 * *start-up*: ``rimmp-check --help`` and ``rimmp-check parse`` on the zigzag
@@ -25,9 +25,9 @@ import tempfile
 from pathlib import Path
 from typing import Sequence
 
-from .common import Limits
+from .common import Limits, timed
 from .families import warehouse, zigzag
-from .process_figure import COMMAND, _timed
+from .process_figure import COMMAND
 
 _SPECS = Path(__file__).resolve().parents[2] / "specs"
 #: per-figure timeout of one command (seconds); a command over it is reported, never waited for
@@ -47,7 +47,7 @@ def _rounds(commands: dict[str, list[str]], repeat: int) -> dict[str, list[tuple
     out: dict[str, list[tuple[float, float]]] = {k: [] for k in commands}
     for _ in range(max(1, repeat)):
         for label, argv in commands.items():
-            wall, cpu, run = _timed(argv, TIMEOUT)
+            wall, cpu, run = timed(argv, TIMEOUT)
             if run.returncode != 0:
                 last = (run.stderr.strip().splitlines() or [""])[-1][:160]
                 raise RuntimeError(f"{label}: exit {run.returncode}: {last}")

@@ -70,6 +70,22 @@ __all__ = ["Limits", "forked"]
 BINARIES = {"z3": ("z3",), "yices": ("yices-smt2",), "cvc5": ("cvc5",)}
 
 
+def timed(argv: list[str], timeout: float | None
+          ) -> tuple[float, float, "subprocess.CompletedProcess[str]"]:
+    """(wall s, CPU s of the child and its children, the completed process) of one
+    whole process (``RUSAGE_CHILDREN``: a solver's own processes count)."""
+    import resource
+    import subprocess
+    import time
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    run = subprocess.run(argv, capture_output=True, text=True, timeout=timeout)
+    wall = time.perf_counter() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+    return wall, cpu, run
+
+
 def binary(backend: str) -> str | None:
     """The path of ``backend``'s solver binary (the venv's first, then PATH), or None."""
     for name in BINARIES.get(backend, ()):

@@ -35,6 +35,8 @@ import sys
 import time
 from pathlib import Path
 
+from .common import timed
+
 GAMES_DIR = Path(__file__).parent / "games"
 PHASES = ("arena", "automaton", "product", "solve", "strategy", "check")
 
@@ -64,14 +66,6 @@ def spot_synthesis(formula: str, outputs: list[str]) -> bool:
     return own(formula, outputs)
 
 
-def _wall(cmd: list[str], timeout: float) -> tuple[float, str]:
-    """(wall seconds, first word of stdout) of one whole process."""
-    import subprocess
-    t0 = time.perf_counter()
-    run = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-    return time.perf_counter() - t0, (run.stdout.split() or ["?"])[0]
-
-
 def processes(path: Path, repeat: int = 1, timeout: float = 120.0) -> dict:
     """Whole processes, wall seconds, medians of ``repeat`` interleaved rounds:
     ``rimmp-check synth FILE --quiet --jobs 1`` against Spot's own synthesis of the
@@ -88,9 +82,10 @@ def processes(path: Path, repeat: int = 1, timeout: float = 120.0) -> dict:
     mine, theirs = [], []
     try:
         for _ in range(repeat):
-            mine.append(_wall(rimmp + ["synth", str(path), "--quiet", "--jobs", "1"],
+            mine.append(timed(rimmp + ["synth", str(path), "--quiet", "--jobs", "1"],
                               timeout)[0])
-            dt, answer = _wall(peer, timeout)
+            dt, _, run = timed(peer, timeout)
+            answer = (run.stdout.split() or ["?"])[0]       # the peer's first word
             theirs.append(dt)
     except subprocess.TimeoutExpired:
         return {"proc_error": f"over {timeout:g} s"}

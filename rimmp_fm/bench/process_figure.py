@@ -27,11 +27,10 @@ from __future__ import annotations
 
 import json
 import os
-import resource
-import subprocess
 import sys
 import tempfile
-import time
+
+from .common import timed
 
 #: the command line as the console script runs it (:mod:`rimmp_fm.cli.entry`)
 COMMAND = (sys.executable, "-m", "rimmp_fm.cli.entry")
@@ -40,17 +39,6 @@ COMMAND = (sys.executable, "-m", "rimmp_fm.cli.entry")
 STARTUP = ("import rimmp_fm.cli.main, rimmp_fm.lang.load, rimmp_fm.tmp.itmp\n"
            "from rimmp_fm.solvers import registry\n"
            "registry.load({backend!r})\n")
-
-
-def _timed(argv: list[str], timeout: float | None) -> tuple[float, float, subprocess.CompletedProcess]:
-    """(wall s, CPU s of the child and its children, the completed process)."""
-    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    t0 = time.perf_counter()
-    run = subprocess.run(argv, capture_output=True, text=True, timeout=timeout)
-    wall = time.perf_counter() - t0
-    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
-    return wall, cpu, run
 
 
 def _script(directory: str, k: int) -> str | None:
@@ -79,7 +67,7 @@ def whole_plan(text: str, backend: str = "z3", binary: str | None = None,
         inside: list[float] = []
         k = None
         for _ in range(max(1, repeat)):
-            wall, cpu, run = _timed([*COMMAND, "plan", spec, "--backend", backend, "--json"],
+            wall, cpu, run = timed([*COMMAND, "plan", spec, "--backend", backend, "--json"],
                                     limit)
             if run.returncode != 0:
                 return None
@@ -87,7 +75,7 @@ def whole_plan(text: str, backend: str = "z3", binary: str | None = None,
             k = out["k"]
             proc.append((wall, cpu))
             inside.append(sum(h["seconds"] for h in out["horizons"]))
-            wall, cpu, run = _timed([sys.executable, "-c", STARTUP.format(backend=backend)],
+            wall, cpu, run = timed([sys.executable, "-c", STARTUP.format(backend=backend)],
                                     limit)
             if run.returncode != 0:
                 return None
@@ -95,7 +83,7 @@ def whole_plan(text: str, backend: str = "z3", binary: str | None = None,
         if not k:
             return None
         dump = os.path.join(d, "smt2")
-        _timed([*COMMAND, "plan", spec, "--backend", backend, "--no-incremental",
+        timed([*COMMAND, "plan", spec, "--backend", backend, "--no-incremental",
                 "--kmax", str(k), "--smt2", dump], limit)
         alone: list[tuple[float, float]] = []
         for _ in range(max(1, repeat)):
@@ -104,7 +92,7 @@ def whole_plan(text: str, backend: str = "z3", binary: str | None = None,
                 script = _script(dump, kk)
                 if script is None:
                     return None
-                w, c, run = _timed([binary, script], limit)
+                w, c, run = timed([binary, script], limit)
                 if (run.stdout.split() or ["?"])[0] != want:
                     return None
                 wall, cpu = wall + w, cpu + c
