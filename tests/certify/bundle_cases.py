@@ -9,6 +9,16 @@ ROOT = Path(__file__).resolve().parents[2]
 SPECS = ROOT / "specs"
 CERTS = ROOT / "certificates"
 BUNDLES = sorted(p.name for p in CERTS.iterdir() if (p / "manifest.json").is_file())
+#: the warehouse mission over computed moves with a short horizon: unrealizable, refuted
+#: pairs recorded (each with its unsat certificates)
+WAREHOUSE_H2 = (SPECS / "warehouse.rimmp").read_text().replace("horizon 12", "horizon 2")
+
+
+def warehouse_h2(built_bundle, tmp_path: Path):
+    """The honest WAREHOUSE_H2 bundle (a private copy under ``tmp_path``), built once per
+    session by tests/conftest.py's ``built_bundle``: every test asks it with these
+    arguments, so no test builds it again."""
+    return built_bundle(WAREHOUSE_H2, tmp_path, jobs=1, lemma_timeout=300.0)
 
 
 def copy_bundle(name: str, tmp_path: Path) -> Path:

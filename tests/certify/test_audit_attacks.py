@@ -19,6 +19,7 @@ from rimmp_fm.status import SolverStatus
 from bundle_cases import CERTS, ROOT, SPECS, copy_bundle, edit_json, reasons, strip_unsat
 from bundle_cases import failed_on as _failed_on
 from bundle_cases import rewrite_readme as _rewrite_readme
+from bundle_cases import warehouse_h2
 
 
 def _audit(b, **kw):
@@ -337,12 +338,11 @@ def test_the_cli_prints_the_manifest_sha256_first(tmp_path, capsys):
 
 
 # ------------------------------------------------------------ an honest unrealizable bundle
-WAREHOUSE_H2 = (SPECS / "warehouse.rimmp").read_text().replace("horizon 12", "horizon 2")
 
 
 def test_an_honest_unrealizable_bundle_over_computed_moves_passes_its_own_audit(tmp_path,
                                                                                built_bundle):
-    res = built_bundle(WAREHOUSE_H2, tmp_path, jobs=1, lemma_timeout=300.0)
+    res = warehouse_h2(built_bundle, tmp_path)
     mission = next(c for c in res.claims if c["id"] == "mission")
     assert mission["status"] == "unrealizable" and mission["certified"] is False
     assert mission["refuted_pairs"] > 0 and "refuted.json" in mission["files"]

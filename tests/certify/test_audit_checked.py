@@ -22,8 +22,7 @@ from rimmp_fm.status import SolverStatus
 from bundle_cases import CERTS, ROOT, SPECS, copy_bundle, edit_json, strip_unsat
 from bundle_cases import failed_on as _failed_on
 from bundle_cases import rewrite_readme as _rewrite_readme
-
-WAREHOUSE_H2 = (SPECS / "warehouse.rimmp").read_text().replace("horizon 12", "horizon 2")
+from bundle_cases import warehouse_h2
 
 
 def _cli(*args):
@@ -260,10 +259,8 @@ def test_a_true_claim_not_re_run_in_time_gives_exit_3_never_0(tmp_path):
 
 # ------------------------------------------------------------ hostile case 7
 @pytest.fixture(scope="module")
-def h2_bundle(tmp_path_factory):
-    out = tmp_path_factory.mktemp("h2") / "wh2"
-    rimmp_fm.certify(WAREHOUSE_H2, out, jobs=1, lemma_timeout=300.0)
-    return out
+def h2_bundle(built_bundle, tmp_path_factory):
+    return warehouse_h2(built_bundle, tmp_path_factory.mktemp("h2")).path
 
 
 def test_a_counter_strategy_over_unchecked_refuted_pairs_is_not_certified(h2_bundle,

@@ -14,9 +14,8 @@ import rimmp_fm
 from rimmp_fm.certify.bundle.bundle import rehash
 from rimmp_fm.check.limits import LIMITS, AuditLimits
 
-from bundle_cases import SPECS, copy_bundle, edit_json
+from bundle_cases import SPECS, copy_bundle, edit_json, warehouse_h2
 
-WAREHOUSE_H2 = (SPECS / "warehouse.rimmp").read_text().replace("horizon 12", "horizon 2")
 
 
 @pytest.fixture
@@ -37,8 +36,7 @@ def no_work(monkeypatch):
 def h2_bundle(built_bundle, tmp_path_factory):
     """The honest unrealizable warehouse bundle (horizon 2): refuted pairs recorded
     (built once per session, tests/conftest.py)."""
-    return built_bundle(WAREHOUSE_H2, tmp_path_factory.mktemp("h2"), jobs=1,
-                        lemma_timeout=300.0).path
+    return warehouse_h2(built_bundle, tmp_path_factory.mktemp("h2")).path
 
 
 def _copy(src, tmp_path):

@@ -14,6 +14,8 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 SPECS = ROOT / "specs"
 CERTS = ROOT / "certificates"
+sys.path.insert(0, str(ROOT / "tests" / "certify"))
+from bundle_cases import WAREHOUSE_H2  # noqa: E402  (one definition, tests/certify)
 RUN = [sys.executable, "-m", "rimmp_fm.cli.entry"]
 
 
@@ -48,7 +50,6 @@ def _run(args, tty: bool) -> tuple[int, str, str]:
 
 
 # the warehouse mission over computed moves, short horizon: unrealizable (exit 1)
-WAREHOUSE_H2 = (SPECS / "warehouse.rimmp").read_text().replace("horizon 12", "horizon 2")
 CASES = [
     (["plan", str(SPECS / "zigzag.rimmp")], 0, "deepening  K = "),
     (["audit", str(CERTS / "zigzag"), "--no-solvers"], 0, "audit"),
