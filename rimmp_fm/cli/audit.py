@@ -31,6 +31,11 @@ def register(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.html:     # every output path is checked before the audit's work, not after
+        from pathlib import Path
+
+        from .report import check_outside
+        check_outside(Path(args.html), args.dir)
     from ..certify.auditing.auditor import audit
     from ..check.limits import LIMITS
     budget = LIMITS.solver_seconds if args.solver_budget is None else args.solver_budget

@@ -176,6 +176,22 @@ def test_report_refuses_a_page_inside_the_bundle(tmp_path):
     assert not (b / "page.html").exists()
 
 
+def test_audit_html_inside_the_bundle_is_refused_before_the_audit_runs(tmp_path, monkeypatch,
+                                                                      capsys):
+    """The page's path is checked first (exit 2, a clear error), not after the whole
+    audit: the audit is never started."""
+    import shutil
+    from rimmp_fm.certify.auditing import auditor
+    from rimmp_fm.cli.main import main
+    b = tmp_path / "relay"
+    shutil.copytree(CERTS / "relay", b)
+    started = []
+    monkeypatch.setattr(auditor, "audit", lambda *a, **k: started.append(a) or 1 / 0)
+    assert main(["audit", str(b), "--no-solvers", "--html", str(b / "page.html")]) == 2
+    assert "inside the bundle" in capsys.readouterr().err
+    assert started == [] and not (b / "page.html").exists()
+
+
 def test_audit_html_writes_the_same_page(tmp_path):
     r = _run("audit", str(CERTS / "tug"), "--no-solvers", "--html", str(tmp_path / "a.html"),
              cwd=tmp_path)
