@@ -1,6 +1,12 @@
 """A loop of 20 signals (SIGTERM to the command, SIGINT to its process group, as
 Ctrl-C sends it) during lemma solving: each run exits 143/130 and no process of the
-run (lemma solvers ``certify/braking/_solve.py`` included) is alive 0.1 s after it exited."""
+run (lemma solvers ``certify/braking/_solve.py`` included) is alive once it has exited.
+
+No settling time: the CLI ends *and reaps* every descendant before it exits
+(:func:`rimmp_fm.cli.interrupt.end_children`), and every process of the run is its
+child (the lemma solvers are started by the CLI itself), so the moment ``wait``
+returns each of them is gone; a fixed sleep would only measure how busy the machine
+is."""
 from __future__ import annotations
 
 import random
@@ -57,8 +63,7 @@ def test_no_process_of_the_run_outlives_twenty_interrupts_during_lemma_solving(t
             for p in faults.descendants(proc.pid):
                 seen.setdefault(p.pid, p)
         rc, out, err, _ = _interrupt(proc, sig, seen)
-        time.sleep(0.1)                              # the only settle the test allows
-        left = faults.alive(seen.values())
+        left = faults.alive(seen.values())           # at once: the run reaped them all
         for p in left:                               # do not leave them to the suite
             p.kill()
         assert not left, (i, [p.cmdline() for p in left])
