@@ -103,12 +103,13 @@ class Lemma:
         lines += ["; check 1 (expect sat): the hypotheses hold at the witness",
                   f"; check 2 (expect {self.expect}): hypotheses and the negated conclusion",
                   "(set-info :smt-lib-version 2.6)", "(set-logic QF_NRA)"]
-        lines += [f"(declare-fun {v} () Real)" for v in self.variables]
+        names = self.variables
+        lines += [f"(declare-fun {v} () Real)" for v in names]
         for label, h in self.hypotheses:
             lines.append(f"(assert {to_smt2(h)}) ; {label}")
         lines.append("(push 1)")
         lines.append("(assert (and " + " ".join(f"(= {v} {num_text(self.witness[v])})"
-                                                for v in self.variables) + "))")
+                                                for v in names) + "))")
         lines += ["(check-sat)", "(pop 1)", f"(assert (not {to_smt2(self.conclusion)}))",
                   "(check-sat)", "(exit)"]
         return "\n".join(lines) + "\n"
@@ -305,8 +306,9 @@ def braking_lemmas(params: Mapping[str, Fraction] | None = None,
         lem = Lemma(row["id"], row["title"], row["statement"], tuple(row["hyps"]), row["concl"],
                     {}, scope, dict(params) if params is not None else None, row.get("uses", ()))
         point = {**at, **row["wit"](at)}
+        names = set(lem.variables)        # walks every term: once per lemma, not per key
         out.append(_with_witness(lem, {k: Fraction(x) for k, x in point.items()
-                                       if k in lem.variables}))
+                                       if k in names}))
     return out
 
 

@@ -16,7 +16,6 @@ from __future__ import annotations
 from ..._version import __version__
 from ...check import reader as R
 from ...check.brakingaudit import KYX, audit_lemmas
-from ...check.brakingkyx import archive
 from ...check.claims import confirmation_of
 from ...check.lemmatext import check_lemma_texts
 from ...check.verdict import SKIPPED
@@ -27,7 +26,7 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
     """``a``: the running audit (its spec, directory, fail/ok/verdict, solver options);
     ``claims``: the typed lemma claims (:class:`.claims.LemmaClaim`)."""
     from ...check.verdict import Verdict
-    from ..braking.obligations import EXPECT, lemma_set, results_json, scope_status
+    from ..braking.obligations import EXPECT, results_json, scope_status
     n0 = len(a.res.failures)
     results = a.read(B.RESULTS)
     if results is None:
@@ -40,10 +39,10 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
         a.fail(B.RESULTS, "needs a 'lemmas' list of objects")
         return
     rows = {r.get("file"): r for r in lemma_rows}
-    entries, robots = lemma_set(a.spec)
+    entries, robots = a.lemma_set()
     want = {rel: lem for rel, lem in entries}
-    failures, same = check_lemma_texts(a.dir, {rel: lem.smt2() for rel, lem in entries},
-                                       rows, frozenset(a.bad_files))
+    texts = {rel: lem.smt2() for rel, lem in entries}      # each written out once
+    failures, same = check_lemma_texts(a.dir, texts, rows, frozenset(a.bad_files))
     for f in failures:
         a.fail(f.where, f.detail)
     if not failures and same == len(want):
@@ -92,8 +91,8 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
         a.fail(file, reason, f"braking invariant ({scope})" if scope else None)
     for what in core.passed:
         a.ok(what)
-    _check_kyx(a, entries)
-    _check_confirmation(a, want, rows)
+    _check_kyx(a)
+    _check_confirmation(a, want, rows, texts)
     static_ok = len(a.res.failures) == n0
     # a failure outside the core's per-lemma checks (texts, results.json, the archive)
     # concerns every scope; a certificate that fails concerns its own scope only, so a
@@ -170,7 +169,7 @@ def check_lemmas(a, manifest: dict, claims: list) -> None:
             a.verdict(c.id, _statement(c), Verdict.NOT_RECHECKED, "nothing is claimed")
 
 
-def _check_confirmation(a, want: dict, rows: dict) -> None:
+def _check_confirmation(a, want: dict, rows: dict, texts: dict) -> None:
     """A row confirmed "at release" carries exactly the release record's answers for
     its text; a row confirmed "now" names the solvers whose answers it holds."""
     from ..braking.confirm import AT_RELEASE, NOT_CONFIRMED, NOW, at_release
@@ -180,7 +179,7 @@ def _check_confirmation(a, want: dict, rows: dict) -> None:
             continue
         how = row.get("confirmed")
         if how == AT_RELEASE:
-            rec = at_release(rel, lem.smt2()) if lem.scope == "universal" else None
+            rec = at_release(rel, texts[rel]) if lem.scope == "universal" else None
             if rec is None or row.get("answers") != rec:
                 a.fail(B.RESULTS, f"{rel}: 'confirmed at release', but the release record "
                                   "has other answers for this text (or none)")
@@ -192,9 +191,9 @@ def _check_confirmation(a, want: dict, rows: dict) -> None:
             a.fail(B.RESULTS, f"{rel}: 'confirmed' must be now, at release or not confirmed")
 
 
-def _check_kyx(a, entries) -> None:
+def _check_kyx(a) -> None:
     """The archive is regenerated from the spec copy and compared byte for byte."""
-    want = archive(None, entries)
+    want = a.kyx_text()
     present = (a.dir / KYX).is_file()
     if not want:
         if present:

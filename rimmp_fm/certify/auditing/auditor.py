@@ -207,6 +207,25 @@ class _Audit:
         self.expected: list[str] = []
         self.claim_files: dict[str, list[str]] = {}   # claim id -> the files it rests on
         self.progress = progress            # progress(done, total, what), or None
+        self._lemma_set: tuple[list[Any], list[dict[str, Any]]] | None = None
+        self._kyx: str | None = None
+
+    # ---------------------------------------------------------- derived once per audit
+    def lemma_set(self) -> tuple[list[Any], list[dict[str, Any]]]:
+        """The spec's (bundle path, lemma) entries and robot rows, derived once (the
+        claim table, the files and the lemma step each need them)."""
+        if self._lemma_set is None:
+            from ..braking.obligations import lemma_set
+            self._lemma_set = lemma_set(self.spec)
+        return self._lemma_set
+
+    def kyx_text(self) -> str:
+        """The KeYmaera X archive rimmp-fm derives from the spec ('' when it has none),
+        generated once."""
+        if self._kyx is None:
+            from ...check.brakingkyx import archive      # the core's (what is compared)
+            self._kyx = archive(None, self.lemma_set()[0]) or ""
+        return self._kyx
 
     # ---------------------------------------------------------- plumbing
     def fail(self, file: str, reason: str, claim: str | None = None) -> None:
@@ -441,8 +460,7 @@ class _Audit:
 
     # ---------------------------------------------------------- 3. claims, files
     def lemma_scopes(self) -> list[str]:
-        from ..braking.obligations import lemma_set
-        entries, robots = lemma_set(self.spec)
+        entries, robots = self.lemma_set()
         scopes = list(dict.fromkeys(lem.scope for _, lem in entries))
         return scopes + [f"robot {r['robot']}" for r in robots if r["status"] != "instantiated"]
 
@@ -465,10 +483,8 @@ class _Audit:
     def kyx_files(self) -> list[str]:
         """The KeYmaera X archive, when the spec has a robot whose lemmas are
         instantiated (the hook for its byte-for-byte regeneration check)."""
-        from ..bundle.kyx import archive
-        from ..braking.obligations import KYX, lemma_set
-        entries, _ = lemma_set(self.spec)
-        return [KYX] if archive(None, entries) else []
+        from ..braking.obligations import KYX
+        return [KYX] if self.kyx_text() else []
 
     def needed(self, files: dict[str, str], claims: list[Claim]) -> None:
         have = {c.id for c in claims}
