@@ -209,8 +209,10 @@ SLOW: tuple[str, ...] = (
     "tests/certify/test_audit_checked.py::test_a_lone_surrogate_and_ansi_escapes_are_print*",
     "tests/certify/test_audit_checked.py::test_quiet_still_prints_the_manifest_sha256_and_*",
     "tests/certify/test_audit_checked.py::test_a_bundle_of_long_numbers_from_a_crlf_bom_sp*",
-    # the tally of the tamper property needs every example of it
+    # the tally of the tamper property needs every example of it; the committed crowded's
+    # one case (its megabyte of unsat certificates)
     "tests/certify/test_audit_tamper.py::test_the_tamper_property_ran_every_mutation_of_the_bundle*",
+    "tests/certify/test_audit_tamper.py::test_the_committed_crowdeds_largest_unsat_certificate*",
     # mypy over the strict packages; wheels built
     "tests/test_typing.py::*",
     "tests/lang/test_grammar_package.py::*",

@@ -1,9 +1,16 @@
 """Property: any single edit of a JSON value or list element in any bundle file,
 followed by re-hashing the manifest, is either rejected by the audit or leaves
-a bundle that makes exactly the same claims.  Run over the five committed
-bundles (115 mutations each, 60 for crowded: 520 in all, at least 500 as issue 8
-asks) without solver runs.  A second property reorders the manifest's claims or
-files (no verdict changes) and adds a listed file that no claim needs (refused).
+a bundle that makes exactly the same claims.  Run without solver runs over the
+committed bundles (115 mutations each) and, for a "no plan within K_max" with its
+unsat certificates, over crowded cut to horizon 7 (60 mutations; 520 in all, at
+least 500 as issue 8 asks): every audit re-checks every unsat certificate, and the
+committed crowded's 13 (a megabyte, most of it K = 10..12) would make each example
+the dearest; one case tampers with the committed crowded's largest certificate.
+Each example first draws the kind of file (the manifest, a plan, the strategy,
+results.json, a lemma certificate, an unsat certificate, ...) and then one file of
+that kind, so the few files that carry the claims get as many mutations as the
+many certificates.  A second property reorders the manifest's claims or files (no
+verdict changes) and adds a listed file that no claim needs (refused).
 
 Each bundle's property and its tally run in one process (tests/conftest.py puts
 them in one ``xdist_group``), so the tally counts what that process ran."""
@@ -27,8 +34,10 @@ from rimmp_fm.certify.bundle.bundle import MANIFEST, rehash
 from bundle_cases import BUNDLES, CERTS
 
 PER_BUNDLE = 115
-#: crowded's 13 unsat certificates make each of its audits the dearest (about 1.5 s);
-#: they have a mutation property of their own (tests/check/test_unsat.py)
+#: the property over unsat certificates runs on crowded cut to this horizon (8
+#: certificates, a tenth of the committed 13's bytes; those have a mutation property
+#: of their own, tests/check/test_unsat.py, and one case here)
+SMALL_HORIZON = 7
 FEWER = {"crowded": 60}
 #: issue 8: the tamper property runs at least this many mutations over the bundles
 AT_LEAST = 500
@@ -37,6 +46,18 @@ AT_LEAST = 500
 def examples(name: str) -> int:
     """The mutations the property runs on bundle ``name``."""
     return FEWER.get(name, PER_BUNDLE)
+
+
+def kind(file: str) -> str:
+    """The kind of a bundle file the property draws first: a plan, a lemma certificate,
+    an unsat certificate, or the file itself (the manifest, the strategy, ...)."""
+    if file.endswith(".cert.json"):
+        return "lemma certificate"
+    if file.startswith("unsat/"):
+        return "unsat certificate"
+    if file.startswith("plans/"):
+        return "plan"
+    return file
 
 
 def _json_files(bundle: Path) -> list[str]:
@@ -107,7 +128,8 @@ def _mutate(doc, path, op: str, data, names: list[str]):
     return doc
 
 
-_tally: dict[str, int] = {}
+#: bundle name -> the (kind, file, path, op) of every mutation the property ran here
+_tally: dict[str, list[tuple[str, str, tuple, str]]] = {}
 
 
 def _claims(bundle: Path):
@@ -115,9 +137,10 @@ def _claims(bundle: Path):
 
 
 @functools.lru_cache(maxsize=None)
-def _source(name: str, file: str) -> tuple[bytes, object, tuple, tuple[str, ...]]:
-    """The committed bytes of ``file`` in bundle ``name``, its document, every location in
-    it and its strings, read once per process (every example draws from them)."""
+def _source(name: str | Path, file: str) -> tuple[bytes, object, tuple, tuple[str, ...]]:
+    """The bytes of ``file`` in bundle ``name`` (committed, or a directory), its document,
+    every location in it and its strings, read once per process (every example draws
+    from them)."""
     raw = (CERTS / name / file).read_bytes()
     doc = json.loads(raw)
     return raw, doc, tuple(_locations(doc)), tuple(sorted(set(_strings(doc))))
@@ -125,14 +148,28 @@ def _source(name: str, file: str) -> tuple[bytes, object, tuple, tuple[str, ...]
 
 @pytest.fixture
 def work_copy(tmp_path):
-    """``copy(name)``: one private copy of committed bundle ``name`` for all the examples
-    of a test (each example edits one file and the manifest, and puts both back)."""
-    def copy(name: str) -> Path:
-        b = tmp_path / name
+    """``copy(name)``: one private copy of bundle ``name`` (committed, or a directory)
+    for all the examples of a test (each example edits one file and the manifest, and
+    puts both back)."""
+    def copy(name: str | Path) -> Path:
+        b = tmp_path / Path(name).name
         if not b.exists():
             shutil.copytree(CERTS / name, b)
         return b
     return copy
+
+
+@pytest.fixture(scope="session")
+def small_crowded(tmp_path_factory) -> Path:
+    """crowded with horizon SMALL_HORIZON, certified once per session: "no plan within
+    K_max" with one unsat certificate per K, as the committed crowded, but small."""
+    text = (CERTS / "crowded" / "spec.rimmp").read_text(encoding="utf-8")
+    assert "horizon 12" in text
+    out = tmp_path_factory.mktemp("small-crowded") / "crowded"
+    res = rimmp_fm.certify(text.replace("horizon 12", f"horizon {SMALL_HORIZON}"), out, jobs=1)
+    fill = next(c for c in res.claims if c["id"] == "problem fill")
+    assert fill["kind"] == "no-plan" and len(fill["unsat_certificates"]) == SMALL_HORIZON + 1
+    return out
 
 
 #: the trusted core's pure derivations that every example of one bundle repeats on the
@@ -172,14 +209,15 @@ def _outcome(res) -> tuple:
 
 def test_the_memo_changes_no_audit_result(tmp_path, monkeypatch):
     """The audit with :data:`MEMOIZED` computed once per input says what the plain
-    audit says, on the committed bundle and on copies whose lemma certificate is edited
-    (a memo that handed the edited certificate the original's verdict would accept it)."""
+    audit says, on the committed bundle and on a copy whose lemma certificate is edited
+    (a memo that handed the edited certificate the original's verdict would accept it),
+    each seen before and after the other."""
     src = CERTS / "warehouse"
     cert = "lemmas/universal-L1_margin.cert.json"
     raw, doc, where, _ = _source("warehouse", cert)
     numbers = [p for p in where if _at(doc, p).__class__ is int]
     copies = [src]
-    for i, path in enumerate(numbers[:2]):
+    for i, path in enumerate(numbers[:1]):
         b = tmp_path / f"edited-{i}"
         shutil.copytree(src, b)
         edited = json.loads(raw)
@@ -216,16 +254,43 @@ def test_a_tampered_bundle_is_rejected_or_makes_the_same_claims(name, data, work
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 @given(data=st.data())
 def test_a_tampered_bundle_with_unsat_certificates_is_rejected_or_makes_the_same_claims(
-        name, data, work_copy, core_once):
-    _tamper(name, data, work_copy(name))
+        name, data, work_copy, core_once, small_crowded):
+    _tamper(name, data, work_copy(small_crowded), small_crowded, favour="unsat certificate")
 
 
-def _tamper(name, data, b: Path):
-    src = CERTS / name
+def test_the_committed_crowdeds_largest_unsat_certificate_tampered_is_rejected(tmp_path):
+    """The one crowded case: a step of K = 12's certificate (the largest, beyond the
+    property's horizon) cites another hint; re-hashed, the audit rejects it by name."""
+    b = tmp_path / "crowded"
+    shutil.copytree(CERTS / "crowded", b)
+    cert = b / "unsat/fill/k12.json"
+    doc = json.loads(cert.read_text())
+    step = doc["steps"][len(doc["steps"]) // 2]
+    step[2] = [h + 1 if isinstance(h, int) else h for h in step[2]]
+    cert.write_text(json.dumps(doc))
+    rehash(b)
+    res = rimmp_fm.audit(b, use_solvers=False)
+    assert res.exit_code == 1, res.lines()
+    assert any(f.file == "unsat/fill/k12.json" and f.claim == "problem fill"
+               for f in res.failures), res.failures
+
+
+def _tamper(name, data, b: Path, src: Path | None = None, favour: str | None = None):
+    """One mutation of bundle ``name`` (its copy ``b``; ``src`` where it comes from);
+    ``favour``: a kind drawn as often as all the others together (what the test is for)."""
+    src = src or CERTS / name
     files = _json_files(src)
-    file = data.draw(st.sampled_from(files), label="file")
-    raw, doc, where, names = _source(name, file)
-    path = data.draw(st.sampled_from(where), label="path")
+    kinds = sorted({kind(f) for f in files})
+    if favour is not None:
+        kinds += [favour] * (len(kinds) - 1)
+    # kind, file and location from a seeded Random (replayable, and uniform): hypothesis's
+    # own small draws favour the first indices, so sampled_from left one of crowded's six
+    # kinds out in 60 examples and mutated many a file's first key again and again
+    rnd = data.draw(st.randoms(use_true_random=False), label="where")
+    which = rnd.choice(kinds)
+    file = rnd.choice([f for f in files if kind(f) == which])
+    raw, doc, where, names = _source(src, file)
+    path = rnd.choice(where)
     parent = doc
     for p in path[:-1]:
         parent = parent[p]
@@ -233,7 +298,7 @@ def _tamper(name, data, b: Path):
     # a fresh document from the text: the cached one is never edited
     mutated = _mutate(json.loads(raw), path, op, data, list(names))
     assume(mutated != doc)          # an edit that changes nothing is not a mutation
-    _tally[name] = _tally.get(name, 0) + 1
+    _tally.setdefault(name, []).append((which, file, path, op))
     manifest = (src / MANIFEST).read_bytes()
     try:
         (b / file).write_text(json.dumps(mutated, indent=1, ensure_ascii=False) + "\n")
@@ -250,18 +315,36 @@ def _tamper(name, data, b: Path):
         (b / MANIFEST).write_bytes(manifest)
 
 
+def _configured(name: str) -> int:
+    """The examples the property's own hypothesis settings give bundle ``name`` (what
+    runs, whatever the constants above say)."""
+    test = (test_a_tampered_bundle_with_unsat_certificates_is_rejected_or_makes_the_same_claims
+            if name in FEWER else test_a_tampered_bundle_is_rejected_or_makes_the_same_claims)
+    return test._hypothesis_internal_use_settings.max_examples
+
+
 @pytest.mark.parametrize("name", BUNDLES)
 def test_the_tamper_property_ran_every_mutation_of_the_bundle(name):
-    """Runs after the property on ``name`` (file order, same process): it saw every
-    planned mutation, each a real one, and the plan is at least AT_LEAST in all."""
-    assert sum(examples(b) for b in BUNDLES) >= AT_LEAST
+    """Runs after the property on ``name`` (file order, same process): it ran every
+    example its settings give (AT_LEAST in all over the bundles), each a real mutation,
+    at least two in three distinct, and it mutated every kind of file the bundle has."""
+    assert sum(_configured(b) for b in BUNDLES) >= AT_LEAST
     if name not in _tally:
         pytest.skip("the property test did not run on this bundle in this process")
-    assert _tally[name] >= examples(name), _tally
+    ran = _tally[name]
+    assert len(ran) >= _configured(name), len(ran)
+    # hypothesis favours the simplest draws (a file's first key), so some repeat; most
+    # must not, or the count above would overstate what was tried
+    assert len(set(ran)) >= 2 / 3 * len(ran), "the property repeated its mutations"
+    files = _json_files(CERTS / name)
+    assert {k for k, *_ in ran} == {kind(f) for f in files}, sorted({k for k, *_ in ran})
 
 
 # ------------------------------------------------------------ order and extra files
 SHAPE_PER_BUNDLE = 15
+#: crowded's audit costs three of the others' (its 13 unsat certificates): the three
+#: reorderings and additions twice each
+SHAPE_FEWER = {"crowded": 6}
 EXTRA_FILES = ["NOTES.txt", "plans/proof.json", "plans/reach2.json", "strategy.json",
                "counter_strategy.json", "refuted.json", "lemmas/universal-L9_extra.smt2",
                "lemmas/universal-L9_extra.cert.json", "lemmas/passive-safety.kyx",
@@ -288,7 +371,7 @@ def _rewrite_manifest(b: Path, edit) -> None:
     (b / "manifest.json").write_text(json.dumps(m, indent=1, ensure_ascii=False) + "\n")
 
 
-@pytest.mark.parametrize("name", BUNDLES)
+@pytest.mark.parametrize("name", [b for b in BUNDLES if b not in SHAPE_FEWER])
 @settings(max_examples=SHAPE_PER_BUNDLE, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 @given(data=st.data())
@@ -296,6 +379,19 @@ def test_reordered_claims_or_files_change_nothing_and_an_added_file_is_refused(n
                                                                               core_once):
     """Reordering the manifest's claims (README regenerated, as a forger would) or its
     files changes no verdict; a file added and listed that no claim needs is refused."""
+    _reorder(name, data)
+
+
+@pytest.mark.parametrize("name", sorted(SHAPE_FEWER))
+@settings(max_examples=min(SHAPE_FEWER.values()), deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@given(data=st.data())
+def test_reordered_claims_or_files_of_a_bundle_with_unsat_certificates_change_nothing(
+        name, data, core_once):
+    _reorder(name, data)
+
+
+def _reorder(name, data):
     src = CERTS / name
     op = data.draw(st.sampled_from(["claims", "files", "add"]), label="op")
     with tempfile.TemporaryDirectory() as tmp:
