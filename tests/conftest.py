@@ -224,10 +224,10 @@ FAST_EXAMPLES = 10
 #: the groups (see :func:`_group`) that start first when the suite runs in workers,
 #: longest first (``pytest --durations`` of the full suite); the rest keep the file order
 FIRST: tuple[str, ...] = (
-    "tests/certify/test_audit_tamper.py::crowded",
-    "tests/mission/test_mission_reuse.py",
     "tests/certify/test_audit_tamper.py::warehouse",
+    "tests/mission/test_mission_reuse.py",
     "tests/certify/test_audit_tamper.py::zigzag",
+    "tests/certify/test_audit_tamper.py::crowded",
     "tests/tmp/test_oracle.py",
     "tests/certify/test_audit_tamper.py::relay",
     "tests/certify/test_audit_tamper.py::tug",
