@@ -173,9 +173,19 @@ def small_crowded(tmp_path_factory) -> Path:
 
 
 #: the trusted core's pure derivations that every example of one bundle repeats on the
-#: same input (the spec is never mutated, and a mutation edits one file): the braking
-#: lemmas of a robot's constants (three times an audit) and each lemma certificate's verdict
-MEMOIZED = ("braking_lemmas", "certificate_verdict")
+#: same input (the spec is never mutated, and a mutation edits one file), as (module,
+#: function): the braking lemmas of a robot's constants, each lemma certificate's verdict
+#: and each plan's check (a strategy's computed moves: most of a warehouse audit)
+MEMOIZED = (("rimmp_fm.check.brakingaudit", "braking_lemmas"),
+            ("rimmp_fm.check.brakingaudit", "certificate_verdict"),
+            ("rimmp_fm.check.plan", "check_plan"))
+
+
+def _memoize(monkeypatch) -> None:
+    import importlib
+    for module, fn in MEMOIZED:
+        mod = importlib.import_module(module)
+        monkeypatch.setattr(mod, fn, _once(getattr(mod, fn)))
 
 
 def _once(fn):
@@ -198,9 +208,7 @@ def core_once(monkeypatch):
     """:data:`MEMOIZED` computed once per input for the examples of one test (the audit
     still runs every step of every example; tests/certify/test_audit_tamper.py's
     test_the_memo_changes_no_audit_result pins that the results are the same)."""
-    from rimmp_fm.check import brakingaudit
-    for fn in MEMOIZED:
-        monkeypatch.setattr(brakingaudit, fn, _once(getattr(brakingaudit, fn)))
+    _memoize(monkeypatch)
 
 
 def _outcome(res) -> tuple:
@@ -209,9 +217,9 @@ def _outcome(res) -> tuple:
 
 def test_the_memo_changes_no_audit_result(tmp_path, monkeypatch):
     """The audit with :data:`MEMOIZED` computed once per input says what the plain
-    audit says, on the committed bundle and on a copy whose lemma certificate is edited
-    (a memo that handed the edited certificate the original's verdict would accept it),
-    each seen before and after the other."""
+    audit says, on the committed bundle and on copies whose lemma certificate or one
+    computed move's plan is edited (a memo that handed the edited file the original's
+    verdict would accept it), each seen before and after the others."""
     src = CERTS / "warehouse"
     cert = "lemmas/universal-L1_margin.cert.json"
     raw, doc, where, _ = _source("warehouse", cert)
@@ -225,11 +233,16 @@ def test_the_memo_changes_no_audit_result(tmp_path, monkeypatch):
         (b / cert).write_text(json.dumps(edited, indent=1) + "\n")
         rehash(b)
         copies.append(b)
+    b = tmp_path / "edited-move"                 # a computed move's waypoint shifted
+    shutil.copytree(src, b)
+    strategy = json.loads((src / "strategy.json").read_text())
+    strategy["moves"][0]["plan"]["waypoints"][1][0] = "9/2"
+    (b / "strategy.json").write_text(json.dumps(strategy, indent=1) + "\n")
+    rehash(b)
+    copies.append(b)
     plain = [_outcome(rimmp_fm.audit(b, use_solvers=False)) for b in copies]
     assert plain[0][0] == 0 and all(o[0] == 1 for o in plain[1:]), plain
-    from rimmp_fm.check import brakingaudit
-    for fn in MEMOIZED:
-        monkeypatch.setattr(brakingaudit, fn, _once(getattr(brakingaudit, fn)))
+    _memoize(monkeypatch)
     for b in copies + copies[::-1]:      # each input seen before and after the others
         assert _outcome(rimmp_fm.audit(b, use_solvers=False)) == plain[copies.index(b)], b
 
