@@ -40,10 +40,10 @@ from ...check import reader as R
 from ...check import records as REC
 from ...check.claims import Claim, LemmaClaim, MissionClaim, ProblemClaim
 from ...check.limits import LIMITS, AuditLimits
-from ...check.verdict import (NO_SOLVERS, NOTHING_CLAIMED, SEE_FAILURES, AuditFailure,
-                             ClaimVerdict, Verdict, budget_note, exit_code, fully_checked,
-                             missing, on_bad_files, pairs_verdict, rerun_verdict, resting_on,
-                             shown, witness)
+from ...check.verdict import (NO_SOLVERS, NOTHING_CLAIMED, NOTHING_TO_CONFIRM, SEE_FAILURES,
+                             AuditFailure, ClaimVerdict, Verdict, budget_note, exit_code,
+                             fully_checked, missing, on_bad_files, pairs_verdict, rerun_verdict,
+                             resting_on, shown, witness)
 from ...status import CheckStatus, GameStatus, SolverStatus
 from ..bundle import bundle as B
 
@@ -54,7 +54,9 @@ SOLVERS = ("z3", "cvc5")
 class AuditResult:
     """``status``: passed / failed / malformed (no check failed / some did / the
     bundle is unreadable); ``failures``: every (file, claim, reason); ``verdicts``:
-    one per claim part; ``checked``: what was verified.  ``ok`` means no check
+    one per claim part; ``checked``: what was verified and passed; ``notes``: what
+    was skipped, fell back to a weaker check, or is the bundle's own record rather
+    than this audit's work (never shown as passed).  ``ok`` means no check
     failed; ``fully_checked`` that, besides, every claim part is certified or
     confirmed: only then is ``exit_code`` 0 (3 when a part was not re-checked)."""
 
@@ -62,6 +64,7 @@ class AuditResult:
     status: CheckStatus = CheckStatus.PASSED
     failures: list[AuditFailure] = field(default_factory=list)
     checked: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
     claims: list[dict[str, Any]] = field(default_factory=list)
     verdicts: list[ClaimVerdict] = field(default_factory=list)
     manifest_sha256: str | None = None
@@ -118,6 +121,7 @@ class AuditResult:
             out.append(f"  {v.verdict.upper():<15} {shown(v.claim)}: {shown(v.statement)}"
                        + (f" ({shown(v.detail)})" if v.detail else ""))
         out += [f"  ok    {shown(c)}" for c in self.checked]
+        out += [f"  note  {shown(c)}" for c in self.notes]
         out += [f"  FAIL  {f}" for f in self.failures]
         return out
 
@@ -129,7 +133,7 @@ class AuditResult:
                              for v in self.verdicts],
                 "failures": [{"file": f.file, "claim": f.claim, "reason": f.reason}
                              for f in self.failures],
-                "checked": list(self.checked),
+                "checked": list(self.checked), "notes": list(self.notes),
                 "fully_checked": self.fully_checked, "exit_code": self.exit_code,
                 "not_rechecked": len(self.not_rechecked), "summary": self.summary(),
                 "reruns": [dict(r) for r in self.reruns]}
@@ -203,6 +207,25 @@ class _Audit:
         self.expected: list[str] = []
         self.claim_files: dict[str, list[str]] = {}   # claim id -> the files it rests on
         self.progress = progress            # progress(done, total, what), or None
+        self._lemma_set: tuple[list[Any], list[dict[str, Any]]] | None = None
+        self._kyx: str | None = None
+
+    # ---------------------------------------------------------- derived once per audit
+    def lemma_set(self) -> tuple[list[Any], list[dict[str, Any]]]:
+        """The spec's (bundle path, lemma) entries and robot rows, derived once (the
+        claim table, the files and the lemma step each need them)."""
+        if self._lemma_set is None:
+            from ..braking.obligations import lemma_set
+            self._lemma_set = lemma_set(self.spec)
+        return self._lemma_set
+
+    def kyx_text(self) -> str:
+        """The KeYmaera X archive rimmp-fm derives from the spec ('' when it has none),
+        generated once."""
+        if self._kyx is None:
+            from ...check.brakingkyx import archive      # the core's (what is compared)
+            self._kyx = archive(None, self.lemma_set()[0]) or ""
+        return self._kyx
 
     # ---------------------------------------------------------- plumbing
     def fail(self, file: str, reason: str, claim: str | None = None) -> None:
@@ -213,7 +236,13 @@ class _Audit:
             self.res.fail(f.file, f.reason, f.claim)
 
     def ok(self, what: str) -> None:
+        """``what`` was checked, and passed."""
         self.res.checked.append(what)
+
+    def note(self, what: str) -> None:
+        """``what`` was skipped, fell back to a weaker check, or is what the bundle
+        records rather than what this audit did: said, never shown as passed."""
+        self.res.notes.append(what)
 
     def verdict(self, claim: str, statement: str, verdict: Verdict, detail: str = "") -> None:
         self.res.verdicts.append(ClaimVerdict(claim, statement, verdict, detail))
@@ -345,9 +374,9 @@ class _Audit:
         if not self.do_lemmas or not claims:
             return
         said = ("lemmas re-run on", "no lemma set needs a solver")
-        if not any(w in c for c in self.res.checked for w in said) \
+        if not any(w in c for c in self.res.checked + self.res.notes for w in said) \
                 and not any(f.file.endswith(".smt2") for f in self.res.failures):
-            self.ok("lemma re-runs on the solvers: not every lemma was re-run as recorded "
+            self.note("lemma re-runs on the solvers: not every lemma was re-run as recorded "
                     "within the solver budget (not re-checked; a certified lemma set rests on "
                     "its certificates, not on the solvers)")
 
@@ -421,16 +450,17 @@ class _Audit:
 
     def vacuity(self, name: str) -> None:
         """The core's vacuity rule: a vacuous mission's claims are refused."""
-        from ...check.vacuity import ERROR, findings
+        from ...check.vacuity import ERROR, NOTE, findings
         for v in findings(self.spec.mission):
+            at = f"line {v.pos.line}: " if v.pos is not None else ""
             if v.severity == ERROR:
-                at = f"line {v.pos.line}: " if v.pos is not None else ""
                 self.fail(name, f"{at}{v.message}")
+            elif v.severity == NOTE:        # not checked: said, never taken for "none"
+                self.note(f"{name}: {at}{v.message}")
 
     # ---------------------------------------------------------- 3. claims, files
     def lemma_scopes(self) -> list[str]:
-        from ..braking.obligations import lemma_set
-        entries, robots = lemma_set(self.spec)
+        entries, robots = self.lemma_set()
         scopes = list(dict.fromkeys(lem.scope for _, lem in entries))
         return scopes + [f"robot {r['robot']}" for r in robots if r["status"] != "instantiated"]
 
@@ -453,10 +483,8 @@ class _Audit:
     def kyx_files(self) -> list[str]:
         """The KeYmaera X archive, when the spec has a robot whose lemmas are
         instantiated (the hook for its byte-for-byte regeneration check)."""
-        from ..bundle.kyx import archive
-        from ..braking.obligations import KYX, lemma_set
-        entries, _ = lemma_set(self.spec)
-        return [KYX] if archive(None, entries) else []
+        from ..braking.obligations import KYX
+        return [KYX] if self.kyx_text() else []
 
     def needed(self, files: dict[str, str], claims: list[Claim]) -> None:
         have = {c.id for c in claims}
@@ -509,8 +537,8 @@ class _Audit:
                 from ...check.claims import NO_CERTIFICATE_TEXT
                 k, why = c.no_certificate
                 said = f"; the bundle says: none at K = {k}, {NO_CERTIFICATE_TEXT[why]}"
-            self.ok(f"{c.id}: '{text}' is not certified ({got.reason}{said}): falls back to "
-                    "two solvers, which can confirm it, never certify it")
+            self.note(f"{c.id}: '{text}' is not certified ({got.reason}{said}): falls back to "
+                      "two solvers, which can confirm it, never certify it")
             return False
         self.fail(got.file, f"unsat certificate rejected: {got.reason}", c.id)
         self.verdict(c.id, text, Verdict.FAILED, got.reason)
@@ -657,8 +685,8 @@ class _Audit:
                                 target=r["target"], task=mission.task, limits=self.limits,
                                 usage=self.res.usage)
             if got.fallback:
-                self.ok(f"pair {i}: not certified ({got.reason}): the refuted pairs fall back "
-                        "to two solvers")
+                self.note(f"pair {i}: not certified ({got.reason}): the refuted pairs fall "
+                          "back to two solvers")
                 return False
             if not got.ok:
                 self.fail(got.file, f"unsat certificate of pair {i} rejected: {got.reason}", c.id)
@@ -687,6 +715,9 @@ class _Audit:
                                             f"{got.reason}", c.id)
                 say(Verdict.FAILED, SEE_FAILURES)
                 return True
+        if not used:       # no pair needed: no certificate was what decided it
+            say(Verdict.CERTIFIED, NOTHING_TO_CONFIRM)
+            return True
         say(Verdict.CERTIFIED, f"every one of the {len(used)} pair(s) "
                      f"refuted at every K <= {mission.horizon} by unsat certificates the "
                      "trusted core re-checks")
