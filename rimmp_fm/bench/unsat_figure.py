@@ -129,7 +129,8 @@ def commands(text: str, repeat: int = 1) -> dict[str, float]:
     import os
     import statistics
     import tempfile
-    from .process_figure import COMMAND, _timed
+    from .common import timed
+    from .process_figure import COMMAND
     runs: dict[str, list[tuple[float, float]]] = {"plan": [], "certify": []}
     with tempfile.TemporaryDirectory() as d:
         spec = os.path.join(d, "spec.rimmp")
@@ -140,7 +141,7 @@ def commands(text: str, repeat: int = 1) -> dict[str, float]:
                      "certify": [*COMMAND, "plan", spec, "--certify-unsat",
                                  os.path.join(d, f"certificates{r}")]}
             for label, argv in argvs.items():
-                wall, cpu, run = _timed(argv, COMMAND_TIMEOUT)
+                wall, cpu, run = timed(argv, COMMAND_TIMEOUT)
                 if run.returncode != 0:
                     last = (run.stderr.strip().splitlines() or [""])[-1][:160]
                     raise RuntimeError(f"rimmp-check {' '.join(argv[len(COMMAND):])}: exit "

@@ -86,8 +86,10 @@ def test_a_no_plan_without_a_certificate_is_confirmed_and_never_called_certified
     assert audit.ok, audit.lines()
     verdict, detail = _verdicts(audit)["no plan within K_max = 1"]
     assert verdict == "confirmed" and detail.startswith("not certified")
+    # a fall-back is a note, never a passed check
     assert any("the bundle says: none at K = 0" in line and "never certify" in line
-               for line in audit.checked)
+               for line in audit.notes)
+    assert not any("the bundle says: none at K = 0" in line for line in audit.checked)
 
 
 def test_a_certificate_the_core_rejects_is_not_written_and_the_claim_is_confirmed(
