@@ -38,3 +38,32 @@ def test_the_lemma_files_are_the_texts_the_core_checked(tmp_path):
         assert (res.path / rel).read_text(encoding="utf-8") == text, rel
         assert rel in res.manifest["files"]
     assert all(c["certified"] for c in res.claims if c["kind"] == "lemmas")
+
+
+def _pid_and(x):
+    import os
+    return os.getpid(), x
+
+
+def test_the_lemma_work_runs_in_a_child_process_and_hands_back_its_value():
+    import os
+    if not hasattr(os, "fork"):
+        pytest.skip("this platform does not fork: the lemma work runs in a thread")
+    pid, value = build._Beside(_pid_and, {"a": [1, 2]}).result()
+    assert pid != os.getpid() and value == {"a": [1, 2]}
+
+
+def _die(x):
+    import os
+    os._exit(7)
+
+
+def test_a_lemma_child_that_dies_is_not_trusted_the_work_is_done_again_here(monkeypatch):
+    import os
+    if not hasattr(os, "fork"):
+        pytest.skip("this platform does not fork: the lemma work runs in a thread")
+    beside = build._Beside(_die, 1)
+    # the child died without a value: the parent does the work itself (here: its own
+    # value), never takes a missing answer for one
+    beside._fn = _pid_and
+    assert beside.result() == (os.getpid(), 1)

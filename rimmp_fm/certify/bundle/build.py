@@ -150,7 +150,7 @@ def certify(spec: Spec | str | os.PathLike[str], out_dir, *, backend: str = "z3"
         confirming = start_confirmation(out, [rel for rel, _ in entries], solvers,
                                         lemma_timeout,
                                         jobs if jobs and jobs > 0 else (os.cpu_count() or 1))
-        lemma_work = _Beside(_lemma_work, spec, out, entries, robots, written)
+        lemma_work = _Beside(_lemma_work, spec, out, entries, robots, written, fork=False)
     else:
         lemma_work = _Beside(_lemma_work, spec, out)
     timings["lemmas"] = {"seconds": round(time.perf_counter() - t1, 3)}
@@ -241,35 +241,88 @@ def _lemma_work(spec, out: Path, entries=None, robots=None, written=None):
 
 
 class _Beside:
-    """``fn(*args)`` in a thread beside the plans and the mission: the lemma work is pure
-    Python, while the main thread mostly waits on the ITMP workers or in z3 (whose calls
-    release the GIL).  :meth:`result` waits for it and re-raises what it raised; a run
-    that fails elsewhere just leaves it (a daemon thread that writes nothing).  The lemma
-    work imports nothing this module has not loaded, so a fork while it runs (the ITMP
-    workers, the automaton counts) finds no module lock of it held."""
+    """``fn(*args)`` beside the plans and the mission, in a forked child process where
+    the platform forks and ``fork`` is true (else a thread): the lemma work is pure
+    Python, so a thread shares the interpreter lock with the main thread's own Python
+    work (planning, re-checking every plan) and runs mostly in series with it, while a
+    child runs on the other core.  The child hands back its pickled value, read at once
+    by a thread of this process, so that the child never waits on a full pipe and
+    ends as soon as its work is done.  :meth:`result` waits for it; a child that failed
+    or died is not trusted for anything: the work is then done again in this process,
+    which returns its value or raises its error.  A run that fails elsewhere just
+    leaves it (the command ends and reaps every child).
 
-    def __init__(self, fn, *args):
+    ``fork`` must be false while another thread of this process may start a
+    subprocess (the lemma solvers of ``--confirm-lemmas``): the child would inherit
+    that subprocess's exec-status pipe, and ``subprocess.Popen`` waits until every
+    copy of it is closed."""
+
+    def __init__(self, fn, *args, fork: bool = True):
         import threading
+        self._fn, self._args = fn, args
         self._value: Any = None
         self._error: BaseException | None = None
+        self._got: Any = None
         self.seconds = 0.0
-        self._thread = threading.Thread(target=self._run, args=(fn, *args), daemon=True,
-                                        name="rimmp-lemma-work")
+        self._t0 = time.perf_counter()
+        self._proc = None
+        if fork and hasattr(os, "fork"):
+            import multiprocessing
+            ctx = multiprocessing.get_context("fork")
+            conn, child = ctx.Pipe(duplex=False)
+            self._proc = ctx.Process(target=_beside_child, args=(child, fn, args), daemon=True,
+                                     name="rimmp-lemma-work")
+            self._proc.start()
+            child.close()
+            self._thread = threading.Thread(target=self._read, args=(conn,), daemon=True,
+                                            name="rimmp-lemma-work-reader")
+        else:
+            self._thread = threading.Thread(target=self._run, daemon=True,
+                                            name="rimmp-lemma-work")
         self._thread.start()
 
-    def _run(self, fn, *args) -> None:
-        t0 = time.perf_counter()
+    def _read(self, conn) -> None:
         try:
-            self._value = fn(*args)
+            self._got = conn.recv()
+        except (EOFError, OSError):
+            pass                        # the child died: no value from it
+        finally:
+            conn.close()
+
+    def _run(self) -> None:
+        try:
+            self._value = self._fn(*self._args)
         except BaseException as e:      # handed to the main thread by result()
             self._error = e
-        self.seconds = time.perf_counter() - t0
+        self.seconds = time.perf_counter() - self._t0
 
     def result(self):
         self._thread.join()
+        if self._proc is not None:
+            self._proc.join()
+            got = self._got
+            if isinstance(got, tuple) and len(got) == 3 and got[0] == "ok":
+                self.seconds = got[2]
+                return got[1]
+            self._run()                 # again here: its own value, or its own error
         if self._error is not None:
             raise self._error
         return self._value
+
+
+def _beside_child(conn, fn, args) -> None:
+    """The forked child of :class:`_Beside`: ``fn(*args)``'s value, pickled, or word
+    that it failed (the parent then does the work itself)."""
+    t0 = time.perf_counter()
+    try:
+        conn.send(("ok", fn(*args), time.perf_counter() - t0))
+    except BaseException:
+        try:
+            conn.send(("failed", None, 0.0))
+        except BaseException:
+            pass
+    finally:
+        conn.close()
 
 
 def _auditable(spec, kmax) -> None:
