@@ -37,7 +37,6 @@ class Proved:
     seconds: float = 0.0
     conflicts: int = 0
     lemmas: int = 0
-    relaxed_sat: bool = False    # the query without the obstacles was tried: satisfiable
     searched: int = 0            # clauses searched: the query's, or fewer (an unsat core's)
     fell_back: bool = False      # fewer clauses were not refuted: the whole query was searched
 
@@ -46,14 +45,9 @@ def _q(x: Fraction) -> str | int:
     return x.numerator if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
 
 
-#: bounds on a variable imply its weaker atoms (off only to measure the gain)
-THEORY_PROPAGATION = True
-
-
 class _Solver:
     def __init__(self, q: Query, deadline: float | None, max_conflicts: int,
                  ranks: "Ranks | None" = None):
-        propagate = THEORY_PROPAGATION
         self.q, self.deadline, self.max_conflicts = q, deadline, max_conflicts
         n = q.nvars
         # the value of every *literal*, indexed by the literal itself: 1..n positive,
@@ -96,25 +90,24 @@ class _Solver:
         # ones (theory propagation; each implication a two-literal Farkas lemma)
         self.peers: dict[int, list[int]] = {}
         self.rank: dict[int, tuple[int, int]] = {}    # atom -> ranks of its two bounds on x
-        if propagate:
-            for v, atom in q.atoms.items():
-                if len(atom.coefs) == 1:
-                    self.peers.setdefault(self.bounds[v][0], []).append(v)  # type: ignore[index]
-            for x, mine in self.peers.items():
-                # every bound on x is one of its atoms' bounds: rank them once, so that
-                # an implication is an int comparison (Fractions compare slowly); the
-                # ranks depend only on the bounds' texts ("<= 7/2"), so px@3 and px@4
-                # (and the next K's query) share them through ``ranks``
-                texts = [q.names[w].rsplit(" ", 2) for w in mine]
-                key = tuple(sorted(t[1] + " " + t[2] for t in texts))
-                got = ranks.get(key) if ranks is not None else None
-                if got is None:
-                    got = self._ranks(mine)
-                    if ranks is not None:
-                        ranks[key] = got
-                for w, t in zip(mine, texts):
-                    self.rank[w] = got[t[1] + " " + t[2]]
-                mine.sort(key=lambda w: self.rank[w][0])
+        for v, atom in q.atoms.items():
+            if len(atom.coefs) == 1:
+                self.peers.setdefault(self.bounds[v][0], []).append(v)  # type: ignore[index]
+        for x, mine in self.peers.items():
+            # every bound on x is one of its atoms' bounds: rank them once, so that
+            # an implication is an int comparison (Fractions compare slowly); the
+            # ranks depend only on the bounds' texts ("<= 7/2"), so px@3 and px@4
+            # (and the next K's query) share them through ``ranks``
+            texts = [q.names[w].rsplit(" ", 2) for w in mine]
+            key = tuple(sorted(t[1] + " " + t[2] for t in texts))
+            got = ranks.get(key) if ranks is not None else None
+            if got is None:
+                got = self._ranks(mine)
+                if ranks is not None:
+                    ranks[key] = got
+            for w, t in zip(mine, texts):
+                self.rank[w] = got[t[1] + " " + t[2]]
+            mine.sort(key=lambda w: self.rank[w][0])
         self.implied: dict[tuple[int, int], int] = {}    # (cause, implied literal) -> lemma
         self.implied_ids: set[int] = set()
         self.synced = 0
@@ -478,26 +471,14 @@ RELAXED = ("obstacle ",)   # the groups the first attempt leaves out
 
 
 def prove_unsat(q: Query, timeout: float | None = None,
-                max_conflicts: int = 1_000_000, relax: bool = False,
+                max_conflicts: int = 1_000_000,
                 pool: list[Lemma] | None = None, ranks: Ranks | None = None) -> Proved:
-    """Solve the core's query ``q``; with "unsat", the certificate that refutes it.
-
-    With ``relax``, first without the obstacles' clauses (as ITMP's free-space
-    pre-pass does): a refutation of a subset of the query's clauses refutes the
-    query.  ``pool``: theory lemmas to start from (by atoms), replaced by every
-    lemma of this run (:class:`Certifier`)."""
+    """Solve the core's query ``q`` on all its clauses; with "unsat", the certificate
+    that refutes it.  ``pool``: theory lemmas to start from (by atoms), replaced by
+    every lemma of this run (:class:`Certifier`, which also searches fewer clauses
+    first)."""
     t0 = time.monotonic()
     deadline = None if timeout is None else t0 + timeout
-    keep = [i for i, g in enumerate(q.groups) if not g.startswith(RELAXED)]
-    if relax and len(keep) < len(q.clauses):
-        free = Query(q.nvars, [q.clauses[i] for i in keep], q.atoms, q.names,
-                     [q.groups[i] for i in keep], q.origins, q.digest)
-        got = _run(free, deadline, max_conflicts, t0, pool, ranks)
-        if got.status == "unsat":
-            return got
-        full = _run(q, deadline, max_conflicts, t0, pool, ranks)
-        full.relaxed_sat = got.status == "sat"
-        return full
     return _run(q, deadline, max_conflicts, t0, pool, ranks)
 
 
