@@ -1,13 +1,14 @@
 """Limit figure (g): the audit's time against the production run that wrote the bundle.
 
-For an instance, *production* is the whole pipeline that writes a certificate
-bundle (``rimmp-check SPEC --out DIR --jobs 1``: plans, mission, independent
-re-checks, lemma certificates and their discharge on two solvers), and the
-*audit* is ``rimmp-check audit DIR`` on that bundle: with its solvers (lemma
-re-runs, unsat claims re-run on two solvers, no budget) and with
-``--no-solvers``.  Each run is a forked child, timed in CPU seconds (its own
-and its solver subprocesses', ``RUSAGE_CHILDREN``) and wall seconds; the ratios
-are within one run, so a loaded machine slows both alike.
+For an instance, *production* is the main job, the command that writes a
+certificate bundle (``rimmp-check SPEC --out DIR --jobs 1``: plans, mission,
+independent re-checks, unsat and lemma certificates), and the *audit* is the
+command ``rimmp-check audit DIR --jobs 1`` on that bundle: with its solvers
+(lemma re-runs, unsat claims without certificates re-run on two solvers, no
+budget) and with ``--no-solvers``.  Each is a whole process, as users run it
+(start-up included), timed in wall seconds and in CPU seconds of the process
+and its solver subprocesses (``RUSAGE_CHILDREN``); the ratios are within one
+run, so a loaded machine slows both alike.
 
 The quick and full suites measure the smallest instance of each family that
 writes a cheap bundle (zigzag, game: about 8 s each); ``python -m
@@ -19,27 +20,28 @@ certified": all of them, since nothing can be confirmed without solvers).
 """
 from __future__ import annotations
 
-import resource
+import json
 import sys
 import tempfile
-import time
 from pathlib import Path
 from typing import Sequence
 
 FAMILIES = ("zigzag", "game")   # the bench's bundles that are cheapest to write
 
 
-def _cpu() -> float:
-    me, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(
-        resource.RUSAGE_CHILDREN)
-    return me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime
+#: seconds one command of the figure may take before it is reported, never waited for
+TIMEOUT = 600.0
 
 
-def _produce(text: str, out: str) -> dict:
-    from ..certify import certify
-    t0, c0 = time.perf_counter(), _cpu()
-    certify(text, out, jobs=1)
-    return {"seconds": time.perf_counter() - t0, "cpu": _cpu() - c0}
+def _run(argv: list[str], what: str) -> tuple[float, float, str]:
+    """(wall s, CPU s, standard output) of the command ``argv``; RuntimeError naming
+    ``what`` if it fails (exit 1 or 2; an audit's 3, "not fully checked", is an answer)."""
+    from .common import timed
+    wall, cpu, run = timed(argv, TIMEOUT)
+    if run.returncode not in (0, 3):
+        last = (run.stderr.strip().splitlines() or [""])[-1][:160]
+        raise RuntimeError(f"{what}: exit {run.returncode}: {last}")
+    return wall, cpu, run.stdout
 
 
 #: how the audit's statements of an unsat answer begin ("no plan within K_max = …",
@@ -55,34 +57,41 @@ def unsat_certified(verdicts: Sequence) -> tuple[int, int]:
 
 
 def _audit(out: str, use_solvers: bool) -> dict:
-    from ..certify.auditing.auditor import audit
-    t0, c0 = time.perf_counter(), _cpu()
-    res = audit(out, jobs=1, use_solvers=use_solvers)
-    done, every = unsat_certified(res.verdicts)
-    return {"seconds": time.perf_counter() - t0, "cpu": _cpu() - c0, "status": str(res.status),
+    """The audit command on ``out`` (``--json``): its times, status and unsat count."""
+    from ..check.verdict import ClaimVerdict, Verdict
+    from .process_figure import COMMAND
+    argv = [*COMMAND, "audit", out, "--jobs", "1", "--json"]
+    wall, cpu, text = _run(argv if use_solvers else [*argv, "--no-solvers"], "audit")
+    got = json.loads(text)
+    verdicts = [ClaimVerdict(v["claim"], v["statement"], Verdict(v["verdict"]))
+                for v in got["verdicts"]]
+    done, every = unsat_certified(verdicts)
+    return {"seconds": wall, "cpu": cpu, "status": str(got["status"]),
             "unsat": f"{done}/{every}"}
 
 
 def measure(text: str) -> dict[str, float | str]:
-    """Figure (g) of one spec text: production, audit and audit --no-solvers, CPU and
-    wall seconds, and the audit/production ratios."""
-    from .common import forked as _forked
+    """Figure (g) of one spec text: the main job, the audit and the audit with
+    ``--no-solvers``, each a whole command, CPU and wall seconds, and the
+    audit/production ratios."""
+    from .process_figure import COMMAND
     with tempfile.TemporaryDirectory(prefix="rimmp-audit-fig-") as tmp:
-        out = str(Path(tmp) / "bundle")
-        prod, prod_wall, _ = _forked(_produce, text, out)
-        full, full_wall, _ = _forked(_audit, out, True)
-        bare, bare_wall, _ = _forked(_audit, out, False)
+        spec, out = str(Path(tmp) / "spec.rimmp"), str(Path(tmp) / "bundle")
+        Path(spec).write_text(text, encoding="utf-8")
+        prod_wall, prod_cpu, _ = _run([*COMMAND, spec, "--out", out, "--jobs", "1", "--quiet"],
+                                      "the main job")
+        full, bare = _audit(out, True), _audit(out, False)
     f: dict[str, float | str] = {
-        "production cpu s": prod["cpu"], "production wall s": prod_wall,
-        "audit cpu s": full["cpu"], "audit wall s": full_wall,
+        "production cpu s": prod_cpu, "production wall s": prod_wall,
+        "audit cpu s": full["cpu"], "audit wall s": full["seconds"],
         "audit --no-solvers cpu s": bare["cpu"], "audit status": full["status"],
         # with --no-solvers nothing can be confirmed: every "no" must be certified
         "unsat claims certified / all (--no-solvers)": bare["unsat"]}
-    if prod["cpu"] > 0:
-        f["audit/production cpu"] = full["cpu"] / prod["cpu"]
-        f["audit --no-solvers/production cpu"] = bare["cpu"] / prod["cpu"]
+    if prod_cpu > 0:
+        f["audit/production cpu"] = full["cpu"] / prod_cpu
+        f["audit --no-solvers/production cpu"] = bare["cpu"] / prod_cpu
     if prod_wall > 0:
-        f["audit/production wall"] = full_wall / prod_wall
+        f["audit/production wall"] = full["seconds"] / prod_wall
     return f
 
 

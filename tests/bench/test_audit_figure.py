@@ -42,3 +42,9 @@ def test_the_unsat_count_takes_only_the_no_answers_and_only_certified_ones():
           ClaimVerdict("q", "no plan within K_max = 5", Verdict.NOT_RECHECKED),
           ClaimVerdict("m", "no other system move: 2 refuted pair(s)", Verdict.CONFIRMED)]
     assert unsat_certified(vs) == (1, 3)
+
+
+def test_a_main_job_that_fails_is_an_error_naming_it_never_a_time():
+    import pytest
+    with pytest.raises(RuntimeError, match="the main job: exit 2"):
+        measure("this is not a spec\n")
