@@ -43,9 +43,9 @@ def dump_certificate(cert: dict[str, Any]) -> str:
     return "{" + ",\n ".join(parts) + "}\n"
 
 
-def _write(path: Path, cert: dict[str, Any]) -> None:
+def _write_bytes(path: Path, data: bytes) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(dump_certificate(cert), encoding="utf-8")
+    path.write_bytes(data)
 
 
 @dataclass(frozen=True)
@@ -63,10 +63,12 @@ class Certificates:
         return bool(self.files)
 
 
-def _accepted(cert: dict[str, Any], q, name: str) -> tuple[bytes | None, NoCertificate | None]:
-    """The certificate's bundle text if the trusted core accepts it as the audit
-    will read it (the strict reader on these bytes, the size limits, then
-    :func:`~rimmp_fm.check.unsat.check_unsat` against the core's query ``q``)."""
+def _accepted(cert: dict[str, Any], q, name: str
+              ) -> tuple[bytes | None, NoCertificate | None, Any]:
+    """The certificate's text if the trusted core accepts it as the audit will read
+    it (the strict reader on these bytes, the size limits, then
+    :func:`~rimmp_fm.check.unsat.check_unsat` against the core's query ``q``), else
+    None and why; and the core's check (None when the reader refused the text)."""
     from ...check import reader as R
     from ...check.unsat import check_size, check_unsat
     data = dump_certificate(cert).encode("utf-8")
@@ -74,10 +76,11 @@ def _accepted(cert: dict[str, Any], q, name: str) -> tuple[bytes | None, NoCerti
         doc = R.loads(data, name)
         check_size(doc, name)
     except (R.BundleFormatError, R.BadNumber):
-        return None, NoCertificate.BEYOND_LIMITS
-    if not check_unsat(doc, q).ok:
-        return None, NoCertificate.REJECTED
-    return data, None
+        return None, NoCertificate.BEYOND_LIMITS, None
+    check = check_unsat(doc, q)
+    if not check.ok:
+        return None, NoCertificate.REJECTED, check
+    return data, None, check
 
 
 def certify_no_plan(out: Path, spec, upto: int | None, subject: str,
@@ -105,14 +108,12 @@ def certify_no_plan(out: Path, spec, upto: int | None, subject: str,
             return Certificates(k=k, missing=NoCertificate.SATISFIABLE)
         if got.status != "unsat" or got.certificate is None:
             return Certificates(k=k, missing=NoCertificate.NOT_FOUND)
-        data, why = _accepted(got.certificate, q, names[k])
+        data, why, _ = _accepted(got.certificate, q, names[k])
         if data is None:
             return Certificates(k=k, missing=why)
         texts.append(data)
     for name, data in zip(names, texts):
-        path = Path(out) / name
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_bytes(data)
+        _write_bytes(Path(out) / name, data)
     return Certificates(names)
 
 
@@ -127,18 +128,17 @@ def write_unsat_certificates(out: Path, spec, upto: int | None, subject: str,
                            timeout).files
 
 
-__all__ = ["write_unsat_certificates", "certify_no_plan", "Certificates", "certify_horizons",
-           "PRODUCER_TIMEOUT"]
-
-
 def certify_horizons(spec, res, out_dir: Path | None = None,
                      timeout: float = PRODUCER_TIMEOUT) -> list[dict[str, Any]]:
     """For every unsat K of the PlanResult ``res``: the producer's certificate of the
     core's query, re-checked by the core now (``rimmp-check plan --certify-unsat``).
     One record per unsat K: ``{"k", "certified", "why"?, "file"?, "reason"?}``
     (``why``: the constraints the refutation uses, with their spec lines); with
-    ``out_dir`` the accepted certificates are written there as ``k<K>.json``."""
-    from ...check.unsat import check_unsat, why
+    ``out_dir`` the accepted certificates are written there as ``k<K>.json``.  A
+    certificate is accepted as a bundle's is (:func:`_accepted`: its text through
+    the audit's strict reader and limits, then the core)."""
+    from ...check.claims import NO_CERTIFICATE_TEXT
+    from ...check.unsat import why
     from ...solvers.registry import open_prover
     prover = open_prover()
     out = []
@@ -160,14 +160,21 @@ def certify_horizons(spec, res, out_dir: Path | None = None,
         if got.certificate is None:
             rec["reason"] = f"the certifying producer answered {got.status}"
         else:
-            check = check_unsat(got.certificate, q)
-            rec["certified"] = check.ok
-            rec["why"] = why(check, q.origins)      # the spec lines the refutation uses
-            if not check.ok:
+            name = f"k{h.k}.json"
+            data, missing, check = _accepted(got.certificate, q, name)
+            rec["certified"] = data is not None
+            if check is not None:
+                rec["why"] = why(check, q.origins)  # the spec lines the refutation uses
+            if missing == NoCertificate.REJECTED:
                 rec["reason"] = f"the core rejects the certificate: {check.reason}"
+            elif missing is not None:
+                rec["reason"] = NO_CERTIFICATE_TEXT[missing]
             elif out_dir is not None:
-                name = f"k{h.k}.json"
-                _write(Path(out_dir) / name, got.certificate)
+                _write_bytes(Path(out_dir) / name, data)
                 rec["file"] = name
         out.append(rec)
     return out
+
+
+__all__ = ["write_unsat_certificates", "certify_no_plan", "Certificates", "certify_horizons",
+           "PRODUCER_TIMEOUT"]
