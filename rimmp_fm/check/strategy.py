@@ -297,6 +297,9 @@ def _skip_padded(spot: Any, buddy: Any, aut: Any) -> Any:
     first letter into ``skip[init]``.  The skipped edges carry no mark, so the marks
     seen infinitely often on a run are those of ``aut``'s run on the rounds' letters:
     the same acceptance, whatever ``aut``'s condition."""
+    # the synthesis side pads its parity automaton the same way
+    # (mission/games/spot_game.round_automaton, colour 0 on the skipped edges); the
+    # core keeps its own, unmarked, padding: it imports nothing of the side it checks
     out = spot.make_twa_graph(aut.get_dict())
     out.copy_ap_of(aut)
     out.set_acceptance(aut.num_sets(), aut.get_acceptance())
