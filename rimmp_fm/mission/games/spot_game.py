@@ -173,13 +173,16 @@ def parity_automaton(formula: A.Formula):
     table = AtomTable.of(formula)
     text = to_spot(formula, table)
     aut, why = None, None
-    routes = list(_translations(spot, text))
-    tree = split_objective(spot, spot.formula(text))
-    if _leaves(tree) > 1:
-        routes.append(lambda: spot.acd_transform(_split_automaton(spot, tree), True))
-    for make in routes:
+    def split():        # the fallback's split only once the other routes failed
+        tree = split_objective(spot, spot.formula(text))
+        return (spot.acd_transform(_split_automaton(spot, tree), True)
+                if _leaves(tree) > 1 else None)
+
+    for make in [*_translations(spot, text), split]:
         try:
             aut = make()
+            if aut is None:
+                continue
             if not spot.is_complete(aut):
                 aut = spot.complete(aut)
             break
