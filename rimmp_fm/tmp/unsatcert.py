@@ -395,7 +395,7 @@ class _Solver:
             if self._value(lit) == 0:
                 self._assign(lit, cid)
         head = 0
-        restart, budget = 0, 64
+        restart, budget, decisions = 0, 64, 0
         while True:
             head, confl = self._propagate(head)
             if confl is None:
@@ -434,6 +434,12 @@ class _Solver:
             lit = self._decide()
             if lit is None:
                 return "sat", None
+            decisions += 1
+            # the budget also between conflicts: a long stretch of decisions and theory
+            # checks without a conflict must not outrun it (checked every 64: cheap)
+            if not decisions & 63 and self.deadline is not None and \
+                    time.monotonic() > self.deadline:
+                return "unknown", None
             self.lim.append(len(self.trail))
             self.marks.append(self.simplex.mark())
             self._assign(lit, 0)

@@ -132,3 +132,16 @@ def test_a_short_timeout_for_z3_does_not_stick_to_the_next_query():
     q = _zigzag4()[9]
     cores.core(q, 1e-9)                  # 1 ms: z3 may answer or not
     assert cores.core(q, None) is not None
+
+
+def test_a_spent_budget_is_unknown_even_without_a_conflict():
+    # 200 clauses x_i | x_i+1 over 400 variables: satisfiable with no conflict at all,
+    # after hundreds of decisions.  With its deadline already past the producer stops
+    # at its next check and answers unknown (the budget is not checked at conflicts only)
+    from rimmp_fm.check.unsat_cnf import Query
+    from rimmp_fm.tmp.unsatcert import _Solver
+    clauses = [(i, i + 1) for i in range(1, 400, 2)]
+    q = Query(400, clauses, {}, {}, ["g"] * len(clauses))
+    assert _Solver(q, deadline=None, max_conflicts=10**9).run()[0] == "sat"
+    s = _Solver(q, deadline=0.0, max_conflicts=10**9)
+    assert s.run()[0] == "unknown" and s.conflicts == 0
