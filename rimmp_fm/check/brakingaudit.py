@@ -34,6 +34,7 @@ from .brakingform import goals, poly
 from .brakingmargin import (MARGIN_ID, coeffs, counterexample, decide, difference,
                             margin_certificate, margin_lemma, margin_term, reduction_failures)
 from .limits import LIMITS, AuditLimits
+from .poly import num_text
 from .polycert import FORMAT, Verdict, check_certificate
 from ..status import CheckFailure
 
@@ -131,13 +132,8 @@ def refutation_doc(lemma: Lemma, values: Mapping[str, Fraction]) -> dict[str, An
               and not any(a.holds(values) for a in g.conclusion)), 0)
     return {"format": FORMAT, "lemma": lemma.id, "scope": lemma.scope,
             "goals": [{"statement": g.to_json()} for g in gs],
-            "refutation": {"goal": k, "values": {x: _text(v) for x, v in values.items()
+            "refutation": {"goal": k, "values": {x: num_text(v) for x, v in values.items()
                                                  if x in lemma.variables}}}
-
-
-def _text(v: Fraction) -> str:
-    v = Fraction(v)
-    return str(v.numerator) if v.denominator == 1 else f"{v.numerator}/{v.denominator}"
 
 
 MAX_FACTORS = 8        # hypotheses multiplied in one product term (honest: at most 4)

@@ -199,11 +199,6 @@ def refutation_doc(lemma, values: Mapping[str, Fraction]) -> dict:
     return doc(lemma, values)
 
 
-def _text(v: Fraction) -> str:
-    v = Fraction(v)
-    return str(v.numerator) if v.denominator == 1 else f"{v.numerator}/{v.denominator}"
-
-
 if __name__ == "__main__":  # pragma: no cover - developer tool
     import time
     t0 = time.perf_counter()
